@@ -4,11 +4,11 @@ The runs are the Monte-Carlo defaults at the session-3 point: A320, 8000 m, Mach
 from uniform(0.1, 1), m_s from uniform(0.1, 0.5), W_h from normal(2, 0.5) m/s, open loop,
 α(0) = α_e + atan(W_h / V_ae) (SPEC decision 7). In the same run:
 
-- the batched integrator (:func:`flightdyn.batch_simulate.simulate_batch`) flies all N runs,
+- the batched integrator (:func:`flightdyn.simulation.batch.simulate_batch`) flies all N runs,
   summaries only (peaks every step; peak memory traced by ``tracemalloc`` on a 10-s run, the
   arrays do not grow with the duration), then again storing 1-s samples (peak RSS);
 - the baseline loops ``scipy.integrate.solve_ivp`` over a sample of the runs (the first S, 20
-  by default) — the rhs and the domain events of :func:`flightdyn.simulate.simulate` — and the
+  by default) — the rhs and the domain events of :func:`flightdyn.simulation.trajectory.simulate` — and the
   time per run is scaled to N (the runs are alike, so the time per run does not depend on N);
 - accuracy: the batched trajectories of the sample (same step as the full batch) against
   ``solve_ivp(DOP853, rtol=1e-10)`` at 1-s samples, each state's error over the amplitude of its
@@ -32,10 +32,10 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 import flightdyn as fd
-from flightdyn.batch_simulate import select_trims, simulate_batch
-from flightdyn.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
-from flightdyn.dynamics import STATE_NAMES, forces, state_derivative
-from flightdyn.simulate import (
+from flightdyn.simulation.batch import select_trims, simulate_batch
+from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
+from flightdyn.model.dynamics import STATE_NAMES, forces, state_derivative
+from flightdyn.simulation.trajectory import (
     AIRSPEED_MIN,
     ALPHA_MARGIN,
     ALPHA_MAX,
@@ -75,7 +75,7 @@ def _events():
 
 
 def baseline_run(tr, i: int, dx: np.ndarray, method: str, rtol: float, t_eval, dense: bool = False):
-    """One trajectory with solve_ivp, the way flightdyn.simulate does it (per-point rhs, events)."""
+    """One trajectory with solve_ivp, the way flightdyn.simulation.trajectory does it (per-point rhs, events)."""
     cfg = tr.configuration[i]
     x_e = np.asarray(tr.state)[i]
     u_e = np.asarray(tr.control)[i]

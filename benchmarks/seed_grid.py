@@ -18,9 +18,9 @@ import numpy as np
 from scipy.optimize import root
 
 import flightdyn as fd
-from flightdyn.aircraft import configure
-from flightdyn.atmosphere import speed_of_sound
-from flightdyn.dynamics import state_derivative
+from flightdyn.model.aircraft import configure
+from flightdyn.model.atmosphere import speed_of_sound
+from flightdyn.model.dynamics import state_derivative
 
 
 def baseline_point(ac, h, mach, ms, km):

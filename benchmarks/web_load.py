@@ -224,9 +224,9 @@ async def together(*coroutines):
 
 
 def _modes_parts(cond):
-    from flightdyn.linear import linearize
-    from flightdyn.modes import modes
-    from flightdyn.trim import trim
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.modes import modes
+    from flightdyn.analysis.trim import trim
 
     ac, kwargs = cond
     tr = trim(ac, **kwargs)
@@ -240,10 +240,10 @@ def stage_times(params: list[dict], repeat: int = 3) -> dict:
     CPU time (``time.process_time``), not wall time: on a shared machine it does not count the
     time this process waited for a core, so it compares with the server's CPU per request.
     """
-    from flightdyn.linear import linearize
-    from flightdyn.modes import modes
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.modes import modes
     from flightdyn.records import modes_record
-    from flightdyn.trim import trim
+    from flightdyn.analysis.trim import trim
     from flightdyn.web.app import CONDITION, Params, condition
 
     try:

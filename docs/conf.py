@@ -29,16 +29,17 @@ extensions = [
 ]
 
 #: The modules of the API reference, one page each (the README's layout). Add a new module here.
-flightdyn_api_modules = [
-    "constants", "units", "errors", "atmosphere", "aircraft.model", "aircraft.registry",
-    "aerodynamics", "propulsion", "dynamics", "trim", "linear", "modes", "grid", "simulate",
-    "batch_simulate", "montecarlo", "handling", "stability", "control_design", "turn",
-    "turn_performance", "envelope", "records", "display", "studies.base", "studies.session1",
-    "studies.session2", "studies.session3", "studies.turns", "report", "cli",
-    "limits", "validation", "validation.openap_compare", "validation.jsbsim_compare", "validation.approximations",
-    "palette", "robustness", "phr_limits", "files", "processes", "slides", "studies.validity",
-    "studies.session3_feedback", "studies.handling_charts", "i18n", "web",
-]
+def _library_modules() -> list[str]:
+    """Every module of the package (the API reference covers them all), by layer then name."""
+    import pkgutil
+
+    import flightdyn
+
+    names = [m.name.removeprefix("flightdyn.") for m in pkgutil.walk_packages(flightdyn.__path__, "flightdyn.")]
+    return sorted(n for n in names if n != "__main__")
+
+
+flightdyn_api_modules = _library_modules()
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 exclude_patterns = ["_build", "tutorials_src/README.rst", "howto_src/README.rst", "**.ipynb", "**.py.md5",

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn import aerodynamics as aero
-from flightdyn.aircraft import configure
-from flightdyn.propulsion import thrust, thrust_lapse
+from flightdyn.model import aerodynamics as aero
+from flightdyn.model.aircraft import configure
+from flightdyn.model.propulsion import thrust, thrust_lapse
 
 CLW = math.pi * 9.39 / (1 + math.sqrt(1 + (9.39 / 2) ** 2))
 CLT = math.pi * 5.0 / (1 + math.sqrt(1 + 2.5**2))

@@ -6,8 +6,8 @@ import math
 import pytest
 
 import flightdyn as fd
-from flightdyn.aircraft import configure, lift_gradient
-from flightdyn.errors import AircraftDataError, InputError
+from flightdyn.model.aircraft import configure, lift_gradient
+from flightdyn.core.errors import AircraftDataError, InputError
 
 # Tables 1-3 of the seed, typed from the text: F0 per engine, lambda, lambda_t, S, S_t, c, L_fus, MTOW, OWE.
 SEED_TABLES = {

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from flightdyn import atmosphere as atm
-from flightdyn.errors import InputError
+from flightdyn.model import atmosphere as atm
+from flightdyn.core.errors import InputError
 
 # ICAO / US Standard Atmosphere 1976, by geopotential altitude (the seed's h_G enters the ISA
 # formula directly): density kg/m^3 and pressure Pa. The seed uses R_s = 287.05 instead of

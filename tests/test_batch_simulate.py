@@ -1,7 +1,7 @@
 """Batched non-linear simulation (issue 5, item 4) against independent truth.
 
-- the fused right-hand side = ``flightdyn.dynamics.state_derivative`` (rounding only);
-- the batched RK4 = ``solve_ivp(DOP853, rtol=1e-10)`` (via ``flightdyn.simulate``) within 1e-6 of
+- the fused right-hand side = ``flightdyn.model.dynamics.state_derivative`` (rounding only);
+- the batched RK4 = ``solve_ivp(DOP853, rtol=1e-10)`` (via ``flightdyn.simulation.trajectory``) within 1e-6 of
   the response amplitude at the automatic step, on the wind shear of the six aircraft at
   different conditions, open and closed loop, and with input signals;
 - the peaks = the dense reference solution sampled every 0.5 ms;
@@ -20,7 +20,7 @@ import pytest
 import xarray as xr
 
 import flightdyn as fd
-from flightdyn.batch_simulate import (
+from flightdyn.simulation.batch import (
     EXIT_REASONS,
     STEP_MAX,
     STEP_RULE,
@@ -34,11 +34,11 @@ from flightdyn.batch_simulate import (
     select_trims,
     simulate_batch,
 )
-from flightdyn.constants import G0
-from flightdyn.control_design import DesignError, design_phr_feedback
-from flightdyn.dynamics import IDX4, STATE_NAMES, forces, state_derivative
-from flightdyn.errors import InputError
-from flightdyn.simulate import ALPHA_MIN, simulate, wind_shear_deviation
+from flightdyn.core.constants import G0
+from flightdyn.qualities.control_design import DesignError, design_phr_feedback
+from flightdyn.model.dynamics import IDX4, STATE_NAMES, forces, state_derivative
+from flightdyn.core.errors import InputError
+from flightdyn.simulation.trajectory import ALPHA_MIN, simulate, wind_shear_deviation
 
 from conftest import AIRCRAFT_NAMES
 

@@ -61,7 +61,7 @@ def _argv(cmd: str, flag: str, value: str) -> list[str]:
 
 
 def _stub(*args, **kwargs):
-    from flightdyn.errors import InputError
+    from flightdyn.core.errors import InputError
 
     raise InputError("stub: the arguments were accepted")
 

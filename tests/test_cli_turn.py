@@ -204,7 +204,7 @@ def test_aircraft_limits():
                    "--static-margin", "0.2")
     assert doc["aircraft"] == "A320" and doc["limited_by"] == "thrust" and doc["level_status"] == "ok"
     assert doc["max_bank_deg"] == pytest.approx(58.29, abs=0.01)
-    from flightdyn.turn_performance import turn_limits
+    from flightdyn.turns.performance import turn_limits
 
     api = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     assert doc["stall_bank_deg"] == pytest.approx(math.degrees(api.stall_bank), abs=1e-9)  # the CLI prints the API's

@@ -8,16 +8,16 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.control_design import (
+from flightdyn.qualities.control_design import (
     DesignError,
     design_grid_feedback,
     design_phr_feedback,
     level1_targets,
     pole_pair,
 )
-from flightdyn.errors import InputError
-from flightdyn.handling import handling_from_trim
-from flightdyn.linear import LinearModel
+from flightdyn.core.errors import InputError
+from flightdyn.qualities.handling import handling_from_trim
+from flightdyn.analysis.linear import LinearModel
 
 from conftest import AIRCRAFT_NAMES
 

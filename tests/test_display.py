@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn import display
+from flightdyn.core import display
 
 DEG = 180.0 / math.pi
 KT = 1852.0 / 3600.0

@@ -3,20 +3,18 @@
 
 import importlib
 import inspect
+import pkgutil
 
 import pytest
 
 import flightdyn as fd
 
-MODULES = ["aerodynamics", "atmosphere", "propulsion", "dynamics", "trim", "linear", "modes", "grid", "records",
-           "simulate", "handling", "stability", "control_design", "turn", "turn_performance", "envelope", "units",
-           "aircraft.model", "aircraft.registry", "studies.session1", "studies.session2", "studies.session3",
-           "studies.turns", "report"]
+MODULES = sorted(m.name for m in pkgutil.walk_packages(fd.__path__, "flightdyn.") if m.name != "flightdyn.__main__")
 
 
 @pytest.mark.parametrize("name", MODULES)
 def test_public_objects_have_docstrings(name):
-    module = importlib.import_module(f"flightdyn.{name}")
+    module = importlib.import_module(name)
     assert module.__doc__, name
     missing = [n for n, obj in vars(module).items()
                if not n.startswith("_") and (inspect.isfunction(obj) or inspect.isclass(obj))

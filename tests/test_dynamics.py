@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient
-from flightdyn.aircraft import configure
-from flightdyn.dynamics import forces, state_derivative
+from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient
+from flightdyn.model.aircraft import configure
+from flightdyn.model.dynamics import forces, state_derivative
 
 
 def test_state_derivative_by_hand():

@@ -90,7 +90,7 @@ def test_every_figure_is_readable(studies, lang):
 
 def test_checker_finds_overlap_overflow_and_offset():
     """The checker itself: a figure made to fail on each count."""
-    from flightdyn.studies.style import new_figure
+    from flightdyn.plotting.style import new_figure
 
     fig = new_figure()
     ax = fig.add_subplot()

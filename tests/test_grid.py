@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.grid import read_grid, write_grid
+from flightdyn.analysis.grid import read_grid, write_grid
 
 SEED_DIMS = {"aircraft": 6, "altitude": 8, "mach": 5, "static_margin": 2, "mass_coeff": 2, "eig": 4}
 

@@ -2,7 +2,7 @@
 
 The boundary numbers below are typed from SPEC decision 10, independently of the module's table,
 and judged by a plain scalar reference (an if/else chain) so that a wrong number or a wrong
-comparison in ``flightdyn.handling`` shows up here.
+comparison in ``flightdyn.qualities.handling`` shows up here.
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.errors import InputError
-from flightdyn.handling import (
+from flightdyn.core.errors import InputError
+from flightdyn.qualities.handling import (
     HandlingLevels,
     MIL_F_8785C_CLASS_III,
     cap,
@@ -29,7 +29,7 @@ from flightdyn.handling import (
     handling_levels,
     n_per_alpha,
 )
-from flightdyn.studies.handling_charts import cap_chart, short_period_chart
+from flightdyn.plotting.handling_charts import cap_chart, short_period_chart
 
 INF = math.inf
 # SPEC decision 10 (MIL-F-8785C): (low, high) per level; frequency: (CAP low, CAP high, ω_sp min).

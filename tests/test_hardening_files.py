@@ -16,9 +16,10 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
+from flightdyn.analysis import grid
 from flightdyn.cli import main
-from flightdyn.errors import InputError
-from flightdyn.files import atomic_folder, atomic_output, check_output_dir, check_output_file
+from flightdyn.core.errors import InputError
+from flightdyn.core.files import atomic_folder, atomic_output, check_output_dir, check_output_file
 
 FIELDS = dict(f0_total_n=200000.0, aspect_ratio=9.0, tail_aspect_ratio=5.0, wing_area_m2=120.0, tail_area_m2=30.0,
               mean_chord_m=4.0, fuselage_length_m=37.0, mtow_kg=70000.0, owe_kg=40000.0)
@@ -126,7 +127,7 @@ def test_failed_write_keeps_previous_file(tmp_path):
 
 
 def _good_grid(path: Path) -> bytes:
-    fd.grid.write_grid(fd.trim_grid("A320"), path)
+    grid.write_grid(fd.trim_grid("A320"), path)
     return path.read_bytes()
 
 
@@ -149,7 +150,7 @@ def test_interrupted_sweep_keeps_previous_file(tmp_path, suffix, sig):
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == [target.name]
     if suffix == ".nc":
-        assert {"status", "alpha", "eigenvalues", "sp_wn"} <= set(fd.grid.read_grid(target).data_vars)
+        assert {"status", "alpha", "eigenvalues", "sp_wn"} <= set(grid.read_grid(target).data_vars)
 
 
 @pytest.mark.slow
@@ -200,14 +201,14 @@ BAD_FILES = [("missing/dir/x{sfx}", "does not exist"), ("/dev/full", "suffix"), 
     (["turn", "--aircraft", "A320"], "--chart", ".svg"),
 ], ids=["sweep", "montecarlo-out", "montecarlo-figure", "turn-error-map", "turn-chart"])
 def test_unwritable_output_refused_before_computing(tmp_path, capsys, monkeypatch, command, flag, sfx, path, fragment):
-    import flightdyn.grid
-    import flightdyn.montecarlo
-    import flightdyn.turn
+    import flightdyn.analysis.grid
+    import flightdyn.simulation.montecarlo
+    import flightdyn.turns.relations
 
     monkeypatch.chdir(tmp_path)
     (tmp_path / f"folder{sfx}").mkdir()
-    for module, name in ((flightdyn.grid, "chunked_grid"), (flightdyn.montecarlo, "monte_carlo"),
-                         (flightdyn.turn, "rule_error_map")):
+    for module, name in ((flightdyn.analysis.grid, "chunked_grid"), (flightdyn.simulation.montecarlo, "monte_carlo"),
+                         (flightdyn.turns.relations, "rule_error_map")):
         monkeypatch.setattr(module, name, _no_compute)
     target = path.format(sfx=sfx, dir=tmp_path / "folder")
     status, lines = run_main(command + [flag, target], capsys)
@@ -310,7 +311,7 @@ def test_hostile_aircraft_file_is_one_line_exit_2(tmp_path, capsys, kind, comman
                                          ("mtow_kg", 1e9), ("mean_chord_m", 0.0), ("aspect_ratio", 100.0),
                                          ("fuselage_length_m", -3.0), ("owe_kg", float("nan"))])
 def test_aircraft_file_field_outside_plausible_range(tmp_path, capsys, field, value):
-    from flightdyn.aircraft.registry import FIELD_RANGES
+    from flightdyn.model.registry import FIELD_RANGES
 
     path = aircraft_file(tmp_path, "X1", **{field: value})
     status, lines = run_main(["trim", "--aircraft", path, *TRIM], capsys)
@@ -354,7 +355,7 @@ def test_out_of_range_numbers_are_one_clear_line(capsys, argv, fragments):
 
 
 def test_gamma_has_one_limit_in_library_and_cli():
-    from flightdyn.trim import GAMMA_LIMIT_DEG
+    from flightdyn.analysis.trim import GAMMA_LIMIT_DEG
 
     for call in (lambda g: fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5, gamma=g),
                  lambda g: fd.trim_grid("A320", gamma=g)):

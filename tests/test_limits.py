@@ -7,11 +7,11 @@ import openap
 import pytest
 
 import flightdyn as fd
-from flightdyn.aircraft.registry import list_aircraft
-from flightdyn.limits import (calibrated_airspeed, cs25_limit_load_factor, inside_envelope, mach_at_cas,
+from flightdyn.model.registry import list_aircraft
+from flightdyn.model.limits import (calibrated_airspeed, cs25_limit_load_factor, inside_envelope, mach_at_cas,
                               max_operating_mach, real_limits)
 from flightdyn.records import trim_record
-from flightdyn.turn_performance import turn_limits
+from flightdyn.turns.performance import turn_limits
 
 NAMES = [a.name for a in list_aircraft()]
 KT = 1852.0 / 3600.0

@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.constants import C_LTQ
-from flightdyn.dynamics import state_derivative
-from flightdyn.propulsion import thrust_lapse
+from flightdyn.model import atmosphere
+from flightdyn.core.constants import C_LTQ
+from flightdyn.model.dynamics import state_derivative
+from flightdyn.model.propulsion import thrust_lapse
 
 G = 9.80665
 
@@ -34,7 +35,7 @@ def test_closed_form_entries(aircraft):
     cfg = tr.configuration
     a, b = lin.A, lin.B
     v, alpha = tr.va, tr.alpha
-    rho = fd.atmosphere.density(6000.0)
+    rho = atmosphere.density(6000.0)
     qs = 0.5 * rho * v**2 * aircraft.wing_area
     m, iyy, c = float(cfg.mass), float(cfg.inertia), aircraft.mean_chord
     fmax = aircraft.max_thrust * thrust_lapse(rho, tr.mach)
@@ -103,7 +104,7 @@ def test_sub_models_and_statespace():
 
 
 def test_a4_matrix_equals_full_jacobian_block():
-    from flightdyn.linear import a4_matrix
+    from flightdyn.analysis.linear import a4_matrix
 
     tr = fd.trim("A320", altitude=np.array([3000.0, 9000.0]), mach=np.array([0.5, 0.8]), static_margin=0.2,
                  mass_coeff=0.5, gamma=0.05)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.modes import describe_pair, eigenvalues, modes_from_eigenvalues
+from flightdyn.analysis.modes import describe_pair, eigenvalues, modes_from_eigenvalues
 
 
 def second_order(wn, zeta):
@@ -82,7 +82,7 @@ def test_nan_matrices_give_nan_modes():
 
 def test_closed_form_quartic_against_numpy(seed_grid):
     """The batched quartic agrees with numpy.linalg.eigvals on random and on flight matrices."""
-    from flightdyn.modes import charpoly4, quartic_roots
+    from flightdyn.analysis.modes import charpoly4, quartic_roots
 
     rng = np.random.default_rng(3)
     mats = rng.normal(size=(2000, 4, 4)) * rng.uniform(0.01, 10, size=(2000, 1, 1))
@@ -98,7 +98,7 @@ def test_closed_form_quartic_against_numpy(seed_grid):
 
 
 def test_charpoly_coefficients_by_hand():
-    from flightdyn.modes import charpoly4
+    from flightdyn.analysis.modes import charpoly4
 
     a = np.diag([1.0, 2.0, 3.0, 4.0])  # (λ−1)(λ−2)(λ−3)(λ−4) = λ⁴ − 10λ³ + 35λ² − 50λ + 24
     assert tuple(float(c) for c in charpoly4(a)) == (-10.0, 35.0, -50.0, 24.0)

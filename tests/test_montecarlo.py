@@ -11,9 +11,9 @@ import pytest
 import xarray as xr
 
 import flightdyn as fd
-from flightdyn.control_design import design_phr_feedback
-from flightdyn.errors import InputError
-from flightdyn.montecarlo import (
+from flightdyn.qualities.control_design import design_phr_feedback
+from flightdyn.core.errors import InputError
+from flightdyn.simulation.montecarlo import (
     METRICS,
     Distribution,
     MonteCarloResult,
@@ -21,7 +21,7 @@ from flightdyn.montecarlo import (
     monte_carlo_figure,
     parse_distribution,
 )
-from flightdyn.simulate import wind_shear
+from flightdyn.simulation.trajectory import wind_shear
 
 COND = dict(altitude=8000.0, mach=0.7)
 CLI = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7"]
@@ -120,7 +120,7 @@ def test_each_input_has_its_own_stream(mc):
 
 
 def test_outcomes_equal_the_single_trajectory_reference(mc):
-    """Three runs flown again one by one with flightdyn.simulate (solve_ivp, rtol=1e-10)."""
+    """Three runs flown again one by one with flightdyn.simulation.trajectory (solve_ivp, rtol=1e-10)."""
     for i in (0, 17, 33):
         run = mc.data.isel(run=i)
         tr = fd.trim("A320", **COND, static_margin=float(run["static_margin"]), mass_coeff=float(run["mass_coeff"]))

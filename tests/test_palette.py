@@ -14,7 +14,7 @@ import itertools
 import numpy as np
 import pytest
 
-from flightdyn import palette
+from flightdyn.core import palette
 
 colorspacious = pytest.importorskip("colorspacious")
 

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.control_design import design_phr_feedback
-from flightdyn.errors import InputError
-from flightdyn.phr_limits import A320_THS_LIMITS, PhrLimits, simulate_phr_limited
-from flightdyn.simulate import wind_shear, wind_shear_deviation
+from flightdyn.qualities.control_design import design_phr_feedback
+from flightdyn.core.errors import InputError
+from flightdyn.qualities.phr_limits import A320_THS_LIMITS, PhrLimits, simulate_phr_limited
+from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 
 
 @pytest.fixture(scope="module")

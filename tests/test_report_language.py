@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from flightdyn.aircraft.registry import get_aircraft
+from flightdyn.model.registry import get_aircraft
 from flightdyn.report import SECTIONS, _builders, _summary_html, summarise
 from flightdyn.report.html import table_html
 

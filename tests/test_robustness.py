@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.control_design import design_phr_feedback
-from flightdyn.errors import InputError
-from flightdyn.handling import handling_from_eigenvalues, handling_from_grid
-from flightdyn.robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
+from flightdyn.qualities import handling
+from flightdyn.qualities.control_design import design_phr_feedback
+from flightdyn.core.errors import InputError
+from flightdyn.qualities.handling import handling_from_eigenvalues, handling_from_grid
+from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +34,7 @@ def test_a5_levels_from_numpy_eigenvalues(grid):
         drop = np.argmin(np.where(real, np.abs(e), np.inf))  # the slow altitude (density) root
         tr = fd.trim("A320", **{d: float(grid[d].values[i]) for d, i in
                                 zip(("altitude", "mach", "static_margin", "mass_coeff"), index[1:])})
-        ref = handling_from_eigenvalues(np.delete(e, drop), n_alpha=fd.handling.n_per_alpha_from_trim(tr))
+        ref = handling_from_eigenvalues(np.delete(e, drop), n_alpha=handling.n_per_alpha_from_trim(tr))
         assert int(np.asarray(levels.phugoid)[index]) == int(ref.phugoid)
         assert int(np.asarray(levels.sp_damping)[index]) == int(ref.sp_damping)
 

@@ -8,7 +8,7 @@ import pytest
 
 import flightdyn as fd
 from flightdyn.envelope import envelope_maps
-from flightdyn.grid import block_shape, read_grid
+from flightdyn.analysis.grid import block_shape, read_grid
 
 AXES = dict(altitude=np.linspace(0, 11000, 12), mach=np.linspace(0.3, 0.85, 7), static_margin=[0.1, 0.6],
             mass_coeff=[0.1, 0.55, 1.0])

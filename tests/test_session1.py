@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.aerodynamics import lift_coefficient
-from flightdyn.atmosphere import density
+from flightdyn.model import aerodynamics
+from flightdyn.model.aerodynamics import lift_coefficient
+from flightdyn.model.atmosphere import density
 from flightdyn.studies import session1 as s1
 
 
@@ -45,7 +46,7 @@ def test_q4_tail_volume_scales_deflections():
     np.testing.assert_allclose(d.sel(tail_volume_scale=0.5), 2 * d.sel(tail_volume_scale=1.0), rtol=1e-12)
     # C_m = 0 on every curve
     cfg = fd.configure(fd.get_aircraft("A320"), static_margin=1.0, mass_coeff=0.5)
-    cm = fd.aerodynamics.pitch_moment_coefficient(st.data.alpha.values, d.sel(tail_volume_scale=1.0, static_margin=1.0).values,
+    cm = aerodynamics.pitch_moment_coefficient(st.data.alpha.values, d.sel(tail_volume_scale=1.0, static_margin=1.0).values,
                                                   0.0, 200.0, cfg)
     assert np.abs(cm).max() < 1e-14
 

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.atmosphere import density, speed_of_sound
+from flightdyn.model import dynamics
+from flightdyn.model.atmosphere import density, speed_of_sound
 from flightdyn.studies import session1 as s1
 from flightdyn.studies import session2 as s2
 from flightdyn.studies.points import choose_point
@@ -25,7 +26,7 @@ def test_q1_thrust_needed_is_trim_throttle_times_max():
     st = s2.q1_thrust_needed("B737-800")
     sel = st.data.sel(altitude=10000.0, mach=0.7, static_margin=0.2, mass_coeff=0.1)
     tr = fd.trim("B737-800", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.1)
-    f = fd.dynamics.forces(tr.state, tr.control, tr.configuration)
+    f = dynamics.forces(tr.state, tr.control, tr.configuration)
     assert float(sel.thrust_needed) == pytest.approx(float(f.thrust), rel=1e-12)
 
 

@@ -81,7 +81,7 @@ def test_feedback_closed_loop_on_both_models():
 
 def test_failing_point_feedback_level1_on_both_models():
     from flightdyn.studies.session3_feedback import q5_failing_point
-    from flightdyn.robustness import closed_loop_eigenvalues
+    from flightdyn.qualities.robustness import closed_loop_eigenvalues
 
     st = q5_failing_point("A320")
     n = st.numbers

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from flightdyn.constants import NAUTICAL_MILE
+from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.studies import turns
 
 KT = 1852.0 / 3600.0

@@ -18,9 +18,9 @@ import scipy.linalg
 from scipy.integrate import cumulative_trapezoid
 
 import flightdyn as fd
-from flightdyn.dynamics import IDX4, STATE_NAMES, state_derivative
-from flightdyn.errors import InputError
-from flightdyn.simulate import (
+from flightdyn.model.dynamics import IDX4, STATE_NAMES, state_derivative
+from flightdyn.core.errors import InputError
+from flightdyn.simulation.trajectory import (
     ALPHA_MAX,
     ALPHA_MIN,
     VARIABLES,
@@ -395,7 +395,7 @@ def test_result_is_a_named_result(shear240):
 def test_airspeed_event_function_and_message():
     """V_a <= 0 is unreachable in practice (α leaves its range first, as g cos γ / V_a grows):
     the event function and its message are checked directly."""
-    from flightdyn.simulate import _EVENT_NAMES, _event_message, _events
+    from flightdyn.simulation.trajectory import _EVENT_NAMES, _event_message, _events
 
     airspeed = _events()[0]
     assert _EVENT_NAMES[0] == "airspeed" and airspeed.terminal and airspeed.direction == -1

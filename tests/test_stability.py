@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.errors import InputError
-from flightdyn.stability import analyze_stability, controllability, modal_form, stability
+from flightdyn.core.errors import InputError
+from flightdyn.analysis.stability import analyze_stability, controllability, modal_form, stability
 
 from conftest import AIRCRAFT_NAMES
 

@@ -8,9 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import flightdyn as fd
-from flightdyn.aerodynamics import trim_dphr
-from flightdyn.dynamics import forces
-from flightdyn.trim import RESIDUAL_TOL
+from flightdyn.model import aerodynamics
+from flightdyn.model import atmosphere
+from flightdyn.model import propulsion
+from flightdyn.model.aerodynamics import trim_dphr
+from flightdyn.model.dynamics import forces
+from flightdyn.analysis.trim import RESIDUAL_TOL
 
 G = 9.80665
 
@@ -32,7 +35,7 @@ def test_level_trim_closes(aircraft):
     assert tr.residual < RESIDUAL_TOL
     assert tr.state[4] == tr.state[3]  # theta = alpha in level flight
     # Small-alpha lift equation (session 2, Q3): C_L ~ m g / (q S) within a few per cent.
-    rho = fd.atmosphere.density(7000)
+    rho = atmosphere.density(7000)
     cl_small = float(tr.mass * G / (0.5 * rho * tr.va**2 * aircraft.wing_area))
     assert tr.cl == pytest.approx(cl_small, rel=0.05)
 
@@ -46,15 +49,15 @@ def test_climb_and_descent_close(gamma_deg):
     assert tr.state[4] == pytest.approx(tr.alpha + gamma, abs=1e-15)
     level = fd.trim("A320", altitude=5000, mach=0.5, static_margin=0.2, mass_coeff=0.3)
     # Climbing needs more thrust by m g sin(gamma) (to first order): check the sign and size.
-    extra = (tr.dth - level.dth) * float(level.configuration.max_thrust * fd.propulsion.thrust_lapse(
-        fd.atmosphere.density(5000), 0.5))
+    extra = (tr.dth - level.dth) * float(level.configuration.max_thrust * propulsion.thrust_lapse(
+        atmosphere.density(5000), 0.5))
     assert extra == pytest.approx(float(tr.mass) * G * math.sin(gamma), rel=0.03)
 
 
 def test_turn_trim_lift_is_n_m_g():
     phi = math.radians(30)
     n = 1 / math.cos(phi)
-    va = 0.6 * fd.atmosphere.speed_of_sound(6000.0)
+    va = 0.6 * atmosphere.speed_of_sound(6000.0)
     q = G * math.tan(phi) / va * math.sin(phi)
     tr = fd.trim("A320", altitude=6000, mach=0.6, static_margin=0.2, mass_coeff=0.5, load_factor=n, pitch_rate=q)
     assert tr.status == "ok"
@@ -76,8 +79,8 @@ def test_no_equilibrium_where_lift_exceeds_max_trimmed_lift():
     alpha = np.radians(np.linspace(-5, 30, 20001))
     va = tr.va
     dphr = trim_dphr(alpha, 0.0, va, cfg)
-    cl_trim = fd.aerodynamics.lift_coefficient(alpha, dphr, 0.0, va, cfg)
-    rho = fd.atmosphere.density(10000)
+    cl_trim = aerodynamics.lift_coefficient(alpha, dphr, 0.0, va, cfg)
+    rho = atmosphere.density(10000)
     cl_needed = float(cfg.mass) * G / (0.5 * rho * va**2 * 122.44)
     assert cl_needed == pytest.approx(1.985, abs=0.01)  # hand value
     assert cl_trim.max() < 0.8 * cl_needed  # thrust's lift F sin(alpha) cannot close a 20% gap
@@ -95,7 +98,7 @@ def test_front_side_solution():
     assert tr.alpha < tr.alpha_max
     # The trimmed lift is increasing at the solution (front side): a slightly larger alpha lifts more.
     cfg, va = tr.configuration, tr.va
-    cl = [fd.aerodynamics.lift_coefficient(a, trim_dphr(a, 0.0, va, cfg), 0.0, va, cfg) for a in (tr.alpha, tr.alpha + 1e-4)]
+    cl = [aerodynamics.lift_coefficient(a, trim_dphr(a, 0.0, va, cfg), 0.0, va, cfg) for a in (tr.alpha, tr.alpha + 1e-4)]
     assert cl[1] > cl[0]
 
 
@@ -173,12 +176,12 @@ def test_status_stable_under_tiny_perturbation(point):
 @given(conditions, st.floats(-0.25, 0.6), st.floats(1.0, 3.0), st.floats(-0.05, 0.05), st.floats(-0.2, 0.2))
 def test_closed_form_balance_matches_model(point, alpha, n, q, gamma):
     """The expanded lift excess and its derivatives equal the model's, checked by complex step."""
-    from flightdyn.trim import _balance, _balance_terms, _trimmed_balance
+    from flightdyn.analysis.trim import _balance, _balance_terms, _trimmed_balance
 
     name, h, m, ms, km = point
     cfg = fd.configure(fd.get_aircraft(name), static_margin=ms, mass_coeff=km)
-    rho = fd.atmosphere.density(h)
-    va = m * fd.atmosphere.speed_of_sound(h)
+    rho = atmosphere.density(h)
+    va = m * atmosphere.speed_of_sound(h)
     args = (cfg, rho, va, gamma, n, q)
     b = _balance(*args)
     value, first, second = _balance_terms(alpha, b, 2)

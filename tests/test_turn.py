@@ -1,4 +1,4 @@
-"""Tests of flightdyn.turn against independent truth.
+"""Tests of flightdyn.turns.relations against independent truth.
 
 Truth used here, none of it taken from the code under test:
 - hand calculations written out below (the numbers in comments were worked by hand / calculator);
@@ -19,9 +19,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from flightdyn.constants import G0
-from flightdyn.errors import InputError
-from flightdyn import turn as T
+from flightdyn.core.constants import G0
+from flightdyn.core.errors import InputError
+from flightdyn.turns import relations as T
 
 KT = 1852.0 / 3600.0  # m/s per knot, by definition (1 kt = 1 NM/h, 1 NM = 1852 m)
 

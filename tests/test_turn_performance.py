@@ -1,4 +1,4 @@
-"""Tests of flightdyn.turn_performance: the turn limits agree with the core trim's statuses.
+"""Tests of flightdyn.turns.performance: the turn limits agree with the core trim's statuses.
 
 The truth here is the core trim itself, called directly with the load factor and pitch rate of
 the turn written out by hand (n = 1/cos φ, q = g tan φ sin φ / V): just below each limit bank the
@@ -13,10 +13,10 @@ import math
 import numpy as np
 import pytest
 
-from flightdyn.aircraft.registry import aircraft_names
-from flightdyn.errors import InputError
-from flightdyn.trim import trim
-from flightdyn.turn_performance import (
+from flightdyn.model.registry import aircraft_names
+from flightdyn.core.errors import InputError
+from flightdyn.analysis.trim import trim
+from flightdyn.turns.performance import (
     BANK_TOLERANCE,
     plot_turn_performance,
     turn_condition,
@@ -58,7 +58,7 @@ def test_a320_10000m_mach07_closing_note_point():
     # The stall bank is where the trimmed angle of attack reaches the end of the front side, the
     # peak of the trimmed lift coefficient C_Le (SPEC decision 4), in closed form from session 1.
     from flightdyn.studies.session1 import stall_alpha
-    from flightdyn.trim import trim
+    from flightdyn.analysis.trim import trim
 
     n, q = turn_condition(lim.stall_bank - 1e-7, lim.speed)
     tr = trim("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5, load_factor=n, pitch_rate=q)

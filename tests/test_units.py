@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from flightdyn.errors import InputError
-from flightdyn.units import parse_altitude, parse_angle, parse_length, parse_mach, parse_rate, parse_speed
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import parse_altitude, parse_angle, parse_length, parse_mach, parse_rate, parse_speed
 
 
 @pytest.mark.parametrize(

@@ -4,10 +4,10 @@ import numpy as np
 import openap
 import pytest
 
-from flightdyn.aerodynamics import drag_coefficient
-from flightdyn.atmosphere import density, speed_of_sound
-from flightdyn.propulsion import thrust
-from flightdyn.trim import trim
+from flightdyn.model.aerodynamics import drag_coefficient
+from flightdyn.model.atmosphere import density, speed_of_sound
+from flightdyn.model.propulsion import thrust
+from flightdyn.analysis.trim import trim
 from flightdyn.validation.approximations import lanchester_period, lanchester_period_density, short_period_two_state
 from flightdyn.validation.openap_compare import compare_openap
 
@@ -50,7 +50,7 @@ def test_lanchester_by_hand_and_two_state_exact_for_decoupled_matrix():
 
 @pytest.mark.slow
 def test_jsbsim_trim_is_an_equilibrium_and_its_modes_come_from_its_matrix():
-    from flightdyn.modes import modes_from_eigenvalues
+    from flightdyn.analysis.modes import modes_from_eigenvalues
     from flightdyn.validation.jsbsim_compare import load_jsbsim, modes_of, trim_jsbsim
 
     fdm = load_jsbsim("737")

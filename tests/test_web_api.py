@@ -92,7 +92,7 @@ def test_modes_equal_library(client):
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     lin = fd.linearize(tr)
     assert np.array_equal(np.array(doc["A"]), lin.A) and np.array_equal(np.array(doc["B"]), lin.B)
-    eig = np.linalg.eigvals(lin.A4)  # independent of flightdyn.modes (its own quartic solver)
+    eig = np.linalg.eigvals(lin.A4)  # independent of flightdyn.analysis.modes (its own quartic solver)
     got = np.array([complex(re, im) for re, im in doc["eigenvalues"]])
     assert np.allclose(np.sort_complex(got), np.sort_complex(eig), rtol=1e-9, atol=1e-12)
     sp = doc["short_period"]
@@ -124,7 +124,7 @@ def test_custom_aircraft_is_data(client):
     record = {k: v for k, v in ok(client, "/api/aircraft")["aircraft"][0].items()}
     record |= {"name": "Test", "full_name": "Test aircraft", "mtow_kg": 80000.0}
     doc = client.post("/api/trim", json=COND | {"aircraft": record}).json()
-    from flightdyn.aircraft.registry import aircraft_from_record
+    from flightdyn.model.registry import aircraft_from_record
 
     ac = aircraft_from_record(record, source="test")
     tr = fd.trim(ac, altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
@@ -149,7 +149,7 @@ def test_custom_aircraft_validated(client, change, fragment):
 def test_no_request_reads_a_file(client, monkeypatch, tmp_path):
     (tmp_path / "plane.toml").write_text("not read")
     called = []
-    from flightdyn.aircraft import registry
+    from flightdyn.model import registry
 
     monkeypatch.setattr(registry, "load_aircraft_file", lambda path: called.append(path))
     monkeypatch.setattr(Path, "read_text", lambda *a, **k: called.append(a))
@@ -158,7 +158,7 @@ def test_no_request_reads_a_file(client, monkeypatch, tmp_path):
         assert r.status_code == 422 and "reads no files" in r.json()["error"]
         r = client.post("/api/trim", json=COND | {"aircraft": name})
         assert r.status_code == 422
-    assert called == []
+    assert called == [], called
 
 
 # --- bad input: 4xx with the command line's message -------------------------------------------
@@ -282,7 +282,7 @@ def test_host_guard_and_headers(client):
 
 
 def test_handling_equals_library(client):
-    from flightdyn.handling import handling_from_trim
+    from flightdyn.qualities.handling import handling_from_trim
 
     for cat in "ABC":
         doc = ok(client, "/api/handling", COND | {"category": cat})
@@ -299,7 +299,7 @@ def test_handling_equals_library(client):
 
 
 def test_simulate_equals_library(client):
-    from flightdyn.simulate import wind_shear
+    from flightdyn.simulation.trajectory import wind_shear
 
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     doc = ok(client, "/api/simulate", COND | {"w_h": "3", "duration": "60", "dt": "0.5"})
@@ -317,8 +317,8 @@ def test_simulate_equals_library(client):
 
 
 def test_simulate_closed_loop_with_gains(client):
-    from flightdyn.control_design import design_phr_feedback
-    from flightdyn.simulate import wind_shear
+    from flightdyn.qualities.control_design import design_phr_feedback
+    from flightdyn.simulation.trajectory import wind_shear
 
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     k = design_phr_feedback(tr).K
@@ -331,7 +331,7 @@ def test_simulate_closed_loop_with_gains(client):
 
 
 def test_feedback_places_the_poles(client):
-    from flightdyn.control_design import design_phr_feedback
+    from flightdyn.qualities.control_design import design_phr_feedback
 
     doc = ok(client, "/api/feedback", COND | {"ph_zeta_min": "0.5"})
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
@@ -355,7 +355,7 @@ def test_feedback_places_the_poles(client):
 
 
 def test_envelope_equals_trim_grid(client):
-    from flightdyn.handling import handling_from_grid
+    from flightdyn.qualities.handling import handling_from_grid
 
     params = {"aircraft": "A320", "altitude": "3000:10000:1000", "mach": "0.4,0.5,0.6,0.7,0.8", "static_margin": "0.2",
               "mass_coeff": "1", "category": "C"}
@@ -483,7 +483,7 @@ def test_serve_command(monkeypatch, capsys):
 
 def test_serve_binds_loopback_and_refuses_busy_port():
     from flightdyn.cli.serve import bind
-    from flightdyn.errors import FlightdynError
+    from flightdyn.core.errors import FlightdynError
 
     sock = bind("127.0.0.1", 0)
     try:

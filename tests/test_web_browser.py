@@ -268,7 +268,7 @@ def test_shared_links_restore_every_input_and_show_the_api_numbers(page, server)
     page.wait_for_selector("#env-counts[data-value]", state="attached", timeout=TIMEOUT_MS)
     env = api(server, "/api/envelope", aircraft="B737-800", static_margin="1", mass_coeff="1", category="B")
     assert json.loads(page.get_attribute("#env-counts", "data-value")) == env["counts"]
-    # The maps and badges take their colours from /api/palette (flightdyn.palette), nowhere else.
+    # The maps and badges take their colours from /api/palette (flightdyn.core.palette), nowhere else.
     pal = api(server, "/api/palette")
     scale = page.evaluate("() => document.getElementById('env-status').data[0].colorscale")
     assert [c for _, c in scale[::2]] == list(pal["status"].values())
@@ -425,7 +425,7 @@ def test_trim_card_shows_the_real_envelope_flag(page, server, altitude, mach):
 
 
 def test_envelope_maps_draw_the_real_boundary(page, server):
-    from flightdyn.limits import max_operating_mach, real_limits
+    from flightdyn.model.limits import max_operating_mach, real_limits
 
     open_view(page, server, tab="envelope", lang="en", aircraft="A320")
     page.wait_for_selector("#env-status .main-svg", timeout=TIMEOUT_MS)

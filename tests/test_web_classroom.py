@@ -42,7 +42,7 @@ def sorted_eigs(pairs):
 
 
 def test_palette_is_the_library_palette(client):
-    from flightdyn.palette import palette_record
+    from flightdyn.core.palette import palette_record
 
     assert get(client, "/api/palette") == palette_record()
 
@@ -101,9 +101,9 @@ def test_handling_table_open_and_closed_loop(client):
 
 def test_handling_table_closed_loop_on_a5_by_hand(client):
     """A5 − b5 [0, K] computed here from the library's linear model."""
-    from flightdyn.control_design import design_phr_feedback
-    from flightdyn.handling import handling_from_eigenvalues, n_per_alpha_from_trim
-    from flightdyn.modes import drop_altitude_root
+    from flightdyn.qualities.control_design import design_phr_feedback
+    from flightdyn.qualities.handling import handling_from_eigenvalues, n_per_alpha_from_trim
+    from flightdyn.analysis.modes import drop_altitude_root
 
     doc = get(client, "/api/handling_table", **COND, closed_loop="true")
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
@@ -127,7 +127,7 @@ def test_handling_table_refusals_and_no_equilibrium(client):
 
 
 def test_rule_domains_cover_every_rule(client):
-    from flightdyn.turn import RULES, level_turn_aviation
+    from flightdyn.turns.relations import RULES, level_turn_aviation
 
     doc = get(client, "/api/rule_domains")
     assert set(doc["rules"]) == set(RULES)

@@ -1,6 +1,6 @@
 """The explorer's real-envelope fields (issue 10): /api/envelope's real boundary and the trim flag.
 
-Truth comes from :mod:`flightdyn.limits` called in the test (M_MO, V_MO and the Mach of V_MO by
+Truth comes from :mod:`flightdyn.model.limits` called in the test (M_MO, V_MO and the Mach of V_MO by
 the compressible CAS relation), and from the hand check of one point: at 3000 m, M 0.8 is above the
 A320's V_MO = 350 kt CAS, at 8000 m M 0.7 is not.
 """
@@ -12,8 +12,8 @@ import warnings
 import numpy as np
 import pytest
 
-from flightdyn.limits import calibrated_airspeed, max_operating_mach, real_limits
-from flightdyn.constants import KNOT
+from flightdyn.model.limits import calibrated_airspeed, max_operating_mach, real_limits
+from flightdyn.core.constants import KNOT
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")

@@ -255,7 +255,8 @@ def defining_module(name: str) -> str:
     module = getattr(obj, "__module__", None)
     if module and module.startswith("flightdyn") and not isinstance(obj, (tuple, dict, str)):
         return module
-    for sub in ("trim", "grid", "turn", "constants", "errors", "linear", "modes"):
+    for sub in ("core.status", "analysis.trim", "analysis.grid", "turns.relations", "core.constants", "core.errors",
+                "analysis.linear", "analysis.modes"):
         mod = importlib.import_module(f"flightdyn.{sub}")
         if name in vars(mod):
             return mod.__name__

@@ -2,7 +2,7 @@
 A LinearModel in python-control
 ===============================
 
-:meth:`flightdyn.linear.LinearModel.to_statespace` hands the linear model of a trim to
+:meth:`flightdyn.analysis.linear.LinearModel.to_statespace` hands the linear model of a trim to
 `python-control <https://python-control.readthedocs.io>`_ as a ``StateSpace`` with named states
 [V_a, α, θ, q] and inputs [dphr, dth]: everything python-control does (poles, damping, step and
 frequency responses, pole placement, LQR) then applies.
@@ -22,7 +22,7 @@ sys
 # %%
 # Poles and damping
 # -----------------
-# ``control.damp`` prints ω_n and ζ of each pole; they match :func:`flightdyn.modes`.
+# ``control.damp`` prints ω_n and ζ of each pole; they match :func:`flightdyn.analysis.modes`.
 wn, zeta, poles = control.damp(sys)
 md = fd.modes(lin)
 print("flightdyn:", round(md.short_period.wn, 6), round(md.phugoid.wn, 6))

@@ -2,10 +2,10 @@
 Reading the NetCDF output with xarray
 =====================================
 
-``flightdyn sweep --out grid.nc`` (or :func:`flightdyn.grid.write_grid`) writes the grid as
+``flightdyn sweep --out grid.nc`` (or :func:`flightdyn.analysis.grid.write_grid`) writes the grid as
 NetCDF4: one variable per quantity on the dimensions (aircraft, altitude, mach, static_margin,
 mass_coeff), units in the attributes. Complex eigenvalues are stored as ``_real`` and ``_imag``
-parts (NetCDF has no complex type); :func:`flightdyn.grid.read_grid` puts them back together.
+parts (NetCDF has no complex type); :func:`flightdyn.analysis.grid.read_grid` puts them back together.
 """
 
 # %%
@@ -15,7 +15,7 @@ from pathlib import Path
 import xarray as xr
 
 import flightdyn as fd
-from flightdyn.grid import read_grid, write_grid
+from flightdyn.analysis.grid import read_grid, write_grid
 
 path = Path(tempfile.mkdtemp()) / "grid.nc"
 write_grid(fd.trim_grid(["A320", "B737-800"]), path)   # what `flightdyn sweep --out grid.nc` writes
@@ -41,6 +41,6 @@ ax = ds["sp_wn"].sel(aircraft="B737-800", static_margin=0.2, mass_coeff=1.0).plo
 _ = ax[0].axes.set_title("B737-800: short-period natural frequency")
 
 # %%
-# :func:`~flightdyn.grid.read_grid` restores the complex eigenvalues:
+# :func:`~flightdyn.analysis.grid.read_grid` restores the complex eigenvalues:
 full = read_grid(path)
 full["eigenvalues"].dtype

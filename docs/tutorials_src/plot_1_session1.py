@@ -11,8 +11,8 @@ section for the A320 (the study functions of :mod:`flightdyn.studies.session1`).
 # %%
 # The aircraft and its configuration
 # ----------------------------------
-# An :class:`~flightdyn.aircraft.model.Aircraft` holds the course's tables 1–3; a
-# :class:`~flightdyn.aircraft.model.Configuration` adds a static margin m_s and a mass
+# An :class:`~flightdyn.model.aircraft.Aircraft` holds the course's tables 1–3; a
+# :class:`~flightdyn.model.aircraft.Configuration` adds a static margin m_s and a mass
 # coefficient k_m and derives every coefficient of the model (eqs. (8), (15), (60)–(80)).
 import numpy as np
 
@@ -29,8 +29,8 @@ cfg
 # Maximum thrust, eq. (24)
 # ------------------------
 # Every model function takes numpy arrays and broadcasts: here two altitudes by five Mach numbers.
-from flightdyn.atmosphere import density
-from flightdyn.propulsion import thrust
+from flightdyn.model.atmosphere import density
+from flightdyn.model.propulsion import thrust
 
 altitude = np.array([3000.0, 10000.0])[:, None]
 mach = np.linspace(0.4, 0.8, 5)
@@ -40,7 +40,7 @@ thrust(density(altitude), mach, 1.0, ac.max_thrust) / 1e3  # kN
 # Lift and pitch moment, eqs. (59) and (75)
 # -----------------------------------------
 # C_L(α, δ_PHR) with the stall term, and C_m(α) for two static margins (q = 0, δ_PHR = 0).
-from flightdyn.aerodynamics import lift_coefficient, pitch_moment_coefficient, trim_dphr
+from flightdyn.model.aerodynamics import lift_coefficient, pitch_moment_coefficient, trim_dphr
 
 alpha = np.deg2rad(np.array([0.0, 5.0, 10.0, 15.0]))
 print("C_L at δ_PHR = 0:", lift_coefficient(alpha, 0.0, 0.0, 200.0, cfg).round(4))

@@ -10,7 +10,7 @@ report's second section for the A320 (:mod:`flightdyn.studies.session2`).
 # %%
 # One trim
 # --------
-# :func:`flightdyn.trim` solves α, δ_PHR and δ_th for level flight and says whether the point is
+# :func:`flightdyn.analysis.trim` solves α, δ_PHR and δ_th for level flight and says whether the point is
 # an equilibrium (its status). In a notebook the result displays as a table.
 import numpy as np
 

@@ -13,7 +13,7 @@ the A320 (:mod:`flightdyn.studies.session3`).
 # ---------------------
 # A vertical gust W_h = 2 m/s changes α by atan(W_h / V_a) at t = 0; the controls stay at trim.
 import flightdyn as fd
-from flightdyn.simulate import wind_shear
+from flightdyn.simulation.trajectory import wind_shear
 
 tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
 run = wind_shear(tr, duration=240.0)
@@ -23,7 +23,7 @@ run.data
 # %%
 # Handling qualities of this point
 # --------------------------------
-from flightdyn.handling import handling_from_trim
+from flightdyn.qualities.handling import handling_from_trim
 
 levels = handling_from_trim(tr)
 print(f"category {levels.category}: overall Level {levels.overall} "

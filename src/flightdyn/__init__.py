@@ -10,49 +10,55 @@ The public API::
     ds = fd.trim_grid("all")        # xarray.Dataset on the seed's grid
     turn = fd.level_turn(speed=92.6, bank=0.47)
 
-The numpy-only core is imported at once (its functions ``trim`` and ``modes`` share their
-modules' names, so they must be bound after those modules); the parts that pull in xarray,
-scipy or matplotlib are imported on first use (PEP 562), so that the command line starts fast.
+The package is layered (``ARCHITECTURE.md``): ``core`` → ``model`` → ``analysis`` →
+``qualities``, ``simulation``, ``turns`` → ``envelope``, ``validation`` → ``plotting`` → the front
+ends (``studies``, ``report``, ``slides``, ``cli``, ``web``). The numpy-only core of the API is
+imported at once; the names that pull in xarray, scipy or matplotlib are imported on first use
+(PEP 562), so that the command line starts fast.
 """
 
-from importlib import import_module
+import importlib
 
-from .aircraft import Aircraft, Configuration, configure, get_aircraft, list_aircraft, load_aircraft_file
-from .dynamics import state_derivative
-from .errors import AircraftDataError, FlightdynError, InputError
-from .linear import LinearModel, jacobians, linearize
-from .modes import Mode, ModeTable, modes
-from .trim import STATUSES, TrimResult, trim
+from flightdyn.analysis.linear import LinearModel, jacobians, linearize
+from flightdyn.analysis.modes import Mode, ModeTable, modes
+from flightdyn.analysis.trim import STATUSES, TrimResult, trim
+from flightdyn.core.errors import AircraftDataError, FlightdynError, InputError
+from flightdyn.core.status import Status
+from flightdyn.model.aircraft import Aircraft, Configuration, configure
+from flightdyn.model.dynamics import state_derivative
+from flightdyn.model.registry import get_aircraft, list_aircraft, load_aircraft_file
 
 __version__ = "0.1.0"
 
 _EAGER = ["Aircraft", "AircraftDataError", "Configuration", "FlightdynError", "InputError", "LinearModel", "Mode",
-          "ModeTable", "STATUSES", "TrimResult", "configure", "get_aircraft", "jacobians", "linearize", "list_aircraft",
-          "load_aircraft_file", "modes", "state_derivative", "trim"]
-_EXPORTS = {
-    "status_counts": "grid", "trim_grid": "grid",
-    "LevelTurn": "turn", "level_turn": "turn", "level_turn_aviation": "turn", "turn_table": "turn",
-    "TurnLimits": "turn_performance", "turn_limits": "turn_performance",
-    "simulate_batch": "batch_simulate", "monte_carlo": "montecarlo", "envelope_maps": "envelope",
-    "validate": "validation", "real_limits": "limits", "inside_envelope": "limits",
+          "ModeTable", "STATUSES", "Status", "TrimResult", "configure", "get_aircraft", "jacobians", "linearize",
+          "list_aircraft", "load_aircraft_file", "modes", "state_derivative", "trim"]
+_EXPORTS = {  # public name -> the module that defines it, imported on first use
+    "status_counts": "analysis.grid", "trim_grid": "analysis.grid",
+    "LevelTurn": "turns.relations", "level_turn": "turns.relations", "level_turn_aviation": "turns.relations",
+    "turn_table": "turns.relations",
+    "TurnLimits": "turns.performance", "turn_limits": "turns.performance",
+    "simulate": "simulation.trajectory", "simulate_linear": "simulation.trajectory",
+    "wind_shear": "simulation.trajectory",
+    "simulate_batch": "simulation.batch", "monte_carlo": "simulation.montecarlo", "envelope_maps": "envelope",
+    "validate": "validation", "real_limits": "model.limits", "inside_envelope": "model.limits",
+
 }
-_SUBMODULES = ("aerodynamics", "atmosphere", "constants", "propulsion", "units", "grid", "turn", "turn_performance",
-               "records", "simulate", "handling", "stability", "control_design", "batch_simulate", "montecarlo",
-               "envelope", "studies", "report", "web", "limits", "validation",
-               "slides")  # fd.slides(...): the package is callable (flightdyn.slides.slides)
+_PACKAGES = ("core", "model", "analysis", "qualities", "simulation", "turns", "envelope", "validation", "plotting",
+             "studies", "report", "slides", "cli", "web", "records", "i18n")
 
 __all__ = sorted(_EAGER + list(_EXPORTS))
 
 
 def __getattr__(name):
     if name in _EXPORTS:
-        value = getattr(import_module(f".{_EXPORTS[name]}", __name__), name)
+        value = getattr(importlib.import_module(f"flightdyn.{_EXPORTS[name]}"), name)
         globals()[name] = value
         return value
-    if name in _SUBMODULES:
-        return import_module(f".{name}", __name__)
+    if name in _PACKAGES:
+        return importlib.import_module(f"flightdyn.{name}")
     raise AttributeError(f"module 'flightdyn' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_EXPORTS))
+    return sorted(set(globals()) | set(_EXPORTS) | set(_PACKAGES))

@@ -2,7 +2,7 @@
 
 For one aircraft, k_m and m_s: the trim status regions (ok / thrust-limited / no-equilibrium),
 the MIL-F-8785C levels of the short-period damping and of the phugoid (category B by default),
-and the steepest coordinated level turn (limiting bank) of :mod:`flightdyn.turn_performance`.
+and the steepest coordinated level turn (limiting bank) of :mod:`flightdyn.turns.performance`.
 Everything is computed on whole grids at once.
 """
 
@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from .aircraft.registry import get_aircraft
-from .errors import InputError
+from flightdyn.model.registry import get_aircraft
+from flightdyn.core.errors import InputError
 
 DEFAULT_ALTITUDES = np.linspace(0.0, 11000.0, 45)
 DEFAULT_MACHS = np.round(np.linspace(0.25, 0.9, 53), 4)
@@ -51,8 +51,8 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
     >>> ds.status.sel(altitude=10000.0, mach=0.4).item(), ds.status.sel(altitude=3000.0, mach=0.4).item()
     ('no-equilibrium', 'ok')
     """
-    from .grid import trim_grid
-    from .handling import handling_from_grid
+    from flightdyn.analysis.grid import trim_grid
+    from flightdyn.qualities.handling import handling_from_grid
 
     ac = get_aircraft(aircraft)
     alt = np.asarray(DEFAULT_ALTITUDES if altitude is None else altitude, dtype=float)
@@ -87,17 +87,17 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
                "category": category},
     )
     if turn:
-        from .turn_performance import turn_limits
+        from flightdyn.turns.performance import turn_limits
 
         lim = turn_limits(ac, altitude=alt[:, None], mach=m[None, :], static_margin=static_margin, mass_coeff=mass_coeff)
         ds["max_bank"] = (dims, np.asarray(lim.max_bank, dtype=float), {"units": "rad", "long_name": "limiting bank angle"})
         ds["limited_by"] = (dims, np.asarray(lim.limited_by).astype(str), {"long_name": "what limits the bank"})
         ds["model_max_bank"] = (dims, np.asarray(lim.model_max_bank, dtype=float),
                                 {"units": "rad", "long_name": "limiting bank of the seed's model alone (no load-factor limit)"})
-    from .limits import limits_known, max_operating_mach
+    from flightdyn.model.limits import limits_known, max_operating_mach
 
     ds["inside_envelope"] = (dims, flat.inside_envelope.values.reshape(alt.size, m.size),
-                             {"long_name": "inside the real envelope (M_MO, V_MO, ceiling: flightdyn.limits)"})
+                             {"long_name": "inside the real envelope (M_MO, V_MO, ceiling: flightdyn.model.limits)"})
     if limits_known(ac):
         ds["real_max_mach"] = ("altitude", max_operating_mach(ac, alt),
                                {"units": "1", "long_name": "real envelope's speed boundary min(M_MO, Mach of V_MO)"})
@@ -108,13 +108,13 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None):
     """Four maps: trim status, short-period and phugoid levels, limiting bank (16:9 figure)."""
     from matplotlib.colors import BoundaryNorm, ListedColormap
 
-    from .i18n import pick, text, translate_fr
-    from .studies.style import HATCH_COLOR, axes, hatch_categories, new_figure
+    from flightdyn.i18n import pick, text, translate_fr
+    from flightdyn.plotting.style import HATCH_COLOR, axes, hatch_categories, new_figure
 
     fig = fig if fig is not None else new_figure()
     grid = axes(fig, 2, 2, sharex=True, sharey=True)
     x, y = ds.mach.values, ds.altitude.values
-    from .palette import LEVEL_HATCHES, STATUS_HATCHES, level_colours, status_colours
+    from flightdyn.core.palette import LEVEL_HATCHES, STATUS_HATCHES, level_colours, status_colours
 
     status_cmap = ListedColormap(status_colours())
     status_norm = BoundaryNorm(np.arange(-0.5, 5.5), status_cmap.N)

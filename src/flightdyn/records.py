@@ -11,9 +11,9 @@ import math
 
 import numpy as np
 
-from .linear import LinearModel
-from .modes import ModeTable
-from .trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.linear import LinearModel
+from flightdyn.analysis.modes import ModeTable
+from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
 
 _MODE_KEYS = ("wn", "zeta", "period", "t_half", "t_double")
 
@@ -51,8 +51,8 @@ def mode_fields(eigenvalue, wn, zeta, period, t_half, t_double, oscillatory) -> 
 
 def envelope_fields(p: dict) -> dict:
     """``inside_envelope`` (bool, null if the aircraft's real limits are unknown) and
-    ``envelope_reason`` (null inside) of a point, from ``p`` or from :mod:`flightdyn.limits`."""
-    from .limits import UNKNOWN_REASON, inside_envelope, reason_text
+    ``envelope_reason`` (null inside) of a point, from ``p`` or from :mod:`flightdyn.model.limits`."""
+    from flightdyn.model.limits import UNKNOWN_REASON, inside_envelope, reason_text
 
     if "envelope_code" in p:
         inside, reason = int(p["envelope_code"]) == 0, str(reason_text(p["envelope_code"]))

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import FlightdynError, InputError
-from ._common import ArgumentParser
+from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.cli._common import ArgumentParser
 
 COMMAND_MODULES = ("core", "turn", "report", "montecarlo", "serve", "validate", "slides")
 
@@ -24,7 +24,7 @@ def build_parser() -> ArgumentParser:
         description="Longitudinal flight dynamics of airliners (ENAC étude de synthèse) and level turns.",
         epilog="Every command takes --help; --json prints one JSON document on stdout.",
     )
-    from .. import __version__
+    from flightdyn import __version__
 
     parser.add_argument("--version", action="version", version=f"flightdyn {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=ArgumentParser)
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     """
     import signal
 
-    from ..processes import Terminated, terminate_like_interrupt
+    from flightdyn.core.processes import Terminated, terminate_like_interrupt
 
     previous = signal.getsignal(signal.SIGTERM)
     try:

@@ -7,8 +7,8 @@ import json
 import math
 import sys
 
-from ..errors import InputError
-from ..records import to_jsonable_tree as to_jsonable
+from flightdyn.core.errors import InputError
+from flightdyn.records import to_jsonable_tree as to_jsonable
 
 
 class CLIUsageError(InputError):
@@ -30,7 +30,7 @@ class ArgumentParser(argparse.ArgumentParser):
 
 
 def typed(parse, what: str):
-    """Wrap a parser from :mod:`flightdyn.units` for argparse: InputError stays one line."""
+    """Wrap a parser from :mod:`flightdyn.core.units` for argparse: InputError stays one line."""
 
     def convert(text):
         try:

@@ -7,11 +7,11 @@ import sys
 
 import numpy as np
 
-from ..aircraft.registry import get_aircraft, list_aircraft
-from ..constants import FOOT, KNOT
-from ..errors import InputError
-from ..units import parse_altitude, parse_angle, parse_float, parse_mach, parse_speed, parse_values
-from ._common import fmt, print_json, table, typed
+from flightdyn.model.registry import get_aircraft, list_aircraft
+from flightdyn.core.constants import FOOT, KNOT
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import parse_altitude, parse_angle, parse_float, parse_mach, parse_speed, parse_values
+from flightdyn.cli._common import fmt, print_json, table, typed
 
 #: Most points one ``flightdyn sweep`` computes (the result is held in memory: ~0.4 kB a point).
 MAX_SWEEP_POINTS = 5_000_000
@@ -81,14 +81,14 @@ def add_condition_arguments(p) -> None:
 
 
 def parse_gamma(text: str) -> float:
-    """A flight-path angle typed by a person (deg unless a unit is given), checked as :func:`flightdyn.trim.check_gamma`."""
-    from ..trim import check_gamma
+    """A flight-path angle typed by a person (deg unless a unit is given), checked as :func:`flightdyn.analysis.trim.check_gamma`."""
+    from flightdyn.analysis.trim import check_gamma
 
     return float(check_gamma(parse_angle(text)))
 
 
 def condition_kwargs(args) -> dict:
-    """Keyword arguments of :func:`flightdyn.trim` from parsed condition flags."""
+    """Keyword arguments of :func:`flightdyn.analysis.trim` from parsed condition flags."""
     kwargs = dict(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff, gamma=args.gamma)
     if args.mach is not None:
         kwargs["mach"] = args.mach
@@ -119,7 +119,7 @@ def cmd_aircraft(args) -> int:
 
 
 def _do_trim(args):
-    from ..trim import trim
+    from flightdyn.analysis.trim import trim
 
     return trim(args.aircraft, **condition_kwargs(args))
 
@@ -151,7 +151,7 @@ def _trim_lines(rec: dict) -> list[str]:
 
 def cmd_trim(args) -> int:
     """``flightdyn trim``."""
-    from ..records import trim_record
+    from flightdyn.records import trim_record
 
     rec = trim_record(_do_trim(args))
     if args.json:
@@ -174,9 +174,9 @@ def _mode_line(name: str, m: dict | None) -> str:
 
 def cmd_modes(args) -> int:
     """``flightdyn modes``."""
-    from ..linear import linearize
-    from ..modes import modes
-    from ..records import modes_record
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.modes import modes
+    from flightdyn.records import modes_record
 
     tr = _do_trim(args)
     lin = linearize(tr)
@@ -196,10 +196,10 @@ def cmd_modes(args) -> int:
 
 def cmd_sweep(args) -> int:
     """``flightdyn sweep``."""
-    from ..grid import DEFAULT_CHUNK_POINTS, grid_axes, resolve_aircraft, status_counts, write_grid
-    from ..records import grid_records
+    from flightdyn.analysis.grid import DEFAULT_CHUNK_POINTS, grid_axes, resolve_aircraft, status_counts, write_grid
+    from flightdyn.records import grid_records
 
-    from ..files import check_output_file
+    from flightdyn.core.files import check_output_file
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc", ".csv"), what="--out")
@@ -215,7 +215,7 @@ def cmd_sweep(args) -> int:
     if total > MAX_SWEEP_POINTS:
         raise InputError(f"the sweep has {total:.4g} points; at most {MAX_SWEEP_POINTS:.0e} fit in memory "
                          "(about 0.4 kB a point): use larger steps or split it")
-    from ..aircraft.model import check_mass_coeff
+    from flightdyn.model.aircraft import check_mass_coeff
 
     check_mass_coeff(axes["mass_coeff"])
     chunk = DEFAULT_CHUNK_POINTS if args.chunk_size is None else args.chunk_size
@@ -252,7 +252,7 @@ def cmd_sweep(args) -> int:
 
 def _sweep_in_memory(fleet, axes, args, chunk):
     """The grid block by block, with a progress bar on a terminal."""
-    from ..grid import chunked_grid
+    from flightdyn.analysis.grid import chunked_grid
 
     total = len(fleet) * int(np.prod([len(v) for v in axes.values()]))
     bar = None
@@ -276,8 +276,8 @@ def _sweep_in_memory(fleet, axes, args, chunk):
 
 def _sweep_on_dask(fleet, axes, args, chunk):
     """The grid as a dask graph, computed on a local cluster or on the given scheduler."""
-    from ..errors import FlightdynError
-    from ..grid import block_shape, lazy_grid
+    from flightdyn.core.errors import FlightdynError
+    from flightdyn.analysis.grid import block_shape, lazy_grid
 
     try:
         from dask.distributed import Client, LocalCluster

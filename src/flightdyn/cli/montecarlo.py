@@ -7,10 +7,10 @@ import sys
 
 import numpy as np
 
-from ..aircraft.registry import get_aircraft
-from ..errors import InputError
-from ..units import parse_altitude, parse_duration, parse_mach
-from ._common import fmt, print_json, table, typed
+from flightdyn.model.registry import get_aircraft
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
+from flightdyn.cli._common import fmt, print_json, table, typed
 
 _EPILOG = """examples:
   flightdyn montecarlo --aircraft A320 --altitude 8000 --mach 0.7 --runs 1000 --seed 1
@@ -86,9 +86,9 @@ def register(subparsers) -> None:
 
 def cmd_montecarlo(args) -> int:
     """``flightdyn montecarlo``."""
-    from ..montecarlo import monte_carlo, monte_carlo_figure
+    from flightdyn.simulation.montecarlo import monte_carlo, monte_carlo_figure
 
-    from ..files import check_output_file
+    from flightdyn.core.files import check_output_file
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc",), what="--out")

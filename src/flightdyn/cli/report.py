@@ -6,8 +6,8 @@ import argparse
 import sys
 import time
 
-from ..aircraft.registry import get_aircraft
-from ._common import typed
+from flightdyn.model.registry import get_aircraft
+from flightdyn.cli._common import typed
 
 
 def _aircraft_or_all(text: str):
@@ -36,14 +36,14 @@ def register(sub) -> None:
 
 def cmd_report(args) -> int:
     """``flightdyn report``."""
-    from ..report import build_report
+    from flightdyn.report import build_report
 
     start = time.perf_counter()
     if args.workers is not None and args.workers < 1:
-        from ..errors import InputError
+        from flightdyn.core.errors import InputError
 
         raise InputError(f"--workers {args.workers}: give 1 or more processes")
-    from ..files import check_output_dir
+    from flightdyn.core.files import check_output_dir
 
     check_output_dir(args.out)
     paths = build_report(args.aircraft, args.out, lang=args.lang, progress=not args.quiet and sys.stderr.isatty(),

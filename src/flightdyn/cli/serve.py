@@ -12,7 +12,7 @@ import errno
 import socket
 import sys
 
-from ..errors import FlightdynError, InputError
+from flightdyn.core.errors import FlightdynError, InputError
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8050
@@ -116,7 +116,7 @@ def cmd_serve(args) -> int:
     """``flightdyn serve``."""
     import uvicorn
 
-    from ..web.app import LOOPBACK_HOSTS, create_app, is_loopback
+    from flightdyn.web.app import LOOPBACK_HOSTS, create_app, is_loopback
 
     loopback = is_loopback(args.host)
     sock = bind(args.host, args.port)

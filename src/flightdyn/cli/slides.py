@@ -6,13 +6,13 @@ import argparse
 import json
 import sys
 
-from ..aircraft.registry import get_aircraft
-from ._common import typed
+from flightdyn.model.registry import get_aircraft
+from flightdyn.cli._common import typed
 
 
 def register(sub) -> None:
     """Add the ``slides`` sub-command."""
-    from ..slides import STORY_NAMES
+    from flightdyn.slides import STORY_NAMES
 
     p = sub.add_parser(
         "slides", help="write the deck of the oral: DIR/NAME-STORY.pptx and .pdf, with speaker notes",
@@ -33,8 +33,8 @@ def register(sub) -> None:
 
 def cmd_slides(args) -> int:
     """``flightdyn slides``."""
-    from ..slides import slides
-    from ..slides.deck import reading_seconds
+    from flightdyn.slides import slides
+    from flightdyn.slides.deck import reading_seconds
 
     result = slides(args.aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf)
     deck = result.deck

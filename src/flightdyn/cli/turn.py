@@ -19,9 +19,9 @@ import sys
 
 import numpy as np
 
-from ..constants import FOOT, G0, KNOT, NAUTICAL_MILE
-from ..errors import InputError
-from ..units import (
+from flightdyn.core.constants import FOOT, G0, KNOT, NAUTICAL_MILE
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import (
     parse_altitude,
     parse_angle,
     parse_duration,
@@ -32,7 +32,7 @@ from ..units import (
     parse_speed,
     parse_values,
 )
-from ._common import fmt, print_json, table, typed
+from flightdyn.cli._common import fmt, print_json, table, typed
 
 _EPILOG = """examples:
   flightdyn turn --speed 180kt --bank 27deg
@@ -134,7 +134,7 @@ def cmd_turn(args) -> int:
         raise InputError("--json and --csv are exclusive: choose one output format")
     if args.csv and args.table is None:
         raise InputError("--csv applies to --table only")
-    from ..files import check_output_file
+    from flightdyn.core.files import check_output_file
 
     for flag, path in (("--error-map", args.error_map), ("--chart", args.chart)):
         if path is not None:
@@ -177,8 +177,8 @@ def _tas(speed, altitude, *, what: str = "--speed", altitude_allowed: bool = Tru
     if altitude is None:
         hint = " or add --altitude to convert it with the ISA atmosphere" if altitude_allowed else ""
         raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt){hint}")
-    from ..atmosphere import mach_to_tas
-    from .._validate import check_range
+    from flightdyn.model.atmosphere import mach_to_tas
+    from flightdyn.core.checks import check_range
 
     check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
     return float(mach_to_tas(speed.value, altitude))
@@ -188,7 +188,7 @@ def _tas(speed, altitude, *, what: str = "--speed", altitude_allowed: bool = Tru
 
 
 def _cmd_relation(args) -> int:
-    from ..turn import level_turn_aviation, rules_for_turn
+    from flightdyn.turns.relations import level_turn_aviation, rules_for_turn
 
     given = _given(args)
     if args.rate is not None and args.half_turn is not None:
@@ -250,7 +250,7 @@ def _turn_lines(rec: dict, given: list[str]) -> list[str]:
 
 
 def _rules_table(rules) -> str:
-    from ..turn import RULES
+    from flightdyn.turns.relations import RULES
 
     rows = []
     for r in rules:
@@ -265,7 +265,7 @@ def _rules_table(rules) -> str:
 
 
 def _cmd_table(args) -> int:
-    from ..turn import SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes, turn_table
+    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes, turn_table
 
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
@@ -317,7 +317,7 @@ def _cmd_table(args) -> int:
 
 
 def _cmd_standard_rates(args) -> int:
-    from ..turn import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
+    from flightdyn.turns.relations import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
 
     g = _g(args)
     v = _tas(args.speed, args.altitude)
@@ -360,7 +360,7 @@ def _cmd_standard_rates(args) -> int:
 
 
 def _cmd_error_map(args) -> int:
-    from ..turn import plot_rule_error_map, rule_error_map, rule_error_summary
+    from flightdyn.turns.relations import plot_rule_error_map, rule_error_map, rule_error_summary
 
     ds = rule_error_map(g=_g(args))
     _save(plot_rule_error_map(ds), args.error_map)
@@ -381,7 +381,7 @@ def _span(pair, unit: str) -> str:
 
 
 def _save(fig, path: str) -> None:
-    from ..files import save_figure
+    from flightdyn.core.files import save_figure
 
     try:
         save_figure(fig, path, dpi=120)
@@ -393,8 +393,8 @@ def _save(fig, path: str) -> None:
 
 
 def _cmd_aircraft(args) -> int:
-    from ..aircraft.registry import get_aircraft, list_aircraft
-    from ..turn_performance import plot_turn_performance, turn_limits
+    from flightdyn.model.registry import get_aircraft, list_aircraft
+    from flightdyn.turns.performance import plot_turn_performance, turn_limits
 
     name = args.aircraft
     if name is None:

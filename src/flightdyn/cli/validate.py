@@ -7,8 +7,8 @@ import json
 import sys
 from pathlib import Path
 
-from ..aircraft.registry import get_aircraft
-from ._common import fmt, print_json, table, to_jsonable, typed
+from flightdyn.model.registry import get_aircraft
+from flightdyn.cli._common import fmt, print_json, table, to_jsonable, typed
 
 
 def register(sub) -> None:
@@ -33,7 +33,7 @@ def register(sub) -> None:
 
 def cmd_validate(args) -> int:
     """``flightdyn validate``."""
-    from ..validation import validate
+    from flightdyn.validation import validate
 
     doc = validate(args.aircraft, jsbsim=not args.no_jsbsim, jsbsim_fuel=args.jsbsim_fuel)
     if args.out:
@@ -50,9 +50,9 @@ def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
     """Figures and data of a :func:`~flightdyn.validation.validate` document into ``out``."""
     import pandas as pd
 
-    from ..errors import InputError
-    from ..studies.style import save
-    from ..studies.validity import validity_figures
+    from flightdyn.core.errors import InputError
+    from flightdyn.plotting.style import save
+    from flightdyn.studies.validity import validity_figures
 
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {str(out)!r} is a file: give a folder")

@@ -17,13 +17,13 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..aircraft.registry import get_aircraft, list_aircraft
-from ..errors import InputError
-from ..files import atomic_folder, check_output_dir
-from ..i18n import check_lang, pick, translate_fr, typography
-from ..processes import worker_pool
-from ..records import to_jsonable_tree
-from . import html as page_html
+from flightdyn.model.registry import get_aircraft, list_aircraft
+from flightdyn.core.errors import InputError
+from flightdyn.core.files import atomic_folder, check_output_dir
+from flightdyn.i18n import check_lang, pick, translate_fr, typography
+from flightdyn.core.processes import worker_pool
+from flightdyn.records import to_jsonable_tree
+from flightdyn.report import html as page_html
 
 #: Sections of the report: (anchor, English heading, French heading, builder name).
 SECTIONS = (
@@ -37,7 +37,7 @@ SECTIONS = (
 
 
 def _builders() -> dict[str, Callable]:
-    from ..studies import envelope, session1, session2, session3, turns, validity
+    from flightdyn.studies import envelope, session1, session2, session3, turns, validity
 
     return {"session1": session1.session1, "session2": session2.session2, "session3": session3.session3,
             "turn": turns.turn_studies, "envelope": envelope.envelope_studies, "validity": validity.validity_studies}
@@ -50,7 +50,7 @@ def _write_data(study, folder: Path) -> str | None:
         data.to_csv(folder / name, index=False, float_format="%.10g")
         return name
     if isinstance(data, xr.Dataset):
-        from ..grid import to_netcdf_ready
+        from flightdyn.analysis.grid import to_netcdf_ready
 
         name = f"{study.key}.nc"
         to_netcdf_ready(data).to_netcdf(folder / name, engine="h5netcdf")
@@ -60,7 +60,7 @@ def _write_data(study, folder: Path) -> str | None:
 
 def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple[list[str], dict]:
     """Compute, draw and save one section's studies; returns their HTML blocks and numbers."""
-    from ..studies.style import save
+    from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
     for study in _builders()[name](ac):

@@ -7,7 +7,7 @@ import html
 import numpy as np
 import pandas as pd
 
-from ..i18n import number, pick, translate_fr, typography
+from flightdyn.i18n import number, pick, translate_fr, typography
 
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#1b1b1b;line-height:1.45}

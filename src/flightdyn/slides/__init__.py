@@ -14,9 +14,9 @@ import types
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import InputError
-from ..i18n import check_lang
-from .deck import Deck, Slide, reading_seconds
+from flightdyn.core.errors import InputError
+from flightdyn.i18n import check_lang
+from flightdyn.slides.deck import Deck, Slide, reading_seconds
 
 #: Storyline names, the default first.
 STORY_NAMES = ("overview", "static-margin", "linear-vs-nonlinear", "fleet", "reality")
@@ -46,7 +46,7 @@ class SlidesResult:
 
 def check_story(story: str) -> str:
     """Refuse an unknown storyline."""
-    from .storylines import STORIES
+    from flightdyn.slides.storylines import STORIES
 
     if story not in STORIES:
         raise InputError(f"storyline {story!r} is not available: choose among {', '.join(n for n in STORY_NAMES if n in STORIES)}")
@@ -55,9 +55,9 @@ def check_story(story: str) -> str:
 
 def build_deck(aircraft="A320", *, story: str = "overview", lang: str = "fr") -> Deck:
     """The slides of ``story`` for ``aircraft`` in ``lang`` (nothing written)."""
-    from ..aircraft.registry import get_aircraft
-    from .facts import facts, fleet_facts
-    from .storylines import STORIES, build
+    from flightdyn.model.registry import get_aircraft
+    from flightdyn.slides.facts import facts, fleet_facts
+    from flightdyn.slides.storylines import STORIES, build
 
     ac = get_aircraft(aircraft)
     spec = STORIES[check_story(story)]
@@ -98,9 +98,9 @@ def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_di
     >>> result.pptx.name  # doctest: +SKIP
     'A320-overview.pptx'
     """
-    from ..aircraft.registry import get_aircraft
-    from ..files import atomic_output, check_output_dir, safe_name
-    from .builder import write_pptx
+    from flightdyn.model.registry import get_aircraft
+    from flightdyn.core.files import atomic_output, check_output_dir, safe_name
+    from flightdyn.slides.builder import write_pptx
 
     check_story(story)
     check_lang(lang)
@@ -112,7 +112,7 @@ def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_di
         write_pptx(deck, tmp)
     pdf_path = None
     if pdf:
-        from .pdf import convert
+        from flightdyn.slides.pdf import convert
 
         pdf_path = pptx.with_suffix(".pdf")
         with atomic_output(pdf_path) as tmp:

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .deck import Slide, Table
-from .text import g, num, pct, tr, unit
+from flightdyn.slides.deck import Slide, Table
+from flightdyn.slides.text import g, num, pct, tr, unit
 
 
 def session1(F, lang):

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from ..aircraft.registry import get_aircraft
+from flightdyn.model.registry import get_aircraft
 
 #: Studies of the report that the decks use, by key.
 SESSION_KEYS = ("s1q1", "s1q2", "s1q3", "s1q4", "s1q5", "s1q6", "s2q1", "s2q3", "s2q4", "s2q5",
@@ -20,10 +20,10 @@ FLEET_KEYS = ("s1q1", "s1q2", "s1q6", "s2q5", "s3q1", "s3q2", "s3q5a", "s3q5b", 
 
 
 def _functions():
-    from ..studies import session1 as s1
-    from ..studies import session2 as s2
-    from ..studies import session3 as s3
-    from ..studies import turns
+    from flightdyn.studies import session1 as s1
+    from flightdyn.studies import session2 as s2
+    from flightdyn.studies import session3 as s3
+    from flightdyn.studies import turns
 
     return {"s1q1": s1.q1_max_thrust, "s1q2": s1.q2_lift, "s1q3": s1.q3_pitch_moment, "s1q4": s1.q4_trim_dphr,
             "s1q5": s1.q5_trimmed_lift, "s1q6": s1.q6_trimmed_polar, "s2q1": s2.q1_thrust_needed,
@@ -62,7 +62,7 @@ class Facts:
 @lru_cache(maxsize=16)
 def facts(aircraft, keys: tuple[str, ...] = SESSION_KEYS) -> Facts:
     """Run the studies ``keys`` for ``aircraft`` (an Aircraft or a name; cached by aircraft and keys)."""
-    from ..report import summarise
+    from flightdyn.report import summarise
 
     ac = get_aircraft(aircraft)
     functions = _functions()
@@ -76,8 +76,8 @@ def margin_facts(aircraft) -> dict:
 
     Returns ``{static_margin: {"s3q1": Study, "s3q2": Study, "s3q5b": Study}}`` for both margins.
     """
-    from ..grid import SEED_STATIC_MARGINS
-    from ..studies import session3 as s3
+    from flightdyn.analysis.grid import SEED_STATIC_MARGINS
+    from flightdyn.studies import session3 as s3
 
     base = facts(aircraft)
     out = {}
@@ -95,6 +95,6 @@ def margin_facts(aircraft) -> dict:
 def fleet_facts(*, exclude: str | None = None) -> list[Facts]:
     """:func:`facts` (:data:`FLEET_KEYS`) of the six aircraft of the seed's table, in the table's
     order, without ``exclude``."""
-    from ..aircraft.registry import list_aircraft
+    from flightdyn.model.registry import list_aircraft
 
     return [facts(ac, FLEET_KEYS) for ac in list_aircraft() if ac.name != exclude]

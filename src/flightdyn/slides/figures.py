@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..i18n import pick, text
-from ..studies.style import COLORS
+from flightdyn.i18n import pick, text
+from flightdyn.plotting.style import COLORS
 
 #: Figure size (in) = picture size on the slide.
 FIG_SIZE = (7.6, 5.45)

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import figures
-from .deck import Slide, Table
-from .text import g, le, num, pct, tr, unit
+from flightdyn.slides import figures
+from flightdyn.slides.deck import Slide, Table
+from flightdyn.slides.text import g, le, num, pct, tr, unit
 
 
 def _names(fleet):

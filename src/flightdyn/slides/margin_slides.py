@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import figures
-from .deck import Slide, Table
-from .facts import margin_facts
-from .text import deg, g, num, tr
+from flightdyn.slides import figures
+from flightdyn.slides.deck import Slide, Table
+from flightdyn.slides.facts import margin_facts
+from flightdyn.slides.text import deg, g, num, tr
 
 
 def _margins(F):
@@ -140,8 +140,8 @@ def modes(F, lang):
 
 def handling(F, lang):
     """MIL-F-8785C levels over the grid on the 5-state model (SPEC 14), split by static margin."""
-    from ..grid import trim_grid
-    from ..robustness import grid_levels, level_counts
+    from flightdyn.analysis.grid import trim_grid
+    from flightdyn.qualities.robustness import grid_levels, level_counts
 
     t = tr(lang)
     cat = F.numbers("s3q5a")["category"]

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import figures
-from .deck import Slide, Table
-from .text import deg, g, le, num, pct, sci, tr, unit
+from flightdyn.slides import figures
+from flightdyn.slides.deck import Slide, Table
+from flightdyn.slides.text import deg, g, le, num, pct, sci, tr, unit
 
 
 def stall(F, lang):

@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from ..errors import FlightdynError
+from flightdyn.core.errors import FlightdynError
 
 #: Debian's package that provides ``soffice`` with Impress.
 DEBIAN_PACKAGE = "libreoffice-impress"

@@ -6,15 +6,15 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from ..errors import InputError
-from .deck import Slide, Table
-from .text import g, le, num, pct, tr
+from flightdyn.core.errors import InputError
+from flightdyn.slides.deck import Slide, Table
+from flightdyn.slides.text import g, le, num, pct, tr
 
 
 @lru_cache(maxsize=8)
 def validity(aircraft) -> dict:
     """The validity studies of the report, by key (``v1`` … ``v4``); JSBSim's (``v3``) is required."""
-    from ..studies.validity import validity_studies
+    from flightdyn.studies.validity import validity_studies
 
     found = {s.key: s for s in validity_studies(aircraft)}
     if "v3" not in found:

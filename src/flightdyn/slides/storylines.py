@@ -12,9 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import backup_slides, fleet_slides as fl, margin_slides as ms, model_slides as m, reality_slides as rs, response_slides as r
-from .deck import Slide
-from .text import du, g, le, num, pct, tr, unit
+from flightdyn.slides import backup_slides, fleet_slides as fl, margin_slides as ms, model_slides as m, reality_slides as rs, response_slides as r
+from flightdyn.slides.deck import Slide
+from flightdyn.slides.text import du, g, le, num, pct, tr, unit
 
 
 @dataclass(frozen=True)
@@ -159,7 +159,7 @@ def _fleet_thesis(fleet, lang):
     t = tr(lang)
     names = ", ".join(f.aircraft.name for f in fleet)
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
-    from .fleet_slides import _span
+    from flightdyn.slides.fleet_slides import _span
 
     span_en, span_fr = _span(over, lang)
     title = t("Six airliners, one model: the differences are of degree, the lessons are the same",
@@ -189,7 +189,7 @@ def _fleet_conclusion(fleet, lang):
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
     fails = sum(f.numbers("s3q5a")["fail_level1"] for f in fleet)
     fixed = sum(min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet)
-    from .fleet_slides import _span
+    from flightdyn.slides.fleet_slides import _span
 
     span_en, span_fr = _span(over, lang)
     best = fleet[int(max(range(len(ld)), key=ld.__getitem__))].aircraft.name

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..i18n import check_lang
+from flightdyn.i18n import check_lang
 
 NBSP = "\u00a0"
 

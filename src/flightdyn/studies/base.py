@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..i18n import check_lang, typography
+from flightdyn.i18n import check_lang, typography
 
 
 @dataclass(frozen=True)
@@ -55,10 +55,10 @@ class Study:
 
     def plot(self, ax=None, *, lang: str = "en"):
         """Draw the figure and return it (a new 16:9 figure unless ``ax`` is given)."""
-        from .style import new_figure
+        from flightdyn.plotting.style import new_figure
 
         fig = ax.figure if ax is not None else new_figure()
         own = self.plotter(self, fig, check_lang(lang), ax)
-        from .style import localize
+        from flightdyn.plotting.style import localize
 
         return localize(own if own is not None else fig, lang)

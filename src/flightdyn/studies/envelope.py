@@ -6,13 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..aircraft.registry import get_aircraft
-from .base import Study
+from flightdyn.model.registry import get_aircraft
+from flightdyn.studies.base import Study
 
 
 def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5) -> Study:
     """One map figure and the areas of each status and level."""
-    from ..envelope import envelope_maps, plot_envelope
+    from flightdyn.envelope import envelope_maps, plot_envelope
 
     ac = get_aircraft(aircraft)
     ds = envelope_maps(ac, static_margin=static_margin, mass_coeff=mass_coeff)
@@ -35,7 +35,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
                "steepest_real_turn": real_best, "ok_outside_real_envelope_share": outside_feasible,
                "static_margin": static_margin, "mass_coeff": mass_coeff}
     shares = ", ".join(f"{k} {100 * v:.0f}%" for k, v in status_share.items())
-    from ..i18n import translate_fr
+    from flightdyn.i18n import translate_fr
 
     shares_fr = ", ".join(f"{translate_fr(k)} {100 * v:.0f} %" for k, v in status_share.items())
     levels = ", ".join(f"Level {k} {100 * v:.0f}%" for k, v in level_share.items())

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ..errors import InputError
+from flightdyn.core.errors import InputError
 
 #: The point the rule aims for: a cruise-like condition of the seed grid.
 PREFERRED_POINT = {"altitude": 8000.0, "mach": 0.7, "static_margin": 0.2, "mass_coeff": 1.0}

@@ -11,15 +11,15 @@ import pandas as pd
 import xarray as xr
 from scipy.optimize import minimize_scalar
 
-from ..aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient, trim_dphr
-from ..aircraft.model import Aircraft, configure
-from ..aircraft.registry import get_aircraft
-from ..atmosphere import density
-from ..constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
-from ..i18n import text
-from ..propulsion import thrust
-from .base import Study
-from .style import axes
+from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient, trim_dphr
+from flightdyn.model.aircraft import Aircraft, configure
+from flightdyn.model.registry import get_aircraft
+from flightdyn.model.atmosphere import density
+from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
+from flightdyn.i18n import text
+from flightdyn.model.propulsion import thrust
+from flightdyn.studies.base import Study
+from flightdyn.plotting.style import axes
 
 ALPHA_RANGE_DEG = (-10.0, 20.0)
 STATIC_MARGINS_Q3 = (-0.1, 0.0, 0.2, 1.0)
@@ -343,9 +343,9 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
 def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
     """Why session 1 may take q = 0 (the seed asks to justify it afterwards): the size of the C_Lq q and
     C_mq q terms at a trimmed point, for the pitch rates of the session-3 wind-shear response."""
-    from ..simulate import wind_shear
-    from ..trim import trim
-    from .points import PREFERRED_POINT
+    from flightdyn.simulation.trajectory import wind_shear
+    from flightdyn.analysis.trim import trim
+    from flightdyn.studies.points import PREFERRED_POINT
 
     ac = get_aircraft(aircraft)
     point = dict(point or PREFERRED_POINT)

@@ -6,16 +6,16 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..aircraft.registry import get_aircraft
-from ..atmosphere import density
-from ..constants import G0
-from ..grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
-from ..i18n import pick, text
-from ..propulsion import thrust
-from .base import Study
-from .points import choose_point
-from .session1 import _alpha_axis, stall_alpha, trimmed_coefficients
-from .style import COLORS, axes
+from flightdyn.model.registry import get_aircraft
+from flightdyn.model.atmosphere import density
+from flightdyn.core.constants import G0
+from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
+from flightdyn.i18n import pick, text
+from flightdyn.model.propulsion import thrust
+from flightdyn.studies.base import Study
+from flightdyn.studies.points import choose_point
+from flightdyn.studies.session1 import _alpha_axis, stall_alpha, trimmed_coefficients
+from flightdyn.plotting.style import COLORS, axes
 
 Q1_MACHS = np.round(np.arange(0.30, 0.8501, 0.01), 2)
 Q2_ALTITUDES = np.arange(3000.0, 10000.1, 250.0)
@@ -39,7 +39,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
     ds["max_thrust"] = (("altitude", "mach"), fmax, {"units": "N", "long_name": "maximum available thrust"})
     ds["thrust_needed"] = (ds["dth"] * ds["max_thrust"]).assign_attrs(units="N", long_name="thrust needed for level flight")
     # Minimum thrust (max L/D speed) per curve and the feasible Mach band.
-    from .session1 import max_lift_to_drag
+    from flightdyn.studies.session1 import max_lift_to_drag
 
     ld_max = {ms: max_lift_to_drag(ac, ms)[0] for ms in SEED_STATIC_MARGINS}
     rows = []
@@ -219,9 +219,9 @@ def small_alpha_estimate(ac, altitude, mach, static_margin, mass_coeff):
     trimmed-lift curve C_Le(α) (session 1 Q5) by interpolation on its front side; δ_PHRe read on
     δ_PHRe(α) (Q4); C_De read on the trimmed polar (Q6), then δ_th = ½ ρ V² S C_De / F_max.
     """
-    from ..aerodynamics import trim_dphr
-    from ..aircraft.model import configure
-    from ..atmosphere import speed_of_sound
+    from flightdyn.model.aerodynamics import trim_dphr
+    from flightdyn.model.aircraft import configure
+    from flightdyn.model.atmosphere import speed_of_sound
 
     ac = get_aircraft(ac)
     cfg = configure(ac, static_margin=static_margin, mass_coeff=mass_coeff)
@@ -384,9 +384,9 @@ def q5_eigenvalues(aircraft) -> Study:
             out.append(f"{name} {lo:g} → {hi:g}: " + ", ".join(parts))
         return "; ".join(out)
 
-    from ..atmosphere import speed_of_sound
-    from ..linear import linearize
-    from ..trim import trim
+    from flightdyn.model.atmosphere import speed_of_sound
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.trim import trim
 
     point = choose_point(ds)
     lin = linearize(trim(ac, **point))
@@ -451,8 +451,8 @@ def q5_eigenvalues(aircraft) -> Study:
 
 def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.0) -> Study:
     """Q4: the non-linear model flown for 100 s from the trim point of Q3, and how far it drifts."""
-    from ..simulate import simulate
-    from ..trim import trim
+    from flightdyn.simulation.trajectory import simulate
+    from flightdyn.analysis.trim import trim
 
     ac = get_aircraft(aircraft)
     point = point or choose_point(trim_grid(ac).squeeze("aircraft", drop=True))

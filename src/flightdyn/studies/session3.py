@@ -12,18 +12,18 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..aircraft.registry import get_aircraft
-from ..constants import G0
-from ..grid import trim_grid
-from ..i18n import pick, text
-from ..linear import linearize
-from ..modes import modes
-from ..records import trim_record
-from ..simulate import oscillation_period, wind_shear
-from ..trim import trim
-from .base import Study
-from .points import choose_point
-from .style import COLORS, axes
+from flightdyn.model.registry import get_aircraft
+from flightdyn.core.constants import G0
+from flightdyn.analysis.grid import trim_grid
+from flightdyn.i18n import pick, text
+from flightdyn.analysis.linear import linearize
+from flightdyn.analysis.modes import modes
+from flightdyn.records import trim_record
+from flightdyn.simulation.trajectory import oscillation_period, wind_shear
+from flightdyn.analysis.trim import trim
+from flightdyn.studies.base import Study
+from flightdyn.studies.points import choose_point
+from flightdyn.plotting.style import COLORS, axes
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -221,7 +221,7 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
 
 def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     """Q4: modal (real block-diagonal) form of {A4, B4}, stability and controllability."""
-    from ..stability import analyze_stability
+    from flightdyn.analysis.stability import analyze_stability
 
     ac = get_aircraft(aircraft)
     point = _point(ac, point)
@@ -296,9 +296,9 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
 def q5_handling(aircraft, *, category: str = "B") -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
-    from ..handling import handling_dataset
-    from .handling_charts import cap_chart, short_period_chart
-    from .session3_feedback import both_models
+    from flightdyn.qualities.handling import handling_dataset
+    from flightdyn.plotting.handling_charts import cap_chart, short_period_chart
+    from flightdyn.studies.session3_feedback import both_models
 
     ac = get_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True)
@@ -403,10 +403,10 @@ DEMO_PHUGOID_ZETA = 0.5
 def q5_feedback(aircraft, *, point: dict | None = None, category: str = "B", ph_zeta_min: float = DEMO_PHUGOID_ZETA) -> Study:
     """Q5 (second part): the PHR feedback at the chosen trim, proven on the linear and non-linear models.
 
-    The targets follow :func:`~flightdyn.control_design.level1_targets` with the phugoid damping
+    The targets follow :func:`~flightdyn.qualities.control_design.level1_targets` with the phugoid damping
     raised to at least ``ph_zeta_min`` (default 0.5).
     """
-    from ..control_design import design_phr_feedback
+    from flightdyn.qualities.control_design import design_phr_feedback
 
     ac = get_aircraft(aircraft)
     point = _point(ac, point)
@@ -430,7 +430,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = "B", ph_
     dphr_dev = dev_closed["dphr"].values
     lin_err = {name: _relative_error(closed_lin.deviations(), dev_closed, name) for name in final}
     placement = float(design.placement_error)
-    from .session3_feedback import point_levels
+    from flightdyn.studies.session3_feedback import point_levels
 
     lvl = point_levels(tr, lin, k, category)
     summary = {"feedback": {"K": [float(v) for v in k],
@@ -493,7 +493,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = "B", ph_
 
 def session3(aircraft) -> list[Study]:
     """The questions of session 3, with the feedback at a failing point and its robustness."""
-    from .session3_feedback import q5_failing_point, q6_robustness
+    from flightdyn.studies.session3_feedback import q5_failing_point, q6_robustness
 
     demo = q5_feedback(aircraft)
     return [q1_phugoid(aircraft), q2_short_period(aircraft), q3_other_trim(aircraft), q4_modal_form(aircraft),

@@ -8,16 +8,16 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ..aircraft.registry import get_aircraft
-from ..control_design import design_phr_feedback
-from ..i18n import pick, text
-from ..linear import linearize
-from ..phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY, simulate_phr_limited
-from ..robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
-from ..simulate import wind_shear, wind_shear_deviation
-from ..trim import trim
-from .base import Study
-from .style import COLORS, axes
+from flightdyn.model.registry import get_aircraft
+from flightdyn.qualities.control_design import design_phr_feedback
+from flightdyn.i18n import pick, text
+from flightdyn.analysis.linear import linearize
+from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY, simulate_phr_limited
+from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
+from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
+from flightdyn.analysis.trim import trim
+from flightdyn.studies.base import Study
+from flightdyn.plotting.style import COLORS, axes
 
 W_H = 2.0  # m/s, SPEC decision 7
 #: The failing point of issue 13: ζ_sp ≈ 0.185 on the A320, worse than Level 1 in category B.
@@ -39,7 +39,7 @@ def _counts_line(c: dict, lang: str) -> str:
 def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.
 
-    The design at each failing point is :func:`~flightdyn.control_design.design_phr_feedback`
+    The design at each failing point is :func:`~flightdyn.qualities.control_design.design_phr_feedback`
     (pole placement on A4, phugoid damping at least ``ph_zeta_min``); its gain is then flown on
     both models (A5 − b5 [0, K]).
     """
@@ -186,7 +186,7 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = "B"
 
 def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
     """One gain flown over the whole grid, then a gain schedule over altitude and Mach (issue 13, item 18)."""
-    from ..grid import trim_grid
+    from flightdyn.analysis.grid import trim_grid
 
     ac = get_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True).squeeze("aircraft", drop=True)
@@ -205,7 +205,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
     both_l1 = {c: ok & (np.asarray(v["a4"].overall) == 1) & (np.asarray(v["a5"].overall) == 1) for c, v in levels.items()}
     counts = {c: {mdl: level_counts(lv, ok) for mdl, lv in v.items()} for c, v in levels.items()}
     # Non-linear check with the stabiliser's limits: every ok point, both gain sets, one batch.
-    from ..batch_simulate import concat_trims
+    from flightdyn.simulation.batch import concat_trims
 
     flat = trim(ac, altitude=h[ok], mach=m[ok], static_margin=ds.static_margin.broadcast_like(ds.status)
                 .transpose(*dims).values[ok], mass_coeff=ds.mass_coeff.broadcast_like(ds.status).transpose(*dims).values[ok])
@@ -287,11 +287,11 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
         from matplotlib.lines import Line2D
         from matplotlib.patches import Patch
 
-        from ..grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS
+        from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS
 
         combos = [(ms, km) for ms in SEED_STATIC_MARGINS for km in SEED_MASS_COEFFS]
         grid = axes(fig, 2, len(combos), ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, len(combos), ax=ax)
-        from ..palette import LEVEL_COLOURS
+        from flightdyn.core.palette import LEVEL_COLOURS
 
         cmap = ListedColormap([LEVEL_COLOURS[k] for k in range(5)])
         norm = BoundaryNorm(np.arange(-0.5, 5.5), cmap.N)

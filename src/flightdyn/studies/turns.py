@@ -1,25 +1,25 @@
 """The level-turn section of the report (seed 001): the seed's tables, the rules of thumb, the
-aircraft's turn limits. The numbers come from :mod:`flightdyn.turn` and
-:mod:`flightdyn.turn_performance`."""
+aircraft's turn limits. The numbers come from :mod:`flightdyn.turns.relations` and
+:mod:`flightdyn.turns.performance`."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from ..aircraft.registry import get_aircraft
-from ..constants import NAUTICAL_MILE
-from ..i18n import pick
-from .base import Study
-from .style import axes
+from flightdyn.model.registry import get_aircraft
+from flightdyn.core.constants import NAUTICAL_MILE
+from flightdyn.i18n import pick
+from flightdyn.studies.base import Study
+from flightdyn.plotting.style import axes
 
 #: The condition quoted in the turn-limits finding (issue 4: A320 at 10 000 m, M 0.7).
 LIMIT_POINT = {"altitude": 10000.0, "mach": 0.7, "static_margin": 0.2, "mass_coeff": 0.5}
 
 
 def _slide(fig):
-    """A chart drawn by :mod:`flightdyn.turn` or :mod:`flightdyn.turn_performance`, resized to 16:9."""
-    from .style import FIGSIZE
+    """A chart drawn by :mod:`flightdyn.turns.relations` or :mod:`flightdyn.turns.performance`, resized to 16:9."""
+    from flightdyn.plotting.style import FIGSIZE
 
     fig.set_size_inches(*FIGSIZE)
     return fig
@@ -27,7 +27,7 @@ def _slide(fig):
 
 def seed_tables() -> Study:
     """The seed's three tables recomputed with g = 9.81, and the cells that change with 9.80665."""
-    from ..turn import SEED_G, TABLE_KINDS, gravity_changes, turn_table
+    from flightdyn.turns.relations import SEED_G, TABLE_KINDS, gravity_changes, turn_table
 
     tables = {kind: turn_table(kind, g=SEED_G) for kind in TABLE_KINDS}
     changes = gravity_changes()
@@ -75,11 +75,11 @@ def seed_tables() -> Study:
 
 def rules_of_thumb() -> Study:
     """Where each pilot's rule of thumb stays within 5 % and 10 % over 100–300 kt x 5–45°."""
-    from ..turn import plot_rule_error_map, rule_error_map, rule_error_summary
+    from flightdyn.turns.relations import plot_rule_error_map, rule_error_map, rule_error_summary
 
     ds = rule_error_map()
     summary = rule_error_summary(ds)
-    from ..turn import RULES
+    from flightdyn.turns.relations import RULES
 
     def formula(summary):
         rule = RULES[summary.rule] if hasattr(summary, "rule") else None
@@ -92,7 +92,7 @@ def rules_of_thumb() -> Study:
     en = (f"{len(frame)} rules of thumb of seed 001 against the exact relations over 100–300 kt and 5–45° of bank. Best: "
           f"“{best['rule']}”, within 5 % on {100 * best['within 5 %']:.0f}% of its domain; worst: “{worst['rule']}”, up to "
           f"{100 * worst['max |error|']:.0f}% off. The small-angle rules lose accuracy with bank (tan φ ≈ φ), not with speed.")
-    from ..i18n import translate_fr
+    from flightdyn.i18n import translate_fr
 
     fr = (f"{len(frame)} règles pratiques du document 001 comparées aux relations exactes sur 100–300 kt et 5–45° "
           f"d'inclinaison. La meilleure : « {best['rule']} », à 5 % près sur {100 * best['within 5 %']:.0f} % de son domaine ; "
@@ -119,7 +119,7 @@ def rules_of_thumb() -> Study:
 
 def turn_limits_study(aircraft) -> Study:
     """The aircraft's steepest coordinated level turn vs Mach at several altitudes (k_m 0.5, m_s 0.2)."""
-    from ..turn_performance import plot_turn_performance, turn_limits, turn_limits_grid
+    from flightdyn.turns.performance import plot_turn_performance, turn_limits, turn_limits_grid
 
     ac = get_aircraft(aircraft)
     grid = turn_limits_grid(ac, static_margin=LIMIT_POINT["static_margin"], mass_coeff=LIMIT_POINT["mass_coeff"])
@@ -173,7 +173,7 @@ SEED_27_DEG_EXAMPLES = {200: (1.2, 65.0), 220: (1.4, 70.0), 250: (1.8, 80.0)}
 
 def rate_one_table() -> Study:
     """The seed's rate-one table (100–240 kt): its values, the rules' values and the exact ones (g = 9.81)."""
-    from ..turn import SEED_G, apply_rule
+    from flightdyn.turns.relations import SEED_G, apply_rule
 
     v = np.array(sorted(SEED_RATE_ONE_TABLE), dtype=float)
     bank = apply_rule("rate_one_bank_15_percent", v, g=SEED_G)
@@ -217,7 +217,7 @@ def rate_one_table() -> Study:
 
 def worked_examples() -> Study:
     """The seed's worked examples (180 kt at rate one; 200, 220, 250 kt at 27°) recomputed exactly (g = 9.81)."""
-    from ..turn import SEED_G, apply_rule
+    from flightdyn.turns.relations import SEED_G, apply_rule
 
     rows = []
     b = apply_rule("rate_one_bank_15_percent", 180.0, g=SEED_G)
@@ -237,7 +237,7 @@ def worked_examples() -> Study:
           f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f}% of the exact one; the farthest is "
           f"“{worst['example']}”: {worst['seed']:g} printed, {worst['exact']:.3g} exact. The table lists the seed's value, "
           f"the rule's and the exact one for each.")
-    from ..i18n import translate_fr
+    from flightdyn.i18n import translate_fr
 
     fr = (f"Les exemples du document recalculés par les relations exactes (g = 9,81 m/s²) : chaque valeur imprimée est à "
           f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f} % près de la valeur exacte ; la plus "

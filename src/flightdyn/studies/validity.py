@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..aircraft.registry import get_aircraft
-from ..i18n import pick, text
-from .base import Study
-from .style import axes
+from flightdyn.model.registry import get_aircraft
+from flightdyn.i18n import pick, text
+from flightdyn.studies.base import Study
+from flightdyn.plotting.style import axes
 
 
 def _n(x, digits: int = 2, lang: str = "en") -> str:
@@ -23,10 +23,10 @@ def _n(x, digits: int = 2, lang: str = "en") -> str:
 
 
 def _envelope_figure(ac, fig, lang):
-    from ..envelope import STATUS_CODES
-    from ..grid import SEED_ALTITUDES, SEED_MACHS
-    from ..limits import max_operating_mach, real_limits
-    from ..trim import trim
+    from flightdyn.envelope import STATUS_CODES
+    from flightdyn.analysis.grid import SEED_ALTITUDES, SEED_MACHS
+    from flightdyn.model.limits import max_operating_mach, real_limits
+    from flightdyn.analysis.trim import trim
     from matplotlib.colors import BoundaryNorm, ListedColormap
 
     alt = np.linspace(0.0, 11000.0, 45)
@@ -34,7 +34,7 @@ def _envelope_figure(ac, fig, lang):
     tr = trim(ac, altitude=alt[:, None], mach=mach[None, :], static_margin=0.2, mass_coeff=0.5)
     codes = np.vectorize(STATUS_CODES.get)(np.asarray(tr.status))
     a = axes(fig)
-    from ..palette import status_colours
+    from flightdyn.core.palette import status_colours
 
     cmap = ListedColormap(status_colours())
     a.pcolormesh(mach, alt, codes, cmap=cmap, norm=BoundaryNorm(np.arange(-0.5, 5.5), cmap.N), shading="nearest",
@@ -44,7 +44,7 @@ def _envelope_figure(ac, fig, lang):
            label=pick(f"real limit: V_MO {lim.vmo_kt:g} kt CAS, M_MO {lim.mmo:g}",
                       f"limite réelle : V_MO {lim.vmo_kt:g} kt CAS, M_MO {_n(lim.mmo, 2, 'fr')}", lang))
     hh, mm = np.meshgrid(SEED_ALTITUDES, SEED_MACHS, indexing="ij")
-    from ..limits import inside_envelope
+    from flightdyn.model.limits import inside_envelope
 
     inside = inside_envelope(ac, hh, mm).inside
     a.plot(mm[inside], hh[inside], "o", mfc="white", mec="k", ms=7, label=pick("seed grid, inside", "grille du cours, dans le domaine", lang))
@@ -93,8 +93,8 @@ def limits_study(ac, doc) -> Study:
 
 def drag_study(ac, doc) -> Study:
     """v2: drag, thrust and L/D against OpenAP."""
-    from ..validation import headline
-    from ..validation.openap_compare import drag_curves
+    from flightdyn.validation import headline
+    from flightdyn.validation.openap_compare import drag_curves
 
     oa = doc["openap"]
     r, ld, pol = oa["ratios"], oa["ld_max"], oa["polar"]
@@ -182,7 +182,7 @@ def modes_study(ac, doc) -> Study | None:
     drops = [100 * (1 - m["ph5_period_s"] / m["ph_period_s"]) for p in js["points"] for m in (p["seed"], p["jsbsim"])
              if m.get("ph5_period_s")]
     drop_lo, drop_hi = min(drops), max(drops)
-    from ..aircraft.model import configure
+    from flightdyn.model.aircraft import configure
 
     cfg = configure(ac, static_margin=0.2, mass_coeff=first["mass_coeff"])
     cla_seed, cla_js = float(np.asarray(cfg.cl_alpha).ravel()[0]), first["jsbsim_cl_alpha"]
@@ -274,7 +274,7 @@ def approximations_study(ac, doc) -> Study:
         a.plot(pts["va_mps"], pts["ph_period_a4_s"], "o", label=pick("exact, A4", "exacte, A4", lang))
         a.plot(pts["va_mps"], pts["ph_period_a5_s"], "s", label=pick("exact, A5 (with altitude)", "exacte, A5 (avec l'altitude)", lang))
         v = np.linspace(pts["va_mps"].min(), pts["va_mps"].max(), 50)
-        from ..validation.approximations import lanchester_period
+        from flightdyn.validation.approximations import lanchester_period
 
         a.plot(v, lanchester_period(v), "k-", label="Lanchester π√2 V/g")
         a.plot(pts["va_mps"], pts["lanchester_density_s"], "k+", ms=9,
@@ -290,7 +290,7 @@ def approximations_study(ac, doc) -> Study:
 
 def validity_studies(aircraft, *, jsbsim: bool = True) -> list[Study]:
     """The section: limits, OpenAP, JSBSim, approximations (JSBSim left out if it cannot run)."""
-    from ..validation import validate
+    from flightdyn.validation import validate
 
     ac = get_aircraft(aircraft)
     doc = validate(ac, jsbsim=jsbsim)

@@ -1,6 +1,6 @@
 """How real is the course model? Its limits, aerodynamics, thrust and modes against real aircraft data.
 
-:func:`validate` gathers, for one of the six airliners: the real limits (:mod:`flightdyn.limits`),
+:func:`validate` gathers, for one of the six airliners: the real limits (:mod:`flightdyn.model.limits`),
 the comparison with OpenAP (:mod:`.openap_compare`), with JSBSim (:mod:`.jsbsim_compare`) and the
 textbook approximations (:mod:`.approximations`), as one JSON-ready document — the one
 ``flightdyn validate --json`` prints.
@@ -8,8 +8,8 @@ textbook approximations (:mod:`.approximations`), as one JSON-ready document —
 
 from __future__ import annotations
 
-from ..aircraft.registry import get_aircraft
-from ..limits import real_limits
+from flightdyn.model.registry import get_aircraft
+from flightdyn.model.limits import real_limits
 
 
 def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, jsbsim: bool = True,
@@ -52,11 +52,11 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
     """
     import numpy as np
 
-    from ..grid import trim_grid
-    from ..limits import reason_text
-    from .approximations import approximation_summary, approximation_table
-    from .jsbsim_compare import DEFAULT_CONDITIONS, compare_jsbsim
-    from .openap_compare import compare_openap
+    from flightdyn.analysis.grid import trim_grid
+    from flightdyn.model.limits import reason_text
+    from flightdyn.validation.approximations import approximation_summary, approximation_table
+    from flightdyn.validation.jsbsim_compare import DEFAULT_CONDITIONS, compare_jsbsim
+    from flightdyn.validation.openap_compare import compare_openap
 
     ac = get_aircraft(aircraft)
     lim = real_limits(ac)

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..atmosphere import DENSITY_EXPONENT
-from ..constants import G0, T0, T_H
+from flightdyn.model.atmosphere import DENSITY_EXPONENT
+from flightdyn.core.constants import G0, T0, T_H
 
 
 def density_gradient(altitude):
@@ -141,7 +141,7 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
     """
     import pandas as pd
 
-    from ..grid import trim_grid
+    from flightdyn.analysis.grid import trim_grid
 
     ds = trim_grid(aircraft, altitude=altitude, mach=mach, static_margin=[static_margin], mass_coeff=[mass_coeff],
                    include_matrices=True, altitude_mode=True)
@@ -152,8 +152,8 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
     va = flat.va.values
     alpha = flat.alpha.values
     # L/D at the trim: level flight, L = m g cos … ≈ weight; D = F cos α, so L/D = C_L/C_D
-    from ..aerodynamics import drag_coefficient
-    from ..aircraft.model import configure
+    from flightdyn.model.aerodynamics import drag_coefficient
+    from flightdyn.model.aircraft import configure
 
     cfg = configure(_aircraft(aircraft), static_margin=static_margin,
                     mass_coeff=mass_coeff)
@@ -172,7 +172,7 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
 
 
 def _aircraft(aircraft):
-    from ..aircraft.registry import get_aircraft
+    from flightdyn.model.registry import get_aircraft
 
     return get_aircraft(aircraft)
 

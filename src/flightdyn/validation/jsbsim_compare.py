@@ -31,8 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..constants import FOOT
-from ..errors import FlightdynError, InputError
+from flightdyn.core.constants import FOOT
+from flightdyn.core.errors import FlightdynError, InputError
 
 #: The JSBSim model standing for each seed aircraft.
 JSBSIM_MODELS = {"A320": "A320", "A319": "A320", "A321": "A320", "B737-800": "737", "B737-700": "737",
@@ -345,7 +345,7 @@ def modes_of(a4, a5=None) -> dict:
     -------
     dict
     """
-    from ..modes import drop_altitude_root, modes_from_eigenvalues
+    from flightdyn.analysis.modes import drop_altitude_root, modes_from_eigenvalues
 
     md = modes_from_eigenvalues(np.linalg.eigvals(np.asarray(a4, dtype=float)))
     out = {"sp_wn_radps": float(md.short_period.wn), "sp_zeta": float(md.short_period.zeta),
@@ -358,7 +358,7 @@ def modes_of(a4, a5=None) -> dict:
 
 def seed_mass_coeff(aircraft, mass: float) -> tuple[float, float]:
     """k_m giving ``mass`` by eq. (8), clipped to [0.1, 1]; and the seed's mass at that k_m (kg)."""
-    from ..aircraft.registry import get_aircraft
+    from flightdyn.model.registry import get_aircraft
 
     ac = get_aircraft(aircraft)
     k = float(np.clip((mass - ac.owe) / (ac.mtow - ac.owe), 0.1, 1.0))
@@ -406,7 +406,7 @@ def compare_jsbsim(aircraft, *, conditions=DEFAULT_CONDITIONS, static_margin: fl
     ----------
     JSBSim 1.3 (FGTrim, FGLinearization); seed 000 eqs. (3), (8); SPEC decision 8.
     """
-    from ..aircraft.registry import get_aircraft
+    from flightdyn.model.registry import get_aircraft
 
     ac = get_aircraft(aircraft)
     if ac.name not in JSBSIM_MODELS:

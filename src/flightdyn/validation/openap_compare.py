@@ -1,7 +1,7 @@
 """The seed's aerodynamics and thrust against OpenAP's at the same mass, altitude and airspeed.
 
 At every trim point of the seed's grid (level flight, at one static margin and mass coefficient)
-that lies inside the real envelope (:mod:`flightdyn.limits`) and has an equilibrium:
+that lies inside the real envelope (:mod:`flightdyn.model.limits`) and has an equilibrium:
 
 - drag: the seed's D = q̄ S C_De at the trim (= F cos α, the thrust's axial balance) against
   OpenAP's clean-configuration drag ``openap.Drag(type).clean(mass, tas, alt)`` (kt, ft);
@@ -22,13 +22,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..aerodynamics import drag_coefficient, lift_coefficient, trim_dphr
-from ..aircraft.model import configure
-from ..aircraft.registry import get_aircraft
-from ..atmosphere import density, speed_of_sound
-from ..constants import ALPHA0, FOOT, KNOT
-from ..limits import inside_envelope, real_limits
-from ..propulsion import thrust_lapse
+from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, trim_dphr
+from flightdyn.model.aircraft import configure
+from flightdyn.model.registry import get_aircraft
+from flightdyn.model.atmosphere import density, speed_of_sound
+from flightdyn.core.constants import ALPHA0, FOOT, KNOT
+from flightdyn.model.limits import inside_envelope, real_limits
+from flightdyn.model.propulsion import thrust_lapse
 
 #: Units OpenAP's functions take: true airspeed in kt, altitude in ft, vertical speed in ft/min.
 OPENAP_UNITS = "tas kt, altitude ft, roc ft/min, mass kg, force N"
@@ -211,7 +211,7 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     >>> len(cmp.points), 1.0 < cmp.points[0]["drag_ratio"] < 2.0
     (1, True)
     """
-    from ..grid import trim_grid
+    from flightdyn.analysis.grid import trim_grid
 
     ac = get_aircraft(aircraft)
     lim = real_limits(ac)
@@ -292,7 +292,7 @@ def drag_curves(aircraft, *, altitudes=(4000.0, 10000.0), machs=None, static_mar
         ``altitude`` (m), ``mach``, ``drag_seed`` and ``drag_openap`` (N, shape (n_alt, n_mach),
         NaN where the seed has no equilibrium), ``inside`` (bool, the real envelope), ``mass`` (kg).
     """
-    from ..trim import trim
+    from flightdyn.analysis.trim import trim
 
     ac = get_aircraft(aircraft)
     lim = real_limits(ac)

@@ -6,6 +6,6 @@ line's JSON documents; the page under ``/`` draws them with Plotly.js served fro
 ``plotly`` package. Nothing is loaded from the internet, no request reads or writes a file.
 """
 
-from .app import create_app
+from flightdyn.web.app import create_app
 
 __all__ = ["create_app"]

@@ -17,7 +17,7 @@ Parameters are the command line's flags with underscores (``aircraft``, ``altitu
 ``speed``, ``static_margin``, ``mass_coeff``, ``gamma``, …) and take the same text:
 ``altitude=FL260``, ``speed=180kt``, ``gamma=2deg``. A GET takes them in the query string, a POST
 as a JSON object, where ``aircraft`` may also be one aircraft record of the data-file schema
-(validated by :func:`flightdyn.aircraft.registry.parse_aircraft_document`; no file is ever read).
+(validated by :func:`flightdyn.model.registry.parse_aircraft_document`; no file is ever read).
 
 Errors: bad input gives 422 with ``{"error": message}``, the message the command line prints;
 a malformed JSON body 400, a body over :data:`MAX_BODY_BYTES` 413, a query string over
@@ -48,21 +48,21 @@ from pathlib import Path
 import numpy as np
 from starlette.requests import Request
 
-from .. import __version__
-from ..errors import FlightdynError, InputError
-from .conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
+from flightdyn import __version__
+from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.web.conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
                          ENVELOPE_MACHS, ENVELOPE_MAX_POINTS, EXAMPLE, FEEDBACK, POLE_MAX_RADPS, SAMPLES_MAX, SIMULATE,
                          SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, _matrix, _num, _series, builtin_aircraft,
                          condition, levels_doc, request_aircraft, trim_point, verdict)
-from .guard import LOOPBACK_HOSTS, SECURITY_HEADERS, Guard, is_loopback, parse_host  # noqa: F401 - public names
-from .parsing import (MAX_BODY_BYTES, MAX_INTEGER_DIGITS, MAX_JSON_DEPTH, MAX_PARAMETERS,  # noqa: F401
+from flightdyn.web.guard import LOOPBACK_HOSTS, SECURITY_HEADERS, Guard, is_loopback, parse_host  # noqa: F401 - public names
+from flightdyn.web.parsing import (MAX_BODY_BYTES, MAX_INTEGER_DIGITS, MAX_JSON_DEPTH, MAX_PARAMETERS,  # noqa: F401
                       MAX_QUERY_BYTES, MAX_VALUE_CHARS, BadRequest, Params, PayloadTooLarge, UnsupportedMediaType,
                       query_params, read_body)
-from .parsing import float_parser as _float
-from .pool import HEAVY_DEADLINE_S, ClientGone, DeadlineExceeded, HeavyWorkers, WorkerUnavailable
-from .responses import FileAnswer, error_response, json_bytes, json_response
-from .simulation import api_feedback, api_simulate, check_closed_loop, wind_shear_runs  # noqa: F401
-from .turns import api_turn
+from flightdyn.web.parsing import float_parser as _float
+from flightdyn.web.pool import HEAVY_DEADLINE_S, ClientGone, DeadlineExceeded, HeavyWorkers, WorkerUnavailable
+from flightdyn.web.responses import FileAnswer, error_response, json_bytes, json_response
+from flightdyn.web.simulation import api_feedback, api_simulate, check_closed_loop, wind_shear_runs  # noqa: F401
+from flightdyn.web.turns import api_turn
 
 log = logging.getLogger("flightdyn.web")
 
@@ -99,7 +99,7 @@ def api_info(raw: Mapping) -> dict:
 
 def api_aircraft(raw: Mapping) -> dict:
     """``flightdyn aircraft --json``."""
-    from ..aircraft.registry import list_aircraft
+    from flightdyn.model.registry import list_aircraft
 
     Params(raw, {}, "/api/aircraft")
     return {"aircraft": [
@@ -112,16 +112,16 @@ def api_aircraft(raw: Mapping) -> dict:
 
 def api_trim(raw: Mapping) -> dict:
     """``flightdyn trim --json``."""
-    from ..records import trim_record
+    from flightdyn.records import trim_record
 
     return trim_record(trim_point(Params(raw, CONDITION, "/api/trim")))
 
 
 def api_modes(raw: Mapping) -> dict:
     """``flightdyn modes --json``: trim fields, A, B, eigenvalues of A4, short period, phugoid (A4 and A5)."""
-    from ..linear import linearize
-    from ..modes import modes
-    from ..records import modes_record
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.modes import modes
+    from flightdyn.records import modes_record
 
     tr = trim_point(Params(raw, CONDITION, "/api/modes"))
     lin = linearize(tr)
@@ -135,7 +135,7 @@ def level_regions(category: str, n_alpha: float) -> dict:
     ω = √(CAP n/α) and the ω_sp minimum; phugoid: ζ >= ζ_min (Levels 1, 2), Re λ <= ln 2 / 55 s
     (Level 3). ``None`` stands for no bound.
     """
-    from ..handling import criteria
+    from flightdyn.qualities.handling import criteria
 
     table = criteria(category)
     sp = []
@@ -153,7 +153,7 @@ def level_regions(category: str, n_alpha: float) -> dict:
 
 def api_handling(raw: Mapping) -> dict:
     """Handling qualities at a trim (MIL-F-8785C, Class III), its verdict and the level regions."""
-    from ..handling import check_category, handling_from_trim, n_per_alpha_from_trim
+    from flightdyn.qualities.handling import check_category, handling_from_trim, n_per_alpha_from_trim
 
     p = Params(raw, {**CONDITION, **CATEGORY}, "/api/handling")
     category = p.get("category", check_category, default="B")
@@ -170,10 +170,10 @@ def api_handling(raw: Mapping) -> dict:
 
 def api_envelope(raw: Mapping) -> dict:
     """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
-    from ..grid import evaluate_grid, grid_axes, status_counts
-    from ..handling import check_category, handling_from_grid
-    from ..trim import check_gamma
-    from ..units import parse_altitude, parse_angle, parse_mach
+    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+    from flightdyn.qualities.handling import check_category, handling_from_grid
+    from flightdyn.analysis.trim import check_gamma
+    from flightdyn.core.units import parse_altitude, parse_angle, parse_mach
 
     p = Params(raw, ENVELOPE, "/api/envelope")
     ac = request_aircraft(p)
@@ -217,7 +217,7 @@ def real_boundary(ac, altitude) -> dict:
     ``real_max_mach`` (list over ``altitude_m``) and ``real_limits`` {``mmo``, ``vmo_kt`` (CAS),
     ``ceiling_m``, ``source``}; both null for an aircraft without known limits (a user's file).
     """
-    from ..limits import limits_known, max_operating_mach, real_limits
+    from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
 
     if not limits_known(ac):
         return {"real_max_mach": None, "real_limits": None}
@@ -264,7 +264,7 @@ ROUTES: dict[str, Route] = {
 }
 
 # The classroom routes (issue 16): palette, handling table, turn limits, rule domains.
-from .classroom import _routes as _classroom_routes  # noqa: E402
+from flightdyn.web.classroom import _routes as _classroom_routes  # noqa: E402
 
 ROUTES.update(_classroom_routes())
 
@@ -276,7 +276,7 @@ SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default
 
 def api_slides(raw: Mapping) -> FileAnswer:
     """The deck of ``flightdyn slides`` as a file (:func:`flightdyn.slides.deck_file`)."""
-    from ..slides import deck_file
+    from flightdyn.slides import deck_file
 
     p = Params(raw, SLIDES, "/api/slides")
     args = [p.get(name, str, default=default) for name, default in
@@ -484,7 +484,7 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
 
     from contextlib import asynccontextmanager
 
-    from ..units import parse_altitude
+    from flightdyn.core.units import parse_altitude
 
     count = default_heavy_workers() if heavy_workers is None else int(heavy_workers)
     if count < 0:

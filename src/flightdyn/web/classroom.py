@@ -5,7 +5,7 @@ Each handler takes the raw parameters and returns one JSON-ready document, as th
 :mod:`flightdyn.web.app`, whose parameter parsing they reuse; :data:`CLASSROOM_ROUTES` is
 merged into its ``ROUTES``. Texts stay language-neutral (keys and numbers): the page translates.
 
-- ``GET /api/palette`` — :func:`flightdyn.palette.palette_record`;
+- ``GET /api/palette`` — :func:`flightdyn.core.palette.palette_record`;
 - ``GET|POST /api/handling_table`` — every MIL-F-8785C criterion with its Level 1/2/3 bands
   and, side by side, its value and level in open loop and (``closed_loop=true``) closed by
   the PHR feedback of ``/api/feedback``, each on A4 and on the 5-state model (SPEC decision 14);
@@ -32,22 +32,22 @@ RULE_DOMAINS = {
     "": {"speed_kt": (120.0, 280.0), "bank_deg": (10.0, 30.0), "source": "seed 001 §3, tables' axes"},
 }
 #: Slack on the domain's ends: the rate-one bank at 240 kt is 35.97° (g = 9.80665), the 27° rules
-#: are listed within 0.5° of 27° (:func:`flightdyn.turn.rules_for_turn`).
+#: are listed within 0.5° of 27° (:func:`flightdyn.turns.relations.rules_for_turn`).
 DOMAIN_BANK_SLACK_DEG = 0.5
 
 
 def api_palette(raw: Mapping) -> dict:
     """The status and level colours (Okabe–Ito), one home with the report's figures."""
-    from ..palette import palette_record
-    from .parsing import Params
+    from flightdyn.core.palette import palette_record
+    from flightdyn.web.parsing import Params
 
     Params(raw, {}, "/api/palette")
     return palette_record()
 
 
 def _bands(category: str) -> list[dict]:
-    from ..handling import criteria
-    from .conditions import _num
+    from flightdyn.qualities.handling import criteria
+    from flightdyn.web.conditions import _num
 
     table = criteria(category)
     return [
@@ -65,8 +65,8 @@ def _bands(category: str) -> list[dict]:
 
 
 def _column(loop: str, model: str, eigs4, n_alpha: float, category: str) -> dict:
-    from ..handling import handling_from_eigenvalues
-    from .conditions import _eigs, levels_doc
+    from flightdyn.qualities.handling import handling_from_eigenvalues
+    from flightdyn.web.conditions import _eigs, levels_doc
 
     hl = handling_from_eigenvalues(eigs4, n_alpha=n_alpha, category=category)
     lv = levels_doc(hl)
@@ -79,17 +79,17 @@ def api_handling_table(raw: Mapping) -> dict:
     """Handling qualities as a table: criteria, bands, and open/closed loop on A4 and A5.
 
     The 5-state model [h_G, V_a, α, θ, q] keeps the density gradient; its altitude root is
-    dropped (:func:`flightdyn.modes.drop_altitude_root`) and its other four eigenvalues graded
+    dropped (:func:`flightdyn.analysis.modes.drop_altitude_root`) and its other four eigenvalues graded
     as A4's. The closed loop applies δ_PHR = δ_PHRe − K (x4 − x4e), on A5 as A5 − b5 [0, K].
     The overall level of the aircraft is the 5-state model's (SPEC decision 14).
     """
-    from ..control_design import design_phr_feedback
-    from ..handling import check_category, n_per_alpha_from_trim
-    from ..linear import linearize
-    from ..modes import drop_altitude_root, eigenvalues
-    from .conditions import CATEGORY, CONDITION, DESIGN, trim_point
-    from .parsing import Params, flag_parser as _flag
-    from .simulation import design_options
+    from flightdyn.qualities.control_design import design_phr_feedback
+    from flightdyn.qualities.handling import check_category, n_per_alpha_from_trim
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.modes import drop_altitude_root, eigenvalues
+    from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, trim_point
+    from flightdyn.web.parsing import Params, flag_parser as _flag
+    from flightdyn.web.simulation import design_options
 
     p = Params(raw, {**CONDITION, **CATEGORY, **DESIGN,
                      "closed_loop": "also the loop closed by the PHR feedback of /api/feedback (default false)"},
@@ -99,7 +99,7 @@ def api_handling_table(raw: Mapping) -> dict:
     if not closed:
         extra = [n for n in DESIGN if p.given(n)]
         if extra:
-            from ..errors import InputError
+            from flightdyn.core.errors import InputError
 
             raise InputError(f"{', '.join(extra)} appl{'ies' if len(extra) == 1 else 'y'} to closed_loop=true only")
     tr = trim_point(p)
@@ -127,11 +127,11 @@ def api_handling_table(raw: Mapping) -> dict:
 
 def api_turn_limits(raw: Mapping) -> dict:
     """``flightdyn turn --aircraft NAME --altitude H --mach M --json``: the steepest level turn."""
-    from ..errors import InputError
-    from ..turn_performance import turn_limits
-    from ..units import parse_altitude, parse_mach, parse_speed
-    from .conditions import CONDITION, _num, request_aircraft
-    from .parsing import Params, float_parser as _float
+    from flightdyn.core.errors import InputError
+    from flightdyn.turns.performance import turn_limits
+    from flightdyn.core.units import parse_altitude, parse_mach, parse_speed
+    from flightdyn.web.conditions import CONDITION, _num, request_aircraft
+    from flightdyn.web.parsing import Params, float_parser as _float
 
     p = Params(raw, {k: CONDITION[k] for k in TURN_LIMITS}, "/api/turn_limits")
     ac = request_aircraft(p)
@@ -150,9 +150,9 @@ def api_turn_limits(raw: Mapping) -> dict:
 
 
 def api_rule_domains(raw: Mapping) -> dict:
-    """Each rule of thumb's intended speed and bank range, by key of :data:`flightdyn.turn.RULES`."""
-    from ..turn import RULES
-    from .parsing import Params
+    """Each rule of thumb's intended speed and bank range, by key of :data:`flightdyn.turns.relations.RULES`."""
+    from flightdyn.turns.relations import RULES
+    from flightdyn.web.parsing import Params
 
     Params(raw, {}, "/api/rule_domains")
     out = {}
@@ -164,8 +164,8 @@ def api_rule_domains(raw: Mapping) -> dict:
 
 
 def _routes():
-    from .app import Route
-    from .conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE
+    from flightdyn.web.app import Route
+    from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE
 
     return {
         "/api/palette": Route(api_palette, {}, "Colour-blind-safe colours of the status and level maps", post=False),

@@ -2,7 +2,7 @@
 
 The parameter descriptions here are the OpenAPI documentation and the "missing parameter"
 messages; :func:`condition` turns a request's parameters into the arguments of
-:func:`flightdyn.trim` (the aircraft is a built-in name or a record sent as data, never a file).
+:func:`flightdyn.analysis.trim` (the aircraft is a built-in name or a record sent as data, never a file).
 """
 
 from __future__ import annotations
@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 
-from ..errors import AircraftDataError, InputError
-from .parsing import Params
-from .parsing import describe_type as _describe_type
-from .parsing import float_parser as _float
+from flightdyn.core.errors import AircraftDataError, InputError
+from flightdyn.web.parsing import Params
+from flightdyn.web.parsing import describe_type as _describe_type
+from flightdyn.web.parsing import float_parser as _float
 
 #: Longest simulated time through the web API, s (the library allows 3600 s).
 DURATION_MAX = 600.0
@@ -118,7 +118,7 @@ def builtin_aircraft(name: str):
     InputError
         For a file name or path (the web API reads no files) or an unknown name.
     """
-    from ..aircraft.registry import get_aircraft, list_aircraft
+    from flightdyn.model.registry import get_aircraft, list_aircraft
 
     text = name.strip()
     if text.lower().endswith((".toml", ".json")) or any(c in text for c in "/\\"):
@@ -132,7 +132,7 @@ def builtin_aircraft(name: str):
 
 def request_aircraft(p: Params):
     """The aircraft of a request: a built-in name, or a record sent as JSON data (validated)."""
-    from ..aircraft.registry import parse_aircraft_document
+    from flightdyn.model.registry import parse_aircraft_document
 
     value = p.raw.get("aircraft")
     if value is None:
@@ -149,8 +149,8 @@ def request_aircraft(p: Params):
 
 
 def condition(p: Params) -> tuple[object, dict]:
-    """(aircraft, keyword arguments of :func:`flightdyn.trim`) from the condition parameters."""
-    from ..units import parse_altitude, parse_angle, parse_mach, parse_speed
+    """(aircraft, keyword arguments of :func:`flightdyn.analysis.trim`) from the condition parameters."""
+    from flightdyn.core.units import parse_altitude, parse_angle, parse_mach, parse_speed
 
     ac = request_aircraft(p)
     kwargs = {"altitude": p.get("altitude", parse_altitude, required=True)}
@@ -169,7 +169,7 @@ def condition(p: Params) -> tuple[object, dict]:
 
 def trim_point(p: Params):
     """The trim of the request's flight condition."""
-    from ..trim import trim
+    from flightdyn.analysis.trim import trim
 
     ac, kwargs = condition(p)
     return trim(ac, **kwargs)
@@ -200,13 +200,13 @@ def _matrix(values) -> list:
 
 
 def _eigs(values) -> list:
-    from ..records import eigen_list
+    from flightdyn.records import eigen_list
 
     return eigen_list(values)
 
 
 def levels_doc(hl) -> dict:
-    """A :class:`~flightdyn.handling.HandlingLevels` of one point as JSON fields."""
+    """A :class:`~flightdyn.qualities.handling.HandlingLevels` of one point as JSON fields."""
     return {
         "overall": int(hl.overall), "phugoid": int(hl.phugoid), "sp_damping": int(hl.sp_damping),
         "sp_frequency": int(hl.sp_frequency), "cap": _num(hl.cap), "n_alpha": _num(hl.n_alpha),
@@ -219,7 +219,7 @@ def levels_doc(hl) -> dict:
 
 def verdict(hl, category: str) -> str:
     """One line: the overall level and what each criterion got, with its numbers."""
-    from ..handling import criteria
+    from flightdyn.qualities.handling import criteria
 
     table = criteria(category)
     parts = []

@@ -11,8 +11,8 @@ from __future__ import annotations
 import ipaddress
 import re
 
-from .parsing import MAX_BODY_BYTES, MAX_QUERY_BYTES
-from .responses import error_response
+from flightdyn.web.parsing import MAX_BODY_BYTES, MAX_QUERY_BYTES
+from flightdyn.web.responses import error_response
 
 #: Host names accepted by default (the server binds to loopback); ``testserver`` is the
 #: host of Starlette's TestClient.

@@ -1,10 +1,10 @@
 """Request parsing of the web explorer: JSON bodies, query strings and the parameters they hold.
 
 Every failure here is the client's: :class:`BadRequest` (400), :class:`PayloadTooLarge` (413),
-:class:`UnsupportedMediaType` (415) or :class:`~flightdyn.errors.InputError` (422), each with a
+:class:`UnsupportedMediaType` (415) or :class:`~flightdyn.core.errors.InputError` (422), each with a
 one-line message. Nothing is built before its size is known: a JSON body is refused beyond
 :data:`MAX_JSON_DEPTH` levels or :data:`MAX_INTEGER_DIGITS` digits in a number, and a list of
-``START:STOP:STEP`` ranges is counted (:func:`flightdyn.units.count_values`) before any value is made.
+``START:STOP:STEP`` ranges is counted (:func:`flightdyn.core.units.count_values`) before any value is made.
 """
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Mapping
 
-from ..errors import InputError
-from ..units import count_values, parse_values
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import count_values, parse_values
 
 #: Largest JSON body accepted, bytes (an aircraft record is about 500 bytes).
 MAX_BODY_BYTES = 64 * 1024
@@ -242,7 +242,7 @@ class Params:
               most: int | None = None) -> tuple[int, bool]:
         """(values ``name`` stands for, whether all were counted): its ranges counted, not built.
 
-        (0, True) when absent. With ``most``, counting stops once past it (see :func:`flightdyn.units.count_values`).
+        (0, True) when absent. With ``most``, counting stops once past it (see :func:`flightdyn.core.units.count_values`).
         """
         parts = self.parts(name, default)
         if parts is None:
@@ -274,7 +274,7 @@ class Params:
 
 def float_parser(what: str) -> Callable[[str], float]:
     """A parser of a bare number named ``what`` in its messages."""
-    from ..units import parse_float
+    from flightdyn.core.units import parse_float
 
     return lambda text: parse_float(text, what)
 

@@ -68,7 +68,7 @@ def worker_main(conn, parent: int) -> None:
         os.nice(WORKER_NICE)
     except OSError:  # not permitted here: the worker runs at the server's priority
         pass
-    from .app import heavy_task, warm_up
+    from flightdyn.web.app import heavy_task, warm_up
 
     warm_up(heavy=True)
     conn.send(("ready", None))

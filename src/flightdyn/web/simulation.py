@@ -10,14 +10,14 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from ..errors import InputError
-from .conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
+from flightdyn.core.errors import InputError
+from flightdyn.web.conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
                          SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _eigs, _num, _series, levels_doc,
                          trim_point, verdict)
-from .parsing import Params
-from .parsing import choice_parser as _choice
-from .parsing import flag_parser as _flag
-from .parsing import float_parser as _float
+from flightdyn.web.parsing import Params
+from flightdyn.web.parsing import choice_parser as _choice
+from flightdyn.web.parsing import flag_parser as _flag
+from flightdyn.web.parsing import float_parser as _float
 
 
 def _poles(text: str) -> list[complex]:
@@ -33,8 +33,8 @@ def _poles(text: str) -> list[complex]:
 
 
 def design_options(p: Params) -> dict:
-    """Keyword arguments of :func:`~flightdyn.control_design.design_phr_feedback` from the request."""
-    from ..handling import check_category
+    """Keyword arguments of :func:`~flightdyn.qualities.control_design.design_phr_feedback` from the request."""
+    from flightdyn.qualities.handling import check_category
 
     opts: dict = {"category": p.get("category", check_category, default="B")}
     poles = p.get("poles", _poles)
@@ -66,8 +66,8 @@ def design_options(p: Params) -> dict:
 
 
 def design_doc(d) -> dict:
-    """A :class:`~flightdyn.control_design.FeedbackDesign` as JSON fields."""
-    from ..control_design import GAIN_NAMES, GAIN_UNITS
+    """A :class:`~flightdyn.qualities.control_design.FeedbackDesign` as JSON fields."""
+    from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 
     t = d.targets
     return {
@@ -84,7 +84,7 @@ def design_doc(d) -> dict:
 
 
 def _gains(text: str) -> list[float]:
-    from ..units import parse_float
+    from flightdyn.core.units import parse_float
 
     parts = [part for part in text.split(",") if part.strip()]
     if len(parts) != 4:
@@ -102,8 +102,8 @@ def _models(text: str) -> tuple[str, ...]:
 
 def response_options(p: Params) -> dict:
     """w_h, duration and dt of a wind-shear response, checked against the web limits."""
-    from .._validate import check_range
-    from ..units import parse_duration
+    from flightdyn.core.checks import check_range
+    from flightdyn.core.units import parse_duration
 
     w_h = p.get("w_h", _float("wind-shear vertical speed W_h (m/s)"), default=2.0)
     duration = p.get("duration", parse_duration, default=240.0)
@@ -119,7 +119,7 @@ def response_options(p: Params) -> dict:
 
 
 def run_doc(res) -> dict:
-    """One :class:`~flightdyn.simulate.SimulationResult` as JSON lists (absolute values, SI)."""
+    """One :class:`~flightdyn.simulation.trajectory.SimulationResult` as JSON lists (absolute values, SI)."""
     d = res.data
     return {"model": res.model, "success": bool(res.success), "message": res.message, "event": res.event,
             "event_time_s": _num(res.event_time), "time_s": _series(d["time"].values),
@@ -141,7 +141,7 @@ def check_closed_loop(lin, gain) -> None:
     >>> check_closed_loop(lin, [0.0, 0.0, 0.0, -1000.0])
     Traceback (most recent call last):
     ...
-    flightdyn.errors.InputError: feedback gains K = [0, 0, 0, -1000] give a closed-loop pole of 9.09e+03 rad/s; the web explorer integrates closed loops whose poles are at most 50 rad/s: use smaller gains
+    flightdyn.core.errors.InputError: feedback gains K = [0, 0, 0, -1000] give a closed-loop pole of 9.09e+03 rad/s; the web explorer integrates closed loops whose poles are at most 50 rad/s: use smaller gains
     """
     k = np.asarray(gain, dtype=float)
     poles = np.linalg.eigvals(lin.A4 - lin.B4[:, :1] @ k[None, :])
@@ -156,10 +156,10 @@ def check_closed_loop(lin, gain) -> None:
 def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAULT_MODELS, feedback=None) -> list[dict]:
     """The session-3 wind-shear responses of ``models`` from ``tr`` (open loop, or closed by ``feedback``).
 
-    As :func:`flightdyn.simulate.wind_shear`, with the non-linear runs at ``rtol`` :data:`WEB_RTOL`.
+    As :func:`flightdyn.simulation.trajectory.wind_shear`, with the non-linear runs at ``rtol`` :data:`WEB_RTOL`.
     """
-    from ..linear import linearize
-    from ..simulate import _check_trim, simulate, simulate_linear, wind_shear_deviation
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.simulation.trajectory import _check_trim, simulate, simulate_linear, wind_shear_deviation
 
     _check_trim(tr)
     deviation = wind_shear_deviation(tr, w_h=w_h)
@@ -182,8 +182,8 @@ def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAUL
 
 def api_simulate(raw: Mapping) -> dict:
     """The wind-shear response (SPEC decision 7) at a trim, non-linear and linear, open or closed loop."""
-    from ..control_design import design_phr_feedback
-    from ..records import trim_record
+    from flightdyn.qualities.control_design import design_phr_feedback
+    from flightdyn.records import trim_record
 
     p = Params(raw, SIMULATE, "/api/simulate")
     tr = trim_point(p)
@@ -197,7 +197,7 @@ def api_simulate(raw: Mapping) -> dict:
         if unused:
             raise InputError(f"{', '.join(unused)} apply to feedback=design only")
     elif mode.lower() == "design":
-        from ..simulate import _check_trim
+        from flightdyn.simulation.trajectory import _check_trim
 
         _check_trim(tr)
         design = design_phr_feedback(tr, **design_options(p))
@@ -212,9 +212,9 @@ def api_simulate(raw: Mapping) -> dict:
 
 def api_feedback(raw: Mapping) -> dict:
     """The PHR state feedback at a trim (SPEC decision 11) and, by default, its closed-loop responses."""
-    from ..control_design import design_phr_feedback
-    from ..records import trim_record
-    from ..simulate import _check_trim
+    from flightdyn.qualities.control_design import design_phr_feedback
+    from flightdyn.records import trim_record
+    from flightdyn.simulation.trajectory import _check_trim
 
     p = Params(raw, FEEDBACK, "/api/feedback")
     tr = trim_point(p)

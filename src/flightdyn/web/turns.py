@@ -6,19 +6,19 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from ..errors import InputError
-from .conditions import TABLE_MAX_AXIS, TURN, _matrix, _num
-from .parsing import Params
-from .parsing import choice_parser as _choice
-from .parsing import float_parser as _float
+from flightdyn.core.errors import InputError
+from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix, _num
+from flightdyn.web.parsing import Params
+from flightdyn.web.parsing import choice_parser as _choice
+from flightdyn.web.parsing import float_parser as _float
 
 
 _TURN_QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn")
 
 
 def _tas(speed, altitude, what: str = "speed") -> float:
-    from .._validate import check_range
-    from ..atmosphere import mach_to_tas
+    from flightdyn.core.checks import check_range
+    from flightdyn.model.atmosphere import mach_to_tas
 
     if speed.kind == "tas":
         return speed.value
@@ -31,9 +31,9 @@ def _tas(speed, altitude, what: str = "speed") -> float:
 
 def api_turn(raw: Mapping) -> dict:
     """``flightdyn turn --json``: any two of speed, bank, radius, rate, half_turn; or ``table=``."""
-    from ..constants import G0, KNOT, NAUTICAL_MILE
-    from ..turn import RULES, level_turn_aviation, rules_for_turn
-    from ..units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
+    from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
+    from flightdyn.turns.relations import RULES, level_turn_aviation, rules_for_turn
+    from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
 
     p = Params(raw, TURN, "/api/turn")
     g = p.get("g", _float("gravity g"))
@@ -88,9 +88,9 @@ def _refuse(p: Params, names, mode: str) -> None:
 
 
 def _turn_table(p: Params, kind: str, g: float) -> dict:
-    from ..constants import KNOT
-    from ..turn import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
-    from ..units import parse_angle, parse_speed
+    from flightdyn.core.constants import KNOT
+    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
+    from flightdyn.core.units import parse_angle, parse_speed
 
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
@@ -103,7 +103,7 @@ def _turn_table(p: Params, kind: str, g: float) -> dict:
     tab = turn_table(kind, g=g, speeds_kt=speeds, banks_deg=banks)
     values = tab.values.astype(int) if tab.decimals == 0 else np.round(tab.values, tab.decimals)
     seed_axes = tuple(tab.speeds_kt) == SEED_SPEEDS_KT and tuple(tab.banks_deg) == SEED_BANKS_DEG
-    from ..turn import SEED_G
+    from flightdyn.turns.relations import SEED_G
 
     changes = [c for c in gravity_changes(g=g) if c.table == kind] if seed_axes and g != SEED_G else []
     return {"table": tab.quantity, "unit": tab.unit, "decimals": tab.decimals, "g_mps2": tab.g,

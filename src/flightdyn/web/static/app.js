@@ -17,7 +17,7 @@
   const FB_INPUTS = {sp_zeta: "fb-sp-zeta", sp_wn: "fb-sp-wn", ph_zeta_min: "fb-ph-zeta-min", ph_wn: "fb-ph-wn", ph_zeta: "fb-ph-zeta"};
   const TURN_QUANTITIES = ["speed", "bank", "radius", "rate", "half_turn"];
   const DEFAULT_G = "9.80665";
-  /* The status and level colours: flightdyn.palette, served by /api/palette (one home with the report). */
+  /* The status and level colours: flightdyn.core.palette, served by /api/palette (one home with the report). */
   let palette = {status: {}, level: {}, status_hatches: {}, level_hatches: {}};
 
   const state = {

@@ -1,0 +1,55 @@
+"""Boundary checks shared by the public functions: finite values inside a stated range."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from flightdyn.core.errors import InputError
+
+
+def _fmt(value) -> str:
+    return f"{float(np.real(value)):.6g}"
+
+
+def check_range(
+    value,
+    name: str,
+    *,
+    low: float | None = None,
+    high: float | None = None,
+    low_open: bool = False,
+    high_open: bool = False,
+    hint: str = "",
+) -> np.ndarray:
+    """Return ``value`` as a float array after checking it is finite and inside [low, high].
+
+    Raises
+    ------
+    InputError
+        Naming the first offending value and the allowed range.
+    """
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "fciub":
+        raise InputError(f"{name} must be a number, got {value!r}")
+    real = np.real(arr).astype(float)
+    bad = ~np.isfinite(real)
+    if np.any(bad):
+        raise InputError(f"{name} must be a finite number, got {_fmt(real[bad].flat[0])}")
+    if low is not None:
+        out = real <= low if low_open else real < low
+        if np.any(out):
+            raise InputError(_message(name, real[out].flat[0], low, high, low_open, high_open, hint))
+    if high is not None:
+        out = real >= high if high_open else real > high
+        if np.any(out):
+            raise InputError(_message(name, real[out].flat[0], low, high, low_open, high_open, hint))
+    return arr
+
+
+def _message(name, value, low, high, low_open, high_open, hint) -> str:
+    left = "(" if low_open else "["
+    right = ")" if high_open else "]"
+    lo = "-inf" if low is None else f"{low:g}"
+    hi = "inf" if high is None else f"{high:g}"
+    text = f"{name} = {_fmt(value)} is outside the allowed range {left}{lo}, {hi}{right}"
+    return f"{text}: {hint}" if hint else text

@@ -1,0 +1,324 @@
+"""Safe output files: checked before any work, written whole or not at all.
+
+Every file flightdyn writes (grids, Monte-Carlo runs, figures, reports) goes through
+:func:`atomic_output`: it is written to a temporary file in the destination folder and renamed
+onto its name only once complete, so an interrupted run (Ctrl-C, ``kill``) leaves the previous
+file as it was and no partial file behind. :func:`check_output_file` and
+:func:`check_output_dir` refuse a destination that cannot be written *before* a long
+computation starts, with a message that names the path and the reason.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import secrets
+import shutil
+import stat
+import tempfile
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+
+from flightdyn.core.errors import InputError
+
+#: An aircraft name that may be used as a file or folder name as it is.
+SAFE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}")  # used with fullmatch: no trailing newline
+
+
+def safe_name(name: str) -> str:
+    """``name`` if it is safe as a file name in an output folder (no path, no control character).
+
+    Parameters
+    ----------
+    name : str
+        An aircraft name, e.g. ``"B737-800"``.
+
+    Returns
+    -------
+    str
+        ``name`` unchanged.
+
+    Raises
+    ------
+    InputError
+        If ``name`` holds a path separator, starts with a dot or a dash, or has characters other
+        than letters, digits and ``_ . + -`` (at most 64).
+
+    Examples
+    --------
+    >>> safe_name("B737-800")
+    'B737-800'
+    """
+    if not isinstance(name, str) or not SAFE_NAME.fullmatch(name) or name in (".", ".."):
+        raise InputError(f"name {name!r} cannot be used as a file name: use 1-64 letters, digits, '_', '.', '+' "
+                         "or '-', starting with a letter or a digit")
+    return name
+
+
+def _describe(path: Path) -> str:
+    return repr(str(path))
+
+
+def _check_folder(folder: Path, what: str) -> None:
+    if not folder.exists():
+        raise InputError(f"{what}: the folder {_describe(folder)} does not exist: create it first")
+    if not folder.is_dir():
+        raise InputError(f"{what}: {_describe(folder)} is not a folder")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError(f"{what}: the folder {_describe(folder)} is not writable")
+    try:
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        raise InputError(f"{what}: cannot write in {_describe(folder)}: {exc.strerror or exc}") from None
+
+
+def check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") -> Path:
+    """Refuse an output file that cannot be written, before any computation.
+
+    Parameters
+    ----------
+    path : str or Path
+        The destination. Its folder must exist and be writable; if it exists, it must be a
+        regular file (it is replaced whole at the end).
+    suffixes : sequence of str
+        Allowed suffixes, e.g. ``(".nc", ".csv")`` (case-insensitive).
+    what : str, optional
+        The option named in messages.
+
+    Returns
+    -------
+    Path
+        The path.
+
+    Raises
+    ------
+    InputError
+        Naming the path and what is wrong with it.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> check_output_file(os.path.join(tempfile.gettempdir(), "grid.nc"), suffixes=(".nc",)).suffix
+    '.nc'
+    """
+    try:
+        return _check_output_file(path, suffixes=suffixes, what=what)
+    except OSError as exc:
+        raise InputError(f"{what} {_shortened(path)}: {exc.strerror or exc}") from None
+
+
+def check_output_dir(path, *, what: str = "--out") -> Path:
+    """Refuse an output folder that cannot be created or written, before any computation.
+
+    Parameters
+    ----------
+    path : str or Path
+        The folder; it is created (with its parents) if missing.
+    what : str, optional
+        The option named in messages.
+
+    Returns
+    -------
+    Path
+        The folder, created.
+
+    Raises
+    ------
+    InputError
+        If the name is empty, a file is in the way, or the folder is not writable.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> check_output_dir(tempfile.mkdtemp()).is_dir()
+    True
+    """
+    try:
+        return _check_output_dir(path, what=what)
+    except OSError as exc:
+        raise InputError(f"{what} {_shortened(path)}: {exc.strerror or exc}") from None
+
+
+def _shortened(path) -> str:
+    text = repr(str(path))
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") -> Path:
+    """The checks of :func:`check_output_file` (may raise ``OSError``)."""
+    text = os.fspath(path) if isinstance(path, (str, os.PathLike)) else None
+    if not text or not text.strip():
+        raise InputError(f"{what}: give a file name ending in {' or '.join(suffixes)}")
+    if any(ord(c) < 32 for c in text):
+        raise InputError(f"{what} {text!r}: a file name cannot hold control characters")
+    target = Path(text)
+    if target.suffix.lower() not in suffixes:
+        raise InputError(f"{what} {text!r}: the suffix must be {' or '.join(suffixes)}")
+    if target.exists() or target.is_symlink():
+        try:
+            mode = target.stat().st_mode
+        except OSError as exc:
+            raise InputError(f"{what} {text!r}: {exc.strerror or exc}") from None
+        if not stat.S_ISREG(mode):
+            raise InputError(f"{what} {text!r} exists and is not a regular file: choose another name")
+    _check_folder(target.parent if str(target.parent) else Path("."), f"{what} {text!r}")
+    return target
+
+
+def _check_output_dir(path, *, what: str = "--out") -> Path:
+    """The checks of :func:`check_output_dir` (may raise ``OSError``)."""
+    text = os.fspath(path) if isinstance(path, (str, os.PathLike)) else None
+    if not text or not text.strip():
+        raise InputError(f"{what}: give a folder name (e.g. --out report)")
+    if any(ord(c) < 32 for c in text):
+        raise InputError(f"{what} {text!r}: a folder name cannot hold control characters")
+    folder = Path(text)
+    if folder.exists() and not folder.is_dir():
+        raise InputError(f"{what} {text!r} exists and is not a folder: choose another name")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{what} {text!r}: cannot create the folder: {exc.strerror or exc}") from None
+    _check_folder(folder, f"{what} {text!r}")
+    return folder
+
+
+def _umask_mode(base: int) -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return base & ~mask
+
+
+@contextmanager
+def atomic_output(path) -> Iterator[Path]:
+    """Write ``path`` whole or not at all: yield a temporary path, rename it onto ``path`` at the end.
+
+    The temporary file is in the same folder (so the rename is atomic) and has the same suffix
+    (so writers that choose a format from it work). If the block raises anything, Ctrl-C and
+    SIGTERM included, the temporary file is removed and ``path`` is left as it was.
+
+    Parameters
+    ----------
+    path : str or Path
+        The final file.
+
+    Yields
+    ------
+    Path
+        Where to write.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> target = os.path.join(tempfile.mkdtemp(), "a.txt")
+    >>> with atomic_output(target) as tmp:
+    ...     _ = tmp.write_text("done")
+    >>> open(target).read()
+    'done'
+    """
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    # The name is bound before the file exists, so that an interruption at any instant after its
+    # creation (Ctrl-C, SIGTERM) still finds it in the ``finally`` below.
+    tmp: Path | None = folder / f".{target.stem}-{secrets.token_hex(8)}.part{target.suffix}"
+    try:
+        try:
+            os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
+        except FileExistsError:  # 64 random bits taken by another file: not ours to remove
+            tmp = None
+            raise
+        yield tmp
+        os.chmod(tmp, _umask_mode(0o666))
+        os.replace(tmp, target)
+    finally:
+        if tmp is not None and tmp.exists():
+            tmp.unlink()
+
+
+@contextmanager
+def atomic_folder(folder, name: str) -> Iterator[Path]:
+    """Build ``folder/name`` in a temporary folder beside it; swap it into place at the end.
+
+    The previous ``folder/name`` (if any) stays whole until the new one is complete; on any
+    exception the temporary folder is removed and the previous one is kept.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The output folder (must exist).
+    name : str
+        The sub-folder built, checked by :func:`safe_name`.
+
+    Yields
+    ------
+    Path
+        The temporary folder to fill.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> root = tempfile.mkdtemp()
+    >>> with atomic_folder(root, "A320") as work:
+    ...     _ = (work / "index.html").write_text("<p>")
+    >>> sorted(p.name for p in Path(root).iterdir())
+    ['A320']
+    """
+    folder = Path(folder)
+    final = folder / safe_name(name)
+    token = secrets.token_hex(8)
+    # Both names are bound before anything is created or moved, so that an interruption at any
+    # instant finds, in the ``finally`` below, what there is to remove or to put back.
+    work: Path | None = folder / f".{name}-{token}"
+    old = folder / f".{name}-old-{token}"
+    try:
+        try:
+            work.mkdir(mode=_umask_mode(0o777))
+        except FileExistsError:  # 64 random bits taken by another folder: not ours to remove
+            work = None
+            raise
+        yield work
+        if final.exists() or final.is_symlink():
+            final.rename(old)
+        work.rename(final)
+    finally:
+        if old.exists() or old.is_symlink():
+            if not (final.exists() or final.is_symlink()):
+                old.rename(final)  # interrupted between the two renames: the previous folder comes back
+            elif old.is_symlink():
+                old.unlink()
+            else:
+                shutil.rmtree(old, ignore_errors=True)
+        if work is not None and work.exists():
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def save_figure(fig, path, **savefig_kwargs) -> Path:
+    """Save a matplotlib figure to ``path`` whole or not at all (format from the suffix).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        ``.png``, ``.svg`` or ``.pdf``.
+    **savefig_kwargs
+        Passed to ``fig.savefig`` (e.g. ``dpi``).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os, matplotlib.figure
+    >>> out = save_figure(matplotlib.figure.Figure(), os.path.join(tempfile.mkdtemp(), "f.svg"))
+    >>> out.stat().st_size > 0
+    True
+    """
+    target = Path(path)
+    with atomic_output(target) as tmp:
+        fig.savefig(tmp, format=target.suffix.lstrip(".").lower(), **savefig_kwargs)
+    return target

@@ -1,0 +1,94 @@
+"""State equations f(x, u) of the longitudinal model, eq. (3)/(14) of the seed.
+
+State ``x = [x_G, h_G, V_a, α, θ, q]`` and input ``u = [δ_PHR, δ_th]`` (6)/(16), on the last
+axis: ``x`` has shape ``(..., 6)``, ``u`` shape ``(..., 2)``, and the configuration's fields
+broadcast against the leading shape. Pure and batched; complex inputs are accepted so that
+complex-step Jacobians are exact.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient
+from flightdyn.model.aircraft import Configuration
+from flightdyn.model.atmosphere import _density, _speed_of_sound
+from flightdyn.core.constants import G0
+from flightdyn.model.propulsion import thrust
+
+STATE_NAMES = ("x_G", "h_G", "V_a", "alpha", "theta", "q")
+STATE_UNITS = ("m", "m", "m/s", "rad", "rad", "rad/s")
+INPUT_NAMES = ("dphr", "dth")
+INPUT_UNITS = ("rad", "1")
+
+#: Indices of the four-state model [V_a, α, θ, q] (A4, B4 of session 2, Q5).
+IDX4 = (2, 3, 4, 5)
+#: Indices of the five-state model [h_G, V_a, α, θ, q] that keeps the density gradient (SPEC 8).
+IDX5 = (1, 2, 3, 4, 5)
+
+
+class Forces(NamedTuple):
+    """Forces (N) and pitching moment (N m) at a state, eqs. (4), (5), (24)."""
+
+    lift: np.ndarray
+    drag: np.ndarray
+    thrust: np.ndarray
+    moment: np.ndarray
+    density: np.ndarray
+    mach: np.ndarray
+
+
+def forces(x, u, cfg: Configuration, delta_el=0.0) -> Forces:
+    """L, D, F and M at state ``x`` and input ``u`` — eqs. (4), (5), (24), (59), (71), (75)."""
+    h, va, alpha, q = x[..., 1], x[..., 2], x[..., 3], x[..., 5]
+    dphr, dth = u[..., 0], u[..., 1]
+    rho = _density(h)
+    mach = va / _speed_of_sound(h)
+    qbar_s = 0.5 * rho * va * va * cfg.wing_area
+    lift = qbar_s * lift_coefficient(alpha, dphr, q, va, cfg)
+    drag = qbar_s * drag_coefficient(alpha, dphr, q, va, cfg)
+    moment = qbar_s * cfg.mean_chord * pitch_moment_coefficient(alpha, dphr, q, va, cfg, delta_el)
+    return Forces(lift, drag, thrust(rho, mach, dth, cfg.max_thrust), moment, rho, mach)
+
+
+def state_derivative(x, u, cfg: Configuration, delta_el=0.0):
+    """ẋ = f(x, u), eq. (3)/(14).
+
+    Parameters
+    ----------
+    x : array_like, shape (..., 6)
+        [x_G (m), h_G (m), V_a (m/s), α (rad), θ (rad), q (rad/s)].
+    u : array_like, shape (..., 2)
+        [δ_PHR (rad), δ_th (1)].
+    cfg : Configuration
+        Coefficients of the aircraft at (m_s, k_m); fields broadcast with ``x[..., 0]``.
+    delta_el : array_like, optional
+        Elevator deflection, rad (0 in the seed).
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+        ẋ in SI units.
+
+    References
+    ----------
+    Seed 000, eq. (3): ẋ_G = V_a cos γ, ḣ_G = V_a sin γ, V̇_a = (F cos α − D)/m − g sin γ,
+    α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a, θ̇ = q, q̇ = M / I_yy, with γ = θ − α (2).
+    """
+    x = np.asarray(x)
+    u = np.asarray(u)
+    va, alpha, theta, q = x[..., 2], x[..., 3], x[..., 4], x[..., 5]
+    f = forces(x, u, cfg, delta_el)
+    gamma = theta - alpha
+    m = cfg.mass
+    cos_g, sin_g = np.cos(gamma), np.sin(gamma)
+    xdot = va * cos_g
+    hdot = va * sin_g
+    vdot = (f.thrust * np.cos(alpha) - f.drag) / m - G0 * sin_g
+    alphadot = q - (f.lift + f.thrust * np.sin(alpha)) / (m * va) + G0 / va * cos_g
+    thetadot = q
+    qdot = f.moment / cfg.inertia
+    shape = np.broadcast_shapes(*(np.shape(v) for v in (xdot, hdot, vdot, alphadot, qdot)))
+    return np.stack([np.broadcast_to(v, shape) for v in (xdot, hdot, vdot, alphadot, thetadot, qdot)], axis=-1)

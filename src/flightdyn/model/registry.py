@@ -1,0 +1,229 @@
+"""The six airliners of the seed, lookup by any usual spelling, and user data files.
+
+The data live in ``data/airliners.toml`` (tables 1–3 of the seed). A user file has the same
+schema (TOML or JSON, one ``[[aircraft]]`` table per aircraft) and is checked field by field.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import stat
+import tomllib
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+
+from flightdyn.core.errors import AircraftDataError, InputError
+from flightdyn.core.files import SAFE_NAME
+from flightdyn.model.aircraft import Aircraft
+
+#: File keys (with their unit) → Aircraft attribute.
+FILE_FIELDS: dict[str, str] = {
+    "f0_total_n": "max_thrust",
+    "aspect_ratio": "aspect_ratio",
+    "tail_aspect_ratio": "tail_aspect_ratio",
+    "wing_area_m2": "wing_area",
+    "tail_area_m2": "tail_area",
+    "mean_chord_m": "mean_chord",
+    "fuselage_length_m": "fuselage_length",
+    "mtow_kg": "mtow",
+    "owe_kg": "owe",
+}
+TEXT_FIELDS = ("name", "full_name", "team", "engine")
+
+#: Plausible range of each numeric field (file key → (low, high), in the key's unit): a transport
+#: aircraft from a light twin to the largest airliner; a value outside is a typing error.
+FIELD_RANGES: dict[str, tuple[float, float]] = {
+    "f0_total_n": (1.0e3, 2.0e6),
+    "aspect_ratio": (2.0, 25.0),
+    "tail_aspect_ratio": (1.0, 15.0),
+    "wing_area_m2": (5.0, 1000.0),
+    "tail_area_m2": (0.5, 300.0),
+    "mean_chord_m": (0.3, 20.0),
+    "fuselage_length_m": (3.0, 100.0),
+    "mtow_kg": (500.0, 700000.0),
+    "owe_kg": (300.0, 400000.0),
+}
+#: Largest aircraft data file read, bytes (the six airliners take 3 kB).
+MAX_FILE_BYTES = 1_000_000
+#: Longest text field (full name, team, engine), characters.
+MAX_TEXT_LENGTH = 100
+
+
+def _key(text: str) -> str:
+    return re.sub(r"[^a-z0-9]", "", text.lower())
+
+
+def aircraft_from_record(record: dict, *, source: str) -> Aircraft:
+    """Build and check one :class:`Aircraft` from a data-file table.
+
+    Raises
+    ------
+    AircraftDataError
+        Naming the missing, non-numeric or non-positive field, and the file.
+    """
+    if not isinstance(record, dict):
+        raise AircraftDataError(f"{source}: each [[aircraft]] entry must be a table, got {type(record).__name__}")
+    label = record.get("name", "?")
+    if not isinstance(label, str) or not label.strip():
+        raise AircraftDataError(f"{source}: an aircraft has no 'name' (a non-empty string is required)")
+    label = label.strip()
+    if not SAFE_NAME.fullmatch(label):
+        raise AircraftDataError(f"{source}: aircraft name {_shown(label)} is not allowed: use 1-64 letters, digits, "
+                                "'_', '.', '+' or '-', starting with a letter or a digit (it names the output folders)")
+    values: dict[str, object] = {"name": label}
+    for key in TEXT_FIELDS[1:]:
+        value = record.get(key, label if key == "full_name" else "")
+        if not isinstance(value, str):
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be text, got {_shown(value)}")
+        if len(value) > MAX_TEXT_LENGTH or not value.isprintable():
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be printable text of at most "
+                                    f"{MAX_TEXT_LENGTH} characters (no control characters), got {_shown(value)}")
+        values[key] = value
+    for key, attr in FILE_FIELDS.items():
+        if key not in record:
+            raise AircraftDataError(f"{source}: aircraft {label!r}: missing field '{key}'")
+        value = record[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be a number, got {_shown(value)}")
+        low, high = FIELD_RANGES[key]
+        if not (isinstance(value, float) and not math.isfinite(value)) and low <= value <= high:
+            values[attr] = float(value)
+        else:
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' = {_shown(value)} is outside the "
+                                    f"plausible range [{low:g}, {high:g}]")
+    count = record.get("engine_count", 2)
+    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 8:
+        raise AircraftDataError(f"{source}: aircraft {label!r}: field 'engine_count' must be a whole number from 1 to 8, "
+                                f"got {_shown(count)}")
+    if values["mtow"] <= values["owe"]:
+        raise AircraftDataError(
+            f"{source}: aircraft {label!r}: mtow_kg = {values['mtow']:g} must exceed owe_kg = {values['owe']:g}"
+        )
+    known = set(FILE_FIELDS) | set(TEXT_FIELDS) | {"engine_count"}
+    unknown = sorted(set(record) - known)
+    if unknown:
+        raise AircraftDataError(
+            f"{source}: aircraft {label!r}: unknown field(s) {', '.join(_shown(k) for k in unknown[:5])}; allowed: {', '.join(sorted(known))}"
+        )
+    return Aircraft(engine_count=count, source=source, **values)
+
+
+def _shown(value, limit: int = 40) -> str:
+    """``repr(value)`` shortened, safe to print (control characters escaped)."""
+    text = repr(value) if not isinstance(value, int) or abs(value) < 10**30 else f"an integer of {len(str(value))} digits"
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def parse_aircraft_document(document: dict, *, source: str) -> tuple[Aircraft, ...]:
+    """All aircraft of a parsed TOML/JSON document (``{"aircraft": [ {...}, ... ]}``)."""
+    records = document.get("aircraft") if isinstance(document, dict) else None
+    if not isinstance(records, list) or not records:
+        raise AircraftDataError(f"{source}: expected a list 'aircraft' of tables ([[aircraft]] in TOML)")
+    return tuple(aircraft_from_record(r, source=source) for r in records)
+
+
+def load_aircraft_file(path: str | Path) -> tuple[Aircraft, ...]:
+    """Load aircraft from a user file (``.toml`` or ``.json``) with the package's schema.
+
+    Raises
+    ------
+    AircraftDataError
+        If the file is missing, unreadable or any field is invalid.
+    """
+    path = Path(path)
+    shown = _shown(str(path), 120)
+    try:
+        mode = path.stat().st_mode
+    except OSError as exc:
+        raise AircraftDataError(f"cannot read aircraft file {shown}: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(mode):
+        raise AircraftDataError(f"aircraft file {shown} is not a regular file (a folder, device or pipe)")
+    try:
+        with path.open("rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise AircraftDataError(f"cannot read aircraft file {shown}: {exc.strerror or exc}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise AircraftDataError(f"aircraft file {shown} is larger than {MAX_FILE_BYTES // 1000} kB: "
+                                "an aircraft file holds a few tables of numbers")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise AircraftDataError(f"aircraft file {shown} is not UTF-8 text") from None
+    try:
+        document = json.loads(text) if path.suffix.lower() == ".json" else tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, json.JSONDecodeError, ValueError) as exc:
+        raise AircraftDataError(f"aircraft file {shown} is not valid {path.suffix.lstrip('.') or 'TOML'}: "
+                                f"{' '.join(str(exc).split())[:200]}") from None
+    except RecursionError:
+        raise AircraftDataError(f"aircraft file {shown} is nested too deeply: an aircraft file holds "
+                                "[[aircraft]] tables of numbers and text") from None
+    return parse_aircraft_document(document, source=str(path))
+
+
+@lru_cache(maxsize=1)
+def _builtin() -> tuple[Aircraft, ...]:
+    text = resources.files("flightdyn.model").joinpath("data/airliners.toml").read_text(encoding="utf-8")
+    return parse_aircraft_document(tomllib.loads(text), source="seed tables 1-3 (airliners.toml)")
+
+
+@lru_cache(maxsize=1)
+def _index() -> dict[str, Aircraft]:
+    index: dict[str, Aircraft] = {}
+    for ac in _builtin():
+        keys = {_key(ac.name), _key(ac.full_name), _key(ac.full_name.split(" ", 1)[-1]), _key(ac.team)}
+        for key in keys:
+            index[key] = ac
+    return index
+
+
+def list_aircraft() -> list[Aircraft]:
+    """The six aircraft of the seed, in the order of Table 1 (teams Alpha to Foxtrot)."""
+    return list(_builtin())
+
+
+def aircraft_names() -> list[str]:
+    """Short names of the built-in aircraft: ``A320``, ``B737-800``, …"""
+    return [ac.name for ac in _builtin()]
+
+
+def get_aircraft(name: str | Aircraft) -> Aircraft:
+    """Look an aircraft up by any usual spelling, or load it from a data file.
+
+    Parameters
+    ----------
+    name : str or Aircraft
+        ``"A320"``, ``"a320"``, ``"A-320"``, ``"Airbus A-320"``, a team name (``"Alpha"``), or the
+        path of a ``.toml``/``.json`` file holding exactly one aircraft.
+
+    Raises
+    ------
+    InputError
+        Listing the known names when ``name`` matches none.
+
+    Examples
+    --------
+    >>> get_aircraft("Airbus A-320").name
+    'A320'
+    >>> get_aircraft("b737800").full_name
+    'Boeing 737-800'
+    """
+    if isinstance(name, Aircraft):
+        return name
+    if not isinstance(name, str):
+        raise InputError(f"aircraft must be a name or an Aircraft, got {name!r}")
+    if name.lower().endswith((".toml", ".json")):
+        found = load_aircraft_file(name)
+        if len(found) != 1:
+            raise AircraftDataError(f"{name}: holds {len(found)} aircraft; name one file per aircraft here")
+        return found[0]
+    try:
+        return _index()[_key(name)]
+    except KeyError:
+        raise InputError(
+            f"unknown aircraft {_shown(name, 60)}: known aircraft are {', '.join(aircraft_names())} "
+            "(any case, with or without the dash, or the full name), or a .toml/.json file"
+        ) from None

@@ -1,0 +1,139 @@
+"""One figure style for every study: 16:9, large fonts, readable when projected."""
+
+from __future__ import annotations
+
+FIGSIZE = (12.8, 7.2)  # inches: 1920 x 1080 px at 150 dpi
+DPI = 150
+COLORS = ("#1f4e79", "#c0392b", "#27ae60", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#2c3e50")
+#: Colour of the hatches drawn over the category maps (visible on light and dark fills).
+HATCH_COLOR = "#777777"
+RC = {
+    "font.size": 15,
+    "axes.titlesize": 17,
+    "axes.labelsize": 15,
+    "legend.fontsize": 13,
+    "xtick.labelsize": 13,
+    "ytick.labelsize": 13,
+    "lines.linewidth": 2.2,
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "figure.dpi": DPI,
+    "savefig.dpi": DPI,
+    "svg.hashsalt": "flightdyn",
+    "axes.prop_cycle": None,
+}
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+    from cycler import cycler
+
+    rc = dict(RC)
+    rc["axes.prop_cycle"] = cycler(color=COLORS)
+    plt.rcParams.update(rc)
+    return plt
+
+
+def new_figure(nrows: int = 1, ncols: int = 1):
+    """A 16:9 figure in the house style (no axes yet unless asked for by the plotter)."""
+    plt = _pyplot()
+    from matplotlib.figure import Figure
+
+    return Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
+
+
+def axes(fig, nrows: int = 1, ncols: int = 1, ax=None, **kwargs):
+    """Axes for a plotter: the given ``ax`` if any (single panel), else a grid on ``fig``."""
+    _pyplot()
+    if ax is not None:
+        return ax if nrows * ncols == 1 else _grid_in(ax, nrows, ncols)
+    grid = fig.subplots(nrows, ncols, squeeze=False, **kwargs)
+    return grid[0, 0] if nrows * ncols == 1 else grid
+
+
+def _grid_in(ax, nrows, ncols):
+    fig = ax.figure
+    spec = ax.get_subplotspec().subgridspec(nrows, ncols)
+    ax.remove()
+    import numpy as np
+
+    return np.array([[fig.add_subplot(spec[i, j]) for j in range(ncols)] for i in range(nrows)])
+
+
+def save(fig, stem, *, formats=("png", "svg")) -> list:
+    """Save ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``; deterministic metadata."""
+    from pathlib import Path
+
+    stem = Path(stem)
+    paths = []
+    for fmt in formats:
+        path = stem.with_suffix(f".{fmt}")
+        metadata = {"Date": None} if fmt == "svg" else {"Software": None}
+        fig.savefig(path, dpi=DPI, format=fmt, metadata=metadata)
+        paths.append(path)
+    return paths
+
+
+def _comma_formatter(inner):
+    from matplotlib.ticker import Formatter
+
+    class Comma(Formatter):
+        """The axis's own formatter with a decimal comma (French figures)."""
+
+        def __call__(self, x, pos=None):
+            from flightdyn.i18n import translate_fr, typography
+
+            return typography(translate_fr(inner(x, pos)), "fr")
+
+        def set_axis(self, axis):
+            super().set_axis(axis)
+            inner.set_axis(axis)
+
+        def set_locs(self, locs):
+            inner.set_locs(locs)
+
+        def get_offset(self):
+            return inner.get_offset().replace(".", ",")
+
+    return Comma()
+
+
+def localize(fig, lang: str):
+    """A figure's text in ``lang``: for French, the phrases of :data:`flightdyn.i18n.FR_PHRASES`
+    drawn by language-neutral library charts are translated, French typography is applied to
+    every text and the tick labels get a decimal comma. English figures are returned as they are."""
+    if lang != "fr":
+        return fig
+    from matplotlib.text import Text
+
+    from flightdyn.i18n import translate_fr, typography
+
+    for artist in fig.findobj(Text):
+        value = artist.get_text()
+        if value and not value.startswith("$"):
+            artist.set_text(typography(translate_fr(value), "fr"))
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() == "linear":
+                axis.set_major_formatter(_comma_formatter(axis.get_major_formatter()))
+    return fig
+
+def hatch_categories(ax, x, y, codes, hatches) -> None:
+    """Hatch each category of a map drawn with ``pcolormesh(..., shading="nearest")``.
+
+    ``hatches`` maps a category code to a matplotlib hatch pattern (``""`` for none), e.g.
+    :data:`flightdyn.core.palette.LEVEL_HATCHES`; the regions then stay named in a grey print and
+    for a colour-blind reader.
+    """
+    import numpy as np
+
+    codes = np.asarray(codes)
+    for code, hatch in hatches.items():
+        if hatch and (codes == code).any():
+            ax.pcolor(x, y, np.ma.masked_where(codes != code, codes), shading="nearest", facecolor="none",
+                      edgecolor=HATCH_COLOR, linewidth=0, hatch=hatch)

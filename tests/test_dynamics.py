@@ -46,3 +46,11 @@ def test_batched_equals_looped():
     assert batched.shape == (3, 4, 6)
     looped = np.array([state_derivative(x[i], u[i], cfg) for i in range(12)])
     np.testing.assert_allclose(batched.reshape(12, 6), looped, rtol=1e-14, atol=1e-15)  # SIMD rounding only
+
+
+def test_the_glossary_names_every_state_and_control_with_its_unit():
+    from flightdyn.model.dynamics import GLOSSARY, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS
+
+    for name, unit in zip(STATE_NAMES + INPUT_NAMES, STATE_UNITS + INPUT_UNITS):
+        assert GLOSSARY[name][1] == unit, name
+    assert list(GLOSSARY)[:8] == list(STATE_NAMES + INPUT_NAMES)

@@ -13,16 +13,13 @@ import numpy as np
 
 from flightdyn.analysis.linear import LinearModel
 from flightdyn.analysis.modes import ModeTable
+from flightdyn.core.jsonable import finite_or_none
 from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
 
 _MODE_KEYS = ("wn", "zeta", "period", "t_half", "t_double")
 
 
-def _num(value):
-    if value is None:
-        return None
-    v = float(value)
-    return v if math.isfinite(v) else None
+_num = finite_or_none  # the records' short name
 
 
 def _list(values):
@@ -180,23 +177,3 @@ def grid_records(ds: "xarray.Dataset") -> list[dict]:
             values[key] = {k: arr[f"{prefix}_{k}"][i] for k in ("eigenvalue",) + _MODE_KEYS + ("oscillatory",)}
         records.append(point_record(values))
     return records
-
-
-
-def to_jsonable_tree(value):
-    """numpy scalars/arrays, complex numbers ([re, im]) and NaN (null) made JSON-ready, recursively."""
-    if isinstance(value, dict):
-        return {str(k): to_jsonable_tree(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [to_jsonable_tree(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return to_jsonable_tree(value.tolist())
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, (complex, np.complexfloating)):
-        return [_num(value.real), _num(value.imag)]
-    if isinstance(value, (float, np.floating)):
-        return _num(value)
-    return value

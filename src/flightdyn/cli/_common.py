@@ -8,7 +8,7 @@ import math
 import sys
 
 from flightdyn.core.errors import InputError
-from flightdyn.records import to_jsonable_tree as to_jsonable
+from flightdyn.core.jsonable import to_jsonable_tree as to_jsonable
 
 
 class CLIUsageError(InputError):

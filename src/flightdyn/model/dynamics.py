@@ -23,6 +23,39 @@ STATE_UNITS = ("m", "m", "m/s", "rad", "rad", "rad/s")
 INPUT_NAMES = ("dphr", "dth")
 INPUT_UNITS = ("rad", "1")
 
+#: The glossary: every name the code gives a quantity -> (seed symbol, SI unit, meaning). Inside the
+#: library values are SI and angles radians; at the edges (CLI, JSON, web) a name carries its unit
+#: when it is not SI or could be doubted: ``altitude_m``, ``va_mps``, ``speed_kt``, ``bank_deg``.
+GLOSSARY: dict[str, tuple[str, str, str]] = {
+    # states x (6)/(16), in this order
+    "x_G": ("x_G", "m", "horizontal distance flown"),
+    "h_G": ("h_G", "m", "altitude (an argument: altitude)"),
+    "V_a": ("V_a", "m/s", "true airspeed (a variable: va; the level-turn API's speed is the same V_a)"),
+    "alpha": ("α", "rad", "angle of attack"),
+    "theta": ("θ", "rad", "pitch attitude"),
+    "q": ("q", "rad/s", "pitch rate"),
+    # controls u
+    "dphr": ("δ_PHR", "rad", "trimmable horizontal stabiliser (PHR) deflection"),
+    "dth": ("δ_th", "1", "throttle, 0 (idle) to 1 (full thrust), eq. (22)"),
+    # flight condition
+    "altitude": ("h", "m", "pressure altitude of the ISA (eqs. (18)-(20))"),
+    "va": ("V_a", "m/s", "true airspeed"),
+    "mach": ("M", "1", "Mach number V_a / a(h)"),
+    "gamma": ("γ", "rad", "flight-path angle θ - α"),
+    "static_margin": ("m_s", "1", "static margin in mean chords, eq. (78)"),
+    "mass_coeff": ("k_m", "1", "mass coefficient between empty (0) and maximum (1) mass, eq. (8)"),
+    "load_factor": ("n", "1", "lift over weight, L / (m g)"),
+    # level turn (seed 001)
+    "bank": ("φ", "rad", "bank angle"),
+    "radius": ("R", "m", "turn radius V_a² / (g tan φ)"),
+    "rate": ("ω", "rad/s", "rate of turn g tan φ / V_a"),
+    "half_turn_time": ("t_180", "s", "time to turn through 180 deg, π / ω"),
+    # modes
+    "wn": ("ω_n", "rad/s", "natural frequency of a mode"),
+    "zeta": ("ζ", "1", "damping ratio of a mode"),
+    "n_alpha": ("n_α", "1/rad", "load factor per angle of attack, MIL-F-8785C"),
+}
+
 #: Indices of the four-state model [V_a, α, θ, q] (A4, B4 of session 2, Q5).
 IDX4 = (2, 3, 4, 5)
 #: Indices of the five-state model [h_G, V_a, α, θ, q] that keeps the density gradient (SPEC 8).

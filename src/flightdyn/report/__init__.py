@@ -22,7 +22,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
 from flightdyn.i18n import check_lang, pick, translate_fr, typography
 from flightdyn.core.processes import worker_pool
-from flightdyn.records import to_jsonable_tree
+from flightdyn.core.jsonable import to_jsonable_tree
 from flightdyn.report import html as page_html
 
 #: Sections of the report: (anchor, English heading, French heading, builder name).

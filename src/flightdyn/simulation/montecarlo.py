@@ -63,7 +63,7 @@ from flightdyn.simulation.batch import (
 )
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.core.errors import InputError
-from flightdyn.records import to_jsonable_tree
+from flightdyn.core.jsonable import to_jsonable_tree
 from flightdyn.qualities.handling import DEFAULT_CATEGORY, check_category
 from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, STATUSES, check_flight_condition, trim
 

@@ -9,7 +9,7 @@ import json
 
 def json_bytes(doc) -> bytes:
     """``doc`` as compact UTF-8 JSON (numpy values converted; NaN is never written)."""
-    from flightdyn.records import to_jsonable_tree
+    from flightdyn.core.jsonable import to_jsonable_tree
 
     try:
         return json.dumps(doc, allow_nan=False, separators=(",", ":"), ensure_ascii=False).encode("utf-8")

@@ -88,15 +88,22 @@ def test_every_public_name_of_a_module_is_in_the_api_reference(inventory, module
     assert not missing, f"flightdyn.{module_name}: {missing}"
 
 
-def test_the_api_list_covers_the_modules_of_the_readme():
-    layout = re.search(r"## Layout\n\n```\n(.*?)```", (ROOT / "README.md").read_text(), re.S).group(1)
+def test_the_readme_layout_names_every_module():
+    """Each module of the package (the API reference lists them all) is named in the README's layout,
+    under its package's line, and each name there is a module."""
+    layout = re.search(r"## Layout\n\n.*?```\n(.*?)```", (ROOT / "README.md").read_text(), re.S).group(1)
+    lines, package = {}, ""
+    for line in layout.splitlines()[1:]:
+        head = re.match(r"  (\w+)/", line)
+        package = head.group(1) if head else (package if line.startswith("     ") else "")
+        if head:
+            lines.setdefault(package, line)
+        for name in re.findall(r"\b(\w+)\.py\b", line):
+            lines.setdefault(f"{package}.{name}".strip("."), line)
+    named = {m.removesuffix(".__init__") for m in lines}
     modules = set(api_modules())
-    files = set(re.findall(r"\b(\w+)\.py\b", layout))
-    packages = set(re.findall(r"\b(\w+)/", layout)) - {"src", "flightdyn", "tests", "benchmarks", "data", "docs"}
-    nested = {"model": "aircraft.model", "registry": "aircraft.registry"}
-    missing = [f for f in files if nested.get(f, f) not in modules]
-    missing += [p for p in packages if not any(m == p or m.startswith(p + ".") for m in modules)]
-    assert not missing
+    assert not named - modules, sorted(named - modules)
+    assert not modules - named, sorted(modules - named)
 
 
 def test_the_model_page_has_every_seed_equation_once():

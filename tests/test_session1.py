@@ -1,6 +1,5 @@
 """Session 1 study numbers, each checked by an independent route (dense scans, hand formulas)."""
 
-import math
 
 import numpy as np
 import pytest

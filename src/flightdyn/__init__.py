@@ -21,18 +21,15 @@ import importlib
 
 from flightdyn.analysis.linear import LinearModel, jacobians, linearize
 from flightdyn.analysis.modes import Mode, ModeTable, modes
-from flightdyn.analysis.trim import STATUSES, TrimResult, trim
+from flightdyn.analysis.trim import TrimResult, trim
 from flightdyn.core.errors import AircraftDataError, FlightdynError, InputError
-from flightdyn.core.status import Status
+from flightdyn.core.status import STATUSES, Status
 from flightdyn.model.aircraft import Aircraft, Configuration, configure
 from flightdyn.model.dynamics import state_derivative
 from flightdyn.model.registry import get_aircraft, list_aircraft, load_aircraft_file
 
 __version__ = "0.1.0"
 
-_EAGER = ["Aircraft", "AircraftDataError", "Configuration", "FlightdynError", "InputError", "LinearModel", "Mode",
-          "ModeTable", "STATUSES", "Status", "TrimResult", "configure", "get_aircraft", "jacobians", "linearize",
-          "list_aircraft", "load_aircraft_file", "modes", "state_derivative", "trim"]
 _EXPORTS = {  # public name -> the module that defines it, imported on first use
     "status_counts": "analysis.grid", "trim_grid": "analysis.grid",
     "LevelTurn": "turns.relations", "level_turn": "turns.relations", "level_turn_aviation": "turns.relations",
@@ -47,7 +44,12 @@ _EXPORTS = {  # public name -> the module that defines it, imported on first use
 _PACKAGES = ("core", "model", "analysis", "qualities", "simulation", "turns", "envelope", "validation", "plotting",
              "studies", "report", "slides", "cli", "web", "records", "i18n")
 
-__all__ = sorted(_EAGER + list(_EXPORTS))
+__all__ = [  # the names imported above, then those of _EXPORTS
+    "Aircraft", "AircraftDataError", "Configuration", "FlightdynError", "InputError", "LinearModel", "Mode",
+    "ModeTable", "STATUSES", "Status", "TrimResult", "configure", "get_aircraft", "jacobians", "linearize",
+    "list_aircraft", "load_aircraft_file", "modes", "state_derivative", "trim",
+    *_EXPORTS,
+]
 
 
 def __getattr__(name):

@@ -8,6 +8,7 @@ time to double). Single trims and grid points go through the same :func:`point_r
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,6 +16,9 @@ from flightdyn.analysis.linear import LinearModel
 from flightdyn.analysis.modes import ModeTable
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+
+if TYPE_CHECKING:
+    import xarray
 
 _MODE_KEYS = ("wn", "zeta", "period", "t_half", "t_double")
 
@@ -155,7 +159,9 @@ def modes_record(tr: TrimResult, lin: LinearModel, md: ModeTable, *, matrices: b
 
 def grid_records(ds: "xarray.Dataset") -> list[dict]:
     """One modes record (without A, B) per point of a :func:`~flightdyn.trim_grid` dataset."""
-    flat = ds.stack(point=("aircraft", "altitude", "mach", "static_margin", "mass_coeff"))
+    from flightdyn.analysis.grid import DIMS  # lazy: grid imports xarray, which `flightdyn trim` never needs
+
+    flat = ds.stack(point=DIMS)
     arr = {name: np.asarray(flat[name].transpose("point", ...)) for name in flat.data_vars}
     index = flat.indexes["point"]
     gamma = ds.attrs.get("gamma_rad", 0.0)

@@ -62,7 +62,7 @@ from flightdyn.core.status import EQUILIBRIUM_STATUSES
 # Flight-phase categories of MIL-F-8785C §1.8 (A non-terminal, rapid manoeuvring or precise
 # tracking; B non-terminal, gradual manoeuvres: climb, cruise, descent; C terminal: take-off,
 # approach, landing) and the default, B (SPEC decision 10: the seed's grid is climb/cruise/descent).
-from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Category  # noqa: E402  (re-exported)
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Category  # noqa: E402, F401  (re-exported)
 #: Level value meaning "worse than Level 3".
 WORSE_THAN_LEVEL_3 = 4
 #: Level value meaning "not assessed" (point without an equilibrium).

@@ -54,7 +54,7 @@ def _plan(story: Story, argument: list[Slide], lang: str, budget_words: int = 15
               "Nous terminerons par ce qu'il faut retenir, et gardons une planche d'annexe par séance pour vos questions.")
     chosen = [[] for _ in groups]
     words = len((intro + " " + outro).split()) + sum(len(b.split()) + 1 for b in bullets)
-    for depth in range(max(len(g) for g in groups)):
+    for depth in range(max(len(group) for group in groups)):
         for i, group in enumerate(groups):
             if depth < len(group) and words + len(group[depth].split()) <= budget_words:
                 chosen[i].append(group[depth])

@@ -7,6 +7,7 @@ study functions from their numbers, one template per language.
 from __future__ import annotations
 
 from flightdyn.core.errors import InputError
+from flightdyn.core.status import Status
 
 LANGUAGES = ("en", "fr")
 
@@ -153,9 +154,9 @@ FR_PHRASES: dict[str, str] = {
     "limit load factor": "facteur de charge limite",
     "the model alone": "le modèle seul",
     # trim statuses as displayed (the JSON keys stay as the contract says)
-    "no-equilibrium": "pas d'équilibre",
-    "thrust-limited": "poussée insuffisante",
-    "idle-limited": "ralenti insuffisant",
+    Status.NO_EQUILIBRIUM: "pas d'équilibre",
+    Status.THRUST_LIMITED: "poussée insuffisante",
+    Status.IDLE_LIMITED: "ralenti insuffisant",
     # table headers and cells
     "min thrust needed (kN)": "poussée minimale nécessaire (kN)",
     "thrust needed at (L/D)max, W/(L/D)max (kN)": "poussée à finesse max., W/(L/D)max (kN)",

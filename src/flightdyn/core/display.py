@@ -22,16 +22,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from flightdyn.core.constants import KNOT, NAUTICAL_MILE
+from flightdyn.core.status import Status
 
 #: Significant digits of every displayed number.
 DIGITS = 6
 #: Colour of each trim status (and of the turn limits' ``limited_by``) in HTML.
 STATUS_COLOURS = {
-    "ok": "#1a7f37",
-    "thrust-limited": "#b35900",
-    "idle-limited": "#b35900",
-    "no-equilibrium": "#c62828",
-    "not-converged": "#6e6e6e",
+    Status.OK: "#1a7f37",
+    Status.THRUST_LIMITED: "#b35900",
+    Status.IDLE_LIMITED: "#b35900",
+    Status.NO_EQUILIBRIUM: "#c62828",
+    Status.NOT_CONVERGED: "#6e6e6e",
 }
 
 

@@ -14,6 +14,8 @@ in a grey print.
 
 from __future__ import annotations
 
+from flightdyn.core.status import Status
+
 #: The Okabe–Ito colours used here, by their published names.
 OKABE_ITO: dict[str, str] = {
     "black": "#000000",
@@ -31,11 +33,11 @@ NEUTRAL_GREY = "#BBBBBB"
 #: Trim status (SPEC decision 4, plus the trim's own ``idle-limited`` and ``not-converged``) ->
 #: colour, in the order of the status codes of :data:`flightdyn.envelope.STATUS_CODES`.
 STATUS_COLOURS: dict[str, str] = {
-    "ok": OKABE_ITO["blue"],
-    "thrust-limited": OKABE_ITO["yellow"],
-    "idle-limited": OKABE_ITO["sky blue"],
-    "no-equilibrium": OKABE_ITO["vermillion"],
-    "not-converged": OKABE_ITO["black"],
+    Status.OK: OKABE_ITO["blue"],
+    Status.THRUST_LIMITED: OKABE_ITO["yellow"],
+    Status.IDLE_LIMITED: OKABE_ITO["sky blue"],
+    Status.NO_EQUILIBRIUM: OKABE_ITO["vermillion"],
+    Status.NOT_CONVERGED: OKABE_ITO["black"],
 }
 #: Handling level (0 not assessed, 1–3 MIL-F-8785C levels, 4 worse than Level 3) -> colour.
 LEVEL_COLOURS: dict[int, str] = {
@@ -47,11 +49,11 @@ LEVEL_COLOURS: dict[int, str] = {
 }
 #: Hatch patterns (matplotlib codes) beside the colours, by status and by level.
 STATUS_HATCHES: dict[str, str] = {
-    "ok": "",
-    "thrust-limited": "//",
-    "idle-limited": "..",
-    "no-equilibrium": "xx",
-    "not-converged": "--",
+    Status.OK: "",
+    Status.THRUST_LIMITED: "//",
+    Status.IDLE_LIMITED: "..",
+    Status.NO_EQUILIBRIUM: "xx",
+    Status.NOT_CONVERGED: "--",
 }
 LEVEL_HATCHES: dict[int, str] = {0: "..", 1: "", 2: "//", 3: "xx", 4: "--"}
 

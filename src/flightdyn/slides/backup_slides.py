@@ -7,6 +7,7 @@ import numpy as np
 
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, tr, unit
+from flightdyn.core.status import Status
 
 
 def session1(F, lang):
@@ -47,8 +48,8 @@ def session2(F, lang):
     title = t(f"Backup, session 2: the trim is exact to {ct['residual']:.0e}, and {c['no-equilibrium']} grid points have none",
               f"Annexe, séance 2 : le trim est exact à {ct['residual']:.0e} près, et {c['no-equilibrium']} points de la grille n'en ont pas"
               ).replace("e-", "e−")
-    words = {"thrust-limited": t("thrust-limited", "poussée insuffisante"), "no-equilibrium": t("no equilibrium", "sans équilibre"),
-             "idle-limited": t("idle-limited", "ralenti insuffisant"), "not-converged": t("not converged", "non convergé")}
+    words = {Status.THRUST_LIMITED: t("thrust-limited", "poussée insuffisante"), Status.NO_EQUILIBRIUM: t("no equilibrium", "sans équilibre"),
+             Status.IDLE_LIMITED: t("idle-limited", "ralenti insuffisant"), Status.NOT_CONVERGED: t("not converged", "non convergé")}
     table = Table((t("trim status", "statut du trim"), t("points", "points")),
                   tuple((words.get(k, k), str(v)) for k, v in c.items()))
     notes = t(

@@ -11,6 +11,7 @@ import numpy as np
 from flightdyn.slides import figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, le, num, pct, tr, unit
+from flightdyn.core.status import Status
 
 
 def _names(fleet):
@@ -141,13 +142,13 @@ def trim_counts(fleet, lang):
     t = tr(lang)
     c = lambda f, k: f.summary["trim_counts"][k]  # noqa: E731
     total = sum(fleet[0].summary["trim_counts"].values())
-    (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: c(f, "ok"))
+    (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: c(f, Status.OK))
     title = t(f"On the same {total} points, from {lo_v} ({lo_n}) to {hi_v} ({hi_n}) trim normally",
               f"Sur les mêmes {total} points, de {lo_v} ({lo_n}) à {hi_v} ({hi_n}) s'équilibrent normalement")
-    rows = tuple((f.aircraft.name, str(c(f, "ok")), str(c(f, "thrust-limited")), str(c(f, "no-equilibrium"))) for f in fleet)
+    rows = tuple((f.aircraft.name, str(c(f, Status.OK)), str(c(f, Status.THRUST_LIMITED)), str(c(f, Status.NO_EQUILIBRIUM))) for f in fleet)
     table = Table((t("aircraft", "avion"), "ok", t("thrust-limited", "poussée insuffisante"), t("no equilibrium", "sans équilibre")), rows)
-    (nlo_n, nlo_v), (nhi_n, nhi_v) = _extremes(fleet, lambda f: c(f, "no-equilibrium"))
-    (tlo_n, tlo_v), (thi_n, thi_v) = _extremes(fleet, lambda f: c(f, "thrust-limited"))
+    (nlo_n, nlo_v), (nhi_n, nhi_v) = _extremes(fleet, lambda f: c(f, Status.NO_EQUILIBRIUM))
+    (tlo_n, tlo_v), (thi_n, thi_v) = _extremes(fleet, lambda f: c(f, Status.THRUST_LIMITED))
     bullets = (t(f"No equilibrium: {nlo_v} to {nhi_v} points", f"Sans équilibre : {nlo_v} à {nhi_v} points"),
                t(f"Thrust-limited: {tlo_v} to {thi_v} points", f"Poussée insuffisante : {tlo_v} à {thi_v} points"),
                t("Same grid, same solver, same statuses", "Même grille, même solveur, mêmes statuts"))
@@ -318,7 +319,7 @@ def turns(fleet, lang):
     title = t(f"At {num(p['altitude'], 0, lang)} m, M {g(p['mach'], lang)} the steepest level turn ranges from {num(lo_v, 0, lang)}° ({lo_n}) to {num(hi_v, 0, lang)}° ({hi_n})",
               f"À {num(p['altitude'], 0, lang)} m, M {g(p['mach'], lang)} le virage en palier le plus serré va de {num(lo_v, 0, lang)}° ({lo_n}) à {num(hi_v, 0, lang)}° ({hi_n})")
     word = {"thrust": t("thrust", "poussée"), "stall": t("stall", "décrochage"), "load-factor": t("load factor (2.5 g)", "facteur de charge (2,5 g)"),
-            "search-limit": t("search range", "plage de recherche"), "not-converged": t("not converged", "non convergé")}
+            "search-limit": t("search range", "plage de recherche"), Status.NOT_CONVERGED: t("not converged", "non convergé")}
     rows = tuple((f.aircraft.name, num(bank(f), 1, lang) + "°", num(f.numbers("t3")["max_load_factor"], 2, lang),
                   num(f.numbers("t3")["min_radius_m"] / 1852.0, 2, lang), word.get(f.numbers("t3")["limited_by"], f.numbers("t3")["limited_by"]))
                  for f in fleet)

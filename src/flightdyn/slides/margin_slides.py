@@ -9,6 +9,7 @@ from flightdyn.slides import figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.facts import margin_facts
 from flightdyn.slides.text import deg, g, num, tr
+from flightdyn.core.status import Status
 
 
 def _margins(F):
@@ -24,10 +25,10 @@ def trim(F, lang):
     t = tr(lang)
     lo, hi = _margins(F)
     ds = F.data("s2q5")
-    counts = {ms: {k: int((ds.status.sel(static_margin=ms) == k).sum()) for k in ("ok", "thrust-limited", "no-equilibrium")}
+    counts = {ms: {k: int((ds.status.sel(static_margin=ms) == k).sum()) for k in (Status.OK, Status.THRUST_LIMITED, Status.NO_EQUILIBRIUM)}
               for ms in (lo, hi)}
     rows = tuple((g(ms, lang), deg(F.at_point("alpha", static_margin=ms), 2, lang), deg(F.at_point("dphr", static_margin=ms), 2, lang),
-                  num(F.at_point("dth", static_margin=ms), 3, lang), str(counts[ms]["no-equilibrium"])) for ms in (lo, hi))
+                  num(F.at_point("dth", static_margin=ms), 3, lang), str(counts[ms][Status.NO_EQUILIBRIUM])) for ms in (lo, hi))
     table = Table(("m_s", "α_e", "δ_PHRe", "δ_th", t("no equilibrium", "sans équilibre")), rows)
     d_dphr = np.rad2deg(F.at_point("dphr", static_margin=hi) - F.at_point("dphr", static_margin=lo))
     dth = F.at_point("dth", static_margin=hi) / F.at_point("dth", static_margin=lo) - 1
@@ -149,7 +150,7 @@ def handling(F, lang):
     lv = grid_levels(ds, model="a5", category=cat)
     axis = ds.status.dims.index("static_margin")
     lo, hi = _margins(F)
-    ok = ds.status.values == "ok"
+    ok = ds.status.values == Status.OK
     at = {ms: list(ds.static_margin.values).index(ms) for ms in (lo, hi)}
     mask = {ms: ok & (np.indices(ok.shape)[axis] == at[ms]) for ms in (lo, hi)}
     counts = {ms: level_counts(lv, mask[ms]) for ms in (lo, hi)}

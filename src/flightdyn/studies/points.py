@@ -6,6 +6,7 @@ import numpy as np
 import xarray as xr
 
 from flightdyn.core.errors import InputError
+from flightdyn.core.status import Status
 
 #: The point the rule aims for: a cruise-like condition of the seed grid.
 PREFERRED_POINT = {"altitude": 8000.0, "mach": 0.7, "static_margin": 0.2, "mass_coeff": 1.0}
@@ -15,7 +16,7 @@ POINT_DIMS = ("altitude", "mach", "static_margin", "mass_coeff")
 def stable_ok(ds: xr.Dataset) -> xr.DataArray:
     """Points with status ``ok`` whose four eigenvalues of A4 all have a negative real part."""
     eig = ds["eigenvalues"]
-    return (ds["status"] == "ok") & (np.real(eig) < 0).all("eig")
+    return (ds["status"] == Status.OK) & (np.real(eig) < 0).all("eig")
 
 
 def choose_point(ds: xr.Dataset, *, preferred: dict | None = None) -> dict:

@@ -24,6 +24,7 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes
+from flightdyn.core.status import Status
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -305,7 +306,7 @@ def q5_handling(aircraft, *, category: str = "B") -> Study:
     levels = handling_dataset(ds)
     both = both_models(ds, category=category)
     ok = both["ok"]
-    n_ok, n_tl = int(ok.sum()), int((ds.status.values == "thrust-limited").sum())
+    n_ok, n_tl = int(ok.sum()), int((ds.status.values == Status.THRUST_LIMITED).sum())
     counts = {}
     for cat in levels.category.values:
         overall = levels["level_overall"].sel(category=cat).values[0][ok]
@@ -313,7 +314,7 @@ def q5_handling(aircraft, *, category: str = "B") -> Study:
     crit = both["criteria"]
     fails = int(both["fail"].sum())
     closed = both["closed_counts"]
-    tl = (ds.status.values[0] == "thrust-limited")
+    tl = (ds.status.values[0] == Status.THRUST_LIMITED)
     tl_fail = int((tl & (np.asarray(both["levels_a5"].overall) > 1)).sum())
     tl_fail4 = int((tl & (np.asarray(both["levels_a4"].overall) > 1)).sum())
     handling_counts = {m: crit[m]["overall"] for m in ("a4", "a5")}

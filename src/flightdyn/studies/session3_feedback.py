@@ -18,6 +18,7 @@ from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.plotting.style import COLORS, axes
+from flightdyn.core.status import Status
 
 W_H = 2.0  # m/s, SPEC decision 7
 #: The failing point of issue 13: ζ_sp ≈ 0.185 on the A320, worse than Level 1 in category B.
@@ -44,7 +45,7 @@ def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) ->
     both models (A5 − b5 [0, K]).
     """
     one = ds.squeeze("aircraft") if "aircraft" in ds.dims else ds
-    ok = one.status.values == "ok"
+    ok = one.status.values == Status.OK
     l4, l5 = grid_levels(one, model="a4", category=category), grid_levels(one, model="a5", category=category)
     fail = ok & ((np.asarray(l4.overall) > 1) | (np.asarray(l5.overall) > 1))
     gains = np.full(ok.shape + (4,), np.nan)
@@ -191,7 +192,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
     ac = get_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True).squeeze("aircraft", drop=True)
     ds = ds.assign_coords(aircraft=ac.name)
-    ok = ds.status.values == "ok"
+    ok = ds.status.values == Status.OK
     k_single = design_phr_feedback(trim(ac, **point), category=category, ph_zeta_min=PH_ZETA_MIN).K
     sched = gain_schedule(ac, altitudes=SCHEDULE_ALTITUDES, machs=SCHEDULE_MACHS, static_margin=point["static_margin"],
                           mass_coeff=point["mass_coeff"], category=category, ph_zeta_min=PH_ZETA_MIN)
@@ -302,7 +303,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
                 l5 = study.data[f"level_{c}_a5"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
                 l4 = study.data[f"level_{c}_a4"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
                 st = ds.status.sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
-                show = np.where(st == "ok", l5, 0)
+                show = np.where(st == Status.OK, l5, 0)
                 a.pcolormesh(x, y, show, cmap=cmap, norm=norm, shading="nearest")
                 beyond = study.data["trim_outside_phr_travel"].sel(static_margin=ms, mass_coeff=km).transpose(
                     "altitude", "mach").values
@@ -310,7 +311,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
                 a.plot(jj[beyond], ii[beyond], "x", color="0.15", ms=6, mew=1.5)
                 for ii, alt in enumerate(y):
                     for jj, mach in enumerate(x):
-                        if st[ii, jj] == "ok" and l4[ii, jj] != l5[ii, jj]:
+                        if st[ii, jj] == Status.OK and l4[ii, jj] != l5[ii, jj]:
                             a.text(mach, alt, f"A4 : {l4[ii, jj]}" if lang == "fr" else f"A4: {l4[ii, jj]}",
                                    ha="center", va="center", fontsize=8)
                 a.grid(False)

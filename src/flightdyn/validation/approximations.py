@@ -16,6 +16,7 @@ import numpy as np
 
 from flightdyn.model.atmosphere import DENSITY_EXPONENT
 from flightdyn.core.constants import G0, T0, T_H
+from flightdyn.core.status import Status
 
 
 def density_gradient(altitude):
@@ -158,7 +159,7 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
     cfg = configure(_aircraft(aircraft), static_margin=static_margin,
                     mass_coeff=mass_coeff)
     cd = drag_coefficient(alpha, flat.dphr.values, 0.0, va, cfg)
-    has = np.isin(flat.status.values, ("ok", "thrust-limited"))
+    has = np.isin(flat.status.values, (Status.OK, Status.THRUST_LIMITED))
     frame = pd.DataFrame({
         "altitude_m": hh.ravel(), "mach": mm.ravel(), "va_mps": va.ravel(), "status": flat.status.values.ravel(),
         "inside_envelope": flat.inside_envelope.values.ravel(),

@@ -33,6 +33,7 @@ import numpy as np
 
 from flightdyn.core.constants import FOOT
 from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.status import Status
 
 #: The JSBSim model standing for each seed aircraft.
 JSBSIM_MODELS = {"A320": "A320", "A319": "A320", "A321": "A320", "B737-800": "737", "B737-700": "737",
@@ -370,7 +371,7 @@ def seed_modes(aircraft, altitude: float, mach: float, *, static_margin: float, 
     import flightdyn as fd
 
     tr = fd.trim(aircraft, altitude=altitude, mach=mach, static_margin=static_margin, mass_coeff=mass_coeff)
-    if tr.status not in ("ok", "thrust-limited"):
+    if tr.status not in (Status.OK, Status.THRUST_LIMITED):
         return {"status": tr.status}
     lin = fd.linearize(tr)
     return {"status": tr.status, **modes_of(lin.A4, lin.A5)}

@@ -29,6 +29,7 @@ from flightdyn.model.atmosphere import density, speed_of_sound
 from flightdyn.core.constants import ALPHA0, FOOT, KNOT
 from flightdyn.model.limits import inside_envelope, real_limits
 from flightdyn.model.propulsion import thrust_lapse
+from flightdyn.core.status import Status
 
 #: Units OpenAP's functions take: true airspeed in kt, altitude in ft, vertical speed in ft/min.
 OPENAP_UNITS = "tas kt, altitude ft, roc ft/min, mass kg, force N"
@@ -222,7 +223,7 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     va = flat.va.values
     mass = flat.mass.values
     chk = inside_envelope(ac, hh, mm, mass=mass)
-    has = np.isin(status, ("ok", "thrust-limited"))
+    has = np.isin(status, (Status.OK, Status.THRUST_LIMITED))
     use = has & chk.inside
     excluded = {}
     for reason in np.unique(chk.reason[~chk.inside]):
@@ -300,7 +301,7 @@ def drag_curves(aircraft, *, altitudes=(4000.0, 10000.0), machs=None, static_mar
     m = np.asarray(np.round(np.arange(0.3, lim.mmo + 1e-9, 0.01), 3) if machs is None else machs, dtype=float)[None, :]
     tr = trim(ac, altitude=h, mach=m, static_margin=static_margin, mass_coeff=mass_coeff)
     cfg = tr.configuration
-    has = np.isin(tr.status, ("ok", "thrust-limited"))
+    has = np.isin(tr.status, (Status.OK, Status.THRUST_LIMITED))
     va = m * speed_of_sound(h)
     cd = drag_coefficient(np.asarray(tr.alpha), np.asarray(tr.dphr), 0.0, va, cfg)
     drag_seed = np.where(has, 0.5 * density(h) * va * va * ac.wing_area * cd, np.nan)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.core import display
+from flightdyn.core import display, palette
 
 DEG = 180.0 / math.pi
 KT = 1852.0 / 3600.0
@@ -52,7 +52,7 @@ def test_trim_point_shows_its_fields(point):
         assert shown_unit == unit, label
         text = text_value(point, label)[0]
         assert close(text.split()[0], value), label
-    assert "#1a7f37" in point._repr_html_() and ">ok<" in point._repr_html_()  # the status, in green
+    assert palette.STATUS_COLOURS["ok"] in point._repr_html_() and ">ok<" in point._repr_html_()  # the charts' blue
     line = repr(point)
     assert "\n" not in line and len(line) < 200 and "[ok]" in line
     assert f"α_e={display.fmt(point.alpha * DEG)} deg" in line
@@ -71,7 +71,7 @@ def test_trim_batch_shows_shape_and_status_counts():
     lo, hi = (float(v) for v in shown.split(" – "))
     finite = batch.alpha[np.isfinite(batch.alpha)] * DEG
     assert close(lo, finite.min()) and close(hi, finite.max())
-    assert display.STATUS_COLOURS["no-equilibrium"] in batch._repr_html_()
+    assert palette.STATUS_COLOURS["no-equilibrium"] in batch._repr_html_()  # the charts' colour
 
 
 def test_modes_show_wn_zeta_period(point):

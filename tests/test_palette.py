@@ -100,3 +100,17 @@ def test_report_figures_use_the_palette():
     hatched = {c.get_hatch() for c in ax.collections[1:]}
     assert hatched == {palette.STATUS_HATCHES[s] for s in present if palette.STATUS_HATCHES[s]}
     assert {h.get_hatch() for h in ax.get_legend().get_patches()} >= hatched
+
+
+def test_badge_text_has_the_higher_contrast_on_every_status_colour():
+    """WCAG contrast (L1 + 0.05) / (L2 + 0.05), computed here from the sRGB formula independently."""
+    def lum(hex_colour):
+        c = np.array([int(hex_colour[i:i + 2], 16) for i in (1, 3, 5)]) / 255
+        c = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+        return float(c @ [0.2126, 0.7152, 0.0722])
+
+    for colour in palette.STATUS_COLOURS.values():
+        text = palette.readable_text_colour(colour)
+        other = "#FFFFFF" if text == "#000000" else "#000000"
+        ratio = lambda a, b: (max(lum(a), lum(b)) + 0.05) / (min(lum(a), lum(b)) + 0.05)  # noqa: E731
+        assert ratio(text, colour) >= ratio(other, colour) and ratio(text, colour) >= 4.5, colour

@@ -22,18 +22,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from flightdyn.core.constants import KNOT, NAUTICAL_MILE
-from flightdyn.core.status import Status
+from flightdyn.core.palette import NEUTRAL_GREY, STATUS_COLOURS, readable_text_colour
 
 #: Significant digits of every displayed number.
 DIGITS = 6
-#: Colour of each trim status (and of the turn limits' ``limited_by``) in HTML.
-STATUS_COLOURS = {
-    Status.OK: "#1a7f37",
-    Status.THRUST_LIMITED: "#b35900",
-    Status.IDLE_LIMITED: "#b35900",
-    Status.NO_EQUILIBRIUM: "#c62828",
-    Status.NOT_CONVERGED: "#6e6e6e",
-}
 
 
 @dataclass(frozen=True)
@@ -295,9 +287,10 @@ def to_text(table: Table) -> str:
 def _status_html(status) -> str:
     spans = []
     for s, n in status:
-        colour = STATUS_COLOURS.get(s, "#333")
+        colour = STATUS_COLOURS.get(s, NEUTRAL_GREY)  # the charts' colours, as a badge with readable text
         count = "" if n is None else f" {n}"
-        spans.append(f'<span class="fd-status" style="color:{colour};font-weight:bold">{html.escape(s)}</span>{count}')
+        spans.append(f'<span class="fd-status" style="background:{colour};color:{readable_text_colour(colour)};'
+                     f'padding:0 0.3em;border-radius:0.2em">{html.escape(s)}</span>{count}')
     return ", ".join(spans)
 
 

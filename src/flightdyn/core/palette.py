@@ -58,6 +58,27 @@ STATUS_HATCHES: dict[str, str] = {
 LEVEL_HATCHES: dict[int, str] = {0: "..", 1: "", 2: "//", 3: "xx", 4: "--"}
 
 
+def relative_luminance(colour: str) -> float:
+    """WCAG 2 relative luminance of a ``#RRGGBB`` colour, 0 (black) to 1 (white).
+
+    >>> relative_luminance("#FFFFFF"), relative_luminance("#000000")
+    (1.0, 0.0)
+    """
+    channels = [int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)]
+    r, g, b = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in channels]
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+def readable_text_colour(background: str) -> str:
+    """Black or white, whichever has the higher WCAG contrast ratio on ``background``.
+
+    >>> readable_text_colour(OKABE_ITO["yellow"]), readable_text_colour(OKABE_ITO["black"])
+    ('#000000', '#FFFFFF')
+    """
+    lum = relative_luminance(background)
+    return "#000000" if (lum + 0.05) / 0.05 >= 1.05 / (lum + 0.05) else "#FFFFFF"
+
+
 def status_colours() -> tuple[str, ...]:
     """The status colours in the order of the status codes (ok, thrust-limited, idle-limited, …).
 

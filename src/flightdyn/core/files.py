@@ -146,13 +146,19 @@ def _shortened(path) -> str:
     return text if len(text) <= 80 else text[:77] + "..."
 
 
-def _check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") -> Path:
-    """The checks of :func:`check_output_file` (may raise ``OSError``)."""
+def _path_text(path, what: str, kind: str, example: str) -> str:
+    """The text of an output path: not empty, no control character."""
     text = os.fspath(path) if isinstance(path, (str, os.PathLike)) else None
     if not text or not text.strip():
-        raise InputError(f"{what}: give a file name ending in {' or '.join(suffixes)}")
+        raise InputError(f"{what}: give a {kind} name{example}")
     if any(ord(c) < 32 for c in text):
-        raise InputError(f"{what} {text!r}: a file name cannot hold control characters")
+        raise InputError(f"{what} {text!r}: a {kind} name cannot hold control characters")
+    return text
+
+
+def _check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") -> Path:
+    """The checks of :func:`check_output_file` (may raise ``OSError``)."""
+    text = _path_text(path, what, "file", f" ending in {' or '.join(suffixes)}")
     target = Path(text)
     if target.suffix.lower() not in suffixes:
         raise InputError(f"{what} {text!r}: the suffix must be {' or '.join(suffixes)}")
@@ -169,11 +175,7 @@ def _check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") ->
 
 def _check_output_dir(path, *, what: str = "--out") -> Path:
     """The checks of :func:`check_output_dir` (may raise ``OSError``)."""
-    text = os.fspath(path) if isinstance(path, (str, os.PathLike)) else None
-    if not text or not text.strip():
-        raise InputError(f"{what}: give a folder name (e.g. --out report)")
-    if any(ord(c) < 32 for c in text):
-        raise InputError(f"{what} {text!r}: a folder name cannot hold control characters")
+    text = _path_text(path, what, "folder", " (e.g. --out report)")
     folder = Path(text)
     if folder.exists() and not folder.is_dir():
         raise InputError(f"{what} {text!r} exists and is not a folder: choose another name")

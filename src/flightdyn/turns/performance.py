@@ -11,7 +11,8 @@ grow, so δ_th rises and the lift margin falls. This module finds, for whole arr
 conditions at once, the largest bank before each limit by bisection on φ — every point of the
 batch bisected together, one trim call per iteration for both limits — and the matching minimum
 radius and maximum rate. The aircraft model uses standard gravity (SPEC decision 1), and so do
-the turn relations here.
+the turn relations here. The chart of these limits is
+:func:`flightdyn.plotting.turns.plot_turn_performance`.
 """
 
 from __future__ import annotations
@@ -20,12 +21,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from flightdyn.analysis.trim import check_flight_condition, trim
 from flightdyn.core import display
-from flightdyn.model.aircraft import Aircraft
-from flightdyn.model.registry import get_aircraft
 from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
-from flightdyn.analysis.trim import check_flight_condition, trim
+from flightdyn.model.aircraft import Aircraft
+from flightdyn.model.limits import limits_known, real_limits
+from flightdyn.model.registry import get_aircraft
 
 #: Upper bound of the bank search set by the trim's accepted inputs: n <= 10 and |q| <= 1 rad/s.
 LOAD_FACTOR_SEARCH_MAX = 10.0
@@ -48,15 +50,15 @@ def turn_condition(bank, speed, *, g=G0):
     bank : float or array_like
         Bank angle φ, rad.
     speed : float or array_like
-        True airspeed V, m/s.
+        True airspeed V_a, m/s.
     g : float, optional
         Gravity, m/s² (the aircraft model's standard gravity by default).
 
     Returns
     -------
-    load_factor : float or ndarray
+    load_factor : ndarray
         n = 1/cos φ.
-    pitch_rate : float or ndarray
+    pitch_rate : ndarray
         q = ω sin φ = g tan φ sin φ / V, rad/s.
 
     References
@@ -70,83 +72,83 @@ def turn_condition(bank, speed, *, g=G0):
     (2.0, 0.15)
     """
     phi = np.asarray(bank, dtype=float)
-    v = np.asarray(speed, dtype=float)
-    return 1.0 / np.cos(phi), g * np.tan(phi) * np.sin(phi) / v
+    va = np.asarray(speed, dtype=float)
+    return 1.0 / np.cos(phi), g * np.tan(phi) * np.sin(phi) / va
 
 
-def _search_top(speed):
-    """Largest bank the trim accepts at ``speed``: n <= 10 and q <= 1 rad/s (slightly inside)."""
+def _search_top(va):
+    """Largest bank the trim accepts at true airspeed ``va`` (m/s): n <= 10 and q <= 1 rad/s (slightly inside)."""
     phi_n = np.arccos(1.0 / LOAD_FACTOR_SEARCH_MAX)
-    qv = PITCH_RATE_SEARCH_MAX * np.asarray(speed, dtype=float)
+    qv = PITCH_RATE_SEARCH_MAX * np.asarray(va, dtype=float)
     cos_q = (-qv + np.sqrt(qv * qv + 4.0 * G0 * G0)) / (2.0 * G0)  # g sin²φ = q V cos φ
     return np.minimum(phi_n, np.arccos(cos_q)) * (1.0 - 1e-9)
 
 
 @dataclass(frozen=True, repr=False)
 class TurnLimits(display.Displayed):
-    """The steepest coordinated level turns of an aircraft (scalars, or arrays of one shape).
+    """The steepest coordinated level turns of an aircraft (arrays of one shape, 0-d for one point).
 
     Attributes
     ----------
     aircraft : Aircraft
         The aircraft.
-    altitude, mach, speed : float or ndarray
+    altitude, mach, speed : ndarray
         Flight condition: h (m), Mach, true airspeed V (m/s).
-    static_margin, mass_coeff : float or ndarray
+    static_margin, mass_coeff : ndarray
         m_s and k_m.
-    level_status : str or ndarray of str
+    level_status : ndarray of str
         Trim status in straight level flight (φ = 0).
-    stall_bank : float or ndarray
+    stall_bank : ndarray
         Largest bank with an equilibrium, rad: just above it the status is ``no-equilibrium``.
         NaN where level flight has no equilibrium, or where the search top is reached first.
-    thrust_bank : float or ndarray
+    thrust_bank : ndarray
         Largest bank with δ_th <= 1, rad: just above it the status is ``thrust-limited``. NaN
         where δ_th stays <= 1 up to the stall (or the search top), or exceeds 1 in level flight.
-    max_bank : float or ndarray
+    max_bank : ndarray
         The limiting bank, rad: the largest bank with status ``ok`` and a load factor within the
         aircraft's limit (``load_factor_limit``). NaN where level flight is not ``ok``.
-    limited_by : str or ndarray of str
+    limited_by : ndarray of str
         One of :data:`LIMITS`: ``"thrust"``, ``"stall"``, ``"search-limit"`` (n = 10 or
         q = 1 rad/s reached, the trim's input range), ``"not-converged"`` or ``"load-factor"``
         (the model would allow more, the aircraft's limit load factor does not).
-    min_radius : float or ndarray
+    min_radius : ndarray
         Radius at ``max_bank``, m.
-    max_rate : float or ndarray
+    max_rate : ndarray
         Rate of turn at ``max_bank``, rad/s.
-    max_load_factor : float or ndarray
+    max_load_factor : ndarray
         n = 1/cos(max_bank).
-    alpha, dphr, dth : float or ndarray
+    alpha, dphr, dth : ndarray
         Trim at ``max_bank``: α (rad), δ_PHR (rad), δ_th (1).
     bank_tolerance : float
         Width of the final bisection brackets, rad.
-    model_max_bank : float or ndarray
+    model_max_bank : ndarray
         What the seed's model alone allows, rad: the largest bank with status ``ok``.
-    model_limited_by : str or ndarray of str
+    model_limited_by : ndarray of str
         What limits ``model_max_bank`` (:data:`LIMITS` without ``"load-factor"``).
     load_factor_limit : float
         The limit load factor applied (CS-25.337: 2.5), or NaN if none.
     """
 
     aircraft: Aircraft
-    altitude: object
-    mach: object
-    speed: object
-    static_margin: object
-    mass_coeff: object
-    level_status: object
-    stall_bank: object
-    thrust_bank: object
-    max_bank: object
-    limited_by: object
-    min_radius: object
-    max_rate: object
-    max_load_factor: object
-    alpha: object
-    dphr: object
-    dth: object
+    altitude: np.ndarray
+    mach: np.ndarray
+    speed: np.ndarray
+    static_margin: np.ndarray
+    mass_coeff: np.ndarray
+    level_status: np.ndarray
+    stall_bank: np.ndarray
+    thrust_bank: np.ndarray
+    max_bank: np.ndarray
+    limited_by: np.ndarray
+    min_radius: np.ndarray
+    max_rate: np.ndarray
+    max_load_factor: np.ndarray
+    alpha: np.ndarray
+    dphr: np.ndarray
+    dth: np.ndarray
     bank_tolerance: float
-    model_max_bank: object = None
-    model_limited_by: object = None
+    model_max_bank: np.ndarray | None = None
+    model_limited_by: np.ndarray | None = None
     load_factor_limit: float = float("nan")
 
     def record(self) -> dict:
@@ -160,7 +162,8 @@ class TurnLimits(display.Displayed):
             ``stall_bank_deg``, ``thrust_bank_deg``, ``min_radius_m``, ``min_radius_nm``,
             ``max_rate_deg_per_s``, ``max_rate_deg_per_min``, ``max_load_factor``,
             ``alpha_deg``, ``dphr_deg``, ``dth``, ``model_max_bank_deg``, ``model_limited_by``,
-            ``load_factor_limit`` (NaN where undefined).
+            ``load_factor_limit`` (NaN where undefined): plain Python values for one point, nested
+            lists for arrays (JSON-ready).
 
         Examples
         --------
@@ -168,38 +171,32 @@ class TurnLimits(display.Displayed):
         >>> rec["limited_by"], round(rec["max_bank_deg"], 1)
         ('thrust', 58.3)
         """
-        s = _scalar
         deg = np.rad2deg
-        return {
-            "aircraft": self.aircraft.name,
-            "altitude_m": s(self.altitude),
-            "mach": s(self.mach),
-            "va_mps": s(self.speed),
-            "speed_kt": s(np.asarray(self.speed) / KNOT),
-            "static_margin": s(self.static_margin),
-            "mass_coeff": s(self.mass_coeff),
-            "level_status": s(self.level_status),
-            "max_bank_deg": s(deg(self.max_bank)),
-            "limited_by": s(self.limited_by),
-            "stall_bank_deg": s(deg(self.stall_bank)),
-            "thrust_bank_deg": s(deg(self.thrust_bank)),
-            "min_radius_m": s(self.min_radius),
-            "min_radius_nm": s(np.asarray(self.min_radius) / NAUTICAL_MILE),
-            "max_rate_deg_per_s": s(deg(self.max_rate)),
-            "max_rate_deg_per_min": s(deg(self.max_rate) * 60.0),
-            "max_load_factor": s(self.max_load_factor),
-            "alpha_deg": s(deg(self.alpha)),
-            "dphr_deg": s(deg(self.dphr)),
-            "dth": s(self.dth),
-            "model_max_bank_deg": s(deg(self.model_max_bank)),
-            "model_limited_by": s(self.model_limited_by),
-            "load_factor_limit": self.load_factor_limit,
+        values = {
+            "altitude_m": self.altitude,
+            "mach": self.mach,
+            "va_mps": self.speed,
+            "speed_kt": self.speed / KNOT,
+            "static_margin": self.static_margin,
+            "mass_coeff": self.mass_coeff,
+            "level_status": self.level_status,
+            "max_bank_deg": deg(self.max_bank),
+            "limited_by": self.limited_by,
+            "stall_bank_deg": deg(self.stall_bank),
+            "thrust_bank_deg": deg(self.thrust_bank),
+            "min_radius_m": self.min_radius,
+            "min_radius_nm": self.min_radius / NAUTICAL_MILE,
+            "max_rate_deg_per_s": deg(self.max_rate),
+            "max_rate_deg_per_min": deg(self.max_rate) * 60.0,
+            "max_load_factor": self.max_load_factor,
+            "alpha_deg": deg(self.alpha),
+            "dphr_deg": deg(self.dphr),
+            "dth": self.dth,
+            "model_max_bank_deg": deg(self.model_max_bank),
+            "model_limited_by": self.model_limited_by,
         }
-
-
-def _scalar(value):
-    arr = np.asarray(value)
-    return arr.item() if arr.ndim == 0 else arr
+        return ({"aircraft": self.aircraft.name} | {k: np.asarray(v).tolist() for k, v in values.items()}
+                | {"load_factor_limit": self.load_factor_limit})
 
 
 def turn_limits(
@@ -262,32 +259,32 @@ def turn_limits(
     Examples
     --------
     >>> lim = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
-    >>> lim.limited_by, round(float(np.rad2deg(lim.max_bank)), 1), round(float(np.rad2deg(lim.stall_bank)), 1)
+    >>> str(lim.limited_by), round(float(np.rad2deg(lim.max_bank)), 1), round(float(np.rad2deg(lim.stall_bank)), 1)
     ('thrust', 58.3, 66.9)
     >>> low = turn_limits("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5)
-    >>> low.limited_by, round(float(np.rad2deg(low.max_bank)), 2), round(float(np.rad2deg(low.model_max_bank)), 1)
+    >>> str(low.limited_by), round(float(np.rad2deg(low.max_bank)), 2), round(float(np.rad2deg(low.model_max_bank)), 1)
     ('load-factor', 66.42, 75.4)
     """
     ac = get_aircraft(aircraft)
     n_limit = _load_factor_limit(ac, load_factor_limit)
-    h, v, m = check_flight_condition(altitude, mach, va)
+    h, va, m = check_flight_condition(altitude, mach, va)
     tol = float(bank_tolerance)
     if not np.isfinite(tol) or tol <= 0.0 or tol > 0.01:
         raise InputError(f"bank tolerance = {tol:g} rad is outside the allowed range (0, 0.01] rad")
     # One trim validates the configuration and gives the level-flight status.
-    level = trim(ac, altitude=h, va=v, static_margin=static_margin, mass_coeff=mass_coeff)
+    level = trim(ac, altitude=h, va=va, static_margin=static_margin, mass_coeff=mass_coeff)
     shape = np.shape(level.status)
     ms = np.broadcast_to(np.asarray(static_margin, dtype=float), shape)
     km = np.broadcast_to(np.asarray(mass_coeff, dtype=float), shape)
-    h, v, m = (np.broadcast_to(x, shape) for x in (h, v, m))
+    h, va, m = (np.broadcast_to(x, shape) for x in (h, va, m))
     level_status = np.asarray(level.status)
 
     def statuses(phi):
-        n, q = turn_condition(phi, v)
-        tr = trim(ac, altitude=h, va=v, static_margin=ms, mass_coeff=km, load_factor=n, pitch_rate=q)
+        n, q = turn_condition(phi, va)
+        tr = trim(ac, altitude=h, va=va, static_margin=ms, mass_coeff=km, load_factor=n, pitch_rate=q)
         return np.asarray(tr.status), tr
 
-    top = _search_top(v)
+    top = _search_top(va)
     status_top, _ = statuses(top)
     low = np.zeros((2,) + shape)  # [stall, thrust] brackets
     high = np.stack([top, top])
@@ -333,33 +330,31 @@ def turn_limits(
     tan_phi = np.tan(max_bank)
     return TurnLimits(
         aircraft=ac,
-        altitude=_scalar(h),
-        mach=_scalar(m),
-        speed=_scalar(v),
-        static_margin=_scalar(ms),
-        mass_coeff=_scalar(km),
-        level_status=_scalar(level_status),
-        stall_bank=_scalar(stall_bank),
-        thrust_bank=_scalar(thrust_bank),
-        max_bank=_scalar(max_bank),
-        limited_by=_scalar(limited_by),
-        min_radius=_scalar(v * v / (G0 * tan_phi)),
-        max_rate=_scalar(G0 * tan_phi / v),
-        max_load_factor=_scalar(1.0 / np.cos(max_bank)),
-        alpha=_scalar(np.asarray(at_limit.alpha) * mask),
-        dphr=_scalar(np.asarray(at_limit.dphr) * mask),
-        dth=_scalar(np.asarray(at_limit.dth) * mask),
+        altitude=np.array(h),
+        mach=np.array(m),
+        speed=np.array(va),
+        static_margin=np.array(ms),
+        mass_coeff=np.array(km),
+        level_status=level_status,
+        stall_bank=stall_bank,
+        thrust_bank=thrust_bank,
+        max_bank=max_bank,
+        limited_by=np.asarray(limited_by),
+        min_radius=va * va / (G0 * tan_phi),
+        max_rate=G0 * tan_phi / va,
+        max_load_factor=1.0 / np.cos(max_bank),
+        alpha=np.asarray(at_limit.alpha) * mask,
+        dphr=np.asarray(at_limit.dphr) * mask,
+        dth=np.asarray(at_limit.dth) * mask,
         bank_tolerance=tol,
-        model_max_bank=_scalar(model_max_bank),
-        model_limited_by=_scalar(model_limited_by),
+        model_max_bank=model_max_bank,
+        model_limited_by=np.asarray(model_limited_by),
         load_factor_limit=n_limit,
     )
 
 
 def _load_factor_limit(ac: Aircraft, choice) -> float:
     """The limit load factor to apply: the aircraft's (CS-25.337), a number > 1, or NaN (None)."""
-    from flightdyn.model.limits import limits_known, real_limits
-
     if choice is None:
         return float("nan")
     if isinstance(choice, str):
@@ -416,7 +411,7 @@ def turn_limits_grid(
     >>> str(ds["limited_by"].item())
     'thrust'
     """
-    import xarray as xr
+    import xarray as xr  # lazy: `flightdyn turn --aircraft` at one point does not need it (start-up time)
 
     alt = np.asarray(altitudes, dtype=float)
     mach = np.asarray(machs, dtype=float)
@@ -451,94 +446,3 @@ def turn_limits_grid(
                "mass_coeff": float(mass_coeff), "g_mps2": G0, "load_factor_limit": lim.load_factor_limit},
     )
     return ds
-
-
-def plot_turn_performance(aircraft: Aircraft | str | None = None, *, grid=None, **grid_options):
-    """Turn-performance chart: limiting bank and minimum radius against Mach, one line per altitude.
-
-    Solid lines with circles: the limiting bank (and its radius); a filled circle where the
-    thrust limits, a cross where the stall does, a square where the limit load factor does (the
-    dashed line is what the model alone would allow there). Dotted lines: the stall bank.
-
-    Parameters
-    ----------
-    aircraft : Aircraft or str, optional
-        The aircraft, if ``grid`` is not given.
-    grid : xarray.Dataset, optional
-        From :func:`turn_limits_grid`; computed from ``aircraft`` and ``grid_options`` if omitted.
-    **grid_options
-        ``altitudes``, ``machs``, ``static_margin``, ``mass_coeff``, ``bank_tolerance`` for
-        :func:`turn_limits_grid`.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        Two panels, drawn on an Agg canvas.
-
-    Raises
-    ------
-    InputError
-        If neither ``aircraft`` nor ``grid`` is given.
-
-    References
-    ----------
-    Issue 4, item 5; SPEC decision 12.
-
-    Examples
-    --------
-    >>> fig = plot_turn_performance("A320", altitudes=[10000.0], machs=[0.6, 0.7])
-    >>> [ax.get_ylabel() for ax in fig.axes]
-    ['limiting bank φ (°)', 'minimum turn radius (NM)']
-    """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    if grid is None:
-        if aircraft is None:
-            raise InputError("give an aircraft (e.g. 'A320') or a grid from turn_limits_grid")
-        grid = turn_limits_grid(aircraft, **grid_options)
-    fig = Figure(figsize=(11, 4.5), layout="constrained")
-    FigureCanvasAgg(fig)
-    ax_bank = fig.add_subplot(1, 2, 1)
-    ax_radius = fig.add_subplot(1, 2, 2)
-    mach = grid["mach"].values
-    colours = ["C0", "C1", "C2", "C3", "C4", "C5", "C6", "C7"]
-    for i, alt in enumerate(grid["altitude"].values):
-        c = colours[i % len(colours)]
-        row = grid.sel(altitude=alt)
-        bank = np.rad2deg(row["max_bank"].values)
-        radius = row["min_radius"].values / NAUTICAL_MILE
-        limit = row["limited_by"].values.astype(str)
-        ax_bank.plot(mach, bank, "-", color=c, label=f"h = {alt:g} m")
-        ax_bank.plot(mach, np.rad2deg(row["stall_bank"].values), ":", color=c)
-        ax_radius.plot(mach, radius, "-", color=c, label=f"h = {alt:g} m")
-        if "model_max_bank" in row:
-            model = np.rad2deg(row["model_max_bank"].values)
-            ax_bank.plot(mach, np.where(limit == "load-factor", model, np.nan), "--", color=c, lw=1)
-        for ax, y in ((ax_bank, bank), (ax_radius, radius)):
-            thrust = limit == "thrust"
-            load = limit == "load-factor"
-            ax.plot(mach[thrust], y[thrust], "o", color=c, ms=4)
-            ax.plot(mach[load], y[load], "s", color=c, ms=4)
-            ax.plot(mach[~thrust & ~load], y[~thrust & ~load], "x", color=c, ms=5)
-    ax_bank.set_xlabel("Mach number M")
-    ax_bank.set_ylabel("limiting bank φ (°)")
-    ax_radius.set_xlabel("Mach number M")
-    ax_radius.set_ylabel("minimum turn radius (NM)")
-    ax_bank.plot([], [], "ko", ms=4, label="thrust-limited (δ_th = 1)")
-    ax_bank.plot([], [], "kx", ms=5, label="stall-limited (no equilibrium)")
-    ax_bank.plot([], [], "k:", label="stall bank")
-    n_limit = float(grid.attrs.get("load_factor_limit", float("nan")))
-    if np.isfinite(n_limit):
-        ax_bank.plot([], [], "ks", ms=4, label=f"limit load factor n = {n_limit:g} (CS-25.337)")
-        ax_bank.plot([], [], "k--", lw=1, label="the model alone")
-    ax_bank.legend(fontsize=8)
-    ax_radius.legend(fontsize=8)
-    for ax in (ax_bank, ax_radius):
-        ax.grid(True, alpha=0.3)
-    attrs = grid.attrs
-    fig.suptitle(
-        f"{attrs.get('aircraft', '')}: steepest coordinated level turn "
-        f"(m_s = {attrs.get('static_margin', float('nan')):g}, k_m = {attrs.get('mass_coeff', float('nan')):g})"
-    )
-    return fig

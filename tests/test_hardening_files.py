@@ -203,12 +203,12 @@ BAD_FILES = [("missing/dir/x{sfx}", "does not exist"), ("/dev/full", "suffix"), 
 def test_unwritable_output_refused_before_computing(tmp_path, capsys, monkeypatch, command, flag, sfx, path, fragment):
     import flightdyn.analysis.grid
     import flightdyn.simulation.montecarlo
-    import flightdyn.turns.relations
+    import flightdyn.turns.error_map
 
     monkeypatch.chdir(tmp_path)
     (tmp_path / f"folder{sfx}").mkdir()
     for module, name in ((flightdyn.analysis.grid, "chunked_grid"), (flightdyn.simulation.montecarlo, "monte_carlo"),
-                         (flightdyn.turns.relations, "rule_error_map")):
+                         (flightdyn.turns.error_map, "rule_error_map")):
         monkeypatch.setattr(module, name, _no_compute)
     target = path.format(sfx=sfx, dir=tmp_path / "folder")
     status, lines = run_main(command + [flag, target], capsys)

@@ -1,4 +1,4 @@
-"""Tests of flightdyn.turns.relations against independent truth.
+"""Tests of flightdyn.turns (relations, rules, error map, tables, standard rates) against independent truth.
 
 Truth used here, none of it taken from the code under test:
 - hand calculations written out below (the numbers in comments were worked by hand / calculator);
@@ -11,6 +11,7 @@ Truth used here, none of it taken from the code under test:
 
 from __future__ import annotations
 
+import inspect
 import itertools
 import math
 
@@ -21,7 +22,12 @@ from hypothesis import strategies as st
 
 from flightdyn.core.constants import G0
 from flightdyn.core.errors import InputError
+from flightdyn.plotting import turns as PT
+from flightdyn.turns import error_map as EM
 from flightdyn.turns import relations as T
+from flightdyn.turns import rules as R
+from flightdyn.turns import standard_rates as SR
+from flightdyn.turns import tables as TB
 
 KT = 1852.0 / 3600.0  # m/s per knot, by definition (1 kt = 1 NM/h, 1 NM = 1852 m)
 
@@ -77,14 +83,24 @@ SEED_TABLES = {"radius": _parse(SEED_RADIUS_NM), "rate": _parse(SEED_RATE_DEG_PE
 CELLS = [(kind, i, j) for kind in SEED_TABLES for i in range(len(SEED_SPEEDS)) for j in range(len(SEED_BANKS))]
 
 
-def test_seed_tables_typed_shape():
-    for values in SEED_TABLES.values():
-        assert values.shape == (9, 6)
+def test_seed_table_axes_and_corner_cells_by_hand():
+    # The library's axes are the seed's (last page: 120–280 kt every 20 kt; 10, 15, 20, 25, 27, 30°).
+    assert list(TB.SEED_SPEEDS_KT) == SEED_SPEEDS and list(TB.SEED_BANKS_DEG) == SEED_BANKS
+    for kind, values in SEED_TABLES.items():
+        assert TB.turn_table(kind, g=9.81).values.shape == values.shape == (9, 6)
+    # By hand, g = 9.81: 280 kt = 144.0444 m/s, tan 10° = 0.1763270:
+    # R = 144.0444² / (9.81 × 0.1763270) = 20748.80 / 1.729768 = 11995.1 m = 6.477 NM -> 6.5;
+    # 120 kt = 61.7333 m/s, tan 30° = 0.5773503: ω = 9.81 × 0.5773503 / 61.7333 = 0.0917460 rad/s
+    # = 315.40 °/min -> 315, T180 = π / ω = 34.24 s -> 34.
+    radius = TB.turn_table("radius", g=9.81)
+    assert radius.exact[-1, 0] == pytest.approx(11995.1 / 1852, abs=1e-4) and radius.values[-1, 0] == 6.5
+    assert TB.turn_table("rate", g=9.81).exact[0, -1] == pytest.approx(315.40, abs=0.01)
+    assert TB.turn_table("half-turn", g=9.81).exact[0, -1] == pytest.approx(34.24, abs=0.01)
 
 
 @pytest.mark.parametrize("kind,i,j", CELLS, ids=[f"{k}-{SEED_SPEEDS[i]}kt-{SEED_BANKS[j]}deg" for k, i, j in CELLS])
 def test_every_seed_table_cell_with_g_981(kind, i, j):
-    table = T.turn_table(kind, g=9.81)
+    table = TB.turn_table(kind, g=9.81)
     assert table.values[i, j] == pytest.approx(SEED_TABLES[kind][i, j], abs=1e-9)
     # and the unrounded value is within half a printed unit of the seed's
     half_unit = 0.5 * 10.0 ** -table.decimals
@@ -93,14 +109,14 @@ def test_every_seed_table_cell_with_g_981(kind, i, j):
 
 def test_tables_are_the_seed_tables_whole():
     for kind, seed in SEED_TABLES.items():
-        table = T.turn_table(kind, g=T.SEED_G)
+        table = TB.turn_table(kind, g=T.SEED_G)
         np.testing.assert_array_equal(table.values, seed)
         assert table.speeds_kt.tolist() == SEED_SPEEDS
         assert table.banks_deg.tolist() == SEED_BANKS
-    assert T.radius_table(g=9.81).unit == "NM"
-    np.testing.assert_array_equal(T.rate_table(g=9.81).values, SEED_TABLES["rate"])
-    np.testing.assert_array_equal(T.half_turn_table(g=9.81).values, SEED_TABLES["half-turn"])
-    np.testing.assert_array_equal(T.radius_table(g=9.81).values, SEED_TABLES["radius"])
+    assert TB.radius_table(g=9.81).unit == "NM"
+    np.testing.assert_array_equal(TB.rate_table(g=9.81).values, SEED_TABLES["rate"])
+    np.testing.assert_array_equal(TB.half_turn_table(g=9.81).values, SEED_TABLES["half-turn"])
+    np.testing.assert_array_equal(TB.radius_table(g=9.81).values, SEED_TABLES["radius"])
 
 
 def test_cells_that_change_with_standard_gravity():
@@ -108,7 +124,7 @@ def test_cells_that_change_with_standard_gravity():
     # rate 160 kt / 30°: 236.55 -> 236.47 °/min (237 -> 236); half turn 160 kt / 10°: 149.49 ->
     # 149.54 s (149 -> 150); 180 kt / 20°: 81.475 -> 81.503 s (81 -> 82); 240 kt / 30°: 68.484 ->
     # 68.508 s (68 -> 69). No radius cell changes.
-    changes = T.gravity_changes()
+    changes = TB.gravity_changes()
     got = [(c.table, c.speed_kt, c.bank_deg, c.reference_value, c.value) for c in changes]
     assert got == [
         ("rate", 160.0, 30.0, 237.0, 236.0),
@@ -118,14 +134,14 @@ def test_cells_that_change_with_standard_gravity():
     ]
     # every other cell of the standard-gravity tables still equals the seed's
     for kind, seed in SEED_TABLES.items():
-        differ = np.argwhere(T.turn_table(kind).values != seed)
+        differ = np.argwhere(TB.turn_table(kind).values != seed)
         assert len(differ) == sum(c.table == kind for c in changes)
     assert changes[0].reference_exact == pytest.approx(236.55, abs=0.01)
-    assert T.gravity_changes(g=9.81) == ()
+    assert TB.gravity_changes(g=9.81) == ()
 
 
 def test_table_rounding_is_half_up_at_the_seed_precision():
-    t = T.turn_table("radius", g=9.81, speeds_kt=[180.0], banks_deg=[27.0])
+    t = TB.turn_table("radius", g=9.81, speeds_kt=[180.0], banks_deg=[27.0])
     # R = 92.6² / (9.81 tan 27°) = 1715.49 m = 0.92629 NM -> 0.9
     assert t.exact[0, 0] == pytest.approx(1715.4856 / 1852, rel=1e-6)
     assert t.values[0, 0] == 0.9
@@ -133,7 +149,7 @@ def test_table_rounding_is_half_up_at_the_seed_precision():
 
 def test_table_rejects_unknown_kind():
     with pytest.raises(InputError, match="radius, rate, half-turn"):
-        T.turn_table("diameter")
+        TB.turn_table("diameter")
 
 
 # --------------------------------------------------------------------------------------------
@@ -185,8 +201,8 @@ def test_rate_one_at_180kt_is_the_seeds_example():
     assert math.degrees(t.bank) == pytest.approx(26.3006, abs=1e-3)
     assert t.radius / 1852 == pytest.approx(0.95493, abs=1e-5)
     assert t.half_turn_time == pytest.approx(60.0, rel=1e-12)
-    bank_rule = T.rate_one_bank_15_percent(180, g=9.81)
-    radius_rule = T.rate_one_radius_5_per_mille(180, g=9.81)
+    bank_rule = R.rate_one_bank_15_percent(180, g=9.81)
+    radius_rule = R.rate_one_radius_5_per_mille(180, g=9.81)
     assert bank_rule.value == pytest.approx(27.0)  # 18° + 9°, the seed's mental arithmetic
     assert radius_rule.value == pytest.approx(0.9)  # 1.8 NM halved
     assert abs(bank_rule.exact - 27.0) < 1.0  # "about 27°"
@@ -197,7 +213,7 @@ def test_rate_one_at_180kt_is_the_seeds_example():
 def test_27deg_worked_examples(speed_kt, radius_seed_nm, half_turn_seed_s):
     # Seed 001 §2.2 b: 2 + 0.2 − 1 = 1.2 NM, 2.2 + 0.2 − 1 = 1.4 NM, 2.5 + 0.3 − 1 = 1.8 NM (the seed
     # rounds V/1000 to 0.1 NM), and half turns of "about" 65, 70, 80 s.
-    rule = T.radius_27_deg_mental(speed_kt, g=9.81)
+    rule = R.radius_27_deg_mental(speed_kt, g=9.81)
     assert rule.value == pytest.approx(speed_kt / 100 + speed_kt / 1000 - 1)
     assert math.floor(rule.value * 10 + 0.5) / 10 == pytest.approx(radius_seed_nm)
     # exact radius at 27°: 1.1436, 1.3837, 1.7868 NM — within 0.06 NM of the seed's figures
@@ -205,7 +221,7 @@ def test_27deg_worked_examples(speed_kt, radius_seed_nm, half_turn_seed_s):
     # exact half turn: π V / (g tan 27°) = 64.67, 71.13, 80.83 s -> 65, 70, 80 to the nearest 5 s
     t = T.level_turn_aviation(speed_kt=speed_kt, bank_deg=27, g=9.81)
     assert 5 * round(t.half_turn_time / 5) == half_turn_seed_s
-    third = T.half_turn_27_deg_third(speed_kt, g=9.81)
+    third = R.half_turn_27_deg_third(speed_kt, g=9.81)
     assert third.value == pytest.approx(speed_kt / 3)
     assert third.exact == pytest.approx(t.half_turn_time, rel=1e-12)
     assert abs(third.relative_error) < 0.05
@@ -213,11 +229,11 @@ def test_27deg_worked_examples(speed_kt, radius_seed_nm, half_turn_seed_s):
 
 def test_27deg_exact_values_by_hand():
     # R(200 kt, 27°) = 102.8889² / (9.81 × 0.5095254) = 2117.88 m = 1.14357 NM
-    assert T.radius_27_deg_mental(200, g=9.81).exact == pytest.approx(1.14357, abs=1e-5)
+    assert R.radius_27_deg_mental(200, g=9.81).exact == pytest.approx(1.14357, abs=1e-5)
     # T180(250 kt, 27°) = π × 128.6111 / (9.81 × 0.5095254) = 80.834 s
-    assert T.half_turn_27_deg_035(250, g=9.81).exact == pytest.approx(80.834, abs=1e-3)
-    assert T.half_turn_27_deg_035(250).value == pytest.approx(87.5)
-    assert T.radius_27_deg_squared(180).value == pytest.approx(1.0)
+    assert R.half_turn_27_deg_035(250, g=9.81).exact == pytest.approx(80.834, abs=1e-3)
+    assert R.half_turn_27_deg_035(250).value == pytest.approx(87.5)
+    assert R.radius_27_deg_squared(180).value == pytest.approx(1.0)
 
 
 def test_seed_approximate_rate_one_table():
@@ -225,8 +241,8 @@ def test_seed_approximate_rate_one_table():
     rows = [(100, 15, 0.5), (120, 18, 0.6), (140, 21, 0.7), (160, 24, 0.8), (180, 27, 0.9), (200, 30, 1.0),
             (220, 33, 1.1), (240, 36, 1.2)]
     for v, bank, radius in rows:
-        assert T.rate_one_bank_15_percent(v).value == pytest.approx(bank)
-        assert T.rate_one_radius_5_per_mille(v).value == pytest.approx(radius)
+        assert R.rate_one_bank_15_percent(v).value == pytest.approx(bank)
+        assert R.rate_one_radius_5_per_mille(v).value == pytest.approx(radius)
 
 
 def test_aviation_gravity_constant_of_the_seed():
@@ -244,27 +260,27 @@ G_NM_PER_H2 = 9.81 * 3600.0**2 / 1852.0  # 68648.8
 
 
 def test_rules_hand_values():
-    assert T.bank_from_rate_1140(120, 90).value == pytest.approx(120 * 90 / 1140)  # 9.4737°
-    assert T.bank_from_rate_1000(120, 90).value == pytest.approx(10.8)
-    assert T.radius_from_rate_0955(180, 180).value == pytest.approx(0.955)
-    assert T.radius_from_rate_simple(180, 180).value == pytest.approx(1.0)
-    assert T.radius_from_bank_84(200, 20).value == pytest.approx(8.4 * 4 / 20)  # 1.68 NM
-    assert T.radius_from_bank_10(200, 20).value == pytest.approx(2.0)
-    assert T.rate_from_bank_114(200, 20).value == pytest.approx(114.0)
-    assert T.rate_from_bank_10(200, 20).value == pytest.approx(100.0)
-    assert T.half_turn_from_bank_944(200, 20).value == pytest.approx(94.4)
-    assert T.half_turn_from_bank_10(200, 20).value == pytest.approx(100.0)
-    assert T.half_turn_from_bank_0157_min(200, 20).value == pytest.approx(1.57)
-    assert T.rate_one_bank_0157(100).value == pytest.approx(15.7)
-    assert T.rate_one_radius_0053(100).value == pytest.approx(0.53)
+    assert R.bank_from_rate_1140(120, 90).value == pytest.approx(120 * 90 / 1140)  # 9.4737°
+    assert R.bank_from_rate_1000(120, 90).value == pytest.approx(10.8)
+    assert R.radius_from_rate_0955(180, 180).value == pytest.approx(0.955)
+    assert R.radius_from_rate_simple(180, 180).value == pytest.approx(1.0)
+    assert R.radius_from_bank_84(200, 20).value == pytest.approx(8.4 * 4 / 20)  # 1.68 NM
+    assert R.radius_from_bank_10(200, 20).value == pytest.approx(2.0)
+    assert R.rate_from_bank_114(200, 20).value == pytest.approx(114.0)
+    assert R.rate_from_bank_10(200, 20).value == pytest.approx(100.0)
+    assert R.half_turn_from_bank_944(200, 20).value == pytest.approx(94.4)
+    assert R.half_turn_from_bank_10(200, 20).value == pytest.approx(100.0)
+    assert R.half_turn_from_bank_0157_min(200, 20).value == pytest.approx(1.57)
+    assert R.rate_one_bank_0157(100).value == pytest.approx(15.7)
+    assert R.rate_one_radius_0053(100).value == pytest.approx(0.53)
     # exact radius at 200 kt, 20°: 102.8889² / (9.81 × 0.3639702) = 10586.12 / 3.570548 = 2964.85 m = 1.60089 NM
-    assert T.radius_from_bank_84(200, 20, g=9.81).exact == pytest.approx(1.60089, abs=1e-5)
+    assert R.radius_from_bank_84(200, 20, g=9.81).exact == pytest.approx(1.60089, abs=1e-5)
     # exact bank at 120 kt, 90 °/min: atan(0.0261799 × 61.7333 / 9.81) = atan(0.164747) = 9.3553°
-    assert T.bank_from_rate_1140(120, 90, g=9.81).exact == pytest.approx(9.3553, abs=1e-4)
+    assert R.bank_from_rate_1140(120, 90, g=9.81).exact == pytest.approx(9.3553, abs=1e-4)
 
 
 def test_rule_relative_error_definition():
-    r = T.radius_from_bank_84(200, 20, g=9.81)
+    r = R.radius_from_bank_84(200, 20, g=9.81)
     assert r.relative_error == pytest.approx((1.68 - 1.60089) / 1.60089, abs=1e-5)
     assert r.unit == "NM" and r.rule == "radius_from_bank_84" and "8.4" in r.label
 
@@ -294,53 +310,105 @@ def test_general_rules_closed_form_errors(speed_kt, bank_deg):
         "radius_from_rate_simple": 1.0 / (180 / math.pi / 60) - 1,
     }
     for key, err in expected.items():
-        rule = T.RULES[key]
-        second = rate if rule.inputs[1] == "rate" else bank_deg
-        got = T.apply_rule(key, speed_kt, second, g=g)
+        rule = R.RULES[key]
+        second = rate if rule.second is R.RATE else bank_deg
+        got = R.apply_rule(key, speed_kt, second, g=g)
         assert got.relative_error == pytest.approx(err, abs=1e-9), key
 
 
 def test_small_angle_limit_of_the_1140_rule():
     # As φ -> 0, tan φ -> φ and the rule's error tends to 1144.147 / 1140 − 1 = 0.0036 (g = 9.81)
-    r = T.bank_from_rate_1140(200, 0.01, g=9.81)
+    r = R.bank_from_rate_1140(200, 0.01, g=9.81)
     assert r.relative_error == pytest.approx(1144.147 / 1140 - 1, abs=1e-5)
 
 
-def test_every_rule_has_a_function_and_a_seed_section():
-    assert len(T.RULES) == 19
-    for key, rule in T.RULES.items():
-        fn = getattr(T, key)
-        args = (180.0,) if len(rule.inputs) == 1 else (180.0, 20.0)
-        res = fn(*args)
-        assert isinstance(res, T.RuleResult) and res.rule == key
-        assert rule.section.startswith("§2")
-        assert res.relative_error == pytest.approx((res.value - res.exact) / res.exact)
+#: Each rule of thumb as seed 001 §2 states it (V in kt, φ in °, ω in °/min), typed from the seed
+#: text, independently of the library's table: (formula, quantity, unit, second input, the turn).
+SEED_RULES = {
+    "rate_one_bank_15_percent": (lambda v: 0.15 * v, "bank", "°", None, "rate one"),
+    "rate_one_bank_0157": (lambda v: 0.157 * v, "bank", "°", None, "rate one"),
+    "rate_one_radius_5_per_mille": (lambda v: v / 100 / 2, "radius", "NM", None, "rate one"),
+    "rate_one_radius_0053": (lambda v: 0.0053 * v, "radius", "NM", None, "rate one"),
+    "bank_from_rate_1140": (lambda v, w: w * v / 1140, "bank", "°", "rate", "general"),
+    "bank_from_rate_1000": (lambda v, w: w * v / 1000, "bank", "°", "rate", "general"),
+    "radius_from_rate_0955": (lambda v, w: 0.955 * v / w, "radius", "NM", "rate", "general"),
+    "radius_from_rate_simple": (lambda v, w: v / w, "radius", "NM", "rate", "general"),
+    "radius_from_bank_84": (lambda v, p: 8.4 * (v / 100) ** 2 / p, "radius", "NM", "bank", "general"),
+    "radius_from_bank_10": (lambda v, p: 10 * (v / 100) ** 2 / p, "radius", "NM", "bank", "general"),
+    "rate_from_bank_114": (lambda v, p: 11.4 * p / (v / 100), "rate", "°/min", "bank", "general"),
+    "rate_from_bank_10": (lambda v, p: 10 * p / (v / 100), "rate", "°/min", "bank", "general"),
+    "half_turn_from_bank_0157_min": (lambda v, p: 0.157 * v / p, "half_turn", "min", "bank", "general"),
+    "half_turn_from_bank_944": (lambda v, p: 9.44 * v / p, "half_turn", "s", "bank", "general"),
+    "half_turn_from_bank_10": (lambda v, p: 10 * v / p, "half_turn", "s", "bank", "general"),
+    "radius_27_deg_squared": (lambda v: (v / 180) ** 2, "radius", "NM", None, "27° bank"),
+    "radius_27_deg_mental": (lambda v: v / 100 + v / 1000 - 1, "radius", "NM", None, "27° bank"),
+    "half_turn_27_deg_035": (lambda v: 0.35 * v, "half_turn", "s", None, "27° bank"),
+    "half_turn_27_deg_third": (lambda v: v / 3, "half_turn", "s", None, "27° bank"),
+}
+
+
+def _exact_by_hand(quantity, unit, speed_kt, turn, second, g):
+    """The exact value of a quantity in the rule's unit, from tan φ = ω V / g and V = R ω (SI)."""
+    v = speed_kt * KT
+    if turn == "rate one" or second[0] == "rate":
+        omega = math.pi / 60 if turn == "rate one" else math.radians(second[1]) / 60
+        phi = math.atan(omega * v / g)
+    else:
+        phi = math.radians(27.0 if turn == "27° bank" else second[1])
+        omega = g * math.tan(phi) / v
+    return {"bank": math.degrees(phi), "radius": v / omega / 1852.0, "rate": math.degrees(omega) * 60,
+            "half_turn": math.pi / omega / (60.0 if unit == "min" else 1.0)}[quantity]
+
+
+@pytest.mark.parametrize("key", sorted(SEED_RULES))
+def test_every_rule_of_the_table_is_reachable_and_gives_its_formula(key):
+    formula, quantity, unit, second, turn = SEED_RULES[key]
+    assert set(R.RULES) == set(SEED_RULES)  # no rule missing, none added
+    rule = R.RULES[key]
+    assert isinstance(rule.condition, R.Condition) and str(rule.condition) == turn
+    assert rule.unit == unit and rule.section.startswith("§2") and rule.reference == f"seed 001 {rule.section}"
+    assert rule.domain is R.RULE_DOMAINS[rule.condition]
+    speed_kt, g = 183.0, 9.81
+    inputs = (speed_kt,) if second is None else (speed_kt, 150.0 if second == "rate" else 22.0)
+    fn = getattr(R, key)  # the generated public function, its signature as the seed's inputs
+    names = list(inspect.signature(fn).parameters)
+    assert names == ["speed_kt"] + ([] if second is None else [{"rate": "rate_deg_per_min", "bank": "bank_deg"}[second]]) + ["g"]
+    expected = formula(*inputs)
+    exact = _exact_by_hand(quantity, unit, speed_kt, turn, (second, inputs[-1]), g)
+    for res in (fn(*inputs, g=g), R.apply_rule(key, *inputs, g=g), rule(*inputs, g=g),
+                fn(speed_kt, **({} if second is None else {names[1]: inputs[1]}), g=g)):
+        assert isinstance(res, R.RuleResult) and res.rule == key and res.unit == unit
+        assert res.value == pytest.approx(expected, rel=1e-12)
+        assert res.exact == pytest.approx(exact, rel=1e-9)
+        assert res.relative_error == pytest.approx(expected / exact - 1, rel=1e-9, abs=1e-12)
+    with pytest.raises(TypeError):
+        fn(*inputs, 1.0)  # one positional input too many
 
 
 def test_rules_accept_arrays():
     v = np.array([100.0, 200.0, 300.0])
-    r = T.radius_from_bank_84(v[:, None], np.array([10.0, 20.0]))
+    r = R.radius_from_bank_84(v[:, None], np.array([10.0, 20.0]))
     assert np.shape(r.value) == (3, 2) and np.shape(r.relative_error) == (3, 2)
     assert r.value[1, 1] == pytest.approx(1.68)
 
 
 def test_apply_rule_argument_checks():
     with pytest.raises(InputError, match="unknown rule"):
-        T.apply_rule("radius_from_nothing", 100)
+        R.apply_rule("radius_from_nothing", 100)
     with pytest.raises(InputError, match="needs the speed"):
-        T.apply_rule("radius_from_bank_84", 100)
+        R.apply_rule("radius_from_bank_84", 100)
     with pytest.raises(InputError, match="takes only the speed"):
-        T.apply_rule("radius_27_deg_mental", 100, 27)
+        R.apply_rule("radius_27_deg_mental", 100, 27)
     with pytest.raises(InputError, match="speed = -100 kt"):
-        T.radius_27_deg_mental(-100)
+        R.radius_27_deg_mental(-100)
 
 
 def test_rules_for_turn_selects_the_special_cases():
-    keys = {r.rule for r in T.rules_for_turn(T.level_turn_aviation(speed_kt=180, bank_deg=27))}
+    keys = {r.rule for r in R.rules_for_turn(T.level_turn_aviation(speed_kt=180, bank_deg=27))}
     assert "radius_27_deg_mental" in keys and "rate_one_bank_15_percent" not in keys
-    keys = {r.rule for r in T.rules_for_turn(T.level_turn_aviation(speed_kt=180, rate_deg_per_min=180))}
+    keys = {r.rule for r in R.rules_for_turn(T.level_turn_aviation(speed_kt=180, rate_deg_per_min=180))}
     assert "rate_one_bank_15_percent" in keys and "radius_27_deg_mental" not in keys
-    rules = T.rules_for_turn(T.level_turn_aviation(speed_kt=200, bank_deg=20, g=9.81))
+    rules = R.rules_for_turn(T.level_turn_aviation(speed_kt=200, bank_deg=20, g=9.81))
     r84 = next(r for r in rules if r.rule == "radius_from_bank_84")
     assert r84.exact == pytest.approx(1.60089, abs=1e-5)
 
@@ -351,10 +419,10 @@ def test_rules_for_turn_selects_the_special_cases():
 
 
 def test_error_map_axes_and_closed_form():
-    ds = T.rule_error_map(g=9.81)
+    ds = EM.rule_error_map(g=9.81)
     assert ds["speed_kt"].values[0] == 100 and ds["speed_kt"].values[-1] == 300
     assert ds["bank_deg"].values[0] == 5 and ds["bank_deg"].values[-1] == 45
-    assert set(T.RULES) <= set(ds.data_vars)
+    assert set(R.RULES) <= set(ds.data_vars)
     assert ds["radius_from_bank_84"].dims == ("speed_kt", "bank_deg")
     assert ds["rate_one_bank_15_percent"].dims == ("speed_kt",)
     phi = np.deg2rad(ds["bank_deg"].values)
@@ -369,7 +437,7 @@ def test_error_map_axes_and_closed_form():
 
 
 def test_error_map_where_rules_hold():
-    summary = {s.rule: s for s in T.rule_error_summary(T.rule_error_map(g=9.81))}
+    summary = {s.rule: s for s in EM.rule_error_summary(EM.rule_error_map(g=9.81))}
     # 0.955 V/ω is V = R ω itself: everywhere within 5 %
     assert summary["radius_from_rate_0955"].within_5_percent == 1.0
     # V/3 for the 27° half turn: within 5 % from 100 to 300 kt (error +3.1 %)
@@ -385,15 +453,15 @@ def test_error_map_where_rules_hold():
 
 
 def test_error_map_plot():
-    fig = T.plot_rule_error_map(T.rule_error_map(speeds_kt=[100, 200, 300], banks_deg=[5, 25, 45]))
+    fig = PT.plot_rule_error_map(EM.rule_error_map(speeds_kt=[100, 200, 300], banks_deg=[5, 25, 45]))
     panels = [ax for ax in fig.axes if ax.get_xlabel()]
-    assert len(panels) == len(T.RULES)
+    assert len(panels) == len(R.RULES)
     assert all("kt" in ax.get_xlabel() and "°" in ax.get_ylabel() for ax in panels)
     import matplotlib.figure
 
     assert isinstance(fig, matplotlib.figure.Figure)
     with pytest.raises(InputError, match="unknown rule"):
-        T.plot_rule_error_map(rules=["nope"])
+        PT.plot_rule_error_map(rules=["nope"])
 
 
 # --------------------------------------------------------------------------------------------
@@ -443,7 +511,7 @@ def test_wrong_number_of_quantities():
 
 def test_rule_inputs_in_aviation_units_are_checked():
     with pytest.raises(InputError, match=r"rate of turn = 0 °/min is outside the allowed range \(0, 343775\) °/min"):
-        T.bank_from_rate_1140(200, 0)
+        R.bank_from_rate_1140(200, 0)
     with pytest.raises(InputError, match="turn radius = -1 NM"):
         T.level_turn_aviation(speed_kt=100, radius_nm=-1)
 
@@ -517,7 +585,7 @@ def test_broadcasting_equals_loop():
 
 def test_standard_rate_turns_hand_values():
     v = 180 * KT  # 92.6 m/s
-    half, one, two = T.standard_rate_turns(v, g=9.81)
+    half, one, two = SR.standard_rate_turns(v, g=9.81)
     assert (half.name, one.name, two.name) == ("rate 1/2", "rate 1", "rate 2")
     # φ = atan(ω V / g): rate ½ ω = π/120 -> atan(0.247161) = 13.881°; rate 1 -> 26.301°;
     # rate 2 ω = π/30 -> atan(0.988645) = 44.668°
@@ -535,23 +603,23 @@ def test_standard_rate_turns_hand_values():
 
 def test_holding_turn_bank():
     # 180 kt: rate-one bank 26.3° > 25° -> the 25° limit; with the 30° variant, rate one
-    h = T.holding_turn(180 * KT, g=9.81)
+    h = SR.holding_turn(180 * KT, g=9.81)
     assert h.limited_by == "bank limit" and math.degrees(h.bank) == pytest.approx(25.0)
     assert math.degrees(h.rate_one_bank) == pytest.approx(26.301, abs=1e-3)
     # radius at 25°: 92.6² / (9.81 × tan 25°) = 8574.76 / 4.574521 = 1874.48 m
     assert h.turn.radius == pytest.approx(1874.48, abs=0.05)
-    h30 = T.holding_turn(180 * KT, max_bank=math.radians(30), g=9.81)
+    h30 = SR.holding_turn(180 * KT, max_bank=math.radians(30), g=9.81)
     assert h30.limited_by == "rate one" and math.degrees(h30.bank) == pytest.approx(26.301, abs=1e-3)
     assert h30.turn.rate == pytest.approx(T.RATE_ONE)
     # 120 kt: rate-one bank atan((π/60) 61.733 / 9.81) = atan(0.329504) = 18.237° < 25°
-    slow = T.holding_turn(120 * KT, g=9.81)
+    slow = SR.holding_turn(120 * KT, g=9.81)
     assert slow.limited_by == "rate one" and math.degrees(slow.bank) == pytest.approx(18.237, abs=1e-3)
-    both = T.holding_turn(np.array([120.0, 180.0]) * KT)
+    both = SR.holding_turn(np.array([120.0, 180.0]) * KT)
     assert both.limited_by.tolist() == ["rate one", "bank limit"]
     with pytest.raises(InputError, match="holding bank limit = 95 deg"):
-        T.holding_turn(100.0, max_bank=math.radians(95))
+        SR.holding_turn(100.0, max_bank=math.radians(95))
 
 
 def test_standard_rate_rejects_bad_multiple():
     with pytest.raises(InputError, match=r"rate multiple \(of rate one\) = 0 is outside the allowed range \(0, inf\)"):
-        T.standard_rate_turn(100.0, rate_multiple=0.0)
+        SR.standard_rate_turn(100.0, rate_multiple=0.0)

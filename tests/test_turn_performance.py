@@ -16,9 +16,9 @@ import pytest
 from flightdyn.model.registry import aircraft_names
 from flightdyn.core.errors import InputError
 from flightdyn.analysis.trim import trim
+from flightdyn.plotting.turns import plot_turn_performance
 from flightdyn.turns.performance import (
     BANK_TOLERANCE,
-    plot_turn_performance,
     turn_condition,
     turn_limits,
     turn_limits_grid,

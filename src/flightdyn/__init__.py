@@ -33,7 +33,7 @@ __version__ = "0.1.0"
 _EXPORTS = {  # public name -> the module that defines it, imported on first use
     "status_counts": "analysis.grid", "trim_grid": "analysis.grid",
     "LevelTurn": "turns.relations", "level_turn": "turns.relations", "level_turn_aviation": "turns.relations",
-    "turn_table": "turns.relations",
+    "turn_table": "turns.tables",
     "TurnLimits": "turns.performance", "turn_limits": "turns.performance",
     "simulate": "simulation.trajectory", "simulate_linear": "simulation.trajectory",
     "wind_shear": "simulation.trajectory",

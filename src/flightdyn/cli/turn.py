@@ -188,7 +188,8 @@ def _tas(speed, altitude, *, what: str = "--speed", altitude_allowed: bool = Tru
 
 
 def _cmd_relation(args) -> int:
-    from flightdyn.turns.relations import level_turn_aviation, rules_for_turn
+    from flightdyn.turns.relations import level_turn_aviation
+    from flightdyn.turns.rules import rules_for_turn
 
     given = _given(args)
     if args.rate is not None and args.half_turn is not None:
@@ -250,13 +251,13 @@ def _turn_lines(rec: dict, given: list[str]) -> list[str]:
 
 
 def _rules_table(rules) -> str:
-    from flightdyn.turns.relations import RULES
+    from flightdyn.turns.rules import RULES
 
     rows = []
     for r in rules:
         rule = RULES.get(r.rule)
         formula = rule.formula if rule is not None else r.label
-        where = rule.condition if rule is not None and rule.condition else "general"
+        where = str(rule.condition) if rule is not None else "general"
         rows.append([formula, where, f"{r.value:.4g} {r.unit}", f"{r.exact:.4g} {r.unit}", f"{100 * r.relative_error:+.1f} %"])
     return table(["rule", "case", "rule gives", "exact", "error"], rows)
 
@@ -265,7 +266,8 @@ def _rules_table(rules) -> str:
 
 
 def _cmd_table(args) -> int:
-    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes, turn_table
+    from flightdyn.turns.relations import SEED_G
+    from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
 
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
@@ -317,7 +319,7 @@ def _cmd_table(args) -> int:
 
 
 def _cmd_standard_rates(args) -> int:
-    from flightdyn.turns.relations import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
+    from flightdyn.turns.standard_rates import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
 
     g = _g(args)
     v = _tas(args.speed, args.altitude)
@@ -360,7 +362,8 @@ def _cmd_standard_rates(args) -> int:
 
 
 def _cmd_error_map(args) -> int:
-    from flightdyn.turns.relations import plot_rule_error_map, rule_error_map, rule_error_summary
+    from flightdyn.plotting.turns import plot_rule_error_map  # lazy: matplotlib only for this form
+    from flightdyn.turns.error_map import rule_error_map, rule_error_summary
 
     ds = rule_error_map(g=_g(args))
     _save(plot_rule_error_map(ds), args.error_map)
@@ -394,7 +397,7 @@ def _save(fig, path: str) -> None:
 
 def _cmd_aircraft(args) -> int:
     from flightdyn.model.registry import get_aircraft, list_aircraft
-    from flightdyn.turns.performance import plot_turn_performance, turn_limits
+    from flightdyn.turns.performance import turn_limits
 
     name = args.aircraft
     if name is None:
@@ -404,6 +407,8 @@ def _cmd_aircraft(args) -> int:
     if args.chart is not None:
         if len(fleet) != 1:
             raise InputError("--chart draws one aircraft: give --aircraft NAME, not all")
+        from flightdyn.plotting.turns import plot_turn_performance  # lazy: matplotlib only for --chart
+
         _save(plot_turn_performance(fleet[0], static_margin=args.static_margin, mass_coeff=args.mass_coeff), args.chart)
         if not point:
             print(f"wrote {args.chart}", file=sys.stderr if args.json else sys.stdout)

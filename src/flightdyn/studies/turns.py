@@ -1,34 +1,30 @@
 """The level-turn section of the report (seed 001): the seed's tables, the rules of thumb, the
-aircraft's turn limits. The numbers come from :mod:`flightdyn.turns.relations` and
-:mod:`flightdyn.turns.performance`."""
+aircraft's turn limits. The numbers come from :mod:`flightdyn.turns` (relations, rules, error map,
+tables, performance), the charts of the library from :mod:`flightdyn.plotting.turns`."""
 
 from __future__ import annotations
 
 import numpy as np
 import pandas as pd
 
-from flightdyn.model.registry import get_aircraft
 from flightdyn.core.constants import NAUTICAL_MILE
-from flightdyn.i18n import pick
-from flightdyn.studies.base import Study
+from flightdyn.i18n import pick, translate_fr
+from flightdyn.model.registry import get_aircraft
 from flightdyn.plotting.style import axes
+from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
+from flightdyn.studies.base import Study
+from flightdyn.turns.error_map import rule_error_map, rule_error_summary
+from flightdyn.turns.performance import turn_limits, turn_limits_grid
+from flightdyn.turns.relations import SEED_G
+from flightdyn.turns.rules import RULES, Condition, apply_rule
+from flightdyn.turns.tables import TABLE_KINDS, gravity_changes, turn_table
 
 #: The condition quoted in the turn-limits finding (issue 4: A320 at 10 000 m, M 0.7).
 LIMIT_POINT = {"altitude": 10000.0, "mach": 0.7, "static_margin": 0.2, "mass_coeff": 0.5}
 
 
-def _slide(fig):
-    """A chart drawn by :mod:`flightdyn.turns.relations` or :mod:`flightdyn.turns.performance`, resized to 16:9."""
-    from flightdyn.plotting.style import FIGSIZE
-
-    fig.set_size_inches(*FIGSIZE)
-    return fig
-
-
 def seed_tables() -> Study:
     """The seed's three tables recomputed with g = 9.81, and the cells that change with 9.80665."""
-    from flightdyn.turns.relations import SEED_G, TABLE_KINDS, gravity_changes, turn_table
-
     tables = {kind: turn_table(kind, g=SEED_G) for kind in TABLE_KINDS}
     changes = gravity_changes()
     frames = []
@@ -75,15 +71,14 @@ def seed_tables() -> Study:
 
 def rules_of_thumb() -> Study:
     """Where each pilot's rule of thumb stays within 5 % and 10 % over 100–300 kt x 5–45°."""
-    from flightdyn.turns.relations import plot_rule_error_map, rule_error_map, rule_error_summary
-
     ds = rule_error_map()
     summary = rule_error_summary(ds)
-    from flightdyn.turns.relations import RULES
 
     def formula(summary):
         rule = RULES[summary.rule] if hasattr(summary, "rule") else None
-        return summary.label if rule is None else (f"{rule.formula} ({rule.condition})" if rule.condition else rule.formula)
+        if rule is None:
+            return summary.label
+        return rule.formula if rule.condition is Condition.GENERAL else f"{rule.formula} ({rule.condition})"
 
     frame = pd.DataFrame([{"rule": formula(s), "within 5 %": s.within_5_percent, "within 10 %": s.within_10_percent,
                            "max |error|": s.max_abs_error} for s in summary])
@@ -92,15 +87,13 @@ def rules_of_thumb() -> Study:
     en = (f"{len(frame)} rules of thumb of seed 001 against the exact relations over 100–300 kt and 5–45° of bank. Best: "
           f"“{best['rule']}”, within 5 % on {100 * best['within 5 %']:.0f}% of its domain; worst: “{worst['rule']}”, up to "
           f"{100 * worst['max |error|']:.0f}% off. The small-angle rules lose accuracy with bank (tan φ ≈ φ), not with speed.")
-    from flightdyn.i18n import translate_fr
-
     fr = (f"{len(frame)} règles pratiques du document 001 comparées aux relations exactes sur 100–300 kt et 5–45° "
           f"d'inclinaison. La meilleure : « {best['rule']} », à 5 % près sur {100 * best['within 5 %']:.0f} % de son domaine ; "
           f"la pire : « {translate_fr(worst['rule'])} », jusqu'à {100 * worst['max |error|']:.0f} % d'écart. Les règles des petits angles se "
           f"dégradent avec l'inclinaison (tan φ ≈ φ), pas avec la vitesse.")
 
     def plot(study, fig, lang, ax=None):
-        chart = _slide(plot_rule_error_map(study.data))
+        chart = plot_rule_error_map(study.data)
         xlabel = ylabel = ""
         for a in chart.axes:  # at slide size, the axis names once for the whole grid (no collisions)
             if a.get_subplotspec() is None:
@@ -119,8 +112,6 @@ def rules_of_thumb() -> Study:
 
 def turn_limits_study(aircraft) -> Study:
     """The aircraft's steepest coordinated level turn vs Mach at several altitudes (k_m 0.5, m_s 0.2)."""
-    from flightdyn.turns.performance import plot_turn_performance, turn_limits, turn_limits_grid
-
     ac = get_aircraft(aircraft)
     grid = turn_limits_grid(ac, static_margin=LIMIT_POINT["static_margin"], mass_coeff=LIMIT_POINT["mass_coeff"])
     lim = turn_limits(ac, **LIMIT_POINT)
@@ -158,7 +149,7 @@ def turn_limits_study(aircraft) -> Study:
     }).iloc[::4]
 
     def plot(study, fig, lang, ax=None):
-        return _slide(plot_turn_performance(grid=study.data))
+        return plot_turn_performance(grid=study.data)
 
     return Study("t3", {"en": "The aircraft's turn limits", "fr": "Les limites de virage de l'avion"},
                  grid, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -173,8 +164,6 @@ SEED_27_DEG_EXAMPLES = {200: (1.2, 65.0), 220: (1.4, 70.0), 250: (1.8, 80.0)}
 
 def rate_one_table() -> Study:
     """The seed's rate-one table (100–240 kt): its values, the rules' values and the exact ones (g = 9.81)."""
-    from flightdyn.turns.relations import SEED_G, apply_rule
-
     v = np.array(sorted(SEED_RATE_ONE_TABLE), dtype=float)
     bank = apply_rule("rate_one_bank_15_percent", v, g=SEED_G)
     radius = apply_rule("rate_one_radius_5_per_mille", v, g=SEED_G)
@@ -217,8 +206,6 @@ def rate_one_table() -> Study:
 
 def worked_examples() -> Study:
     """The seed's worked examples (180 kt at rate one; 200, 220, 250 kt at 27°) recomputed exactly (g = 9.81)."""
-    from flightdyn.turns.relations import SEED_G, apply_rule
-
     rows = []
     b = apply_rule("rate_one_bank_15_percent", 180.0, g=SEED_G)
     r = apply_rule("rate_one_radius_5_per_mille", 180.0, g=SEED_G)
@@ -237,8 +224,6 @@ def worked_examples() -> Study:
           f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f}% of the exact one; the farthest is "
           f"“{worst['example']}”: {worst['seed']:g} printed, {worst['exact']:.3g} exact. The table lists the seed's value, "
           f"the rule's and the exact one for each.")
-    from flightdyn.i18n import translate_fr
-
     fr = (f"Les exemples du document recalculés par les relations exactes (g = 9,81 m/s²) : chaque valeur imprimée est à "
           f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f} % près de la valeur exacte ; la plus "
           f"éloignée est « {translate_fr(worst['example'])} » : {worst['seed']:g} imprimé, {worst['exact']:.3g} exact. Le tableau donne "

@@ -19,21 +19,14 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from flightdyn.turns.rules import RULES, SPECIAL_BANK_TOLERANCE
+
 #: Parameters of /api/turn_limits (those of ``flightdyn turn --aircraft``).
 TURN_LIMITS = ("aircraft", "altitude", "mach", "speed", "static_margin", "mass_coeff")
-#: Speed (kt) and bank (deg) range each family of rules of thumb is meant for (seed 001):
-#: the rate-one rules on its rate-one table (§2.1 b: 100–240 kt, banks 15–36°); the general
-#: rules on the axes of its three exact tables (§3: 120–280 kt, 10–30°), the range over which
-#: the seed states and checks them; the 27° rules for holding patterns "à vitesse supérieure à
-#: 180 kt" (§2.2 b) up to the tables' 280 kt, at 27°.
-RULE_DOMAINS = {
-    "rate one": {"speed_kt": (100.0, 240.0), "bank_deg": (15.0, 36.0), "source": "seed 001 §2.1 b, table"},
-    "27° bank": {"speed_kt": (180.0, 280.0), "bank_deg": (27.0, 27.0), "source": "seed 001 §2.2 b"},
-    "": {"speed_kt": (120.0, 280.0), "bank_deg": (10.0, 30.0), "source": "seed 001 §3, tables' axes"},
-}
-#: Slack on the domain's ends: the rate-one bank at 240 kt is 35.97° (g = 9.80665), the 27° rules
-#: are listed within 0.5° of 27° (:func:`flightdyn.turns.relations.rules_for_turn`).
-DOMAIN_BANK_SLACK_DEG = 0.5
+#: Slack on the rule domains' bank ends (:data:`flightdyn.turns.rules.RULE_DOMAINS`), deg: the
+#: rate-one bank at 240 kt is 35.97° (g = 9.80665), the 27° rules are listed within
+#: :data:`flightdyn.turns.rules.SPECIAL_BANK_TOLERANCE` of 27°.
+DOMAIN_BANK_SLACK_DEG = float(np.rad2deg(SPECIAL_BANK_TOLERANCE))
 
 
 def api_palette(raw: Mapping) -> dict:
@@ -150,16 +143,15 @@ def api_turn_limits(raw: Mapping) -> dict:
 
 
 def api_rule_domains(raw: Mapping) -> dict:
-    """Each rule of thumb's intended speed and bank range, by key of :data:`flightdyn.turns.relations.RULES`."""
-    from flightdyn.turns.relations import RULES
+    """Each rule of thumb's intended speed and bank range, by key of :data:`flightdyn.turns.rules.RULES`."""
     from flightdyn.web.parsing import Params
 
     Params(raw, {}, "/api/rule_domains")
     out = {}
     for key, rule in RULES.items():
-        d = RULE_DOMAINS[rule.condition]
-        out[key] = {"speed_kt": list(d["speed_kt"]), "bank_deg": list(d["bank_deg"]), "source": d["source"],
-                    "condition": rule.condition or "general"}
+        d = rule.domain
+        out[key] = {"speed_kt": list(d.speed_kt), "bank_deg": list(d.bank_deg), "source": d.source,
+                    "condition": str(rule.condition)}
     return {"bank_slack_deg": DOMAIN_BANK_SLACK_DEG, "rules": out}
 
 

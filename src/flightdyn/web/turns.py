@@ -14,6 +14,8 @@ from flightdyn.web.parsing import float_parser as _float
 
 
 _TURN_QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn")
+#: The API's name of a quantity the library names otherwise (its parameter ``half_turn``).
+_WEB_QUANTITY = {"half_turn_time": "half_turn"}
 
 
 def _tas(speed, altitude, what: str = "speed") -> float:
@@ -32,7 +34,8 @@ def _tas(speed, altitude, what: str = "speed") -> float:
 def api_turn(raw: Mapping) -> dict:
     """``flightdyn turn --json``: any two of speed, bank, radius, rate, half_turn; or ``table=``."""
     from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
-    from flightdyn.turns.relations import RULES, level_turn_aviation, rules_for_turn
+    from flightdyn.turns.relations import level_turn_aviation
+    from flightdyn.turns.rules import RULES, rules_for_turn
     from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
 
     p = Params(raw, TURN, "/api/turn")
@@ -76,7 +79,8 @@ def api_turn(raw: Mapping) -> dict:
         rule = RULES.get(r.rule)
         rules.append({"rule": r.rule, "label": r.label, "unit": r.unit, "value": _num(r.value), "exact": _num(r.exact),
                       "relative_error": _num(r.relative_error), "formula": rule.formula if rule else r.label,
-                      "case": (rule.condition or "general") if rule else "general", "quantity": rule.quantity if rule else None})
+                      "case": str(rule.condition) if rule else "general",
+                      "quantity": _WEB_QUANTITY.get(rule.quantity, rule.quantity) if rule else None})
     record["rules_of_thumb"] = rules
     return record
 
@@ -89,7 +93,8 @@ def _refuse(p: Params, names, mode: str) -> None:
 
 def _turn_table(p: Params, kind: str, g: float) -> dict:
     from flightdyn.core.constants import KNOT
-    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
+    from flightdyn.turns.relations import SEED_G
+    from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
     from flightdyn.core.units import parse_angle, parse_speed
 
     speeds = SEED_SPEEDS_KT
@@ -103,8 +108,6 @@ def _turn_table(p: Params, kind: str, g: float) -> dict:
     tab = turn_table(kind, g=g, speeds_kt=speeds, banks_deg=banks)
     values = tab.values.astype(int) if tab.decimals == 0 else np.round(tab.values, tab.decimals)
     seed_axes = tuple(tab.speeds_kt) == SEED_SPEEDS_KT and tuple(tab.banks_deg) == SEED_BANKS_DEG
-    from flightdyn.turns.relations import SEED_G
-
     changes = [c for c in gravity_changes(g=g) if c.table == kind] if seed_axes and g != SEED_G else []
     return {"table": tab.quantity, "unit": tab.unit, "decimals": tab.decimals, "g_mps2": tab.g,
             "speeds_kt": list(tab.speeds_kt), "banks_deg": list(tab.banks_deg), "values": values.tolist(),

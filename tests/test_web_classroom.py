@@ -127,7 +127,8 @@ def test_handling_table_refusals_and_no_equilibrium(client):
 
 
 def test_rule_domains_cover_every_rule(client):
-    from flightdyn.turns.relations import RULES, level_turn_aviation
+    from flightdyn.turns.relations import level_turn_aviation
+    from flightdyn.turns.rules import RULES
 
     doc = get(client, "/api/rule_domains")
     assert set(doc["rules"]) == set(RULES)

@@ -115,14 +115,15 @@ def turn_limits_study(aircraft) -> Study:
     ac = get_aircraft(aircraft)
     grid = turn_limits_grid(ac, static_margin=LIMIT_POINT["static_margin"], mass_coeff=LIMIT_POINT["mass_coeff"])
     lim = turn_limits(ac, **LIMIT_POINT)
-    numbers = {"point": LIMIT_POINT, "max_bank_rad": lim.max_bank, "limited_by": lim.limited_by,
-               "stall_bank_rad": lim.stall_bank, "min_radius_m": lim.min_radius, "max_rate_radps": lim.max_rate,
-               "max_load_factor": lim.max_load_factor}
+    limited_by = str(lim.limited_by)
+    numbers = {"point": LIMIT_POINT, "max_bank_rad": float(lim.max_bank), "limited_by": limited_by,
+               "stall_bank_rad": float(lim.stall_bank), "min_radius_m": float(lim.min_radius),
+               "max_rate_radps": float(lim.max_rate), "max_load_factor": float(lim.max_load_factor)}
     p = LIMIT_POINT
     what = {"thrust": pick("thrust (δ_th reaches 1)", "la poussée (δ_th atteint 1)", "en"),
             "stall": "the stall (no equilibrium beyond)",
             "load-factor": f"the limit load factor {lim.load_factor_limit:g} g of CS-25.337 (the model alone allows "
-                           f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(lim.limited_by, lim.limited_by)
+                           f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(limited_by, limited_by)
     capped = int(np.sum(grid.limited_by.values == "load-factor"))
     numbers["load_factor_limited_points"] = capped
     en = (f"At {p['altitude']:.0f} m, M {p['mach']:g}, k_m {p['mass_coeff']:g}, m_s {p['static_margin']:g} the {ac.name} can hold "
@@ -133,7 +134,7 @@ def turn_limits_study(aircraft) -> Study:
           f"bounds the turn (squares; dashed: what the model alone allows).")
     what_fr = {"thrust": "la poussée (δ_th atteint 1)", "stall": "le décrochage (pas d'équilibre au-delà)",
                "load-factor": f"le facteur de charge limite de CS-25.337, {lim.load_factor_limit:g} g (le modèle seul permet "
-                              f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(lim.limited_by, lim.limited_by)
+                              f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(limited_by, limited_by)
     fr = (f"À {p['altitude']:.0f} m, M {p['mach']:g}, k_m {p['mass_coeff']:g}, m_s {p['static_margin']:g} l'{ac.name} tient un "
           f"virage coordonné en palier jusqu'à φ = {np.rad2deg(lim.max_bank):.1f}° (n = {lim.max_load_factor:.2f}), limité par "
           f"{what_fr} ; rayon minimal {lim.min_radius / NAUTICAL_MILE:.2f} NM, taux maximal {np.rad2deg(lim.max_rate):.2f}°/s. "

@@ -337,13 +337,13 @@ SEED_RULES = {
     "radius_from_bank_10": (lambda v, p: 10 * (v / 100) ** 2 / p, "radius", "NM", "bank", "general"),
     "rate_from_bank_114": (lambda v, p: 11.4 * p / (v / 100), "rate", "°/min", "bank", "general"),
     "rate_from_bank_10": (lambda v, p: 10 * p / (v / 100), "rate", "°/min", "bank", "general"),
-    "half_turn_from_bank_0157_min": (lambda v, p: 0.157 * v / p, "half_turn", "min", "bank", "general"),
-    "half_turn_from_bank_944": (lambda v, p: 9.44 * v / p, "half_turn", "s", "bank", "general"),
-    "half_turn_from_bank_10": (lambda v, p: 10 * v / p, "half_turn", "s", "bank", "general"),
+    "half_turn_from_bank_0157_min": (lambda v, p: 0.157 * v / p, "half_turn_time", "min", "bank", "general"),
+    "half_turn_from_bank_944": (lambda v, p: 9.44 * v / p, "half_turn_time", "s", "bank", "general"),
+    "half_turn_from_bank_10": (lambda v, p: 10 * v / p, "half_turn_time", "s", "bank", "general"),
     "radius_27_deg_squared": (lambda v: (v / 180) ** 2, "radius", "NM", None, "27° bank"),
     "radius_27_deg_mental": (lambda v: v / 100 + v / 1000 - 1, "radius", "NM", None, "27° bank"),
-    "half_turn_27_deg_035": (lambda v: 0.35 * v, "half_turn", "s", None, "27° bank"),
-    "half_turn_27_deg_third": (lambda v: v / 3, "half_turn", "s", None, "27° bank"),
+    "half_turn_27_deg_035": (lambda v: 0.35 * v, "half_turn_time", "s", None, "27° bank"),
+    "half_turn_27_deg_third": (lambda v: v / 3, "half_turn_time", "s", None, "27° bank"),
 }
 
 
@@ -357,7 +357,7 @@ def _exact_by_hand(quantity, unit, speed_kt, turn, second, g):
         phi = math.radians(27.0 if turn == "27° bank" else second[1])
         omega = g * math.tan(phi) / v
     return {"bank": math.degrees(phi), "radius": v / omega / 1852.0, "rate": math.degrees(omega) * 60,
-            "half_turn": math.pi / omega / (60.0 if unit == "min" else 1.0)}[quantity]
+            "half_turn_time": math.pi / omega / (60.0 if unit == "min" else 1.0)}[quantity]
 
 
 @pytest.mark.parametrize("key", sorted(SEED_RULES))

@@ -75,21 +75,21 @@ def plot_rule_error_map(error_map=None, *, rules=None) -> Figure:
     fig = _figure()
     cmap = ListedColormap([LEVEL_COLOURS[1], LEVEL_COLOURS[2], LEVEL_COLOURS[3]])
     norm = BoundaryNorm(ERROR_CLASSES_PERCENT, cmap.N)
-    v = ds["speed_kt"].values
-    p = ds["bank_deg"].values
+    va_kt = ds["speed_kt"].values
+    bank_deg = ds["bank_deg"].values
     mappable = None
     for i, key in enumerate(keys):
         ax = fig.add_subplot(nrows, ncols, i + 1)
         rule = RULES[key]
         err_pct = np.minimum(100.0 * np.abs(ds[key].values), 14.99)  # > 10 % is one colour
         if ds[key].ndim == 2:
-            mappable = ax.pcolormesh(v, p, err_pct.T, cmap=cmap, norm=norm, shading="auto", rasterized=True)
-            ax.contour(v, p, err_pct.T, levels=[5.0, 10.0], colors="k", linewidths=0.6)
+            mappable = ax.pcolormesh(va_kt, bank_deg, err_pct.T, cmap=cmap, norm=norm, shading="auto", rasterized=True)
+            ax.contour(va_kt, bank_deg, err_pct.T, levels=[5.0, 10.0], colors="k", linewidths=0.6)
         else:
             ax.set_facecolor(NEUTRAL_GREY)
             mappable = ax.scatter(*rule_points(ds, key), c=err_pct, cmap=cmap, norm=norm, s=12)
-        ax.set_xlim(v.min(), v.max())
-        ax.set_ylim(p.min(), p.max())
+        ax.set_xlim(va_kt.min(), va_kt.max())
+        ax.set_ylim(bank_deg.min(), bank_deg.max())
         ax.set_title(f"{rule.formula}  [{rule.unit}]\n{rule.condition} · {rule.section}", fontsize=8)
         ax.set_xlabel("true airspeed V (kt)")
         ax.set_ylabel("bank φ (°)")

@@ -60,30 +60,30 @@ def rule_error_map(*, speeds_kt=None, banks_deg=None, g=G0):
     0.049
     """
     lo, hi = ERROR_MAP_SPEEDS_KT
-    v = np.arange(lo, hi + 1.0, 2.0) if speeds_kt is None else np.asarray(speeds_kt, dtype=float)
+    va_kt = np.arange(lo, hi + 1.0, 2.0) if speeds_kt is None else np.asarray(speeds_kt, dtype=float)
     lo, hi = ERROR_MAP_BANKS_DEG
-    p = np.arange(lo, hi + 0.125, 0.25) if banks_deg is None else np.asarray(banks_deg, dtype=float)
-    if v.ndim != 1 or p.ndim != 1:
+    bank_deg = np.arange(lo, hi + 0.125, 0.25) if banks_deg is None else np.asarray(banks_deg, dtype=float)
+    if va_kt.ndim != 1 or bank_deg.ndim != 1:
         raise InputError("speeds_kt and banks_deg must be one-dimensional axes")
-    grid = level_turn_aviation(speed_kt=v[:, None], bank_deg=p[None, :], g=g)
+    grid = level_turn_aviation(speed_kt=va_kt[:, None], bank_deg=bank_deg[None, :], g=g)
     rate_dpm = np.asarray(grid.rate) / DEG_PER_MIN
-    rate_one = level_turn_aviation(speed_kt=v, g=g, **SPECIAL_TURNS[Condition.RATE_ONE])
+    rate_one = level_turn_aviation(speed_kt=va_kt, g=g, **SPECIAL_TURNS[Condition.RATE_ONE])
     data = {}
     for key, rule in RULES.items():
         attrs = {"label": rule.label, "formula": rule.formula, "unit": rule.unit,
-                 "condition": str(rule.condition), "section": f"seed 001 {rule.section}",
+                 "condition": str(rule.condition), "section": rule.reference,
                  "long_name": f"relative error of {rule.label}"}
         if rule.second is None:
-            result = apply_rule(key, v, g=g)
+            result = apply_rule(key, va_kt, g=g)
             data[key] = xr.DataArray(np.asarray(result.relative_error), dims=("speed_kt",), attrs=attrs)
         else:
-            second = rate_dpm if rule.second is RATE else p[None, :]
-            result = apply_rule(key, v[:, None], second, g=g)
-            err = np.broadcast_to(np.asarray(result.relative_error), (v.size, p.size))
+            second = rate_dpm if rule.second is RATE else bank_deg[None, :]
+            result = apply_rule(key, va_kt[:, None], second, g=g)
+            err = np.broadcast_to(np.asarray(result.relative_error), (va_kt.size, bank_deg.size))
             data[key] = xr.DataArray(err, dims=("speed_kt", "bank_deg"), attrs=attrs)
     coords = {
-        "speed_kt": ("speed_kt", v, {"units": "kt", "long_name": "true airspeed"}),
-        "bank_deg": ("bank_deg", p, {"units": "deg", "long_name": "bank angle"}),
+        "speed_kt": ("speed_kt", va_kt, {"units": "kt", "long_name": "true airspeed"}),
+        "bank_deg": ("bank_deg", bank_deg, {"units": "deg", "long_name": "bank angle"}),
         "rate_one_bank_deg": ("speed_kt", np.rad2deg(np.asarray(rate_one.bank)), {"units": "deg"}),
     }
     return xr.Dataset(data, coords=coords, attrs={"g_mps2": float(g), "source": "seed 001 §2"})
@@ -179,9 +179,9 @@ def rule_points(error_map, key: str) -> tuple[np.ndarray, np.ndarray]:
     ([(2, 3), (2, 3)], [27.0, 27.0])
     """
     rule = RULES[key]
-    v = error_map["speed_kt"].values
+    va_kt = error_map["speed_kt"].values
     if rule.second is not None:
-        return tuple(np.meshgrid(v, error_map["bank_deg"].values, indexing="ij"))
+        return tuple(np.meshgrid(va_kt, error_map["bank_deg"].values, indexing="ij"))
     if rule.condition is Condition.RATE_ONE:
-        return v, error_map["rate_one_bank_deg"].values
-    return v, np.full(v.shape, SPECIAL_TURNS[rule.condition]["bank_deg"])
+        return va_kt, error_map["rate_one_bank_deg"].values
+    return va_kt, np.full(va_kt.shape, SPECIAL_TURNS[rule.condition]["bank_deg"])

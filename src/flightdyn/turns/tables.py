@@ -129,13 +129,14 @@ def turn_table(kind: TableKind, *, g=G0, speeds_kt=SEED_SPEEDS_KT, banks_deg=SEE
     if kind not in TABLE_KINDS:
         raise InputError(f"table = {kind!r} is not a table of the seed; choose one of {', '.join(TABLE_KINDS)}")
     spec = TABLE_KINDS[kind]
-    v = np.asarray(speeds_kt, dtype=float)
-    p = np.asarray(banks_deg, dtype=float)
-    if v.ndim != 1 or p.ndim != 1 or v.size == 0 or p.size == 0:
+    va_kt = np.asarray(speeds_kt, dtype=float)
+    bank_deg = np.asarray(banks_deg, dtype=float)
+    if va_kt.ndim != 1 or bank_deg.ndim != 1 or va_kt.size == 0 or bank_deg.size == 0:
         raise InputError("speeds_kt and banks_deg must be non-empty one-dimensional axes")
-    turn = level_turn_aviation(speed_kt=v[:, None], bank_deg=p[None, :], g=g)
+    turn = level_turn_aviation(speed_kt=va_kt[:, None], bank_deg=bank_deg[None, :], g=g)
     exact = spec.from_si(np.asarray(getattr(turn, spec.quantity)))
-    return TurnTable(kind, spec.unit, spec.decimals, v, p, _round_half_up(exact, spec.decimals), exact, float(g))
+    values = _round_half_up(exact, spec.decimals)
+    return TurnTable(kind, spec.unit, spec.decimals, va_kt, bank_deg, values, exact, float(g))
 
 
 def radius_table(*, g=G0) -> TurnTable:

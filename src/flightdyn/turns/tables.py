@@ -139,8 +139,25 @@ def turn_table(kind: TableKind, *, g=G0, speeds_kt=SEED_SPEEDS_KT, banks_deg=SEE
     return TurnTable(kind, spec.unit, spec.decimals, va_kt, bank_deg, values, exact, float(g))
 
 
-def radius_table(*, g=G0) -> TurnTable:
-    """The seed's table of turn radius, NM to 0.1, V = 120–280 kt x φ = 10–30°.
+#: The shortcut of each table: name, kind, what it holds, the seed's title, a row and its printed values.
+_SHORTCUTS = (
+    ("radius_table", "radius", "turn radius, NM to 0.1", "Rayon R du virage, en Nm",
+     -1, [6.5, 4.3, 3.1, 2.4, 2.2, 2.0]),
+    ("rate_table", "rate", "rate of turn, °/min to 1", "Vitesse ω du virage, en degrés par minute",
+     0, [96, 146, 199, 255, 278, 315]),
+    ("half_turn_table", "half-turn", "time for a half turn (180°), s to 1", "Durée d'un demi-tour (180°), en secondes",
+     0, [112, 74, 54, 42, 39, 34]),
+)
+
+
+def _shortcut(name: str, kind: str, what: str, title: str, row: int, printed: list) -> Callable:
+    """``name(*, g=G0)``: :func:`turn_table` of ``kind`` on the seed's axes."""
+
+    def table(*, g=G0) -> TurnTable:
+        return turn_table(kind, g=g)
+
+    table.__name__ = table.__qualname__ = name
+    table.__doc__ = f"""The seed's table of {what}, V = 120–280 kt x φ = 10–30°: ``turn_table("{kind}", g=g)``.
 
     Parameters
     ----------
@@ -153,62 +170,17 @@ def radius_table(*, g=G0) -> TurnTable:
 
     References
     ----------
-    Seed 001, last page, "Rayon R du virage, en Nm".
+    Seed 001, last page, "{title}".
 
     Examples
     --------
-    >>> radius_table(g=9.81).values[-1].tolist()
-    [6.5, 4.3, 3.1, 2.4, 2.2, 2.0]
+    >>> {name}(g=9.81).values[{row}].tolist() == {printed}
+    True
     """
-    return turn_table("radius", g=g)
+    return table
 
 
-def rate_table(*, g=G0) -> TurnTable:
-    """The seed's table of rate of turn, °/min to 1, V = 120–280 kt x φ = 10–30°.
-
-    Parameters
-    ----------
-    g : float, optional
-        Gravity, m/s² (9.81 reproduces the seed).
-
-    Returns
-    -------
-    TurnTable
-
-    References
-    ----------
-    Seed 001, last page, "Vitesse ω du virage, en degrés par minute".
-
-    Examples
-    --------
-    >>> rate_table(g=9.81).values[0].astype(int).tolist()
-    [96, 146, 199, 255, 278, 315]
-    """
-    return turn_table("rate", g=g)
-
-
-def half_turn_table(*, g=G0) -> TurnTable:
-    """The seed's table of time for a half turn (180°), s to 1, V = 120–280 kt x φ = 10–30°.
-
-    Parameters
-    ----------
-    g : float, optional
-        Gravity, m/s² (9.81 reproduces the seed).
-
-    Returns
-    -------
-    TurnTable
-
-    References
-    ----------
-    Seed 001, last page, "Durée d'un demi-tour (180°), en secondes".
-
-    Examples
-    --------
-    >>> half_turn_table(g=9.81).values[0].astype(int).tolist()
-    [112, 74, 54, 42, 39, 34]
-    """
-    return turn_table("half-turn", g=g)
+globals().update({row[0]: _shortcut(*row) for row in _SHORTCUTS})
 
 
 class CellChange(NamedTuple):

@@ -293,17 +293,16 @@ _TABLE = (
 #: Every rule of thumb of seed 001 §2, by key (the key is also the name of its function).
 RULES: dict[str, Rule] = {row[0]: Rule(*row) for row in _TABLE}
 
-_WORDS = {"bank": "Bank in degrees", "radius": "Radius in NM", "rate": "Rate of turn in °/min",
-          "half_turn_time": "Time for a half turn (180°)"}
+_WORDS = {"bank": "Bank", "radius": "Radius", "rate": "Rate of turn", "half_turn_time": "Time for a half turn (180°)"}
 
 
 def _docstring(rule: Rule) -> str:
     inputs, value = rule.example
     second = "" if rule.second is None else f"\n{rule.second.keyword} : float or array_like\n    {rule.second.words}"
-    case = "" if rule.condition is Condition.GENERAL else f" (a {rule.condition} turn)"
-    return f"""Rule of thumb{case}: {rule.label}, {rule.formula}.
+    return f"""Rule of thumb of seed 001 {rule.section}: {rule.label} ({rule.formula}).
 
-Generated from its row of :data:`RULES`; the same as ``apply_rule("{rule.key}", …)``.
+Stated for: {rule.condition} turns. Generated from its row of :data:`RULES`; the same as
+``apply_rule("{rule.key}", …)``.
 
 Parameters
 ----------

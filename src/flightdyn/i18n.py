@@ -133,7 +133,7 @@ def number(value: float, digits: int = 4) -> str:
 #: handling) and table headers or cells, with their French translation. Applied, longest first,
 #: to every text of a French figure and to French tables.
 FR_PHRASES: dict[str, str] = {
-    # flightdyn.turns.relations.plot_rule_error_map
+    # flightdyn.plotting.turns.plot_rule_error_map
     "Rules of thumb of the level turn against the exact relations": "Règles pratiques du virage en palier et relations exactes",
     "|relative error| of the rule (%)": "|erreur relative| de la règle (%)",
     "true airspeed V (kt)": "vitesse propre V (kt)",
@@ -142,7 +142,7 @@ FR_PHRASES: dict[str, str] = {
     "general": "cas général",
     "general ·": "cas général ·",
     "rate one": "taux 1",
-    # flightdyn.turns.performance.plot_turn_performance
+    # flightdyn.plotting.turns.plot_turn_performance
     "steepest coordinated level turn": "virage coordonné en palier le plus serré",
     "Mach number M": "nombre de Mach M",
     "limiting bank φ (°)": "inclinaison limite φ (°)",

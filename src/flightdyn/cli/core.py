@@ -3,15 +3,24 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 import numpy as np
 
-from flightdyn.model.registry import get_aircraft, list_aircraft
-from flightdyn.core.constants import FOOT, KNOT
-from flightdyn.core.errors import InputError
-from flightdyn.core.units import parse_altitude, parse_angle, parse_float, parse_mach, parse_speed, parse_values
+from flightdyn import conditions
+from flightdyn.analysis.linear import linearize
+from flightdyn.analysis.modes import modes
+from flightdyn.analysis.trim import trim
 from flightdyn.cli._common import fmt, print_json, table, typed
+from flightdyn.conditions import parse_gamma, parse_mass_coeff, parse_static_margin
+from flightdyn.core.constants import FOOT, KNOT
+from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.files import check_output_file
+from flightdyn.model.aircraft import check_mass_coeff
+from flightdyn.core.units import parse_altitude, parse_mach, parse_speed, parse_values
+from flightdyn.model.registry import get_aircraft, list_aircraft
+from flightdyn.records import grid_records, modes_record, trim_record
 
 #: Most points one ``flightdyn sweep`` computes (the result is held in memory: ~0.4 kB a point).
 MAX_SWEEP_POINTS = 5_000_000
@@ -72,31 +81,19 @@ def add_condition_arguments(p) -> None:
     speed = p.add_mutually_exclusive_group(required=True)
     speed.add_argument("--mach", type=typed(parse_mach, "mach"), help="Mach number, 0 < M < 1 (0.7 or M0.7)")
     speed.add_argument("--speed", type=typed(parse_speed, "speed"), help="true airspeed (250kt, 128m/s) or Mach (M0.7)")
-    p.add_argument("--static-margin", required=True, type=typed(lambda t: parse_float(t, "static margin"), "number"),
+    p.add_argument("--static-margin", required=True, type=typed(parse_static_margin, "number"),
                    help="static margin m_s (eq. 78), e.g. 0.2")
-    p.add_argument("--mass-coeff", required=True, type=typed(lambda t: parse_float(t, "mass coefficient"), "number"),
+    p.add_argument("--mass-coeff", required=True, type=typed(parse_mass_coeff, "number"),
                    help="mass coefficient k_m in [0.1, 1] (eq. 8)")
     p.add_argument("--gamma", type=typed(parse_gamma, "angle"), default=0.0,
                    help="flight-path angle (deg), |gamma| <= 45, default 0")
 
 
-def parse_gamma(text: str) -> float:
-    """A flight-path angle typed by a person (deg unless a unit is given), checked as :func:`flightdyn.analysis.trim.check_gamma`."""
-    from flightdyn.analysis.trim import check_gamma
-
-    return float(check_gamma(parse_angle(text)))
-
-
 def condition_kwargs(args) -> dict:
-    """Keyword arguments of :func:`flightdyn.analysis.trim` from parsed condition flags."""
-    kwargs = dict(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff, gamma=args.gamma)
-    if args.mach is not None:
-        kwargs["mach"] = args.mach
-    elif args.speed.kind == "mach":
-        kwargs["mach"] = args.speed.value
-    else:
-        kwargs["va"] = args.speed.value
-    return kwargs
+    """Keyword arguments of :func:`flightdyn.analysis.trim.trim` from parsed condition flags
+    (:func:`flightdyn.conditions.condition_kwargs`; argparse makes --mach and --speed exclusive)."""
+    return conditions.condition_kwargs(altitude=args.altitude, static_margin=args.static_margin,
+                                       mass_coeff=args.mass_coeff, mach=args.mach, speed=args.speed, gamma=args.gamma)
 
 
 def cmd_aircraft(args) -> int:
@@ -119,8 +116,6 @@ def cmd_aircraft(args) -> int:
 
 
 def _do_trim(args):
-    from flightdyn.analysis.trim import trim
-
     return trim(args.aircraft, **condition_kwargs(args))
 
 
@@ -151,8 +146,6 @@ def _trim_lines(rec: dict) -> list[str]:
 
 def cmd_trim(args) -> int:
     """``flightdyn trim``."""
-    from flightdyn.records import trim_record
-
     rec = trim_record(_do_trim(args))
     if args.json:
         print_json(rec)
@@ -174,10 +167,6 @@ def _mode_line(name: str, m: dict | None) -> str:
 
 def cmd_modes(args) -> int:
     """``flightdyn modes``."""
-    from flightdyn.analysis.linear import linearize
-    from flightdyn.analysis.modes import modes
-    from flightdyn.records import modes_record
-
     tr = _do_trim(args)
     lin = linearize(tr)
     rec = modes_record(tr, lin, modes(lin), md5=modes(lin, order=5))
@@ -196,10 +185,8 @@ def cmd_modes(args) -> int:
 
 def cmd_sweep(args) -> int:
     """``flightdyn sweep``."""
+    # lazy: the grid module imports xarray and pandas (about 0.4 s), which the other commands never need
     from flightdyn.analysis.grid import DEFAULT_CHUNK_POINTS, grid_axes, resolve_aircraft, status_counts, write_grid
-    from flightdyn.records import grid_records
-
-    from flightdyn.core.files import check_output_file
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc", ".csv"), what="--out")
@@ -208,15 +195,13 @@ def cmd_sweep(args) -> int:
     axes = grid_axes(
         altitude=parse_values(args.altitude, parse_altitude, "altitude", unit="m"),
         mach=parse_values(args.mach, parse_mach, "Mach number"),
-        static_margin=parse_values(args.static_margin, lambda t: parse_float(t, "static margin"), "static margin"),
-        mass_coeff=parse_values(args.mass_coeff, lambda t: parse_float(t, "mass coefficient"), "mass coefficient"),
+        static_margin=parse_values(args.static_margin, parse_static_margin, "static margin"),
+        mass_coeff=parse_values(args.mass_coeff, parse_mass_coeff, "mass coefficient"),
     )
     total = len(fleet) * int(np.prod([len(v) for v in axes.values()], dtype=float))
     if total > MAX_SWEEP_POINTS:
         raise InputError(f"the sweep has {total:.4g} points; at most {MAX_SWEEP_POINTS:.0e} fit in memory "
                          "(about 0.4 kB a point): use larger steps or split it")
-    from flightdyn.model.aircraft import check_mass_coeff
-
     check_mass_coeff(axes["mass_coeff"])
     chunk = DEFAULT_CHUNK_POINTS if args.chunk_size is None else args.chunk_size
     if chunk < 1:
@@ -252,12 +237,12 @@ def cmd_sweep(args) -> int:
 
 def _sweep_in_memory(fleet, axes, args, chunk):
     """The grid block by block, with a progress bar on a terminal."""
-    from flightdyn.analysis.grid import chunked_grid
+    from flightdyn.analysis.grid import chunked_grid  # lazy: xarray (see cmd_sweep)
 
     total = len(fleet) * int(np.prod([len(v) for v in axes.values()]))
     bar = None
     if sys.stderr.isatty() and total > chunk:
-        from tqdm import tqdm
+        from tqdm import tqdm  # lazy: only on a terminal, for a long sweep
 
         bar = tqdm(total=total, unit="pt", unit_scale=True, file=sys.stderr, leave=False, desc="sweep")
     done = [0]
@@ -276,16 +261,15 @@ def _sweep_in_memory(fleet, axes, args, chunk):
 
 def _sweep_on_dask(fleet, axes, args, chunk):
     """The grid as a dask graph, computed on a local cluster or on the given scheduler."""
-    from flightdyn.core.errors import FlightdynError
-    from flightdyn.analysis.grid import block_shape, lazy_grid
+    from flightdyn.analysis.grid import DIMS, block_shape, lazy_grid  # lazy: xarray (see cmd_sweep)
 
-    try:
+    try:  # lazy: dask.distributed takes about a second to import and only --dask/--scheduler need it
         from dask.distributed import Client, LocalCluster
     except ImportError:  # pragma: no cover - dask[distributed] is a dependency
         raise FlightdynError("dask.distributed is not installed: pip install 'dask[distributed]'") from None
     sizes = (len(fleet),) + tuple(len(v) for v in axes.values())
     block = block_shape(sizes, chunk)
-    chunks = dict(zip(("aircraft", "altitude", "mach", "static_margin", "mass_coeff"), block))
+    chunks = dict(zip(DIMS, block))
     lazy = lazy_grid(fleet, axes, chunks=chunks, gamma=args.gamma)
     n_chunks = int(np.prod([-(-n // b) for n, b in zip(sizes, block)]))
     if args.scheduler:
@@ -297,8 +281,6 @@ def _sweep_on_dask(fleet, axes, args, chunk):
             raise FlightdynError(f"cannot reach the dask scheduler {args.scheduler}: {exc}") from None
         cluster = None
     else:
-        import os
-
         cluster = LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
                                dashboard_address=None)
         client = Client(cluster)

@@ -33,6 +33,7 @@ from flightdyn.core.units import (
     parse_values,
 )
 from flightdyn.cli._common import fmt, print_json, table, typed
+from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin
 
 _EPILOG = """examples:
   flightdyn turn --speed 180kt --bank 27deg
@@ -102,9 +103,9 @@ def register(subparsers) -> None:
     a.add_argument("--altitude", type=typed(parse_altitude, "altitude"), metavar="H",
                    help="altitude: 8000, 8000m, 26000ft or FL260 (also converts a Mach --speed to TAS)")
     a.add_argument("--mach", type=typed(parse_mach, "mach"), metavar="M", help="Mach number, 0 < M < 1 (0.7 or M0.7)")
-    a.add_argument("--mass-coeff", type=typed(lambda t: parse_float(t, "mass coefficient"), "number"), default=0.5,
+    a.add_argument("--mass-coeff", type=typed(parse_mass_coeff, "number"), default=0.5,
                    metavar="KM", help="mass coefficient k_m in [0.1, 1] (eq. 8), default 0.5")
-    a.add_argument("--static-margin", type=typed(lambda t: parse_float(t, "static margin"), "number"), default=0.2,
+    a.add_argument("--static-margin", type=typed(parse_static_margin, "number"), default=0.2,
                    metavar="MS", help="static margin m_s (eq. 78), default 0.2")
     a.add_argument("--chart", metavar="FILE",
                    help="write the turn-performance chart (limiting bank and radius vs Mach at 3000, 6000, 10000 m)")
@@ -414,13 +415,8 @@ def _cmd_aircraft(args) -> int:
         raise InputError("--aircraft needs --altitude (8000, 26000ft, FL260) and --mach (0.7) or --speed (250kt)")
     if (args.mach is None) == (args.speed is None):
         raise InputError("--aircraft needs exactly one of --mach (0.7) or --speed (250kt, M0.7)")
-    kw = dict(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff)
-    if args.mach is not None:
-        kw["mach"] = args.mach
-    elif args.speed.kind == "mach":
-        kw["mach"] = args.speed.value
-    else:
-        kw["va"] = args.speed.value
+    kw = condition_kwargs(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff,
+                          mach=args.mach, speed=args.speed)
     records = [turn_limits(ac, **kw).record() for ac in fleet]
     if args.json:
         print_json(records[0] if len(records) == 1 else {"points": records})

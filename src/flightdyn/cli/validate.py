@@ -112,7 +112,7 @@ def text_report(doc: dict) -> list[str]:
         lines.append(table(["h (m)", "M", "m (t)", "m_s seed", "ω_sp seed", "ω_sp JSB", "ζ_sp seed", "ζ_sp JSB",
                             "T_ph seed", "T_ph JSB", "T_ph5 seed", "T_ph5 JSB", "T_ph pulse"], rows))
         if js["points"]:
-            lines.append(f"JSBSim's static margin about its CG: "
+            lines.append("JSBSim's static margin about its CG: "
                          + ", ".join(f"{p['jsbsim_static_margin']:.3f} at {p['altitude_m']:g} m" for p in js["points"][::2]))
         if js["weak_reference"]:
             lines.append(f"  note: {js['weak_reference']}")

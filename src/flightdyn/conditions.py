@@ -1,0 +1,135 @@
+"""One flight condition typed by a person, read the same way by the command line and the explorer.
+
+A flight condition is an aircraft, an altitude, a Mach number or a true airspeed, a static
+margin m_s (eq. 78), a mass coefficient k_m (eq. 8) and a flight-path angle γ. The command line
+(``flightdyn trim``, ``modes``, ``turn --aircraft``, ``sweep``) and the web API (``/api/trim`` …,
+``/api/turn_limits``, ``/api/envelope``) parse each field with the parsers of :data:`PARSERS`
+and turn the values into the keyword arguments of :func:`flightdyn.analysis.trim.trim` (and of
+:func:`flightdyn.turns.performance.turn_limits`) with :func:`condition_kwargs`; each front end
+only names the fields in its own words (``--mass-coeff`` or ``mass_coeff``).
+
+>>> from flightdyn.core.units import parse_speed
+>>> condition_kwargs(altitude=8000.0, static_margin=0.2, mass_coeff=0.5, speed=parse_speed("250kt"), gamma=0.0)
+{'altitude': 8000.0, 'va': 128.61111111111111, 'static_margin': 0.2, 'mass_coeff': 0.5, 'gamma': 0.0}
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from flightdyn.analysis.trim import check_gamma
+from flightdyn.core.errors import InputError
+from flightdyn.core.units import Speed, parse_altitude, parse_angle, parse_float, parse_mach, parse_speed
+
+
+def parse_static_margin(text: str | float) -> float:
+    """A static margin m_s (eq. 78) typed by a person: a plain number.
+
+    Examples
+    --------
+    >>> parse_static_margin(" 0.2 ")
+    0.2
+    """
+    return parse_float(text, "static margin")
+
+
+def parse_mass_coeff(text: str | float) -> float:
+    """A mass coefficient k_m (eq. 8) typed by a person: a plain number (its range is checked by the trim).
+
+    Examples
+    --------
+    >>> parse_mass_coeff("0.5")
+    0.5
+    """
+    return parse_float(text, "mass coefficient")
+
+
+def parse_gamma(text: str | float) -> float:
+    """A flight-path angle γ typed by a person (deg unless a unit is given), in rad.
+
+    Checked by :func:`flightdyn.analysis.trim.check_gamma` (``|γ| <= GAMMA_LIMIT_DEG``), the one
+    home of the limit.
+
+    Examples
+    --------
+    >>> round(parse_gamma("3"), 6)
+    0.05236
+    >>> parse_gamma("60deg")
+    Traceback (most recent call last):
+    ...
+    flightdyn.core.errors.InputError: flight-path angle gamma (deg) = 60 is outside the allowed range [-45, 45]: a steady climb or descent has |gamma| <= 45 deg
+    """
+    return float(check_gamma(parse_angle(text)))
+
+
+#: The parser of each field of a flight condition, by its public name (the CLI flag with underscores).
+PARSERS: dict[str, Callable[[str], object]] = {
+    "altitude": parse_altitude,
+    "mach": parse_mach,
+    "speed": parse_speed,
+    "static_margin": parse_static_margin,
+    "mass_coeff": parse_mass_coeff,
+    "gamma": parse_gamma,
+}
+
+
+def speed_kwargs(*, mach: float | None = None, speed: Speed | None = None) -> dict:
+    """``{"mach": M}`` or ``{"va": V}`` (true airspeed, m/s) from a Mach number or a parsed speed.
+
+    Parameters
+    ----------
+    mach : float, optional
+        Mach number.
+    speed : flightdyn.core.units.Speed, optional
+        A speed typed as a Mach number (``M0.7``) or a true airspeed (m/s); used when ``mach`` is None.
+
+    Raises
+    ------
+    InputError
+        When neither or both are given (each front end first says so in its own words).
+
+    Examples
+    --------
+    >>> speed_kwargs(mach=0.7)
+    {'mach': 0.7}
+    >>> speed_kwargs(speed=Speed("mach", 0.78))
+    {'mach': 0.78}
+    """
+    if (mach is None) == (speed is None):
+        raise InputError("give exactly one of mach (0.7) or speed (250kt, M0.7)")
+    if mach is not None:
+        return {"mach": mach}
+    return {"mach" if speed.kind == "mach" else "va": speed.value}
+
+
+def condition_kwargs(*, altitude: float, static_margin: float, mass_coeff: float, mach: float | None = None,
+                     speed: Speed | None = None, gamma: float | None = None) -> dict:
+    """Keyword arguments of :func:`flightdyn.analysis.trim.trim` from the parsed fields of a condition.
+
+    Parameters
+    ----------
+    altitude : float
+        Altitude, m.
+    static_margin, mass_coeff : float
+        m_s (eq. 78) and k_m (eq. 8).
+    mach : float, optional
+        Mach number; or ``speed``.
+    speed : flightdyn.core.units.Speed, optional
+        A Mach number or a true airspeed (m/s), instead of ``mach`` (:func:`speed_kwargs`).
+    gamma : float, optional
+        Flight-path angle, rad; left out when None (:func:`flightdyn.turns.performance.turn_limits`
+        takes none).
+
+    Examples
+    --------
+    >>> condition_kwargs(altitude=7924.8, static_margin=0.2, mass_coeff=0.5, mach=0.7)
+    {'altitude': 7924.8, 'mach': 0.7, 'static_margin': 0.2, 'mass_coeff': 0.5}
+    """
+    kwargs = {"altitude": altitude, **speed_kwargs(mach=mach, speed=speed),
+              "static_margin": static_margin, "mass_coeff": mass_coeff}
+    if gamma is not None:
+        kwargs["gamma"] = gamma
+    return kwargs
+
+
+__all__ = ["PARSERS", "condition_kwargs", "parse_gamma", "parse_mass_coeff", "parse_static_margin", "speed_kwargs"]

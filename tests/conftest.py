@@ -1,4 +1,4 @@
-"""Shared fixtures: the six aircraft, ids for parametrised tests."""
+"""Shared fixtures: the six aircraft, ids for parametrised tests, the web explorer's test client."""
 
 from __future__ import annotations
 
@@ -17,3 +17,22 @@ def aircraft(request):
 @pytest.fixture(scope="session")
 def seed_grid():
     return fd.trim_grid("all")
+
+
+@pytest.fixture(scope="module")
+def client(request):
+    """A started test client of the web explorer, one per test module.
+
+    The module sets ``WEB_HEAVY_WORKERS`` (0: the heavy routes in server threads; 1: one worker
+    process, as served) or leaves it out for the application's default.
+    """
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from fastapi.testclient import TestClient
+
+    from flightdyn.web import create_app
+
+    with TestClient(create_app(heavy_workers=getattr(request.module, "WEB_HEAVY_WORKERS", None))) as c:
+        yield c

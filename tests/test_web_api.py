@@ -30,12 +30,6 @@ COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": 
 CLI_COND = ["--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--static-margin", "0.2", "--mass-coeff", "0.5"]
 
 
-@pytest.fixture(scope="module")
-def client():
-    with TestClient(create_app()) as c:
-        yield c
-
-
 def cli_json(capsys, *argv):
     """The command line's JSON document, run in-process."""
     capsys.readouterr()

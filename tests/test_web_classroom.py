@@ -8,7 +8,6 @@ A5 (``/api/modes``) and the library's palette and rules.
 from __future__ import annotations
 
 import json
-import warnings
 
 import numpy as np
 import pytest
@@ -16,19 +15,12 @@ import pytest
 import flightdyn as fd
 from flightdyn.cli import main as cli_main
 
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
-
-from flightdyn.web import create_app
 
 COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
 
 
-@pytest.fixture(scope="module")
-def client():
-    with TestClient(create_app(heavy_workers=0)) as c:
-        yield c
+#: Heavy workers of the test client (tests/conftest.py): 0, the heavy routes in server threads.
+WEB_HEAVY_WORKERS = 0
 
 
 def get(client, path, **params):

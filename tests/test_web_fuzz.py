@@ -11,16 +11,10 @@ from __future__ import annotations
 
 import itertools
 import json
-import warnings
 
 import pytest
 
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
-
 from flightdyn.web import app as webapp
-from flightdyn.web import create_app
 
 COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
 TURN = {"speed": "180kt", "bank": "27"}
@@ -106,10 +100,8 @@ def check(r, what) -> None:
         assert doc["error"] and "\n" not in doc["error"] and "Traceback" not in doc["error"], (what, doc)
 
 
-@pytest.fixture(scope="module")
-def client():
-    with TestClient(create_app(heavy_workers=1)) as c:
-        yield c
+#: Heavy workers of the test client (tests/conftest.py): 1 worker process, as served.
+WEB_HEAVY_WORKERS = 1
 
 
 def test_corpus_covers_every_route():

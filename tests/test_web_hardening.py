@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
 import signal
 import socket
@@ -39,10 +38,8 @@ POST_ROUTES = ["/api/trim", "/api/modes", "/api/handling", "/api/simulate", "/ap
 SLOW_FEEDBACK = "0,0,0,-5"  # k_q = -5 s: a stable closed loop near the pole bound, ~6 s of CPU for 600 s
 
 
-@pytest.fixture(scope="module")
-def client():
-    with TestClient(create_app(heavy_workers=1)) as c:
-        yield c
+#: Heavy workers of the test client (tests/conftest.py): 1 worker process, as served.
+WEB_HEAVY_WORKERS = 1
 
 
 def one_line_error(r, status):

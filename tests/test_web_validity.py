@@ -7,7 +7,6 @@ A320's V_MO = 350 kt CAS, at 8000 m M 0.7 is not.
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 import pytest
@@ -15,17 +14,9 @@ import pytest
 from flightdyn.model.limits import calibrated_airspeed, max_operating_mach, real_limits
 from flightdyn.core.constants import KNOT
 
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    from fastapi.testclient import TestClient
 
-from flightdyn.web import create_app
-
-
-@pytest.fixture(scope="module")
-def client():
-    with TestClient(create_app(heavy_workers=0)) as c:
-        yield c
+#: Heavy workers of the test client (tests/conftest.py): 0, the heavy routes in server threads.
+WEB_HEAVY_WORKERS = 0
 
 
 def get(client, path, **params):

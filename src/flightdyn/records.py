@@ -177,3 +177,19 @@ def grid_records(ds: "xarray.Dataset") -> list[dict]:
             values[key] = {k: arr[f"{prefix}_{k}"][i] for k in ("eigenvalue",) + _MODE_KEYS + ("oscillatory",)}
         records.append(point_record(values))
     return records
+
+
+def aircraft_record(ac) -> dict:
+    """One aircraft of tables 1-3 as the JSON record of ``flightdyn aircraft --json`` and ``/api/aircraft`` (SI).
+
+    Examples
+    --------
+    >>> from flightdyn.model.registry import get_aircraft
+    >>> aircraft_record(get_aircraft("A320"))["wing_area_m2"]
+    122.44
+    """
+    return {"name": ac.name, "full_name": ac.full_name, "team": ac.team, "engine": ac.engine,
+            "engine_count": ac.engine_count, "f0_total_n": ac.max_thrust, "aspect_ratio": ac.aspect_ratio,
+            "tail_aspect_ratio": ac.tail_aspect_ratio, "wing_area_m2": ac.wing_area, "tail_area_m2": ac.tail_area,
+            "mean_chord_m": ac.mean_chord, "fuselage_length_m": ac.fuselage_length, "mtow_kg": ac.mtow,
+            "owe_kg": ac.owe}

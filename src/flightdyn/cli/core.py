@@ -20,7 +20,7 @@ from flightdyn.core.files import check_output_file
 from flightdyn.model.aircraft import check_mass_coeff
 from flightdyn.core.units import parse_altitude, parse_mach, parse_speed, parse_values
 from flightdyn.model.registry import get_aircraft, list_aircraft
-from flightdyn.records import grid_records, modes_record, trim_record
+from flightdyn.records import aircraft_record, grid_records, modes_record, trim_record
 
 #: Most points one ``flightdyn sweep`` computes (the result is held in memory: ~0.4 kB a point).
 MAX_SWEEP_POINTS = 5_000_000
@@ -100,12 +100,7 @@ def cmd_aircraft(args) -> int:
     """``flightdyn aircraft``."""
     fleet = list_aircraft()
     if args.json:
-        print_json({"aircraft": [
-            {"name": a.name, "full_name": a.full_name, "team": a.team, "engine": a.engine, "engine_count": a.engine_count,
-             "f0_total_n": a.max_thrust, "aspect_ratio": a.aspect_ratio, "tail_aspect_ratio": a.tail_aspect_ratio,
-             "wing_area_m2": a.wing_area, "tail_area_m2": a.tail_area, "mean_chord_m": a.mean_chord,
-             "fuselage_length_m": a.fuselage_length, "mtow_kg": a.mtow, "owe_kg": a.owe}
-            for a in fleet]})
+        print_json({"aircraft": [aircraft_record(a) for a in fleet]})
         return 0
     rows = [[a.name, a.full_name, a.team, a.engine, f"{a.max_thrust / 1000:.1f}", f"{a.aspect_ratio:g}",
              f"{a.tail_aspect_ratio:g}", f"{a.wing_area:g}", f"{a.tail_area:g}", f"{a.mean_chord:g}",

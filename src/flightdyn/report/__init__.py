@@ -22,6 +22,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
 from flightdyn.i18n import check_lang, pick, translate_fr, typography
 from flightdyn.core.processes import worker_pool
+from flightdyn.core.status import Status
 from flightdyn.core.jsonable import to_jsonable_tree
 from flightdyn.report import html as page_html
 
@@ -108,8 +109,9 @@ def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress
     """Every file of one aircraft's report, written into the folder ``work``."""
     (work / "figures").mkdir()
     (work / "data").mkdir()
-    names = [(anchor, pick(en, fr, lang), name) for anchor, en, fr, name in SECTIONS
-             if name in _builders() and name in wanted]
+    # every section has a builder now (they were optional when session 3 and the turns could be
+    # missing): only the sections asked for are built, in the order of SECTIONS
+    names = [(anchor, pick(en, fr, lang), name) for anchor, en, fr, name in SECTIONS if name in wanted]
     if workers > 1:
         with worker_pool(min(workers, len(names))) as pool:
             pending = [pool.apply_async(_build_section, (name, ac, work, lang)) for _, _, name in names]
@@ -136,7 +138,8 @@ def summarise(ac, numbers: dict) -> dict:
         summary["max_lift_to_drag"] = numbers["s1q6"]["max_lift_to_drag"]
     if "s2q5" in numbers:
         counts = numbers["s2q5"]["status_counts"]
-        summary["trim_counts"] = {k: int(counts.get(k, 0)) for k in ("ok", "thrust-limited", "no-equilibrium")}
+        summary["trim_counts"] = {str(k): int(counts.get(k, 0))
+                                  for k in (Status.OK, Status.THRUST_LIMITED, Status.NO_EQUILIBRIUM)}
         summary["trim_counts"].update({k: int(v) for k, v in counts.items() if k not in summary["trim_counts"]})
     for found in numbers.values():
         summary.update(found.get("summary", {}))

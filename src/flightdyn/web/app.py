@@ -35,32 +35,50 @@ UI loads its scripts from a CDN, which this server never does).
 from __future__ import annotations
 
 import asyncio
+import functools
 import html
 import logging
 import math
 import os
 import threading
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from contextlib import asynccontextmanager
 from importlib import resources
 from pathlib import Path
 
+import anyio
 import numpy as np
+from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.requests import Request
+from starlette.responses import FileResponse, HTMLResponse, RedirectResponse, Response
+from starlette.staticfiles import StaticFiles
 
 from flightdyn import __version__
+from flightdyn.analysis.linear import linearize
+from flightdyn.analysis.modes import modes
+from flightdyn.conditions import PARSERS
 from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.status import DEFAULT_CATEGORY
+from flightdyn.core.units import parse_altitude, parse_mach
+from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
+from flightdyn.model.registry import list_aircraft
+from flightdyn.qualities.handling import (check_category, criteria, handling_from_grid, handling_from_trim,
+                                          n_per_alpha_from_trim)
+from flightdyn.records import aircraft_record, modes_record, trim_record
+from flightdyn.slides import deck_file
+from flightdyn.web.classroom import CLASSROOM_ROUTES
 from flightdyn.web.conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
                          ENVELOPE_MACHS, ENVELOPE_MAX_POINTS, EXAMPLE, FEEDBACK, POLE_MAX_RADPS, SAMPLES_MAX, SIMULATE,
-                         SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, _matrix, _num, _series, builtin_aircraft,
+                         SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, _matrix, _series, builtin_aircraft,
                          condition, levels_doc, request_aircraft, trim_point, verdict)
 from flightdyn.web.guard import LOOPBACK_HOSTS, SECURITY_HEADERS, Guard, is_loopback, parse_host  # noqa: F401 - public names
 from flightdyn.web.parsing import (MAX_BODY_BYTES, MAX_INTEGER_DIGITS, MAX_JSON_DEPTH, MAX_PARAMETERS,  # noqa: F401
                       MAX_QUERY_BYTES, MAX_VALUE_CHARS, BadRequest, Params, PayloadTooLarge, UnsupportedMediaType,
                       query_params, read_body)
-from flightdyn.web.parsing import float_parser as _float
 from flightdyn.web.pool import HEAVY_DEADLINE_S, ClientGone, DeadlineExceeded, HeavyWorkers, WorkerUnavailable
 from flightdyn.web.responses import FileAnswer, error_response, json_bytes, json_response
+from flightdyn.web.routing import Route
 from flightdyn.web.simulation import api_feedback, api_simulate, check_closed_loop, wind_shear_runs  # noqa: F401
 from flightdyn.web.turns import api_turn
 
@@ -99,30 +117,17 @@ def api_info(raw: Mapping) -> dict:
 
 def api_aircraft(raw: Mapping) -> dict:
     """``flightdyn aircraft --json``."""
-    from flightdyn.model.registry import list_aircraft
-
     Params(raw, {}, "/api/aircraft")
-    return {"aircraft": [
-        {"name": a.name, "full_name": a.full_name, "team": a.team, "engine": a.engine, "engine_count": a.engine_count,
-         "f0_total_n": a.max_thrust, "aspect_ratio": a.aspect_ratio, "tail_aspect_ratio": a.tail_aspect_ratio,
-         "wing_area_m2": a.wing_area, "tail_area_m2": a.tail_area, "mean_chord_m": a.mean_chord,
-         "fuselage_length_m": a.fuselage_length, "mtow_kg": a.mtow, "owe_kg": a.owe}
-        for a in list_aircraft()]}
+    return {"aircraft": [aircraft_record(a) for a in list_aircraft()]}
 
 
 def api_trim(raw: Mapping) -> dict:
     """``flightdyn trim --json``."""
-    from flightdyn.records import trim_record
-
     return trim_record(trim_point(Params(raw, CONDITION, "/api/trim")))
 
 
 def api_modes(raw: Mapping) -> dict:
     """``flightdyn modes --json``: trim fields, A, B, eigenvalues of A4, short period, phugoid (A4 and A5)."""
-    from flightdyn.analysis.linear import linearize
-    from flightdyn.analysis.modes import modes
-    from flightdyn.records import modes_record
-
     tr = trim_point(Params(raw, CONDITION, "/api/modes"))
     lin = linearize(tr)
     return modes_record(tr, lin, modes(lin), md5=modes(lin, order=5))
@@ -135,45 +140,40 @@ def level_regions(category: str, n_alpha: float) -> dict:
     ω = √(CAP n/α) and the ω_sp minimum; phugoid: ζ >= ζ_min (Levels 1, 2), Re λ <= ln 2 / 55 s
     (Level 3). ``None`` stands for no bound.
     """
-    from flightdyn.qualities.handling import criteria
-
     table = criteria(category)
     sp = []
     for k, (damp, freq) in enumerate(zip(table["sp_damping"], table["sp_frequency"]), start=1):
-        sp.append({"level": k, "zeta_low": _num(damp.low), "zeta_high": _num(damp.high),
-                   "cap_low": _num(freq.cap_low), "cap_high": _num(freq.cap_high), "wn_min": _num(freq.wn_min),
-                   "wn_low": _num(max(math.sqrt(freq.cap_low * n_alpha), freq.wn_min)),
-                   "wn_high": _num(math.sqrt(freq.cap_high * n_alpha))})
+        sp.append({"level": k, "zeta_low": finite_or_none(damp.low), "zeta_high": finite_or_none(damp.high),
+                   "cap_low": finite_or_none(freq.cap_low), "cap_high": finite_or_none(freq.cap_high), "wn_min": finite_or_none(freq.wn_min),
+                   "wn_low": finite_or_none(max(math.sqrt(freq.cap_low * n_alpha), freq.wn_min)),
+                   "wn_high": finite_or_none(math.sqrt(freq.cap_high * n_alpha))})
     ph = []
     for k, lim in enumerate(table["phugoid"], start=1):
-        ph.append({"level": k, "zeta_min": _num(lim.zeta_min), "t_double_min_s": _num(lim.t_double_min),
+        ph.append({"level": k, "zeta_min": finite_or_none(lim.zeta_min), "t_double_min_s": finite_or_none(lim.t_double_min),
                    "re_max": math.log(2.0) / lim.t_double_min if lim.t_double_min > 0 else (0.0 if lim.zeta_min >= 0 else None)})
     return {"short_period": sp, "phugoid": ph}
 
 
 def api_handling(raw: Mapping) -> dict:
     """Handling qualities at a trim (MIL-F-8785C, Class III), its verdict and the level regions."""
-    from flightdyn.qualities.handling import check_category, handling_from_trim, n_per_alpha_from_trim
-
     p = Params(raw, {**CONDITION, **CATEGORY}, "/api/handling")
-    category = p.get("category", check_category, default="B")
+    category = p.get("category", check_category, default=DEFAULT_CATEGORY)
     tr = trim_point(p)
     n_alpha = float(n_per_alpha_from_trim(tr))
     doc = {"aircraft": tr.aircraft.name, "status": tr.status, "category": category,
            "regions": level_regions(category, n_alpha)}
     if not tr.success:
         return doc | {"assessed": False, "levels": None,
-                      "verdict": f"not assessed: trim status is {tr.status!r}, there is no equilibrium, hence no modes"}
+                      "verdict": f"not assessed: trim status is '{tr.status}', there is no equilibrium, hence no modes"}
     hl = handling_from_trim(tr, category=category)
     return doc | {"assessed": True, "levels": levels_doc(hl), "verdict": verdict(hl, category)}
 
 
 def api_envelope(raw: Mapping) -> dict:
     """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
+    # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
+    # which imports them in its warm-up, and the server process starts without them
     from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
-    from flightdyn.qualities.handling import check_category, handling_from_grid
-    from flightdyn.analysis.trim import check_gamma
-    from flightdyn.core.units import parse_altitude, parse_angle, parse_mach
 
     p = Params(raw, ENVELOPE, "/api/envelope")
     ac = request_aircraft(p)
@@ -186,10 +186,10 @@ def api_envelope(raw: Mapping) -> dict:
                          f"at most {ENVELOPE_MAX_POINTS} are allowed: use larger steps")
     altitude = p.items("altitude", parse_altitude, "altitude", default=ENVELOPE_ALTITUDES)
     mach = p.items("mach", parse_mach, "mach", default=ENVELOPE_MACHS)
-    static_margin = p.get("static_margin", _float("static margin"), required=True)
-    mass_coeff = p.get("mass_coeff", _float("mass coefficient"), required=True)
-    gamma = float(check_gamma(p.get("gamma", parse_angle, default=0.0)))
-    category = p.get("category", check_category, default="B")
+    static_margin = p.get("static_margin", PARSERS["static_margin"], required=True)
+    mass_coeff = p.get("mass_coeff", PARSERS["mass_coeff"], required=True)
+    gamma = p.get("gamma", PARSERS["gamma"], default=0.0)  # |gamma| checked by analysis.trim.check_gamma
+    category = p.get("category", check_category, default=DEFAULT_CATEGORY)
     axes = grid_axes(altitude=altitude, mach=mach, static_margin=[static_margin], mass_coeff=[mass_coeff])
     ds = evaluate_grid([ac], axes, gamma=gamma)
     hl = handling_from_grid(ds, category=category, aircraft=[ac])
@@ -217,8 +217,6 @@ def real_boundary(ac, altitude) -> dict:
     ``real_max_mach`` (list over ``altitude_m``) and ``real_limits`` {``mmo``, ``vmo_kt`` (CAS),
     ``ceiling_m``, ``source``}; both null for an aircraft without known limits (a user's file).
     """
-    from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
-
     if not limits_known(ac):
         return {"real_max_mach": None, "real_limits": None}
     lim = real_limits(ac).record()
@@ -229,19 +227,6 @@ def real_boundary(ac, altitude) -> dict:
 
 # --------------------------------------------------------------------------------------------
 # The application
-
-
-@dataclass(frozen=True)
-class Route:
-    """One API route: its handler, parameters (name -> description) and documentation."""
-
-    handler: Callable[[Mapping], dict]
-    params: Mapping[str, str]
-    summary: str
-    example: str = ""
-    post: bool = True
-    heavy: bool = False
-    tags: tuple[str, ...] = field(default=("flightdyn",))
 
 
 ROUTES: dict[str, Route] = {
@@ -264,9 +249,7 @@ ROUTES: dict[str, Route] = {
 }
 
 # The classroom routes (issue 16): palette, handling table, turn limits, rule domains.
-from flightdyn.web.classroom import _routes as _classroom_routes  # noqa: E402
-
-ROUTES.update(_classroom_routes())
+ROUTES.update(CLASSROOM_ROUTES)
 
 #: The oral's slide deck (issue 14): a file, built in a worker like the other heavy routes.
 SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default A320)",
@@ -276,8 +259,6 @@ SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default
 
 def api_slides(raw: Mapping) -> FileAnswer:
     """The deck of ``flightdyn slides`` as a file (:func:`flightdyn.slides.deck_file`)."""
-    from flightdyn.slides import deck_file
-
     p = Params(raw, SLIDES, "/api/slides")
     args = [p.get(name, str, default=default) for name, default in
             (("aircraft", "A320"), ("story", "overview"), ("lang", "fr"), ("format", "pptx"))]
@@ -290,8 +271,6 @@ ROUTES["/api/slides"] = Route(api_slides, SLIDES, "The 15-minute oral as slides 
 
 def _limiter(app, heavy: bool):
     """The capacity limiter of this event loop for light or heavy requests (made on first use)."""
-    import anyio
-
     key = (id(asyncio.get_running_loop()), heavy)
     limiters = app.state.limiters
     if key not in limiters:
@@ -315,9 +294,6 @@ def heavy_task(path: str, raw: dict) -> tuple[str, bytes | str]:
 
 async def _compute(request: Request, path: str, route: Route, raw: dict):
     """The answer of ``route`` for ``raw``: light routes in a server thread, heavy ones in a worker."""
-    import anyio
-    from starlette.responses import Response
-
     heavy = request.app.state.heavy
     if route.heavy and heavy.count > 0:
         kind, payload = await heavy.run(path, raw, disconnected=request.is_disconnected)
@@ -476,22 +452,18 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
     >>> r.status_code, r.json()["error"][:40]
     (422, 'altitude (m) = 20000 is outside the allo')
     """
+    # lazy: fastapi takes about 0.4 s to import, and the heavy workers import this module (for
+    # heavy_task) without ever building an application
     from fastapi import FastAPI
     from fastapi.exceptions import RequestValidationError
-    from starlette.exceptions import HTTPException as StarletteHTTPException
-    from starlette.responses import FileResponse, HTMLResponse, RedirectResponse
-    from starlette.staticfiles import StaticFiles
-
-    from contextlib import asynccontextmanager
-
-    from flightdyn.core.units import parse_altitude
 
     count = default_heavy_workers() if heavy_workers is None else int(heavy_workers)
     if count < 0:
         raise InputError(f"heavy_workers = {count} must be >= 0")
     if not heavy_deadline > 0:
         raise InputError(f"heavy_deadline = {heavy_deadline} s must be > 0")
-    heavy = HeavyWorkers(count, deadline=float(heavy_deadline))
+    heavy = HeavyWorkers(count, deadline=float(heavy_deadline), task=heavy_task,
+                         warm_up=functools.partial(warm_up, heavy=True))
 
     @asynccontextmanager
     async def lifespan(app):

@@ -2,8 +2,8 @@
 aircraft's turn limits and the domains of the rules of thumb.
 
 Each handler takes the raw parameters and returns one JSON-ready document, as the handlers of
-:mod:`flightdyn.web.app`, whose parameter parsing they reuse; :data:`CLASSROOM_ROUTES` is
-merged into its ``ROUTES``. Texts stay language-neutral (keys and numbers): the page translates.
+:mod:`flightdyn.web.app`, with the parameter parsing of :mod:`flightdyn.web.conditions`;
+:data:`CLASSROOM_ROUTES` is merged into the application's ``ROUTES``. Texts stay language-neutral (keys and numbers): the page translates.
 
 - ``GET /api/palette`` — :func:`flightdyn.core.palette.palette_record`;
 - ``GET|POST /api/handling_table`` — every MIL-F-8785C criterion with its Level 1/2/3 bands
@@ -18,6 +18,23 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
+
+from flightdyn.analysis.linear import linearize
+from flightdyn.analysis.modes import drop_altitude_root, eigenvalues
+from flightdyn.core.errors import InputError
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.palette import palette_record
+from flightdyn.core.status import DEFAULT_CATEGORY
+from flightdyn.qualities.control_design import design_phr_feedback
+from flightdyn.qualities.handling import (check_category, criteria, handling_from_eigenvalues,
+                                          n_per_alpha_from_trim)
+from flightdyn.turns.performance import turn_limits
+from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE, _eigs, condition_fields, levels_doc
+from flightdyn.web.conditions import request_aircraft, trim_point
+from flightdyn.web.parsing import Params
+from flightdyn.web.parsing import flag_parser as _flag
+from flightdyn.web.routing import Route
+from flightdyn.web.simulation import design_options
 
 #: Parameters of /api/turn_limits (those of ``flightdyn turn --aircraft``).
 TURN_LIMITS = ("aircraft", "altitude", "mach", "speed", "static_margin", "mass_coeff")
@@ -38,36 +55,28 @@ DOMAIN_BANK_SLACK_DEG = 0.5
 
 def api_palette(raw: Mapping) -> dict:
     """The status and level colours (Okabe–Ito), one home with the report's figures."""
-    from flightdyn.core.palette import palette_record
-    from flightdyn.web.parsing import Params
-
     Params(raw, {}, "/api/palette")
     return palette_record()
 
 
 def _bands(category: str) -> list[dict]:
-    from flightdyn.qualities.handling import criteria
-    from flightdyn.web.conditions import _num
-
     table = criteria(category)
     return [
         {"criterion": "phugoid", "quantity": "ph_zeta", "section": "3.2.1.2",
-         "bands": [{"level": k, "zeta_min": _num(lim.zeta_min), "t_double_min_s": _num(lim.t_double_min) or None}
+         "bands": [{"level": k, "zeta_min": finite_or_none(lim.zeta_min),
+                    "t_double_min_s": finite_or_none(lim.t_double_min) or None}
                    for k, lim in enumerate(table["phugoid"], start=1)]},
         {"criterion": "sp_damping", "quantity": "sp_zeta", "section": "3.2.2.1.2",
-         "bands": [{"level": k, "low": _num(b.low), "high": _num(b.high)}
+         "bands": [{"level": k, "low": finite_or_none(b.low), "high": finite_or_none(b.high)}
                    for k, b in enumerate(table["sp_damping"], start=1)]},
         {"criterion": "sp_frequency", "quantity": "cap", "unit": "rad s-2 g-1", "section": "3.2.2.1.1",
-         "bands": [{"level": k, "cap_low": _num(b.cap_low), "cap_high": _num(b.cap_high),
-                    "wn_min_radps": _num(b.wn_min) or None}
+         "bands": [{"level": k, "cap_low": finite_or_none(b.cap_low), "cap_high": finite_or_none(b.cap_high),
+                    "wn_min_radps": finite_or_none(b.wn_min) or None}
                    for k, b in enumerate(table["sp_frequency"], start=1)]},
     ]
 
 
 def _column(loop: str, model: str, eigs4, n_alpha: float, category: str) -> dict:
-    from flightdyn.qualities.handling import handling_from_eigenvalues
-    from flightdyn.web.conditions import _eigs, levels_doc
-
     hl = handling_from_eigenvalues(eigs4, n_alpha=n_alpha, category=category)
     lv = levels_doc(hl)
     return {"loop": loop, "model": model, "eigenvalues": _eigs(eigs4),
@@ -83,24 +92,14 @@ def api_handling_table(raw: Mapping) -> dict:
     as A4's. The closed loop applies δ_PHR = δ_PHRe − K (x4 − x4e), on A5 as A5 − b5 [0, K].
     The overall level of the aircraft is the 5-state model's (SPEC decision 14).
     """
-    from flightdyn.qualities.control_design import design_phr_feedback
-    from flightdyn.qualities.handling import check_category, n_per_alpha_from_trim
-    from flightdyn.analysis.linear import linearize
-    from flightdyn.analysis.modes import drop_altitude_root, eigenvalues
-    from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, trim_point
-    from flightdyn.web.parsing import Params, flag_parser as _flag
-    from flightdyn.web.simulation import design_options
-
     p = Params(raw, {**CONDITION, **CATEGORY, **DESIGN,
                      "closed_loop": "also the loop closed by the PHR feedback of /api/feedback (default false)"},
                "/api/handling_table")
-    category = p.get("category", check_category, default="B")
+    category = p.get("category", check_category, default=DEFAULT_CATEGORY)
     closed = p.get("closed_loop", _flag("closed_loop"), default=False)
     if not closed:
         extra = [n for n in DESIGN if p.given(n)]
         if extra:
-            from flightdyn.core.errors import InputError
-
             raise InputError(f"{', '.join(extra)} appl{'ies' if len(extra) == 1 else 'y'} to closed_loop=true only")
     tr = trim_point(p)
     doc = {"aircraft": tr.aircraft.name, "status": tr.status, "category": category, "criteria": _bands(category)}
@@ -127,26 +126,12 @@ def api_handling_table(raw: Mapping) -> dict:
 
 def api_turn_limits(raw: Mapping) -> dict:
     """``flightdyn turn --aircraft NAME --altitude H --mach M --json``: the steepest level turn."""
-    from flightdyn.core.errors import InputError
-    from flightdyn.turns.performance import turn_limits
-    from flightdyn.core.units import parse_altitude, parse_mach, parse_speed
-    from flightdyn.web.conditions import CONDITION, _num, request_aircraft
-    from flightdyn.web.parsing import Params, float_parser as _float
-
     p = Params(raw, {k: CONDITION[k] for k in TURN_LIMITS}, "/api/turn_limits")
     ac = request_aircraft(p)
-    kw = {"altitude": p.get("altitude", parse_altitude, required=True),
-          "static_margin": p.get("static_margin", _float("static margin"), required=True),
-          "mass_coeff": p.get("mass_coeff", _float("mass coefficient"), required=True)}
     if p.given("mach") == p.given("speed"):
         raise InputError("give exactly one of mach (0.7) or speed (250kt, M0.7), as --mach and --speed")
-    if p.given("mach"):
-        kw["mach"] = p.get("mach", parse_mach)
-    else:
-        speed = p.get("speed", parse_speed)
-        kw["mach" if speed.kind == "mach" else "va"] = speed.value
-    rec = turn_limits(ac, **kw).record()
-    return {k: (_num(v) if isinstance(v, float) else v) for k, v in rec.items()}
+    rec = turn_limits(ac, **condition_fields(p, gamma=False)).record()
+    return {k: (finite_or_none(v) if isinstance(v, float) else v) for k, v in rec.items()}
 
 
 def api_rule_domains(raw: Mapping) -> dict:
@@ -163,18 +148,15 @@ def api_rule_domains(raw: Mapping) -> dict:
     return {"bank_slack_deg": DOMAIN_BANK_SLACK_DEG, "rules": out}
 
 
-def _routes():
-    from flightdyn.web.app import Route
-    from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE
-
-    return {
-        "/api/palette": Route(api_palette, {}, "Colour-blind-safe colours of the status and level maps", post=False),
-        "/api/handling_table": Route(
-            api_handling_table,
-            {**CONDITION, **CATEGORY, **DESIGN, "closed_loop": "true: also the loop closed by the PHR feedback"},
-            "Handling criteria, Level 1/2/3 bands, open and closed loop on A4 and the 5-state model",
-            EXAMPLE + "&category=B&closed_loop=true"),
-        "/api/turn_limits": Route(api_turn_limits, {k: CONDITION[k] for k in TURN_LIMITS},
-                                  "The aircraft's steepest level turn (flightdyn turn --aircraft --json)", EXAMPLE),
-        "/api/rule_domains": Route(api_rule_domains, {}, "Speed and bank range of each rule of thumb", post=False),
-    }
+#: The classroom routes, merged into :data:`flightdyn.web.app.ROUTES`.
+CLASSROOM_ROUTES = {
+    "/api/palette": Route(api_palette, {}, "Colour-blind-safe colours of the status and level maps", post=False),
+    "/api/handling_table": Route(
+        api_handling_table,
+        {**CONDITION, **CATEGORY, **DESIGN, "closed_loop": "true: also the loop closed by the PHR feedback"},
+        "Handling criteria, Level 1/2/3 bands, open and closed loop on A4 and the 5-state model",
+        EXAMPLE + "&category=B&closed_loop=true"),
+    "/api/turn_limits": Route(api_turn_limits, {k: CONDITION[k] for k in TURN_LIMITS},
+                              "The aircraft's steepest level turn (flightdyn turn --aircraft --json)", EXAMPLE),
+    "/api/rule_domains": Route(api_rule_domains, {}, "Speed and bank range of each rule of thumb", post=False),
+}

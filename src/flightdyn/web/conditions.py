@@ -11,10 +11,16 @@ import math
 
 import numpy as np
 
+from flightdyn.analysis.trim import trim
+from flightdyn.conditions import PARSERS, condition_kwargs
 from flightdyn.core.errors import AircraftDataError, InputError
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY
+from flightdyn.model.registry import get_aircraft, list_aircraft, parse_aircraft_document
+from flightdyn.qualities.handling import criteria
+from flightdyn.records import eigen_list
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import describe_type as _describe_type
-from flightdyn.web.parsing import float_parser as _float
 
 #: Longest simulated time through the web API, s (the library allows 3600 s).
 DURATION_MAX = 600.0
@@ -58,7 +64,8 @@ CONDITION = {
     "mass_coeff": "mass coefficient k_m in [0.1, 1] (eq. 8), e.g. 0.5",
     "gamma": "flight-path angle (deg unless a unit is given), default 0",
 }
-CATEGORY = {"category": "MIL-F-8785C flight-phase category A, B or C (default B)"}
+CATEGORY = {"category": f"MIL-F-8785C flight-phase category {', '.join(CATEGORIES[:-1])} or {CATEGORIES[-1]} "
+                        f"(default {DEFAULT_CATEGORY})"}
 DESIGN = {
     "sp_zeta": "short-period target damping ζ_sp (default 0.7)",
     "sp_wn": "short-period target ω_n, rad/s (default: the Level 1 rule)",
@@ -118,8 +125,6 @@ def builtin_aircraft(name: str):
     InputError
         For a file name or path (the web API reads no files) or an unknown name.
     """
-    from flightdyn.model.registry import get_aircraft, list_aircraft
-
     text = name.strip()
     if text.lower().endswith((".toml", ".json")) or any(c in text for c in "/\\"):
         raise InputError(f"aircraft {text[:80]!r}: the web API takes a built-in name (A320, B737-800, A319, A321, "
@@ -132,8 +137,6 @@ def builtin_aircraft(name: str):
 
 def request_aircraft(p: Params):
     """The aircraft of a request: a built-in name, or a record sent as JSON data (validated)."""
-    from flightdyn.model.registry import parse_aircraft_document
-
     value = p.raw.get("aircraft")
     if value is None:
         raise InputError(f"missing parameter 'aircraft': {AIRCRAFT_HELP}")
@@ -148,42 +151,38 @@ def request_aircraft(p: Params):
     return builtin_aircraft(value)
 
 
-def condition(p: Params) -> tuple[object, dict]:
-    """(aircraft, keyword arguments of :func:`flightdyn.analysis.trim`) from the condition parameters."""
-    from flightdyn.core.units import parse_altitude, parse_angle, parse_mach, parse_speed
+def condition_fields(p: Params, *, gamma: bool = True) -> dict:
+    """The flight condition of a request as keyword arguments of :func:`flightdyn.analysis.trim.trim`.
 
+    Each field is read with the parser of the command line (:data:`flightdyn.conditions.PARSERS`),
+    in the order altitude, speed (or the required mach), static margin, mass coefficient and, with
+    ``gamma``, the flight-path angle (default 0). The caller has refused mach and speed together.
+    """
+    altitude = p.get("altitude", PARSERS["altitude"], required=True)
+    speed = p.get("speed", PARSERS["speed"])
+    mach = None if speed is not None else p.get("mach", PARSERS["mach"], required=True)
+    return condition_kwargs(altitude=altitude, mach=mach, speed=speed,
+                            static_margin=p.get("static_margin", PARSERS["static_margin"], required=True),
+                            mass_coeff=p.get("mass_coeff", PARSERS["mass_coeff"], required=True),
+                            gamma=p.get("gamma", PARSERS["gamma"], default=0.0) if gamma else None)
+
+
+def condition(p: Params) -> tuple[object, dict]:
+    """(aircraft, keyword arguments of :func:`flightdyn.analysis.trim.trim`) from the condition parameters."""
     ac = request_aircraft(p)
-    kwargs = {"altitude": p.get("altitude", parse_altitude, required=True)}
     if p.given("mach") and p.given("speed"):
         raise InputError("mach and speed are exclusive (as --mach and --speed): give one of them")
-    if p.given("speed"):
-        speed = p.get("speed", parse_speed)
-        kwargs["mach" if speed.kind == "mach" else "va"] = speed.value
-    else:
-        kwargs["mach"] = p.get("mach", parse_mach, required=True)
-    kwargs["static_margin"] = p.get("static_margin", _float("static margin"), required=True)
-    kwargs["mass_coeff"] = p.get("mass_coeff", _float("mass coefficient"), required=True)
-    kwargs["gamma"] = p.get("gamma", parse_angle, default=0.0)
-    return ac, kwargs
+    return ac, condition_fields(p)
 
 
 def trim_point(p: Params):
     """The trim of the request's flight condition."""
-    from flightdyn.analysis.trim import trim
-
     ac, kwargs = condition(p)
     return trim(ac, **kwargs)
 
 
 # --------------------------------------------------------------------------------------------
 # JSON helpers
-
-
-def _num(value):
-    if value is None:
-        return None
-    v = float(value)
-    return v if math.isfinite(v) else None
 
 
 def _series(values) -> list:
@@ -200,8 +199,6 @@ def _matrix(values) -> list:
 
 
 def _eigs(values) -> list:
-    from flightdyn.records import eigen_list
-
     return eigen_list(values)
 
 
@@ -209,18 +206,14 @@ def levels_doc(hl) -> dict:
     """A :class:`~flightdyn.qualities.handling.HandlingLevels` of one point as JSON fields."""
     return {
         "overall": int(hl.overall), "phugoid": int(hl.phugoid), "sp_damping": int(hl.sp_damping),
-        "sp_frequency": int(hl.sp_frequency), "cap": _num(hl.cap), "n_alpha": _num(hl.n_alpha),
-        "sp_wn_radps": _num(hl.sp_wn), "sp_zeta": _num(hl.sp_zeta), "ph_zeta": _num(hl.ph_zeta),
-        "ph_t_double_s": _num(hl.ph_t_double),
+        "sp_frequency": int(hl.sp_frequency), "cap": finite_or_none(hl.cap), "n_alpha": finite_or_none(hl.n_alpha),
+        "sp_wn_radps": finite_or_none(hl.sp_wn), "sp_zeta": finite_or_none(hl.sp_zeta),
+        "ph_zeta": finite_or_none(hl.ph_zeta), "ph_t_double_s": finite_or_none(hl.ph_t_double),
     }
-
-
 
 
 def verdict(hl, category: str) -> str:
     """One line: the overall level and what each criterion got, with its numbers."""
-    from flightdyn.qualities.handling import criteria
-
     table = criteria(category)
     parts = []
     lvl = int(hl.phugoid)
@@ -237,7 +230,7 @@ def verdict(hl, category: str) -> str:
 
 
 def _fmt(value, digits: int) -> str:
-    v = _num(value)
+    v = finite_or_none(value)
     if v is None:
         return "-inf" if value is not None and float(value) < 0 else ("inf" if value is not None else "-")
     return f"{v:.{digits}g}"

@@ -13,7 +13,7 @@ import json
 from collections.abc import Callable, Mapping
 
 from flightdyn.core.errors import InputError
-from flightdyn.core.units import count_values, parse_values
+from flightdyn.core.units import count_values, parse_float, parse_values
 
 #: Largest JSON body accepted, bytes (an aircraft record is about 500 bytes).
 MAX_BODY_BYTES = 64 * 1024
@@ -274,8 +274,6 @@ class Params:
 
 def float_parser(what: str) -> Callable[[str], float]:
     """A parser of a bare number named ``what`` in its messages."""
-    from flightdyn.core.units import parse_float
-
     return lambda text: parse_float(text, what)
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import multiprocessing
 import os
 import signal
 import threading
@@ -60,30 +61,29 @@ def _watch_parent(parent: int) -> None:
     threading.Thread(target=watch, name="flightdyn-parent-watch", daemon=True).start()
 
 
-def worker_main(conn, parent: int) -> None:
-    """The loop of one worker process: warm up, say ``ready``, then answer requests until EOF."""
+def worker_main(conn, parent: int, task: Callable[[str, dict], tuple], warm_up: Callable[[], None]) -> None:
+    """The loop of one worker process: ``warm_up()``, say ``ready``, then answer each request
+    ``(path, raw)`` with ``task(path, raw)`` until EOF."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl+C reaches the whole group: the server ends us
     _watch_parent(parent)
     try:
         os.nice(WORKER_NICE)
     except OSError:  # not permitted here: the worker runs at the server's priority
         pass
-    from flightdyn.web.app import heavy_task, warm_up
-
-    warm_up(heavy=True)
+    warm_up()
     conn.send(("ready", None))
     while True:
         try:
             path, raw = conn.recv()
         except (EOFError, OSError):
             return
-        conn.send(heavy_task(path, raw))
+        conn.send(task(path, raw))
 
 
 class _Worker:
-    def __init__(self, context):
+    def __init__(self, context, task, warm_up):
         ours, theirs = context.Pipe(duplex=True)
-        self.process = context.Process(target=worker_main, args=(theirs, os.getpid()), daemon=True,
+        self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up), daemon=True,
                                        name="flightdyn-heavy-worker")
         self.process.start()
         theirs.close()
@@ -153,11 +153,20 @@ class HeavyWorkers:
         Worker processes (each computes one request at a time).
     deadline : float, optional
         Longest computation of one request, s (default :data:`HEAVY_DEADLINE_S`).
+    task : callable
+        ``task(path, raw) -> (kind, payload)``, what a worker computes for each request
+        (:func:`flightdyn.web.app.heavy_task`); a module-level function, sent to the worker by name.
+    warm_up : callable
+        Called once in each new worker before it takes work (a module-level function, or a
+        :func:`functools.partial` of one).
     """
 
-    def __init__(self, count: int, *, deadline: float = HEAVY_DEADLINE_S):
+    def __init__(self, count: int, *, deadline: float = HEAVY_DEADLINE_S, task: Callable[[str, dict], tuple],
+                 warm_up: Callable[[], None]):
         self.count = count
         self.deadline = deadline
+        self._task = task
+        self._warm_up = warm_up
         self._context = None
         self._idle: list[_Worker] = []
         self._busy: list[_Worker] = []
@@ -167,10 +176,8 @@ class HeavyWorkers:
 
     def _spawn(self) -> _Worker:
         if self._context is None:
-            import multiprocessing
-
             self._context = multiprocessing.get_context("spawn")
-        return _Worker(self._context)
+        return _Worker(self._context, self._task, self._warm_up)
 
     def start(self) -> None:
         """Start the workers and their warm-up now (no-op with ``count`` 0)."""
@@ -283,7 +290,7 @@ class HeavyWorkers:
                                     "try again") from None
 
     async def run(self, path: str, raw: dict, *, disconnected: Callable[[], Awaitable[bool]]) -> tuple[str, object]:
-        """Compute ``path`` with ``raw`` parameters in a worker: ``(kind, payload)`` of :func:`~.app.heavy_task`.
+        """Compute ``path`` with ``raw`` parameters in a worker: ``(kind, payload)`` of its ``task``.
 
         Raises
         ------

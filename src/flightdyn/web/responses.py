@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 
-import json
+from starlette.responses import Response
+
+from flightdyn.core.jsonable import to_jsonable_tree
 
 
 def json_bytes(doc) -> bytes:
     """``doc`` as compact UTF-8 JSON (numpy values converted; NaN is never written)."""
-    from flightdyn.core.jsonable import to_jsonable_tree
-
     try:
         return json.dumps(doc, allow_nan=False, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
     except (TypeError, ValueError):
@@ -20,8 +21,6 @@ def json_bytes(doc) -> bytes:
 
 def json_response(doc, status: int = 200):
     """A Starlette response holding :func:`json_bytes` of ``doc``."""
-    from starlette.responses import Response
-
     return Response(json_bytes(doc), status_code=status, media_type="application/json")
 
 
@@ -50,7 +49,5 @@ class FileAnswer:
 
     def response(self):
         """The HTTP response: the bytes as an attachment."""
-        from starlette.responses import Response
-
         return Response(self.content, media_type=self.media_type,
                         headers={"Content-Disposition": f'attachment; filename="{self.name}"'})

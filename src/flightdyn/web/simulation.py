@@ -10,9 +10,17 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from flightdyn.analysis.linear import linearize
+from flightdyn.core.checks import check_range
 from flightdyn.core.errors import InputError
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.status import DEFAULT_CATEGORY
+from flightdyn.core.units import parse_duration, parse_float
+from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS, design_phr_feedback
+from flightdyn.qualities.handling import check_category
+from flightdyn.records import trim_record
 from flightdyn.web.conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
-                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _eigs, _num, _series, levels_doc,
+                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _eigs, _series, levels_doc,
                          trim_point, verdict)
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
@@ -34,9 +42,7 @@ def _poles(text: str) -> list[complex]:
 
 def design_options(p: Params) -> dict:
     """Keyword arguments of :func:`~flightdyn.qualities.control_design.design_phr_feedback` from the request."""
-    from flightdyn.qualities.handling import check_category
-
-    opts: dict = {"category": p.get("category", check_category, default="B")}
+    opts: dict = {"category": p.get("category", check_category, default=DEFAULT_CATEGORY)}
     poles = p.get("poles", _poles)
     sp_wn = p.get("sp_wn", _float("targets sp_wn (rad/s)"))
     sp_zeta = p.get("sp_zeta", _float("sp_zeta"))
@@ -67,15 +73,13 @@ def design_options(p: Params) -> dict:
 
 def design_doc(d) -> dict:
     """A :class:`~flightdyn.qualities.control_design.FeedbackDesign` as JSON fields."""
-    from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
-
     t = d.targets
     return {
         "K": [float(k) for k in d.K], "gain_names": list(GAIN_NAMES), "gain_units": list(GAIN_UNITS),
         "target_poles": _eigs(d.target_poles), "closed_loop_eigenvalues": _eigs(d.closed_loop_eigenvalues),
         "open_loop_eigenvalues": _eigs(d.open_loop_eigenvalues),
-        "targets": {"sp_wn_radps": _num(t.sp_wn), "sp_zeta": _num(t.sp_zeta), "ph_wn_radps": _num(t.ph_wn),
-                    "ph_zeta": _num(t.ph_zeta), "source": t.source, "reason": t.reason},
+        "targets": {"sp_wn_radps": finite_or_none(t.sp_wn), "sp_zeta": finite_or_none(t.sp_zeta), "ph_wn_radps": finite_or_none(t.ph_wn),
+                    "ph_zeta": finite_or_none(t.ph_zeta), "source": t.source, "reason": t.reason},
         "category": d.category, "n_alpha": float(d.n_alpha), "placement_error": float(d.placement_error),
         "method": d.method, "level1": bool(d.level1),
         "levels_before": levels_doc(d.levels_before), "levels_after": levels_doc(d.levels_after),
@@ -84,8 +88,6 @@ def design_doc(d) -> dict:
 
 
 def _gains(text: str) -> list[float]:
-    from flightdyn.core.units import parse_float
-
     parts = [part for part in text.split(",") if part.strip()]
     if len(parts) != 4:
         raise InputError(f"feedback = {text[:80]!r}: give none, design, or four gains k_Va,k_alpha,k_theta,k_q")
@@ -102,9 +104,6 @@ def _models(text: str) -> tuple[str, ...]:
 
 def response_options(p: Params) -> dict:
     """w_h, duration and dt of a wind-shear response, checked against the web limits."""
-    from flightdyn.core.checks import check_range
-    from flightdyn.core.units import parse_duration
-
     w_h = p.get("w_h", _float("wind-shear vertical speed W_h (m/s)"), default=2.0)
     duration = p.get("duration", parse_duration, default=240.0)
     duration = float(check_range(duration, "duration (s)", low=0.0, high=DURATION_MAX, low_open=True,
@@ -122,7 +121,7 @@ def run_doc(res) -> dict:
     """One :class:`~flightdyn.simulation.trajectory.SimulationResult` as JSON lists (absolute values, SI)."""
     d = res.data
     return {"model": res.model, "success": bool(res.success), "message": res.message, "event": res.event,
-            "event_time_s": _num(res.event_time), "time_s": _series(d["time"].values),
+            "event_time_s": finite_or_none(res.event_time), "time_s": _series(d["time"].values),
             **{name: _series(d[name].values) for name in SERIES}}
 
 
@@ -158,7 +157,8 @@ def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAUL
 
     As :func:`flightdyn.simulation.trajectory.wind_shear`, with the non-linear runs at ``rtol`` :data:`WEB_RTOL`.
     """
-    from flightdyn.analysis.linear import linearize
+    # lazy (here and below): the simulation imports scipy and xarray (about 0.7 s); these routes run
+    # in the heavy workers, which import it in their warm-up, and the server process starts without it
     from flightdyn.simulation.trajectory import _check_trim, simulate, simulate_linear, wind_shear_deviation
 
     _check_trim(tr)
@@ -182,8 +182,7 @@ def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAUL
 
 def api_simulate(raw: Mapping) -> dict:
     """The wind-shear response (SPEC decision 7) at a trim, non-linear and linear, open or closed loop."""
-    from flightdyn.qualities.control_design import design_phr_feedback
-    from flightdyn.records import trim_record
+    from flightdyn.simulation.trajectory import _check_trim  # lazy: scipy (see wind_shear_runs)
 
     p = Params(raw, SIMULATE, "/api/simulate")
     tr = trim_point(p)
@@ -197,8 +196,6 @@ def api_simulate(raw: Mapping) -> dict:
         if unused:
             raise InputError(f"{', '.join(unused)} apply to feedback=design only")
     elif mode.lower() == "design":
-        from flightdyn.simulation.trajectory import _check_trim
-
         _check_trim(tr)
         design = design_phr_feedback(tr, **design_options(p))
         gain = design.K
@@ -212,9 +209,7 @@ def api_simulate(raw: Mapping) -> dict:
 
 def api_feedback(raw: Mapping) -> dict:
     """The PHR state feedback at a trim (SPEC decision 11) and, by default, its closed-loop responses."""
-    from flightdyn.qualities.control_design import design_phr_feedback
-    from flightdyn.records import trim_record
-    from flightdyn.simulation.trajectory import _check_trim
+    from flightdyn.simulation.trajectory import _check_trim  # lazy: scipy (see wind_shear_runs)
 
     p = Params(raw, FEEDBACK, "/api/feedback")
     tr = trim_point(p)

@@ -6,8 +6,15 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from flightdyn.core.checks import check_range
+from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
-from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix, _num
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
+from flightdyn.model.atmosphere import mach_to_tas
+from flightdyn.turns.relations import (RULES, SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes,
+                                       level_turn_aviation, rules_for_turn, turn_table)
+from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
 from flightdyn.web.parsing import float_parser as _float
@@ -17,9 +24,6 @@ _TURN_QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn")
 
 
 def _tas(speed, altitude, what: str = "speed") -> float:
-    from flightdyn.core.checks import check_range
-    from flightdyn.model.atmosphere import mach_to_tas
-
     if speed.kind == "tas":
         return speed.value
     if altitude is None:
@@ -31,10 +35,6 @@ def _tas(speed, altitude, what: str = "speed") -> float:
 
 def api_turn(raw: Mapping) -> dict:
     """``flightdyn turn --json``: any two of speed, bank, radius, rate, half_turn; or ``table=``."""
-    from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
-    from flightdyn.turns.relations import RULES, level_turn_aviation, rules_for_turn
-    from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
-
     p = Params(raw, TURN, "/api/turn")
     g = p.get("g", _float("gravity g"))
     if g is not None and not g > 0:
@@ -74,8 +74,8 @@ def api_turn(raw: Mapping) -> dict:
     rules = []
     for r in rules_for_turn(turn):
         rule = RULES.get(r.rule)
-        rules.append({"rule": r.rule, "label": r.label, "unit": r.unit, "value": _num(r.value), "exact": _num(r.exact),
-                      "relative_error": _num(r.relative_error), "formula": rule.formula if rule else r.label,
+        rules.append({"rule": r.rule, "label": r.label, "unit": r.unit, "value": finite_or_none(r.value), "exact": finite_or_none(r.exact),
+                      "relative_error": finite_or_none(r.relative_error), "formula": rule.formula if rule else r.label,
                       "case": (rule.condition or "general") if rule else "general", "quantity": rule.quantity if rule else None})
     record["rules_of_thumb"] = rules
     return record
@@ -88,10 +88,6 @@ def _refuse(p: Params, names, mode: str) -> None:
 
 
 def _turn_table(p: Params, kind: str, g: float) -> dict:
-    from flightdyn.core.constants import KNOT
-    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
-    from flightdyn.core.units import parse_angle, parse_speed
-
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
     # each axis is counted from its ranges before any list is made (items(most=...))
@@ -103,8 +99,6 @@ def _turn_table(p: Params, kind: str, g: float) -> dict:
     tab = turn_table(kind, g=g, speeds_kt=speeds, banks_deg=banks)
     values = tab.values.astype(int) if tab.decimals == 0 else np.round(tab.values, tab.decimals)
     seed_axes = tuple(tab.speeds_kt) == SEED_SPEEDS_KT and tuple(tab.banks_deg) == SEED_BANKS_DEG
-    from flightdyn.turns.relations import SEED_G
-
     changes = [c for c in gravity_changes(g=g) if c.table == kind] if seed_axes and g != SEED_G else []
     return {"table": tab.quantity, "unit": tab.unit, "decimals": tab.decimals, "g_mps2": tab.g,
             "speeds_kt": list(tab.speeds_kt), "banks_deg": list(tab.banks_deg), "values": values.tolist(),

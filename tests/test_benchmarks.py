@@ -1,18 +1,83 @@
-"""Benchmarks run in smoke mode so that they never rot (figures are in BENCHMARKS.md, not asserted)."""
+"""Benchmarks run in smoke mode so that they never rot (figures are in BENCHMARKS.md, not asserted).
 
+No time is asserted: each script's run is checked on a number it computes that can be had
+independently (the statuses of the same grid computed here, the agreement with a reference
+integrator or solver, an identity between the printed figures, no failed request).
+"""
+
+import ast
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
+import flightdyn as fd
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
+
 BENCH = Path(__file__).resolve().parent.parent / "benchmarks"
+NUMBER = r"([-+0-9.eE]+)"
+
+
+def _seed_grid(out: str) -> None:
+    # the smoke grid: the first aircraft at two altitudes, the seed's other axes
+    n, counts = re.search(r"points: (\d+) \(1 aircraft\); statuses: (\{.*\})", out).groups()
+    ds = fd.trim_grid(fd.list_aircraft()[:1], altitude=[3000.0, 10000.0])
+    assert ast.literal_eval(counts) == fd.status_counts(ds) and int(n) == ds.status.size
+    agree, diverged, wrong = map(int, re.search(r"(\d+) agree with flightdyn to 1e-8 rad, (\d+) did not converge, "
+                                                r"(\d+) converged elsewhere", out).groups())
+    # scipy.optimize.root, point by point, finds flightdyn's alpha wherever flightdyn has an equilibrium
+    found = fd.status_counts(ds)
+    assert agree == sum(found.get(s, 0) for s in EQUILIBRIUM_STATUSES) and wrong == 0
+    assert agree + diverged == int(n)
+
+
+def _envelope(out: str) -> None:
+    rows = re.findall(r"^\s*(\d+)\s+\S+\s+\S+\s+\S+\s+\S+x\s+(\{.*\})$", out, flags=re.M)
+    assert [int(n) for n, _ in rows] == [100, 1000]
+    for (n, counts), n_ms in zip(rows, (1, 10)):  # SHAPES of benchmarks/envelope.py: 10 x 10 x n_ms x 1
+        axes = dict(altitude=np.linspace(0, 11000, 10), mach=np.linspace(0.3, 0.85, 10),
+                    static_margin=np.linspace(0.05, 1.0, n_ms), mass_coeff=np.linspace(0.1, 1.0, 1))
+        assert ast.literal_eval(counts) == fd.status_counts(fd.trim_grid("A320", **axes)), n
+
+
+def _batch_simulation(out: str) -> None:
+    # the batched RK4 against solve_ivp(DOP853, rtol=1e-10) on a sample of the same runs
+    error = float(re.search(rf"max error / response amplitude = {NUMBER} \(goal 1e-6\)", out).group(1))
+    assert error < 1e-6
+    assert re.search(r"left the domain: 0\b", out)
+
+
+def _report_time(out: str) -> None:
+    seq, par, ratio = map(float, re.search(rf"sequential\s+{NUMBER} s\s+parallel \(\d+ processes\)\s+{NUMBER} s\s+"
+                                           rf"ratio {NUMBER}x", out).groups())
+    # the ratio is the quotient of the two printed times (each rounded to 0.05 s, the ratio to 0.005)
+    assert (seq - 0.05) / (par + 0.05) - 0.005 <= ratio <= (seq + 0.05) / (par - 0.05) + 0.005
+
+
+def _web_load(out: str) -> None:
+    counts = [int(n) for n in re.findall(r"n=\s*(\d+)", out)]
+    errors = [int(e) for e in re.findall(r"errors (\d+)", out)]
+    assert counts and min(counts) > 0 and errors and max(errors) == 0
+    shares = [int(p) for p in re.findall(r"\((\d+)%\)", out.split("\n", 2)[1])]
+    assert len(shares) == 6 and abs(sum(shares) - 100) <= 3  # the parts of one /api/modes, rounded to 1 %
+
+
+CHECKS = {"seed_grid.py": _seed_grid, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
+          "report_time.py": _report_time, "web_load.py": _web_load}
+
+
+def test_every_benchmark_is_checked():
+    assert sorted(CHECKS) == sorted(p.name for p in BENCH.glob("*.py"))
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("script", sorted(p.name for p in BENCH.glob("*.py")))
+@pytest.mark.parametrize("script", sorted(CHECKS))
 def test_benchmark_smoke(script):
     proc = subprocess.run([sys.executable, str(BENCH / script), "--smoke", "--repeat", "1"],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert "ratio" in proc.stdout
+    CHECKS[script](proc.stdout)

@@ -52,3 +52,10 @@ def test_report_cli_bad_input(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "de" in proc.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def test_every_section_has_a_builder():
+    """The report builds every section it lists (no section is skipped for want of its builder)."""
+    from flightdyn import report
+
+    assert list(report._builders()) == [name for *_, name in report.SECTIONS]

@@ -18,8 +18,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from flightdyn.analysis.trim import check_gamma
+from flightdyn.core.checks import check_range
 from flightdyn.core.errors import InputError
 from flightdyn.core.units import Speed, parse_altitude, parse_angle, parse_float, parse_mach, parse_speed
+from flightdyn.model.atmosphere import mach_to_tas
 
 
 def parse_static_margin(text: str | float) -> float:
@@ -102,6 +104,47 @@ def speed_kwargs(*, mach: float | None = None, speed: Speed | None = None) -> di
     return {"mach" if speed.kind == "mach" else "va": speed.value}
 
 
+def true_airspeed(speed: Speed, altitude: float | None, *, what: str = "speed",
+                  altitude_name: str | None = "altitude") -> float:
+    """True airspeed V_a (m/s) of a parsed speed: a Mach number is converted at ``altitude`` (ISA).
+
+    Parameters
+    ----------
+    speed : flightdyn.core.units.Speed
+        A true airspeed (m/s) or a Mach number, 0 < M < 1.
+    altitude : float or None
+        Altitude, m; a Mach number needs one.
+    what : str, optional
+        The value's name in the messages (``--speed``, ``speed``, ``--speeds value``).
+    altitude_name : str or None, optional
+        The name that gives an altitude (``--altitude``, ``altitude``), suggested when it is
+        missing; None where none can be given.
+
+    Raises
+    ------
+    InputError
+        For a Mach number without an altitude, or outside (0, 1).
+
+    Examples
+    --------
+    >>> true_airspeed(Speed("tas", 92.6), None)
+    92.6
+    >>> round(true_airspeed(Speed("mach", 0.5), 0.0), 2)
+    170.15
+    >>> true_airspeed(Speed("mach", 0.7), None, what="--speed", altitude_name="--altitude")
+    Traceback (most recent call last):
+    ...
+    flightdyn.core.errors.InputError: --speed M0.7 is a Mach number: give a true airspeed (e.g. 180kt) or add --altitude to convert it with the ISA atmosphere
+    """
+    if speed.kind == "tas":
+        return speed.value
+    if altitude is None:
+        hint = f" or add {altitude_name} to convert it with the ISA atmosphere" if altitude_name else ""
+        raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt){hint}")
+    check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
+    return float(mach_to_tas(speed.value, altitude))
+
+
 def condition_kwargs(*, altitude: float, static_margin: float, mass_coeff: float, mach: float | None = None,
                      speed: Speed | None = None, gamma: float | None = None) -> dict:
     """Keyword arguments of :func:`flightdyn.analysis.trim.trim` from the parsed fields of a condition.
@@ -132,4 +175,5 @@ def condition_kwargs(*, altitude: float, static_margin: float, mass_coeff: float
     return kwargs
 
 
-__all__ = ["PARSERS", "condition_kwargs", "parse_gamma", "parse_mass_coeff", "parse_static_margin", "speed_kwargs"]
+__all__ = ["PARSERS", "condition_kwargs", "parse_gamma", "parse_mass_coeff", "parse_static_margin", "speed_kwargs",
+           "true_airspeed"]

@@ -7,25 +7,26 @@ one line on stderr; other failures exit with status 1, also on one line — neve
 
 from __future__ import annotations
 
+import importlib
+import signal
 import sys
+import warnings
 
-from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn import __version__
 from flightdyn.cli._common import ArgumentParser
+from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.processes import Terminated, terminate_like_interrupt
 
 COMMAND_MODULES = ("core", "turn", "report", "montecarlo", "serve", "validate", "slides")
 
 
 def build_parser() -> ArgumentParser:
     """The argument parser with every sub-command registered."""
-    import importlib
-
     parser = ArgumentParser(
         prog="flightdyn",
         description="Longitudinal flight dynamics of airliners (ENAC étude de synthèse) and level turns.",
         epilog="Every command takes --help; --json prints one JSON document on stdout.",
     )
-    from flightdyn import __version__
-
     parser.add_argument("--version", action="version", version=f"flightdyn {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=ArgumentParser)
     for name in COMMAND_MODULES:
@@ -45,10 +46,6 @@ def main(argv: list[str] | None = None) -> int:
     SIGTERM unwinds like Ctrl-C (every temporary file is removed, every previous output kept);
     a floating-point warning is an error here, so no ``RuntimeWarning`` line reaches a user.
     """
-    import signal
-
-    from flightdyn.core.processes import Terminated, terminate_like_interrupt
-
     previous = signal.getsignal(signal.SIGTERM)
     try:
         terminate_like_interrupt()
@@ -68,8 +65,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _run(argv) -> int:
-    import warnings
-
     try:
         parser = build_parser()
         args = parser.parse_args(argv)

@@ -9,6 +9,7 @@ import numpy as np
 
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
+from flightdyn.core.files import check_output_file
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Status
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
 from flightdyn.cli._common import fmt, print_json, table, typed
@@ -87,9 +88,8 @@ def register(subparsers) -> None:
 
 def cmd_montecarlo(args) -> int:
     """``flightdyn montecarlo``."""
+    # lazy: the Monte-Carlo module imports scipy, xarray and pandas (about 1 s)
     from flightdyn.simulation.montecarlo import monte_carlo, monte_carlo_figure
-
-    from flightdyn.core.files import check_output_file
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc",), what="--out")

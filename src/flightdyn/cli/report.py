@@ -6,8 +6,10 @@ import argparse
 import sys
 import time
 
-from flightdyn.model.registry import get_aircraft
 from flightdyn.cli._common import typed
+from flightdyn.core.errors import InputError
+from flightdyn.core.files import check_output_dir
+from flightdyn.model.registry import get_aircraft
 
 
 def _aircraft_or_all(text: str):
@@ -36,15 +38,11 @@ def register(sub) -> None:
 
 def cmd_report(args) -> int:
     """``flightdyn report``."""
-    from flightdyn.report import build_report
+    from flightdyn.report import build_report  # lazy: the report imports xarray and pandas (about 0.5 s)
 
     start = time.perf_counter()
     if args.workers is not None and args.workers < 1:
-        from flightdyn.core.errors import InputError
-
         raise InputError(f"--workers {args.workers}: give 1 or more processes")
-    from flightdyn.core.files import check_output_dir
-
     check_output_dir(args.out)
     paths = build_report(args.aircraft, args.out, lang=args.lang, progress=not args.quiet and sys.stderr.isatty(),
                          workers=args.workers, sections=args.sections)

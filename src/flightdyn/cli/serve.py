@@ -114,6 +114,7 @@ def _server_class(uvicorn):
 
 def cmd_serve(args) -> int:
     """``flightdyn serve``."""
+    # lazy: uvicorn, starlette and the web application (about 0.3 s), needed by this command only
     import uvicorn
 
     from flightdyn.web.app import LOOPBACK_HOSTS, create_app, is_loopback

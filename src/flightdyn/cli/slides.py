@@ -6,14 +6,15 @@ import argparse
 import json
 import sys
 
-from flightdyn.model.registry import get_aircraft
+from flightdyn import slides as deck_builder
 from flightdyn.cli._common import typed
+from flightdyn.model.registry import get_aircraft
+from flightdyn.slides import STORY_NAMES
+from flightdyn.slides.deck import reading_seconds
 
 
 def register(sub) -> None:
     """Add the ``slides`` sub-command."""
-    from flightdyn.slides import STORY_NAMES
-
     p = sub.add_parser(
         "slides", help="write the deck of the oral: DIR/NAME-STORY.pptx and .pdf, with speaker notes",
         description="Write the slides of the 15-minute oral for an aircraft along a storyline: an editable "
@@ -33,10 +34,7 @@ def register(sub) -> None:
 
 def cmd_slides(args) -> int:
     """``flightdyn slides``."""
-    from flightdyn.slides import slides
-    from flightdyn.slides.deck import reading_seconds
-
-    result = slides(args.aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf)
+    result = deck_builder.slides(args.aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf)
     deck = result.deck
     if args.json:
         doc = {"aircraft": deck.aircraft, "story": deck.story, "lang": deck.lang, "pptx": str(result.pptx),

@@ -21,6 +21,7 @@ import numpy as np
 
 from flightdyn.core.constants import FOOT, G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
+from flightdyn.core.files import check_output_file
 from flightdyn.core.units import (
     parse_altitude,
     parse_angle,
@@ -33,7 +34,10 @@ from flightdyn.core.units import (
     parse_values,
 )
 from flightdyn.cli._common import fmt, print_json, table, typed
-from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin
+from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin, true_airspeed
+from flightdyn.turns.relations import (HOLDING_MAX_BANK, RULES, SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes,
+                                       holding_turn, level_turn_aviation, rules_for_turn, standard_rate_turns,
+                                       turn_table)
 
 _EPILOG = """examples:
   flightdyn turn --speed 180kt --bank 27deg
@@ -135,8 +139,6 @@ def cmd_turn(args) -> int:
         raise InputError("--json and --csv are exclusive: choose one output format")
     if args.csv and args.table is None:
         raise InputError("--csv applies to --table only")
-    from flightdyn.core.files import check_output_file
-
     for flag, path in (("--error-map", args.error_map), ("--chart", args.chart)):
         if path is not None:
             check_output_file(path, suffixes=(".png", ".svg", ".pdf"), what=flag)
@@ -172,25 +174,14 @@ def _g(args) -> float:
 
 
 def _tas(speed, altitude, *, what: str = "--speed", altitude_allowed: bool = True) -> float:
-    """True airspeed (m/s) of a parsed speed; a Mach number needs an altitude."""
-    if speed.kind == "tas":
-        return speed.value
-    if altitude is None:
-        hint = " or add --altitude to convert it with the ISA atmosphere" if altitude_allowed else ""
-        raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt){hint}")
-    from flightdyn.model.atmosphere import mach_to_tas
-    from flightdyn.core.checks import check_range
-
-    check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
-    return float(mach_to_tas(speed.value, altitude))
+    """True airspeed (m/s) of a parsed speed (:func:`flightdyn.conditions.true_airspeed`)."""
+    return true_airspeed(speed, altitude, what=what, altitude_name="--altitude" if altitude_allowed else None)
 
 
 # --- any two quantities -----------------------------------------------------------------------
 
 
 def _cmd_relation(args) -> int:
-    from flightdyn.turns.relations import level_turn_aviation, rules_for_turn
-
     given = _given(args)
     if args.rate is not None and args.half_turn is not None:
         raise InputError("--rate and --half-turn are the same quantity (T180 = 180° / rate): give one of them "
@@ -251,8 +242,6 @@ def _turn_lines(rec: dict, given: list[str]) -> list[str]:
 
 
 def _rules_table(rules) -> str:
-    from flightdyn.turns.relations import RULES
-
     rows = []
     for r in rules:
         rule = RULES.get(r.rule)
@@ -266,8 +255,6 @@ def _rules_table(rules) -> str:
 
 
 def _cmd_table(args) -> int:
-    from flightdyn.turns.relations import SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes, turn_table
-
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
     if args.speeds:
@@ -318,8 +305,6 @@ def _cmd_table(args) -> int:
 
 
 def _cmd_standard_rates(args) -> int:
-    from flightdyn.turns.relations import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
-
     g = _g(args)
     v = _tas(args.speed, args.altitude)
     if args.altitude is not None and args.speed.kind != "mach":

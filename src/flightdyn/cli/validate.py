@@ -7,8 +7,10 @@ import json
 import sys
 from pathlib import Path
 
-from flightdyn.model.registry import get_aircraft
 from flightdyn.cli._common import fmt, print_json, table, to_jsonable, typed
+from flightdyn.core.errors import InputError
+from flightdyn.model.registry import get_aircraft
+from flightdyn import validation
 
 
 def register(sub) -> None:
@@ -33,9 +35,7 @@ def register(sub) -> None:
 
 def cmd_validate(args) -> int:
     """``flightdyn validate``."""
-    from flightdyn.validation import validate
-
-    doc = validate(args.aircraft, jsbsim=not args.no_jsbsim, jsbsim_fuel=args.jsbsim_fuel)
+    doc = validation.validate(args.aircraft, jsbsim=not args.no_jsbsim, jsbsim_fuel=args.jsbsim_fuel)
     if args.out:
         written = write_outputs(doc, Path(args.out), lang=args.lang)
         print(f"wrote {len(written)} files in {args.out}", file=sys.stderr)
@@ -48,9 +48,9 @@ def cmd_validate(args) -> int:
 
 def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
     """Figures and data of a :func:`~flightdyn.validation.validate` document into ``out``."""
+    # lazy: pandas, matplotlib and the validity study (about 0.5 s), needed with --out only
     import pandas as pd
 
-    from flightdyn.core.errors import InputError
     from flightdyn.plotting.style import save
     from flightdyn.studies.validity import validity_figures
 

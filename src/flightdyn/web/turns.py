@@ -6,12 +6,11 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from flightdyn.core.checks import check_range
+from flightdyn.conditions import true_airspeed
 from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
-from flightdyn.model.atmosphere import mach_to_tas
 from flightdyn.turns.relations import (RULES, SEED_BANKS_DEG, SEED_G, SEED_SPEEDS_KT, gravity_changes,
                                        level_turn_aviation, rules_for_turn, turn_table)
 from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix
@@ -24,13 +23,7 @@ _TURN_QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn")
 
 
 def _tas(speed, altitude, what: str = "speed") -> float:
-    if speed.kind == "tas":
-        return speed.value
-    if altitude is None:
-        raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt) or add "
-                         "altitude to convert it with the ISA atmosphere")
-    check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
-    return float(mach_to_tas(speed.value, altitude))
+    return true_airspeed(speed, altitude, what=what, altitude_name="altitude")
 
 
 def api_turn(raw: Mapping) -> dict:

@@ -36,12 +36,17 @@ def parse_static_margin(text: str | float) -> float:
 
 
 def parse_mass_coeff(text: str | float) -> float:
-    """A mass coefficient k_m (eq. 8) typed by a person: a plain number (its range is checked by the trim).
+    """A mass coefficient k_m (eq. 8) typed by a person: a plain number.
 
-    Examples
-    --------
-    >>> parse_mass_coeff("0.5")
-    0.5
+    Its range [0.1, 1] is checked where the mass is made
+    (:func:`flightdyn.model.aircraft.check_mass_coeff`), so that a list of them is refused whole.
+
+    >>> parse_mass_coeff("1")
+    1.0
+    >>> parse_mass_coeff("half")
+    Traceback (most recent call last):
+    ...
+    flightdyn.core.errors.InputError: malformed mass coefficient 'half': expected a number
     """
     return parse_float(text, "mass coefficient")
 

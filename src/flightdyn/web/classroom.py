@@ -29,7 +29,8 @@ from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_eigenvalues,
                                           n_per_alpha_from_trim)
 from flightdyn.turns.performance import turn_limits
-from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE, _eigs, condition_fields, levels_doc
+from flightdyn.records import eigen_list
+from flightdyn.web.conditions import CATEGORY, CONDITION, DESIGN, EXAMPLE, condition_fields, levels_doc
 from flightdyn.web.conditions import request_aircraft, trim_point
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import flag_parser as _flag
@@ -79,7 +80,7 @@ def _bands(category: str) -> list[dict]:
 def _column(loop: str, model: str, eigs4, n_alpha: float, category: str) -> dict:
     hl = handling_from_eigenvalues(eigs4, n_alpha=n_alpha, category=category)
     lv = levels_doc(hl)
-    return {"loop": loop, "model": model, "eigenvalues": _eigs(eigs4),
+    return {"loop": loop, "model": model, "eigenvalues": eigen_list(eigs4),
             "levels": {k: lv[k] for k in ("overall", "phugoid", "sp_damping", "sp_frequency")},
             "values": {k: lv[k] for k in ("ph_zeta", "ph_t_double_s", "sp_zeta", "cap", "sp_wn_radps", "n_alpha")}}
 

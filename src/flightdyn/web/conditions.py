@@ -18,7 +18,6 @@ from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY
 from flightdyn.model.registry import get_aircraft, list_aircraft, parse_aircraft_document
 from flightdyn.qualities.handling import criteria
-from flightdyn.records import eigen_list
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import describe_type as _describe_type
 
@@ -196,10 +195,6 @@ def _series(values) -> list:
 def _matrix(values) -> list:
     arr = np.asarray(values, dtype=float)
     return [_series(row) for row in arr]
-
-
-def _eigs(values) -> list:
-    return eigen_list(values)
 
 
 def levels_doc(hl) -> dict:

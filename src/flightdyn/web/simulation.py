@@ -18,9 +18,9 @@ from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.core.units import parse_duration, parse_float
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS, design_phr_feedback
 from flightdyn.qualities.handling import check_category
-from flightdyn.records import trim_record
+from flightdyn.records import eigen_list, trim_record
 from flightdyn.web.conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
-                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _eigs, _series, levels_doc,
+                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _series, levels_doc,
                          trim_point, verdict)
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
@@ -76,10 +76,11 @@ def design_doc(d) -> dict:
     t = d.targets
     return {
         "K": [float(k) for k in d.K], "gain_names": list(GAIN_NAMES), "gain_units": list(GAIN_UNITS),
-        "target_poles": _eigs(d.target_poles), "closed_loop_eigenvalues": _eigs(d.closed_loop_eigenvalues),
-        "open_loop_eigenvalues": _eigs(d.open_loop_eigenvalues),
-        "targets": {"sp_wn_radps": finite_or_none(t.sp_wn), "sp_zeta": finite_or_none(t.sp_zeta), "ph_wn_radps": finite_or_none(t.ph_wn),
-                    "ph_zeta": finite_or_none(t.ph_zeta), "source": t.source, "reason": t.reason},
+        "target_poles": eigen_list(d.target_poles), "closed_loop_eigenvalues": eigen_list(d.closed_loop_eigenvalues),
+        "open_loop_eigenvalues": eigen_list(d.open_loop_eigenvalues),
+        "targets": {"sp_wn_radps": finite_or_none(t.sp_wn), "sp_zeta": finite_or_none(t.sp_zeta),
+                    "ph_wn_radps": finite_or_none(t.ph_wn), "ph_zeta": finite_or_none(t.ph_zeta),
+                    "source": t.source, "reason": t.reason},
         "category": d.category, "n_alpha": float(d.n_alpha), "placement_error": float(d.placement_error),
         "method": d.method, "level1": bool(d.level1),
         "levels_before": levels_doc(d.levels_before), "levels_after": levels_doc(d.levels_after),

@@ -21,6 +21,7 @@ import numpy as np
 
 from flightdyn.core.constants import FOOT, G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
+from flightdyn.core.files import check_output_file
 from flightdyn.core.units import (
     parse_altitude,
     parse_angle,
@@ -33,6 +34,11 @@ from flightdyn.core.units import (
     parse_values,
 )
 from flightdyn.cli._common import fmt, print_json, table, typed
+from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin, true_airspeed
+from flightdyn.turns.relations import SEED_G, level_turn_aviation
+from flightdyn.turns.rules import RULES, rules_for_turn
+from flightdyn.turns.standard_rates import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
+from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
 
 _EPILOG = """examples:
   flightdyn turn --speed 180kt --bank 27deg
@@ -102,9 +108,9 @@ def register(subparsers) -> None:
     a.add_argument("--altitude", type=typed(parse_altitude, "altitude"), metavar="H",
                    help="altitude: 8000, 8000m, 26000ft or FL260 (also converts a Mach --speed to TAS)")
     a.add_argument("--mach", type=typed(parse_mach, "mach"), metavar="M", help="Mach number, 0 < M < 1 (0.7 or M0.7)")
-    a.add_argument("--mass-coeff", type=typed(lambda t: parse_float(t, "mass coefficient"), "number"), default=0.5,
+    a.add_argument("--mass-coeff", type=typed(parse_mass_coeff, "number"), default=0.5,
                    metavar="KM", help="mass coefficient k_m in [0.1, 1] (eq. 8), default 0.5")
-    a.add_argument("--static-margin", type=typed(lambda t: parse_float(t, "static margin"), "number"), default=0.2,
+    a.add_argument("--static-margin", type=typed(parse_static_margin, "number"), default=0.2,
                    metavar="MS", help="static margin m_s (eq. 78), default 0.2")
     a.add_argument("--chart", metavar="FILE",
                    help="write the turn-performance chart (limiting bank and radius vs Mach at 3000, 6000, 10000 m)")
@@ -134,8 +140,6 @@ def cmd_turn(args) -> int:
         raise InputError("--json and --csv are exclusive: choose one output format")
     if args.csv and args.table is None:
         raise InputError("--csv applies to --table only")
-    from flightdyn.core.files import check_output_file
-
     for flag, path in (("--error-map", args.error_map), ("--chart", args.chart)):
         if path is not None:
             check_output_file(path, suffixes=(".png", ".svg", ".pdf"), what=flag)
@@ -171,26 +175,14 @@ def _g(args) -> float:
 
 
 def _tas(speed, altitude, *, what: str = "--speed", altitude_allowed: bool = True) -> float:
-    """True airspeed (m/s) of a parsed speed; a Mach number needs an altitude."""
-    if speed.kind == "tas":
-        return speed.value
-    if altitude is None:
-        hint = " or add --altitude to convert it with the ISA atmosphere" if altitude_allowed else ""
-        raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt){hint}")
-    from flightdyn.model.atmosphere import mach_to_tas
-    from flightdyn.core.checks import check_range
-
-    check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
-    return float(mach_to_tas(speed.value, altitude))
+    """True airspeed (m/s) of a parsed speed (:func:`flightdyn.conditions.true_airspeed`)."""
+    return true_airspeed(speed, altitude, what=what, altitude_name="--altitude" if altitude_allowed else None)
 
 
 # --- any two quantities -----------------------------------------------------------------------
 
 
 def _cmd_relation(args) -> int:
-    from flightdyn.turns.relations import level_turn_aviation
-    from flightdyn.turns.rules import rules_for_turn
-
     given = _given(args)
     if args.rate is not None and args.half_turn is not None:
         raise InputError("--rate and --half-turn are the same quantity (T180 = 180° / rate): give one of them "
@@ -251,8 +243,6 @@ def _turn_lines(rec: dict, given: list[str]) -> list[str]:
 
 
 def _rules_table(rules) -> str:
-    from flightdyn.turns.rules import RULES
-
     rows = []
     for r in rules:
         rule = RULES.get(r.rule)
@@ -266,9 +256,6 @@ def _rules_table(rules) -> str:
 
 
 def _cmd_table(args) -> int:
-    from flightdyn.turns.relations import SEED_G
-    from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
-
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
     if args.speeds:
@@ -319,8 +306,6 @@ def _cmd_table(args) -> int:
 
 
 def _cmd_standard_rates(args) -> int:
-    from flightdyn.turns.standard_rates import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
-
     g = _g(args)
     v = _tas(args.speed, args.altitude)
     if args.altitude is not None and args.speed.kind != "mach":
@@ -419,13 +404,8 @@ def _cmd_aircraft(args) -> int:
         raise InputError("--aircraft needs --altitude (8000, 26000ft, FL260) and --mach (0.7) or --speed (250kt)")
     if (args.mach is None) == (args.speed is None):
         raise InputError("--aircraft needs exactly one of --mach (0.7) or --speed (250kt, M0.7)")
-    kw = dict(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff)
-    if args.mach is not None:
-        kw["mach"] = args.mach
-    elif args.speed.kind == "mach":
-        kw["mach"] = args.speed.value
-    else:
-        kw["va"] = args.speed.value
+    kw = condition_kwargs(altitude=args.altitude, static_margin=args.static_margin, mass_coeff=args.mass_coeff,
+                          mach=args.mach, speed=args.speed)
     records = [turn_limits(ac, **kw).record() for ac in fleet]
     if args.json:
         print_json(records[0] if len(records) == 1 else {"points": records})

@@ -6,8 +6,15 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from flightdyn.conditions import true_airspeed
+from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
-from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix, _num
+from flightdyn.core.jsonable import finite_or_none
+from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
+from flightdyn.turns.relations import SEED_G, level_turn_aviation
+from flightdyn.turns.rules import RULES, rules_for_turn
+from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
+from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
 from flightdyn.web.parsing import float_parser as _float
@@ -19,25 +26,11 @@ _WEB_QUANTITY = {"half_turn_time": "half_turn"}
 
 
 def _tas(speed, altitude, what: str = "speed") -> float:
-    from flightdyn.core.checks import check_range
-    from flightdyn.model.atmosphere import mach_to_tas
-
-    if speed.kind == "tas":
-        return speed.value
-    if altitude is None:
-        raise InputError(f"{what} M{speed.value:g} is a Mach number: give a true airspeed (e.g. 180kt) or add "
-                         "altitude to convert it with the ISA atmosphere")
-    check_range(speed.value, "Mach number", low=0.0, high=1.0, low_open=True, high_open=True)
-    return float(mach_to_tas(speed.value, altitude))
+    return true_airspeed(speed, altitude, what=what, altitude_name="altitude")
 
 
 def api_turn(raw: Mapping) -> dict:
     """``flightdyn turn --json``: any two of speed, bank, radius, rate, half_turn; or ``table=``."""
-    from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
-    from flightdyn.turns.relations import level_turn_aviation
-    from flightdyn.turns.rules import RULES, rules_for_turn
-    from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
-
     p = Params(raw, TURN, "/api/turn")
     g = p.get("g", _float("gravity g"))
     if g is not None and not g > 0:
@@ -77,8 +70,8 @@ def api_turn(raw: Mapping) -> dict:
     rules = []
     for r in rules_for_turn(turn):
         rule = RULES.get(r.rule)
-        rules.append({"rule": r.rule, "label": r.label, "unit": r.unit, "value": _num(r.value), "exact": _num(r.exact),
-                      "relative_error": _num(r.relative_error), "formula": rule.formula if rule else r.label,
+        rules.append({"rule": r.rule, "label": r.label, "unit": r.unit, "value": finite_or_none(r.value), "exact": finite_or_none(r.exact),
+                      "relative_error": finite_or_none(r.relative_error), "formula": rule.formula if rule else r.label,
                       "case": str(rule.condition) if rule else "general",
                       "quantity": _WEB_QUANTITY.get(rule.quantity, rule.quantity) if rule else None})
     record["rules_of_thumb"] = rules
@@ -92,11 +85,6 @@ def _refuse(p: Params, names, mode: str) -> None:
 
 
 def _turn_table(p: Params, kind: str, g: float) -> dict:
-    from flightdyn.core.constants import KNOT
-    from flightdyn.turns.relations import SEED_G
-    from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
-    from flightdyn.core.units import parse_angle, parse_speed
-
     speeds = SEED_SPEEDS_KT
     banks = SEED_BANKS_DEG
     # each axis is counted from its ranges before any list is made (items(most=...))

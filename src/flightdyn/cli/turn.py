@@ -21,7 +21,7 @@ import numpy as np
 
 from flightdyn.core.constants import FOOT, G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
-from flightdyn.core.files import check_output_file
+from flightdyn.core.files import check_output_file, save_figure
 from flightdyn.core.units import (
     parse_altitude,
     parse_angle,
@@ -35,6 +35,8 @@ from flightdyn.core.units import (
 )
 from flightdyn.cli._common import fmt, print_json, table, typed
 from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin, true_airspeed
+from flightdyn.model.registry import get_aircraft, list_aircraft
+from flightdyn.turns.performance import turn_limits
 from flightdyn.turns.relations import SEED_G, level_turn_aviation
 from flightdyn.turns.rules import RULES, rules_for_turn
 from flightdyn.turns.standard_rates import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
@@ -348,7 +350,7 @@ def _cmd_standard_rates(args) -> int:
 
 def _cmd_error_map(args) -> int:
     from flightdyn.plotting.turns import plot_rule_error_map  # lazy: matplotlib only for this form
-    from flightdyn.turns.error_map import rule_error_map, rule_error_summary
+    from flightdyn.turns.error_map import rule_error_map, rule_error_summary  # lazy: xarray only for this form
 
     ds = rule_error_map(g=_g(args))
     _save(plot_rule_error_map(ds), args.error_map)
@@ -369,8 +371,6 @@ def _span(pair, unit: str) -> str:
 
 
 def _save(fig, path: str) -> None:
-    from flightdyn.core.files import save_figure
-
     try:
         save_figure(fig, path, dpi=120)
     except (OSError, ValueError) as exc:
@@ -381,9 +381,6 @@ def _save(fig, path: str) -> None:
 
 
 def _cmd_aircraft(args) -> int:
-    from flightdyn.model.registry import get_aircraft, list_aircraft
-    from flightdyn.turns.performance import turn_limits
-
     name = args.aircraft
     if name is None:
         raise InputError("--chart needs --aircraft NAME (e.g. --aircraft A320 --chart turns.png)")

@@ -129,8 +129,6 @@ def api_turn_limits(raw: Mapping) -> dict:
 
 def api_rule_domains(raw: Mapping) -> dict:
     """Each rule of thumb's intended speed and bank range, by key of :data:`flightdyn.turns.rules.RULES`."""
-    from flightdyn.web.parsing import Params
-
     Params(raw, {}, "/api/rule_domains")
     out = {}
     for key, rule in RULES.items():

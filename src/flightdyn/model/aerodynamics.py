@@ -1,6 +1,7 @@
 """Aerodynamic coefficients C_L, C_D, C_m — eqs. (59)–(80) of the seed, term for term.
 
-Every function broadcasts over arrays of any shape (the configuration's fields included) and
+The equations themselves live once in :mod:`flightdyn.model.equations`; these are their
+array API with a :class:`~flightdyn.model.aircraft.Configuration`. Every function broadcasts over arrays of any shape (the configuration's fields included) and
 accepts complex values, so that complex-step derivatives are exact. ``|α − α0|^N`` of the stall
 term (59) is written ``((α − α0)²)^(N/2)``, which is the same for real α and keeps the
 derivative under a complex step.
@@ -8,22 +9,19 @@ derivative under a complex step.
 
 from __future__ import annotations
 
-import numpy as np
-
+from flightdyn.model import equations as eq
 from flightdyn.model.aircraft import Configuration
-from flightdyn.core.constants import ALPHA0, C_D0, C_LTQ, C_M0, C_MEL, C_STALL, DEPSILON_DALPHA, N_STALL
+from flightdyn.core.constants import ALPHA0
 
 
 def stall_term(alpha):
     """Stall decrement C_stall (180/π)^N |α − α0|^N of eq. (59), with (68)."""
-    x = alpha - ALPHA0
-    return C_STALL * (180.0 / np.pi) ** N_STALL * (x * x) ** (N_STALL / 2.0)
+    return eq.stall_term(alpha)
 
 
 def tail_incidence(alpha, dphr, q, va, cfg: Configuration):
     """Tail angle of attack α_t = α − ε + δ_PHR + C_Ltq q l_t / V_a, ε = dε/dα (α − α0), eq. (70)/(74)."""
-    epsilon = DEPSILON_DALPHA * (alpha - ALPHA0)
-    return alpha - epsilon + dphr + C_LTQ * q * cfg.tail_arm / va
+    return eq.tail_incidence(alpha, dphr, q, va, eq.params(cfg))
 
 
 def lift_coefficient(alpha, dphr, q, va, cfg: Configuration):
@@ -41,7 +39,7 @@ def lift_coefficient(alpha, dphr, q, va, cfg: Configuration):
         True airspeed V_a, m/s.
     cfg : Configuration
     """
-    return cfg.cl0 + cfg.cl_alpha * alpha + cfg.cl_dphr * dphr + cfg.cl_q * q / va - stall_term(alpha)
+    return eq.lift_coefficient(alpha, dphr, q, va, eq.params(cfg))
 
 
 def wing_lift_coefficient(alpha, cfg: Configuration):
@@ -59,15 +57,7 @@ def drag_coefficient(alpha, dphr, q, va, cfg: Configuration):
 
     C_Di = C_Lw²/(π λ) + (S_t/S) C_Lt²/(π λ_t) + (S_t/S) C_Lt C_Lw/(π λ).
     """
-    clw = wing_lift_coefficient(alpha, cfg)
-    clt = tail_lift_coefficient(alpha, dphr, q, va, cfg)
-    ratio = cfg.area_ratio
-    induced = (
-        clw * clw / (np.pi * cfg.aspect_ratio)
-        + ratio * clt * clt / (np.pi * cfg.tail_aspect_ratio)
-        + ratio * clt * clw / (np.pi * cfg.aspect_ratio)
-    )
-    return C_D0 + induced
+    return eq.drag_coefficient(alpha, dphr, q, va, eq.params(cfg))
 
 
 def pitch_moment_coefficient(alpha, dphr, q, va, cfg: Configuration, delta_el=0.0):
@@ -75,15 +65,9 @@ def pitch_moment_coefficient(alpha, dphr, q, va, cfg: Configuration, delta_el=0.
 
     ``delta_el`` (elevator, rad) is zero throughout the seed (§7.9, SPEC decision 5).
     """
-    return (
-        C_M0
-        + cfg.cm_alpha * (alpha - ALPHA0)
-        + cfg.cm_dphr * dphr
-        + cfg.cm_q * q * cfg.tail_arm / va
-        + C_MEL * delta_el
-    )
+    return eq.pitch_moment_coefficient(alpha, dphr, q, va, eq.params(cfg), delta_el)
 
 
 def trim_dphr(alpha, q, va, cfg: Configuration, delta_el=0.0):
     """δ_PHRe that makes C_m = 0 at (α, q, V_a): eq. (75) solved for δ_PHR (session 1, Q4)."""
-    return -(C_M0 + cfg.cm_alpha * (alpha - ALPHA0) + cfg.cm_q * q * cfg.tail_arm / va + C_MEL * delta_el) / cfg.cm_dphr
+    return eq.trim_dphr(alpha, q, va, eq.params(cfg), delta_el)

@@ -10,10 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.core.checks import check_range
-from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0, KAPPA, R_S, RHO0, T0, T_H
-
-#: Density exponent of eq. (21): ρ/ρ0 = (T/T0)^(−g/(R_s T_h) − 1).
-DENSITY_EXPONENT = -G0 / (R_S * T_H) - 1.0
+from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, R_S
+from flightdyn.model import equations as eq
+from flightdyn.model.equations import DENSITY_EXPONENT  # noqa: F401  (re-exported)
 
 
 def check_altitude(altitude, name: str = "altitude"):
@@ -27,16 +26,9 @@ def check_altitude(altitude, name: str = "altitude"):
     )
 
 
-def _temperature(altitude):
-    return T0 + T_H * altitude
-
-
-def _density(altitude):
-    return RHO0 * (1.0 + T_H / T0 * altitude) ** DENSITY_EXPONENT
-
-
-def _speed_of_sound(altitude):
-    return np.sqrt(KAPPA * R_S * _temperature(altitude))
+_temperature = eq.temperature
+_density = eq.density
+_speed_of_sound = eq.speed_of_sound
 
 
 def temperature(altitude):

@@ -3,7 +3,7 @@
 State ``x = [x_G, h_G, V_a, α, θ, q]`` and input ``u = [δ_PHR, δ_th]`` (6)/(16), on the last
 axis: ``x`` has shape ``(..., 6)``, ``u`` shape ``(..., 2)``, and the configuration's fields
 broadcast against the leading shape. Pure and batched; complex inputs are accepted so that
-complex-step Jacobians are exact.
+complex-step Jacobians are exact. The equations are those of :func:`flightdyn.model.equations.derivative`.
 """
 
 from __future__ import annotations
@@ -12,11 +12,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient
+from flightdyn.model import equations as eq
 from flightdyn.model.aircraft import Configuration
-from flightdyn.model.atmosphere import _density, _speed_of_sound
-from flightdyn.core.constants import G0
-from flightdyn.model.propulsion import thrust
 
 STATE_NAMES = ("x_G", "h_G", "V_a", "alpha", "theta", "q")
 STATE_UNITS = ("m", "m", "m/s", "rad", "rad", "rad/s")
@@ -77,13 +74,14 @@ def forces(x, u, cfg: Configuration, delta_el=0.0) -> Forces:
     """L, D, F and M at state ``x`` and input ``u`` — eqs. (4), (5), (24), (59), (71), (75)."""
     h, va, alpha, q = x[..., 1], x[..., 2], x[..., 3], x[..., 5]
     dphr, dth = u[..., 0], u[..., 1]
-    rho = _density(h)
-    mach = va / _speed_of_sound(h)
+    p = eq.params(cfg)
+    rho = eq.density(h)
+    mach = va / eq.speed_of_sound(h)
     qbar_s = 0.5 * rho * va * va * cfg.wing_area
-    lift = qbar_s * lift_coefficient(alpha, dphr, q, va, cfg)
-    drag = qbar_s * drag_coefficient(alpha, dphr, q, va, cfg)
-    moment = qbar_s * cfg.mean_chord * pitch_moment_coefficient(alpha, dphr, q, va, cfg, delta_el)
-    return Forces(lift, drag, thrust(rho, mach, dth, cfg.max_thrust), moment, rho, mach)
+    lift = qbar_s * eq.lift_coefficient(alpha, dphr, q, va, p)
+    drag = qbar_s * eq.drag_coefficient(alpha, dphr, q, va, p)
+    moment = qbar_s * cfg.mean_chord * eq.pitch_moment_coefficient(alpha, dphr, q, va, p, delta_el)
+    return Forces(lift, drag, eq.thrust(rho, mach, dth, cfg.max_thrust), moment, rho, mach)
 
 
 def state_derivative(x, u, cfg: Configuration, delta_el=0.0):
@@ -112,16 +110,7 @@ def state_derivative(x, u, cfg: Configuration, delta_el=0.0):
     """
     x = np.asarray(x)
     u = np.asarray(u)
-    va, alpha, theta, q = x[..., 2], x[..., 3], x[..., 4], x[..., 5]
-    f = forces(x, u, cfg, delta_el)
-    gamma = theta - alpha
-    m = cfg.mass
-    cos_g, sin_g = np.cos(gamma), np.sin(gamma)
-    xdot = va * cos_g
-    hdot = va * sin_g
-    vdot = (f.thrust * np.cos(alpha) - f.drag) / m - G0 * sin_g
-    alphadot = q - (f.lift + f.thrust * np.sin(alpha)) / (m * va) + G0 / va * cos_g
-    thetadot = q
-    qdot = f.moment / cfg.inertia
-    shape = np.broadcast_shapes(*(np.shape(v) for v in (xdot, hdot, vdot, alphadot, qdot)))
-    return np.stack([np.broadcast_to(v, shape) for v in (xdot, hdot, vdot, alphadot, thetadot, qdot)], axis=-1)
+    f = eq.derivative(x[..., 1], x[..., 2], x[..., 3], x[..., 4], x[..., 5], u[..., 0], u[..., 1], eq.params(cfg),
+                      delta_el)
+    shape = np.broadcast_shapes(*(np.shape(v) for v in f))
+    return np.stack([np.broadcast_to(v, shape) for v in f], axis=-1)

@@ -1,8 +1,8 @@
-"""Thrust of a high-bypass turbofan, Mattingly's law, eq. (24) of the seed."""
+"""Thrust of a high-bypass turbofan, Mattingly's law, eq. (24) of the seed (written in :mod:`flightdyn.model.equations`)."""
 
 from __future__ import annotations
 
-from flightdyn.core.constants import RHO0, THRUST_DENSITY_EXPONENT
+from flightdyn.model import equations as eq
 
 
 def thrust_lapse(density, mach):
@@ -13,7 +13,7 @@ def thrust_lapse(density, mach):
     >>> round(float(thrust_lapse(1.225, 0.0)), 6)
     1.0
     """
-    return (density / RHO0) ** THRUST_DENSITY_EXPONENT * (0.568 + 0.25 * (1.2 - mach) ** 3)
+    return eq.thrust_lapse(density, mach)
 
 
 def thrust(density, mach, dth, max_thrust):
@@ -30,4 +30,4 @@ def thrust(density, mach, dth, max_thrust):
     max_thrust : array_like
         F_0, total sea-level static thrust, N (SPEC decision 2).
     """
-    return max_thrust * thrust_lapse(density, mach) * dth
+    return eq.thrust(density, mach, dth, max_thrust)

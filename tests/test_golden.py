@@ -1,13 +1,15 @@
 """The JSON contract does not move: outputs are identical to files recorded before the restructuring.
 
 The files in ``tests/golden/`` were written by the commands below on commit c6a5801 (before the
-package was split into layers, issue 11), and any change of a digit or a key fails here. To record
+package was split into layers, issue 11), and any change of a key, a string or a status fails here; floats agree to 1e-12 relative
+(issue 12: the model written once and compiled moves some digits at the 1e-16 level). To record
 them again after a deliberate change of the model, run each command with its output redirected to
 the file (``sweep_seed.json`` is stored gzipped).
 """
 
 import gzip
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -37,7 +39,56 @@ def recorded(name: str):
     return json.loads(text)
 
 
+#: Floats agree to this, relative; below ABS_TOL (round-off residuals such as 3e-17) absolute.
+REL_TOL = 1e-12
+ABS_TOL = 1e-15
+
+
+def _pairs_by_imaginary_part(eigs):
+    """[phugoid pair, short-period pair] of [re, im] lists, each pair ordered by Im.
+
+    The order inside a conjugate pair was decided, before issue 12, by a one-ulp difference of
+    the two moduli (``modes_from_eigenvalues`` now orders each pair by Im, as documented): the
+    set of each pair is the contract, not that round-off.
+    """
+    if not (isinstance(eigs, list) and len(eigs) == 4 and all(isinstance(e, list) and len(e) == 2 for e in eigs)):
+        return eigs
+    def ordered(pair):
+        (re, im), other = pair[0], pair[1]
+        if None in (re, im) or other[1] is None or abs(im) <= 1e-9 * math.hypot(re, im):
+            return pair  # a real pair (or no equilibrium): ordered by modulus, as before
+        return sorted(pair, key=lambda e: e[1])
+
+    return ordered(eigs[:2]) + ordered(eigs[2:])
+
+
+def differences(got, want, where="$"):
+    """Paths where ``got`` differs from ``want``: keys, lengths, types and strings exactly, floats to REL_TOL."""
+    if isinstance(want, dict):
+        if not isinstance(got, dict) or set(got) != set(want):
+            return [f"{where}: keys {sorted(got) if isinstance(got, dict) else got!r} != {sorted(want)}"]
+        return [d for k in want for d in differences(*(_pairs_by_imaginary_part(v[k]) if k == "eigenvalues" else v[k]
+                                                       for v in (got, want)), f"{where}.{k}")]
+    if isinstance(want, list):
+        if not isinstance(got, list) or len(got) != len(want):
+            return [f"{where}: {got!r} != {want!r}"]
+        return [d for i, (g, w) in enumerate(zip(got, want)) for d in differences(g, w, f"{where}[{i}]")]
+    if isinstance(want, float) and isinstance(got, (int, float)) and not isinstance(got, bool):
+        return [] if math.isclose(got, want, rel_tol=REL_TOL, abs_tol=ABS_TOL) else [f"{where}: {got!r} != {want!r}"]
+    return [] if (type(got) is type(want) and got == want) else [f"{where}: {got!r} != {want!r}"]
+
+
+def test_differences_catches_a_moved_digit_and_a_status():
+    assert differences({"a": [1.0, "ok"]}, {"a": [1.0 + 1e-14, "ok"]}) == []
+    assert differences({"a": [1.0 + 1e-9, "ok"]}, {"a": [1.0, "ok"]})
+    assert differences({"a": [1.0, "thrust-limited"]}, {"a": [1.0, "ok"]})
+    assert differences({"a": None}, {"a": 0.0})
+    pair = [[-1.0, -2.0], [-1.0, 2.0], [-3.0, -4.0], [-3.0, 4.0]]
+    assert differences({"eigenvalues": pair}, {"eigenvalues": [pair[1], pair[0], pair[2], pair[3]]}) == []
+    assert differences({"eigenvalues": pair}, {"eigenvalues": [pair[2], pair[3], pair[0], pair[1]]})
+
+
 @pytest.mark.parametrize("name", sorted(COMMANDS))
 def test_json_output_is_identical_to_the_recorded_one(name, capsys):
     assert main(COMMANDS[name].split() + ["--json"]) == 0
-    assert json.loads(capsys.readouterr().out) == recorded(name)
+    assert differences(json.loads(capsys.readouterr().out), recorded(name)) == []

@@ -174,23 +174,30 @@ def test_status_stable_under_tiny_perturbation(point):
 
 @settings(max_examples=60, deadline=None)
 @given(conditions, st.floats(-0.25, 0.6), st.floats(1.0, 3.0), st.floats(-0.05, 0.05), st.floats(-0.2, 0.2))
-def test_closed_form_balance_matches_model(point, alpha, n, q, gamma):
-    """The expanded lift excess and its derivatives equal the model's, checked by complex step."""
-    from flightdyn.analysis.trim import _balance, _balance_terms, _trimmed_balance
+def test_trimmed_excess_and_its_slope_match_the_forces(point, alpha, n, q, gamma):
+    """E(α) of the solver is L + F sin α − n m g cos γ of the model's forces, and its complex-step
+    slope and curvature match 4th-order central differences of E."""
+    from flightdyn.analysis.trim import _excess, _excess_slope, _slope_curvature
+    from flightdyn.model import equations as eq
+    from flightdyn.model.dynamics import forces
 
     name, h, m, ms, km = point
     cfg = fd.configure(fd.get_aircraft(name), static_margin=ms, mass_coeff=km)
     rho = atmosphere.density(h)
     va = m * atmosphere.speed_of_sound(h)
-    args = (cfg, rho, va, gamma, n, q)
-    b = _balance(*args)
-    value, first, second = _balance_terms(alpha, b, 2)
-    model = _trimmed_balance(alpha, *args)[0]
-    scale = float(b.required)
-    assert value == pytest.approx(model, abs=1e-9 * scale)
-    step = 1e-30
-    assert first == pytest.approx(_trimmed_balance(alpha + 1j * step, *args)[0].imag / step, rel=1e-9, abs=1e-9 * scale)
-    h = 1e-5  # |x| in the stall term is not complex-analytic: a 4th-order difference checks E''
-    d1 = lambda a: _balance_terms(a, b, 1)[1]
-    fd2 = (-d1(alpha + 2 * h) + 8 * d1(alpha + h) - 8 * d1(alpha - h) + d1(alpha - 2 * h)) / (12 * h)
-    assert second == pytest.approx(fd2, rel=1e-6, abs=1e-6 * scale)
+    args = (rho, va, gamma, n, q, eq.params(cfg))
+    value, dphr, force, _ = eq.trimmed_excess(alpha, *args)
+    x = np.array([0.0, h, va, alpha, alpha + gamma, q])
+    f = forces(x, np.array([dphr, force / (cfg.max_thrust * fd.model.propulsion.thrust_lapse(rho, m))]), cfg)
+    weight = float(cfg.mass) * 9.80665
+    scale = n * weight
+    assert f.thrust == pytest.approx(force, rel=1e-12)
+    assert value == pytest.approx(f.lift + f.thrust * np.sin(alpha) - n * weight * np.cos(gamma), abs=1e-9 * scale)
+    d = 1e-4
+    e = lambda a: _excess(a, args)
+    fd1 = (-e(alpha + 2 * d) + 8 * e(alpha + d) - 8 * e(alpha - d) + e(alpha - 2 * d)) / (12 * d)
+    slope = _excess_slope(alpha, args)[1]
+    assert slope == pytest.approx(fd1, rel=1e-7, abs=1e-7 * scale)
+    s1 = lambda a: _excess_slope(a, args)[1]
+    fd2 = (-s1(alpha + 2 * d) + 8 * s1(alpha + d) - 8 * s1(alpha - d) + s1(alpha - 2 * d)) / (12 * d)
+    assert _slope_curvature(alpha, args)[1] == pytest.approx(fd2, rel=1e-6, abs=1e-6 * scale)

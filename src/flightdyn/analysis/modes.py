@@ -175,6 +175,14 @@ def eigenvalues(matrices) -> np.ndarray:
     return out
 
 
+def _by_imaginary_part(pair):
+    """A complex pair (..., 2) ordered by imaginary part (conjugates have the same modulus only to
+    round-off); a real pair keeps its order by modulus."""
+    with np.errstate(invalid="ignore"):
+        swap = (pair[..., 0].imag > pair[..., 1].imag) & (np.abs(pair[..., 0].imag) > REAL_TOL * np.abs(pair[..., 0]))
+    return np.where(swap[..., None], pair[..., ::-1], pair)
+
+
 def modes_from_eigenvalues(eigs) -> ModeTable:
     """Split four eigenvalues (..., 4) into short period and phugoid (SPEC decision 9).
 
@@ -192,8 +200,8 @@ def modes_from_eigenvalues(eigs) -> ModeTable:
     first, second = eigs[..., :2], eigs[..., 2:]
     with np.errstate(invalid="ignore"):
         first_faster = np.abs(first[..., 0] * first[..., 1]) > np.abs(second[..., 0] * second[..., 1])
-    sp = np.where(first_faster[..., None], first, second)
-    ph = np.where(first_faster[..., None], second, first)
+    sp = _by_imaginary_part(np.where(first_faster[..., None], first, second))
+    ph = _by_imaginary_part(np.where(first_faster[..., None], second, first))
     return ModeTable(eigenvalues=np.concatenate([ph, sp], axis=-1), short_period=describe_pair(sp), phugoid=describe_pair(ph))
 
 

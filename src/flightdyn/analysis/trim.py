@@ -11,8 +11,9 @@ which leaves one scalar equation in α, the lift balance of α̇ = 0:
     H(α) = L(α) + F(α) sin α = n m g cos γ.
 
 H is the *trimmed lift*; the stall term (59) makes it, and the trimmed lift coefficient C_Le,
-peak. With δ_PHRe linear in α, H is an explicit function of α whose first two derivatives are
-written in closed form (:class:`_Balance`). The front side ends at the peak of C_Le (closed form)
+peak. With δ_PHRe linear in α, H is an explicit function of α
+(:func:`flightdyn.model.equations.trimmed_excess`, the model equations themselves); its slope
+comes from a complex step of that function. The front side ends at the peak of C_Le (closed form)
 or at the first peak of H if that comes first (a coarse scan of dH/dα and a bracketed Newton
 iteration on dH/dα = 0); the solver reports ``no-equilibrium`` where H at the end of the front
 side is below the lift required. Otherwise it solves H(α) = n m g cos γ on the front side by a bracketed Newton
@@ -27,24 +28,22 @@ turn condition, not an equilibrium of the purely longitudinal eq. (3).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, NamedTuple
+
 
 import numpy as np
 
 from flightdyn.core import display
 from flightdyn.core.checks import check_range
-from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, trim_dphr
+from flightdyn.model import equations as eq
 from flightdyn.model.aircraft import Aircraft, Configuration, configure
 from flightdyn.model.registry import get_aircraft
-from flightdyn.model.atmosphere import _density, _speed_of_sound, check_altitude
-from flightdyn.core.constants import ALPHA0, C_D0, C_LTQ, C_M0, C_STALL, DEPSILON_DALPHA, G0, N_STALL
-from flightdyn.model.dynamics import state_derivative
+from flightdyn.model.atmosphere import check_altitude
+from flightdyn.core.constants import ALPHA0, G0
 from flightdyn.core.errors import InputError
-from flightdyn.model.propulsion import thrust_lapse
 
 # ``idle-limited`` (δ_th < 0 needed, only possible in a descent) and ``not-converged`` (never seen
 # on the seed's envelope) extend SPEC decision 4's statuses.
-from flightdyn.core.status import EQUILIBRIUM_STATUSES, STATUSES, Status  # noqa: E402  (re-exported)
+from flightdyn.core.status import EQUILIBRIUM_STATUSES, STATUSES, Status  # noqa: E402, F401  (re-exported)
 
 #: Search interval for α on the front side, rad.
 ALPHA_SEARCH_LOW = ALPHA0 - np.deg2rad(10.0)
@@ -124,78 +123,36 @@ def _scalar(value):
     return arr
 
 
-def _trimmed_balance(alpha, cfg, rho, va, gamma, load_factor, pitch_rate):
-    """Lift excess H(α) − n m g cos γ (N) and the matching δ_PHRe, F, C_L at α."""
-    dphr = trim_dphr(alpha, pitch_rate, va, cfg)
-    qbar_s = 0.5 * rho * va * va * cfg.wing_area
-    cl = lift_coefficient(alpha, dphr, pitch_rate, va, cfg)
-    drag = qbar_s * drag_coefficient(alpha, dphr, pitch_rate, va, cfg)
-    weight = cfg.mass * G0
-    force = (drag + weight * np.sin(gamma)) / np.cos(alpha)
-    excess = qbar_s * cl + force * np.sin(alpha) - load_factor * weight * np.cos(gamma)
-    return excess, dphr, force, cl
+#: Complex step h of the derivatives of the trimmed lift excess (dE/dα = Im E(α + i h) / h).
+COMPLEX_STEP = 1e-30
+#: Step of the central difference of dE/dα that gives d²E/dα² to the peak search, rad.
+CURVATURE_STEP = 1e-6
 
 
-class _Balance(NamedTuple):
-    """The lift excess as an explicit function of α (per point), eqs. (59), (71)–(75) expanded.
-
-    With δ_PHR = δ_PHRe(α) = d0 + d1 α (C_m = 0, linear in α), C_L = c0 + c1 α − k |α − α0|^N,
-    C_D = e0 + e1 α + e2 α² (C_Lw and C_Lt are linear in α), and
-
-        E(α) = q̄S (c0 + c1 α − k |α − α0|^N) + (q̄S C_D(α) + W sin γ) tan α − n W cos γ,
-
-    which is :func:`_trimmed_balance`'s excess, term for term, with E' and E'' in closed form.
-    """
-
-    qs: np.ndarray
-    c0: np.ndarray
-    c1: np.ndarray
-    e0: np.ndarray
-    e1: np.ndarray
-    e2: np.ndarray
-    w_sin: np.ndarray
-    required: np.ndarray
+def _excess(alpha, args):
+    """E(α) of :func:`flightdyn.model.equations.trimmed_excess`, N."""
+    return eq.trimmed_excess(alpha, *args)[0]
 
 
-_STALL_K = C_STALL * (180.0 / np.pi) ** N_STALL
+def _excess_slope(alpha, args):
+    """(E, dE/dα) at α by one complex-step evaluation of the model."""
+    z = eq.trimmed_excess(alpha + 1j * COMPLEX_STEP, *args)[0]
+    return z.real, z.imag / COMPLEX_STEP
 
 
-def _balance(cfg, rho, va, gamma, load_factor, pitch_rate) -> _Balance:
-    qs = 0.5 * rho * va * va * cfg.wing_area
-    weight = cfg.mass * G0
-    q_arm = pitch_rate * cfg.tail_arm / va
-    d1 = -cfg.cm_alpha / cfg.cm_dphr
-    d0 = -(C_M0 - cfg.cm_alpha * ALPHA0 + cfg.cm_q * q_arm) / cfg.cm_dphr
-    c0 = cfg.cl0 + cfg.cl_dphr * d0 + cfg.cl_q * pitch_rate / va
-    c1 = cfg.cl_alpha + cfg.cl_dphr * d1
-    w1, w0 = cfg.cl_w_alpha, -cfg.cl_w_alpha * ALPHA0
-    u1 = cfg.cl_t_alpha * (1.0 - DEPSILON_DALPHA + d1)
-    u0 = cfg.cl_t_alpha * (DEPSILON_DALPHA * ALPHA0 + d0 + C_LTQ * q_arm)
-    p, pt, r = 1.0 / (np.pi * cfg.aspect_ratio), 1.0 / (np.pi * cfg.tail_aspect_ratio), cfg.area_ratio
-    e0 = C_D0 + p * w0 * w0 + r * pt * u0 * u0 + r * p * u0 * w0
-    e1 = 2.0 * p * w0 * w1 + 2.0 * r * pt * u0 * u1 + r * p * (u0 * w1 + u1 * w0)
-    e2 = p * w1 * w1 + r * pt * u1 * u1 + r * p * u1 * w1
-    return _Balance(qs, c0, c1, e0, e1, e2, weight * np.sin(gamma), load_factor * weight * np.cos(gamma))
+def _slope_curvature(alpha, args):
+    """(dE/dα, d²E/dα²): the slope by complex step, its derivative by a central difference of it."""
+    slope = _excess_slope(alpha, args)[1]
+    up = _excess_slope(alpha + CURVATURE_STEP, args)[1]
+    down = _excess_slope(alpha - CURVATURE_STEP, args)[1]
+    return slope, (up - down) / (2.0 * CURVATURE_STEP)
 
 
-def _balance_terms(alpha, b: _Balance, order: int):
-    """E(α) and, up to ``order``, E'(α) and E''(α) of :class:`_Balance`."""
-    x = alpha - ALPHA0
-    ax = np.abs(x)
-    t = np.tan(alpha)
-    cd = b.e0 + (b.e1 + b.e2 * alpha) * alpha
-    drag_term = b.qs * cd + b.w_sin
-    value = b.qs * (b.c0 + b.c1 * alpha - _STALL_K * ax**N_STALL) + drag_term * t - b.required
-    if order == 0:
-        return value
-    sec2 = 1.0 + t * t
-    dcd = b.e1 + 2.0 * b.e2 * alpha
-    first = b.qs * (b.c1 - _STALL_K * N_STALL * ax ** (N_STALL - 1.0) * np.sign(x) + dcd * t) + drag_term * sec2
-    if order == 1:
-        return value, first
-    second = (-b.qs * _STALL_K * N_STALL * (N_STALL - 1.0) * ax ** (N_STALL - 2.0) + 2.0 * b.qs * b.e2 * t
-              + 2.0 * b.qs * dcd * sec2 + 2.0 * drag_term * sec2 * t)
-    return value, first, second
+def trimmed_lift_slope(args):
+    """c1 = d(C_L at δ_PHRe(α))/dα without the stall term: the slope at α0, where the stall term is flat."""
+    rho, va, gamma, n, q, p = args
+    z = eq.trimmed_excess(ALPHA0 + 1j * COMPLEX_STEP + 0.0 * va, *args)[3]
+    return z.imag / COMPLEX_STEP
 
 
 def _bracketed_newton(lo, hi, fun, active, *, ftol, iterations: int = 100):
@@ -229,32 +186,36 @@ def _bracketed_newton(lo, hi, fun, active, *, ftol, iterations: int = 100):
     return x, converged
 
 
-def _front_side(b: _Balance, shape):
+def _front_side(args, shape):
     """End of the front side and the front-side root of E = 0, all points at once.
 
     The front side (SPEC decision 4) ends at the peak of the trimmed lift coefficient
-    C_Le(α) = c0 + c1 α − k |α − α0|^N, α_CL = α0 + (c1 / (k N))^(1/(N−1)), or at the first peak
-    of the trimmed lift H = L + F sin α if that comes first (E' = 0, found by a coarse scan and a
-    bracketed Newton iteration); below it E increases, so the root is unique.
+    C_Le(α) (:func:`~flightdyn.model.equations.lift_peak_alpha`), or at the first peak of the
+    trimmed lift H = L + F sin α if that comes first (E' = 0, found by a coarse scan and a
+    bracketed Newton iteration); below it E increases, so the root is unique. E and its
+    derivatives come from the model equations (:func:`~flightdyn.model.equations.trimmed_excess`).
     """
+    rho, va, gamma, n, q, p = args
     grid = np.arange(ALPHA0, ALPHA_SEARCH_HIGH + 0.5 * ALPHA_SCAN_STEP, ALPHA_SCAN_STEP)
-    slopes = _balance_terms(grid.reshape((-1,) + (1,) * len(shape)), b, 1)[1]
+    slopes = _excess_slope(grid.reshape((-1,) + (1,) * len(shape)), args)[1]
     falling = slopes < 0
     has = falling.any(axis=0)
     k = np.where(has, falling.argmax(axis=0), len(grid) - 1)
     lo, hi = grid[np.maximum(k - 1, 0)], grid[k]
     degenerate = has & (k == 0)  # the trimmed lift does not rise at all from α0
+    c1 = trimmed_lift_slope(args)
+    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
+    required = n * p[eq.MASS] * G0 * np.cos(gamma)
     # Round-off floors: E' and E are sums of terms of size q̄S C_Lα and of the lift required.
-    floor = 1e-13 * b.qs * np.abs(b.c1)
-    peak, peak_ok = _bracketed_newton(lo, hi, lambda a: _balance_terms(a, b, 2)[1:], has & ~degenerate, ftol=floor)
+    floor = 1e-13 * qs * np.abs(c1)
+    peak, peak_ok = _bracketed_newton(lo, hi, lambda a: _slope_curvature(a, args), has & ~degenerate, ftol=floor)
     peak = np.where(has & ~degenerate, peak, np.where(degenerate, ALPHA0, ALPHA_SEARCH_HIGH))
-    alpha_cl = np.where(b.c1 > 0, ALPHA0 + (np.maximum(b.c1, 0.0) / (_STALL_K * N_STALL)) ** (1.0 / (N_STALL - 1.0)), ALPHA0)
-    limit = np.minimum(peak, alpha_cl)
+    limit = np.minimum(peak, eq.lift_peak_alpha(c1))
     low = np.full(shape, ALPHA_SEARCH_LOW)
-    exists = (_balance_terms(limit, b, 0) >= 0) & (_balance_terms(low, b, 0) < 0)
-    root, root_ok = _bracketed_newton(low, limit, lambda a: _balance_terms(a, b, 1), exists,
-                                      ftol=1e-13 * np.abs(b.required))
-    return limit, root, exists, root_ok & (peak_ok | ~has)
+    exists = (_excess(limit, args) >= 0) & (_excess(low, args) < 0)
+    root, root_ok = _bracketed_newton(low, limit, lambda a: _excess_slope(a, args), exists,
+                                      ftol=1e-13 * np.abs(required))
+    return limit, root, exists, root_ok & (peak_ok | ~has), required
 
 
 def trim_residual(state, control, cfg: Configuration, *, load_factor=1.0):
@@ -262,12 +223,14 @@ def trim_residual(state, control, cfg: Configuration, *, load_factor=1.0):
 
     For level or climbing flight (n = 1, q = 0) this is exactly [V̇_a, α̇, q̇] of eq. (3).
     For a turn trim with load factor n and pitch rate q, component 4 is the lift balance
-    α̇ − q + (n − 1) g cos γ / V_a, zero when L + F sin α = n m g cos γ.
+    α̇ − q + (n − 1) g cos γ / V_a, zero when L + F sin α = n m g cos γ
+    (:func:`flightdyn.model.equations.trim_residual`).
     """
-    f = state_derivative(state, control, cfg)
-    va, alpha, theta, q = state[..., 2], state[..., 3], state[..., 4], state[..., 5]
-    lift_balance = f[..., 3] - q + (load_factor - 1.0) * G0 * np.cos(theta - alpha) / va
-    return np.stack([f[..., 2], lift_balance, f[..., 5]], axis=-1)
+    x, u = np.asarray(state), np.asarray(control)
+    r = eq.trim_residual(x[..., 1], x[..., 2], x[..., 3], x[..., 4], x[..., 5], u[..., 0], u[..., 1], load_factor,
+                         eq.params(cfg))
+    shape = np.broadcast_shapes(*(np.shape(v) for v in r))
+    return np.stack([np.broadcast_to(v, shape) for v in r], axis=-1)
 
 
 def solve_trim(cfg: Configuration, altitude, va, *, gamma=0.0, load_factor=1.0, pitch_rate=0.0):
@@ -297,19 +260,17 @@ def solve_trim(cfg: Configuration, altitude, va, *, gamma=0.0, load_factor=1.0, 
     n = np.broadcast_to(np.asarray(load_factor, dtype=float), shape)
     q = np.broadcast_to(np.asarray(pitch_rate, dtype=float), shape)
     cfg = cfg.reshape(shape)
-    rho = _density(h)
-    mach = va / _speed_of_sound(h)
-    args = (cfg, rho, va, gamma, n, q)
+    rho = eq.density(h)
+    mach = va / eq.speed_of_sound(h)
+    args = (rho, va, gamma, n, q, eq.params(cfg))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        balance = _balance(*args)
-        alpha_peak, alpha, exists, converged = _front_side(balance, shape)
-        required = balance.required
-        excess_peak = _balance_terms(alpha_peak, balance, 0)
+        alpha_peak, alpha, exists, converged, required = _front_side(args, shape)
+        excess_peak = _excess(alpha_peak, args)
     alpha = np.where(exists, alpha, np.nan)
 
     with np.errstate(invalid="ignore"):  # NaN where there is no equilibrium
-        _, dphr, force, cl = _trimmed_balance(alpha, *args)
-        dth = force / (cfg.max_thrust * thrust_lapse(rho, mach))
+        _, dphr, force, cl = eq.trimmed_excess(alpha, *args)
+        dth = eq.trim_throttle(force, rho, mach, eq.params(cfg))
         theta = alpha + gamma
         state = np.stack([np.zeros(shape), h, va, alpha, theta, q], axis=-1)
         control = np.stack([dphr, dth], axis=-1)
@@ -357,10 +318,10 @@ def check_flight_condition(altitude, mach=None, va=None):
     if mach is not None:
         m = np.asarray(check_range(mach, "Mach number", low=MACH_MIN, high=1.0, high_open=True,
                                    hint=f"the model is subsonic and airborne: {MACH_MIN:g} <= M < 1"), dtype=float)
-        v = m * _speed_of_sound(h)
+        v = m * eq.speed_of_sound(h)
     else:
         v = np.asarray(check_range(va, "true airspeed V_a (m/s)", low=0.0, low_open=True), dtype=float)
-        m = v / _speed_of_sound(h)
+        m = v / eq.speed_of_sound(h)
         check_range(m, "Mach number", low=MACH_MIN, high=1.0, high_open=True,
                     hint=f"the true airspeed gives a Mach number outside {MACH_MIN:g} <= M < 1 (subsonic, airborne)")
     return h, v, m

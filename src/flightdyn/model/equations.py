@@ -86,6 +86,15 @@ def stall_term(alpha):
     return STALL_FACTOR * (x * x) ** (N_STALL / 2.0)
 
 
+def lift_peak_alpha(trimmed_slope):
+    """α of the peak of C_L = c0 + c1 α − stall(α), the stall law (59) inverted: α0 + (c1 / (k N))^(1/(N−1)).
+
+    ``trimmed_slope`` is c1 (per rad), the slope of the linear part; α0 where c1 <= 0.
+    """
+    c1 = 0.5 * (trimmed_slope + abs(trimmed_slope))  # max(c1, 0), for arrays and scalars alike
+    return ALPHA0 + (c1 / (STALL_FACTOR * N_STALL)) ** (1.0 / (N_STALL - 1.0))
+
+
 def tail_incidence(alpha, dphr, q, va, p):
     """α_t = α − dε/dα (α − α0) + δ_PHR + C_Ltq q l_t / V_a, eqs. (70), (74)."""
     return alpha - DEPSILON_DALPHA * (alpha - ALPHA0) + dphr + C_LTQ * q * p[TAIL_ARM] / va

@@ -17,8 +17,9 @@ from flightdyn.model.aircraft import Aircraft, NUMERIC_FIELDS, check_mass_coeff,
 from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.model.atmosphere import _speed_of_sound
 from flightdyn.core.errors import InputError
+from flightdyn.core.status import STATUSES
 from flightdyn.model.limits import envelope_code
-from flightdyn.analysis.linear import a4_matrix, jacobians
+from flightdyn.analysis.linear import jacobians
 from flightdyn.analysis.modes import drop_altitude_root, eigenvalues, modes_from_eigenvalues
 from flightdyn.analysis.trim import check_flight_condition, check_gamma, solve_trim
 
@@ -102,7 +103,14 @@ def grid_axes(*, altitude=None, mach=None, static_margin=None, mass_coeff=None) 
 
 def evaluate_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamma: float = 0.0,
                   include_matrices: bool = False, altitude_mode: bool = False) -> xr.Dataset:
-    """Trim + Jacobians + modes on the outer product of ``aircraft`` and ``axes`` (checked inputs)."""
+    """Trim + Jacobians + modes on the outer product of ``aircraft`` and ``axes`` (checked inputs).
+
+    The compiled kernel (:func:`compiled_grid`) does the work, except with ``include_matrices`` or
+    ``altitude_mode``, which need the full A and B: then the array path (:func:`solve_trim`,
+    complex-step :func:`jacobians`) does.
+    """
+    if not (include_matrices or altitude_mode):
+        return compiled_grid(aircraft, axes, gamma=gamma)
     n_ac = len(aircraft)
     params = {k: np.array([getattr(a, k) for a in aircraft]).reshape(n_ac, 1, 1, 1, 1) for k in NUMERIC_FIELDS}
     cfg = configure_parameters(
@@ -113,39 +121,72 @@ def evaluate_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamm
     h = axes["altitude"].reshape(1, -1, 1, 1, 1)
     va = axes["mach"].reshape(1, 1, -1, 1, 1) * _speed_of_sound(h)
     out = solve_trim(cfg, h, va, gamma=gamma)
-    if include_matrices or altitude_mode:
-        a_full, b_full = jacobians(out["state"], out["control"], out["configuration"])
-        a4 = a_full[..., 2:, 2:]
-    else:
-        a4 = a4_matrix(out["state"], out["control"], out["configuration"])
-    md = modes_from_eigenvalues(eigenvalues(a4))
+    a_full, b_full = jacobians(out["state"], out["control"], out["configuration"])
+    md = modes_from_eigenvalues(eigenvalues(a_full[..., 2:, 2:]))
     mode_sets = [("sp", md.short_period), ("ph", md.phugoid)]
     if altitude_mode:
         mode_sets.append(("ph5", modes_from_eigenvalues(drop_altitude_root(eigenvalues(a_full[..., 1:, 1:]))).phugoid))
 
-    coords = {"aircraft": [a.name for a in aircraft], **axes, "eig": np.arange(4)}
-    data = {
-        "status": (DIMS, out["status"].astype(STATUS_DTYPE)),
-        "alpha": (DIMS, out["alpha"]),
-        "dphr": (DIMS, out["dphr"]),
-        "dth": (DIMS, out["dth"]),
-        "va": (DIMS, out["va"]),
-        "mass": (DIMS, np.broadcast_to(cfg.mass, out["va"].shape)),
-        "cl": (DIMS, out["cl"]),
-        "residual": (DIMS, out["residual"]),
-        "alpha_max": (DIMS, out["alpha_max"]),
-        "max_trimmed_lift_ratio": (DIMS, out["max_trimmed_lift_ratio"]),
-        "eigenvalues": (DIMS + ("eig",), md.eigenvalues),
-        **_envelope_flags(aircraft, h, axes["mach"].reshape(1, 1, -1, 1, 1), np.broadcast_to(cfg.mass, out["va"].shape)),
-    }
+    values = {key: out[key] for key in ("alpha", "dphr", "dth", "va", "cl", "residual", "alpha_max",
+                                         "max_trimmed_lift_ratio")}
+    values["status"] = out["status"].astype(STATUS_DTYPE)
+    values["eigenvalues"] = md.eigenvalues
     for prefix, mode in mode_sets:
         for key in _MODE_ATTRS:
-            data[f"{prefix}_{key}"] = (DIMS, np.asarray(getattr(mode, key), dtype=float))
-        data[f"{prefix}_eigenvalue"] = (DIMS, np.asarray(mode.eigenvalue, dtype=complex))
-        data[f"{prefix}_oscillatory"] = (DIMS, np.asarray(mode.oscillatory, dtype=bool))
-    if include_matrices:
-        data["A"] = (DIMS + ("row", "col"), a_full)
-        data["B"] = (DIMS + ("row", "input"), b_full)
+            values[f"{prefix}_{key}"] = np.asarray(getattr(mode, key), dtype=float)
+        values[f"{prefix}_eigenvalue"] = np.asarray(mode.eigenvalue, dtype=complex)
+        values[f"{prefix}_oscillatory"] = np.asarray(mode.oscillatory, dtype=bool)
+    matrices = {"A": a_full, "B": b_full} if include_matrices else {}
+    return grid_dataset(aircraft, axes, values, np.broadcast_to(cfg.mass, out["va"].shape), gamma=gamma,
+                        mode_prefixes=[prefix for prefix, _ in mode_sets], matrices=matrices)
+
+
+def compiled_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamma: float = 0.0) -> xr.Dataset:
+    """:func:`evaluate_grid` through the compiled kernel (:mod:`flightdyn.analysis.kernel`): same numbers."""
+    from flightdyn.analysis import kernel  # lazy: numba is imported by grids only (start-up time)
+
+    n_ac = len(aircraft)
+    params = {k: np.array([getattr(a, k) for a in aircraft]).reshape(n_ac, 1, 1) for k in NUMERIC_FIELDS}
+    cfg = configure_parameters(params, static_margin=axes["static_margin"].reshape(1, -1, 1),
+                               mass_coeff=axes["mass_coeff"].reshape(1, 1, -1))
+    table_shape = (n_ac, len(axes["static_margin"]), len(axes["mass_coeff"]))
+    ptab = kernel.parameter_table(cfg, table_shape)
+    codes, floats, cplx, bools, va = kernel.run_grid(ptab, axes["altitude"], axes["mach"], gamma)
+    shape = (n_ac, len(axes["altitude"]), len(axes["mach"])) + table_shape[1:]
+    values = {name: floats[:, j].reshape(shape) for j, name in enumerate(kernel.FLOATS)}
+    values["va"] = va.reshape(shape)
+    values["status"] = np.array([str(s) for s in STATUSES], dtype=STATUS_DTYPE)[codes].reshape(shape)
+    values["eigenvalues"] = cplx[:, :4].reshape(shape + (4,))
+    for j, name in enumerate(kernel.COMPLEX[4:], start=4):
+        values[name] = cplx[:, j].reshape(shape)
+    for j, name in enumerate(kernel.BOOLS):
+        values[name] = bools[:, j].reshape(shape)
+    mass = np.broadcast_to(np.broadcast_to(cfg.mass, table_shape)[:, None, None], shape)
+    return grid_dataset(aircraft, axes, values, mass, gamma=gamma, mode_prefixes=["sp", "ph"])
+
+
+#: Order of the variables of a grid Dataset (the array path's order, kept by the compiled path).
+_ORDER = ("status", "alpha", "dphr", "dth", "va", "mass", "cl", "residual", "alpha_max", "max_trimmed_lift_ratio",
+          "eigenvalues", "inside_envelope", "envelope_code")
+
+
+def grid_dataset(aircraft: list[Aircraft], axes: dict[str, np.ndarray], values: dict, mass, *, gamma: float,
+                 mode_prefixes, matrices: dict | None = None) -> xr.Dataset:
+    """The Dataset of a grid from its arrays (shape aircraft x altitude x Mach x m_s x k_m), with attributes."""
+    h = axes["altitude"].reshape(1, -1, 1, 1, 1)
+    coords = {"aircraft": [a.name for a in aircraft], **axes, "eig": np.arange(4)}
+    values = dict(values, mass=mass, **{k: v for k, v in _envelope_flags(aircraft, h, axes["mach"].reshape(1, 1, -1, 1, 1),
+                                                                         mass).items()})
+    data = {name: (DIMS + (("eig",) if name == "eigenvalues" else ()), values[name]) for name in _ORDER}
+    for prefix in mode_prefixes:
+        for key in (*_MODE_ATTRS, "eigenvalue", "oscillatory"):
+            data[f"{prefix}_{key}"] = (DIMS, values[f"{prefix}_{key}"])
+    matrices = matrices or {}
+    if matrices:
+        data["A"] = (DIMS + ("row", "col"), matrices["A"])
+        data["B"] = (DIMS + ("row", "input"), matrices["B"])
+    include_matrices = bool(matrices)
+    mode_sets = [(prefix, None) for prefix in mode_prefixes]
     ds = xr.Dataset(data, coords=coords)
     var = ds.variables  # attribute updates on the variables themselves (no DataArray built)
     for name, (units, long_name) in _ATTRS.items():
@@ -187,7 +228,7 @@ def _envelope_flags(aircraft: list[Aircraft], altitude, mach, mass) -> dict:
         found = limit_arrays(ac)
         code[i] = UNKNOWN_CODE if found is None else envelope_code(altitude[0], mach[0], mass=mass[i], load_factor=1.0,
                                                                     **found)
-    return {"inside_envelope": (DIMS, code == 0), "envelope_code": (DIMS, code)}
+    return {"inside_envelope": code == 0, "envelope_code": code}
 
 
 def trim_grid(

@@ -1,0 +1,440 @@
+"""The trim-grid kernel: trim, A4, eigenvalues and modes of every grid point, compiled by numba.
+
+Nothing of the model is written here: every equation is a function of
+:mod:`flightdyn.model.equations`, registered with numba (``register_jitable``) and compiled into
+this kernel. Per point, with no allocation (``parallel=True``, one point per ``prange`` step):
+
+1. q̇ = 0 gives δ_PHRe linear in α, V̇ = 0 gives the thrust in closed form
+   (:func:`~flightdyn.model.equations.trimmed_excess`);
+2. the end of the front side: the peak of the trimmed C_L (closed form) or the first peak of the
+   trimmed lift if it comes first (the coarse scan of :func:`flightdyn.analysis.trim.solve_trim`,
+   stopped as soon as it cannot come first);
+3. one safeguarded Newton iteration on α (complex-step slope), bracketed below that end;
+4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
+5. A4 by complex step of :func:`~flightdyn.model.equations.derivative` (θ enters only through γ:
+   its column in closed form), the characteristic polynomial (Faddeev–LeVerrier), its roots by
+   Ferrari + Newton polish (:func:`flightdyn.analysis.modes.quartic_roots`, scalar), and the
+   modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
+
+Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
+lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The
+compiled code is cached on disk (``cache=True``); the cache is keyed on the source of this module,
+of :mod:`flightdyn.model.equations` and of :mod:`flightdyn.core.constants`, so that a change of
+the model recompiles.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import os
+from pathlib import Path
+
+import numba
+import numpy as np
+from numba.core import caching
+from numba.extending import register_jitable
+
+from flightdyn.analysis import trim as _trim
+from flightdyn.analysis.modes import REAL_TOL
+from flightdyn.core import constants as _constants
+from flightdyn.core.constants import ALPHA0, G0
+from flightdyn.core.status import STATUSES, Status
+from flightdyn.model import equations as eq
+
+# --- the model, registered with numba ---------------------------------------------------------
+
+#: The functions of the model the kernel calls (each a plain function of :mod:`flightdyn.model.equations`).
+MODEL_FUNCTIONS = ("temperature", "density", "speed_of_sound", "thrust_lapse", "thrust", "stall_term",
+                   "lift_peak_alpha", "tail_incidence", "lift_coefficient", "drag_coefficient",
+                   "pitch_moment_coefficient", "trim_dphr", "derivative", "trimmed_excess", "trim_throttle",
+                   "trim_residual")
+for _name in MODEL_FUNCTIONS:
+    register_jitable(getattr(eq, _name))
+
+_SOURCES = (Path(__file__), Path(inspect.getfile(eq)), Path(inspect.getfile(_constants)))
+
+
+class _ModelStamp:
+    """Cache stamp of the kernel: the sources of the kernel, of the model equations and of the constants."""
+
+    def get_source_stamp(self):
+        digest = hashlib.sha256()
+        for path in _SOURCES:
+            digest.update(path.read_bytes())
+        return digest.hexdigest()
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if os.path.abspath(py_file) != os.path.abspath(__file__):
+            return None
+        return super().from_function(py_func, py_file)
+
+
+class _InTreeModelLocator(_ModelStamp, caching.InTreeCacheLocator):
+    pass
+
+
+class _UserWideModelLocator(_ModelStamp, caching.UserWideCacheLocator):
+    pass
+
+
+for _locator in (_UserWideModelLocator, _InTreeModelLocator):
+    if _locator not in caching.CacheImpl._locator_classes:
+        caching.CacheImpl._locator_classes.insert(0, _locator)
+
+# --- constants of the solver (those of the array path, one home) --------------------------------
+
+ALPHA_LOW = _trim.ALPHA_SEARCH_LOW
+SCAN = np.arange(ALPHA0, _trim.ALPHA_SEARCH_HIGH + 0.5 * _trim.ALPHA_SCAN_STEP, _trim.ALPHA_SCAN_STEP)
+SCAN_POINTS = len(SCAN)
+SCAN_STEP = _trim.ALPHA_SCAN_STEP
+SCAN_LAST = float(SCAN[-1])
+SEARCH_HIGH = _trim.ALPHA_SEARCH_HIGH
+XTOL = _trim.NEWTON_XTOL
+RESIDUAL_TOL = _trim.RESIDUAL_TOL
+H = _trim.COMPLEX_STEP
+CURVATURE_STEP = _trim.CURVATURE_STEP
+ITERATIONS = 100
+LN2 = float(np.log(2.0))
+
+CODE = {s: i for i, s in enumerate(STATUSES)}
+OK, THRUST_LIMITED, NO_EQUILIBRIUM, IDLE_LIMITED, NOT_CONVERGED = (
+    CODE[Status.OK], CODE[Status.THRUST_LIMITED], CODE[Status.NO_EQUILIBRIUM], CODE[Status.IDLE_LIMITED],
+    CODE[Status.NOT_CONVERGED])
+
+#: Columns of the float output, per point.
+FLOATS = ("alpha", "dphr", "dth", "cl", "residual", "alpha_max", "max_trimmed_lift_ratio",
+          "sp_wn", "sp_zeta", "sp_period", "sp_t_half", "sp_t_double",
+          "ph_wn", "ph_zeta", "ph_period", "ph_t_half", "ph_t_double")
+#: Columns of the complex output: the four eigenvalues (phugoid pair, short-period pair), then the modes'.
+COMPLEX = ("eig0", "eig1", "eig2", "eig3", "sp_eigenvalue", "ph_eigenvalue")
+#: Columns of the boolean output.
+BOOLS = ("sp_oscillatory", "ph_oscillatory")
+
+_jit = numba.njit(cache=True, fastmath=False, error_model="numpy")
+
+
+# --- trim --------------------------------------------------------------------------------------
+
+@_jit
+def _excess(alpha, rho, va, gamma, n, q, p):
+    return eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)[0]
+
+
+@_jit
+def _excess_slope(alpha, rho, va, gamma, n, q, p):
+    z = eq.trimmed_excess(alpha + 1j * H, rho, va, gamma, n, q, p)[0]
+    return z.real, z.imag / H
+
+
+@_jit
+def _slope_curvature(alpha, rho, va, gamma, n, q, p):
+    slope = _excess_slope(alpha, rho, va, gamma, n, q, p)[1]
+    up = _excess_slope(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    down = _excess_slope(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    return slope, (up - down) / (2.0 * CURVATURE_STEP)
+
+
+@_jit
+def _bracketed(lo, hi, x, which, ftol, rho, va, gamma, n, q, p):
+    """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``: Newton kept in the bracket.
+
+    The rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
+    """
+    if which == 0:
+        f_lo = _excess(lo, rho, va, gamma, n, q, p)
+    else:
+        f_lo = _excess_slope(lo, rho, va, gamma, n, q, p)[1]
+    for _ in range(ITERATIONS):
+        if which == 0:
+            f, df = _excess_slope(x, rho, va, gamma, n, q, p)
+        else:
+            f, df = _slope_curvature(x, rho, va, gamma, n, q, p)
+        step = f / df
+        tol = XTOL * max(1.0, abs(x))
+        if abs(step) <= tol or abs(hi - lo) <= tol or abs(f) <= ftol:
+            return x, True
+        if (f > 0) == (f_lo > 0) and (f < 0) == (f_lo < 0):
+            lo = x
+        else:
+            hi = x
+        newton = x - step
+        if np.isfinite(newton) and min(lo, hi) <= newton <= max(lo, hi):
+            x = newton
+        else:
+            x = 0.5 * (lo + hi)
+    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x))
+
+
+@_jit
+def _front_side_end(c1, rho, va, gamma, n, q, p):
+    """(end of the front side, converged): min(peak of C_Le, first peak of the trimmed lift)."""
+    alpha_cl = eq.lift_peak_alpha(c1)
+    for k in range(SCAN_POINTS):
+        a = SCAN[k]
+        if k > 0 and SCAN[k - 1] >= alpha_cl:
+            break  # a peak of the trimmed lift from here on comes after the peak of C_Le
+        if _excess_slope(a, rho, va, gamma, n, q, p)[1] < 0:
+            if k == 0:
+                return min(ALPHA0, alpha_cl), True
+            floor = 1e-13 * 0.5 * rho * va * va * p[eq.WING_AREA] * abs(c1)
+            peak, ok = _bracketed(SCAN[k - 1], a, 0.5 * (SCAN[k - 1] + a), 1, floor, rho, va, gamma, n, q, p)
+            return min(peak, alpha_cl), ok
+    return min(SEARCH_HIGH, alpha_cl), True
+
+
+@_jit
+def trim_point(p, h, va, gamma, n, q, out):
+    """Trim one point into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required]; returns the status code."""
+    rho = eq.density(h)
+    mach = va / eq.speed_of_sound(h)
+    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, rho, va, gamma, n, q, p)[3].imag / H
+    limit, peak_ok = _front_side_end(c1, rho, va, gamma, n, q, p)
+    required = n * p[eq.MASS] * G0 * np.cos(gamma)
+    e_limit = _excess(limit, rho, va, gamma, n, q, p)
+    out[5] = limit
+    out[6] = (e_limit + required) / required
+    for j in range(5):
+        out[j] = np.nan
+    e_low = _excess(ALPHA_LOW, rho, va, gamma, n, q, p)
+    if not (e_limit >= 0 and e_low < 0):
+        return NO_EQUILIBRIUM
+    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
+    guess = ALPHA0 + required / (qs * c1) if c1 > 0 else 0.5 * (ALPHA_LOW + limit)
+    if not ALPHA_LOW < guess < limit:
+        guess = 0.5 * (ALPHA_LOW + limit)
+    alpha, ok = _bracketed(ALPHA_LOW, limit, guess, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
+    dth = eq.trim_throttle(force, rho, mach, p)
+    r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
+    residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
+    if not (ok and peak_ok and residual < RESIDUAL_TOL):
+        return NOT_CONVERGED
+    out[0], out[1], out[2], out[3], out[4] = alpha, dphr, dth, cl, residual
+    if dth > 1.0:
+        return THRUST_LIMITED
+    if dth < 0.0:
+        return IDLE_LIMITED
+    return OK
+
+
+# --- A4, eigenvalues, modes -----------------------------------------------------------------------
+
+@_jit
+def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
+    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4), complex step on V_a, α, q."""
+    fv = eq.derivative(h, va + 1j * H, alpha, theta, q, dphr, dth, p, 0.0)
+    fa = eq.derivative(h, va, alpha + 1j * H, theta, q, dphr, dth, p, 0.0)
+    fq = eq.derivative(h, va, alpha, theta, q + 1j * H, dphr, dth, p, 0.0)
+    a[0, 0], a[1, 0], a[3, 0] = fv[2].imag / H, fv[3].imag / H, fv[5].imag / H
+    a[0, 1], a[1, 1], a[3, 1] = fa[2].imag / H, fa[3].imag / H, fa[5].imag / H
+    a[0, 3], a[1, 3], a[2, 3], a[3, 3] = fq[2].imag / H, fq[3].imag / H, fq[4].imag / H, fq[5].imag / H
+    gamma = theta - alpha
+    a[0, 2] = -G0 * np.cos(gamma)
+    a[1, 2] = -G0 * np.sin(gamma) / va
+    a[2, 2] = 0.0
+    a[3, 2] = 0.0
+    a[2, 1] = 0.0  # θ̇ = q exactly
+    a[2, 0] = 0.0
+
+
+@_jit
+def _cbrt(z):
+    if z == 0:
+        return 0j
+    return np.exp(np.log(z) / 3.0)
+
+
+@_jit
+def quartic(c3, c2, c1, c0, lam):
+    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 into ``lam`` (4,): Ferrari, Cardano, three Newton polishes."""
+    c3, c2, c1, c0 = complex(c3), complex(c2), complex(c1), complex(c0)
+    p = c2 - 3.0 * c3**2 / 8.0
+    q = c1 - c3 * c2 / 2.0 + c3**3 / 8.0
+    r = c0 - c3 * c1 / 4.0 + c3**2 * c2 / 16.0 - 3.0 * c3**4 / 256.0
+    big_p = (p**2 / 4.0 - r) - p**2 / 3.0
+    big_q = 2.0 * p**3 / 27.0 - p * (p**2 / 4.0 - r) / 3.0 - q**2 / 8.0
+    disc = np.sqrt(big_q**2 / 4.0 + big_p**3 / 27.0)
+    u_plus, u_minus = _cbrt(-big_q / 2.0 + disc), _cbrt(-big_q / 2.0 - disc)
+    u = u_minus if abs(u_minus) > abs(u_plus) else u_plus
+    m = 0j
+    for k in range(3):
+        uk = u * np.exp(2j * np.pi * k / 3.0)
+        cand = (0j if uk == 0 else uk - big_p / (3.0 * uk)) - p / 3.0
+        if k == 0 or abs(cand) > abs(m):
+            m = cand
+    s = np.sqrt(2.0 * m)
+    t = 0j if s == 0 else q / (2.0 * s)
+    j = 0
+    for sign in (1.0, -1.0):
+        b = -sign * s
+        d = np.sqrt(b**2 - 4.0 * (p / 2.0 + m + sign * t))
+        lam[j] = (-b + d) / 2.0 - c3 / 4.0
+        lam[j + 1] = (-b - d) / 2.0 - c3 / 4.0
+        j += 2
+    for i in range(4):
+        x = lam[i]
+        for _ in range(3):
+            value = (((x + c3) * x + c2) * x + c1) * x + c0
+            slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+            step = value / slope
+            if np.isfinite(step.real) and np.isfinite(step.imag):
+                x = x - step
+        lam[i] = x
+
+
+@_jit
+def charpoly(a, m, w):
+    """(c3, c2, c1, c0) of det(λI − A) by Faddeev–LeVerrier (``m``, ``w``: 4 x 4 work arrays)."""
+    for i in range(4):
+        for j in range(4):
+            m[i, j] = a[i, j]
+    c = np.zeros(4)
+    for k in range(1, 5):
+        ck = -(m[0, 0] + m[1, 1] + m[2, 2] + m[3, 3]) / k
+        c[k - 1] = ck
+        if k < 4:
+            for i in range(4):
+                m[i, i] += ck
+            for i in range(4):
+                for j in range(4):
+                    acc = 0.0
+                    for l in range(4):
+                        acc += a[i, l] * m[l, j]
+                    w[i, j] = acc
+            for i in range(4):
+                for j in range(4):
+                    m[i, j] = w[i, j]
+    return c[0], c[1], c[2], c[3]
+
+
+@_jit
+def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
+    """ω_n, ζ, period, t_half, t_double, eigenvalue, oscillatory of a pair (as :func:`~flightdyn.analysis.modes.describe_pair`)."""
+    scale = max(abs(l1), abs(l2))
+    finite = np.isfinite(scale)
+    oscillatory = abs(l1.imag) > REAL_TOL * scale and finite
+    upper = l1 if l1.imag >= 0 else l2
+    dominant = l1.real if l1.real >= l2.real else l2.real
+    product = (l1 * l2).real
+    wn = np.sqrt(abs(product)) if product > 0 else np.nan
+    zeta = -(l1 + l2).real / (2.0 * wn)
+    sigma = upper.real if oscillatory else dominant
+    fo[fbase] = wn
+    fo[fbase + 1] = zeta
+    fo[fbase + 2] = 2.0 * np.pi / abs(upper.imag) if oscillatory else np.nan
+    fo[fbase + 3] = LN2 / -sigma if sigma < 0 else np.nan
+    fo[fbase + 4] = LN2 / sigma if sigma > 0 else np.nan
+    eig = upper if oscillatory else complex(dominant)
+    co[cbase] = eig if finite else complex(np.nan)
+    bo[bbase] = oscillatory
+
+
+@_jit
+def _ordered_pair(x, y):
+    """A complex pair ordered by Im; a real pair as it is (:func:`flightdyn.analysis.modes._by_imaginary_part`)."""
+    if x.imag > y.imag and abs(x.imag) > REAL_TOL * abs(x):
+        return y, x
+    return x, y
+
+
+@_jit
+def modes_point(lam, fo, co, bo):
+    """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`)."""
+    keys = np.empty((4, 3))
+    for i in range(4):
+        mag = abs(lam[i]) if np.isfinite(lam[i].real) and np.isfinite(lam[i].imag) else np.inf
+        keys[i, 0] = 1.0 if abs(lam[i].imag) <= REAL_TOL * mag else 0.0
+        keys[i, 1] = mag
+        keys[i, 2] = lam[i].imag
+    order = np.arange(4)
+    for i in range(1, 4):  # insertion sort on (real?, |λ|, Im), the lexsort of the array path
+        j = i
+        while j > 0:
+            a, b = order[j - 1], order[j]
+            if (keys[b, 0], keys[b, 1], keys[b, 2]) < (keys[a, 0], keys[a, 1], keys[a, 2]):
+                order[j - 1], order[j] = b, a
+                j -= 1
+            else:
+                break
+    f0, f1, s0, s1 = lam[order[0]], lam[order[1]], lam[order[2]], lam[order[3]]
+    if abs(f0 * f1) > abs(s0 * s1):
+        sp0, sp1, ph0, ph1 = f0, f1, s0, s1
+    else:
+        sp0, sp1, ph0, ph1 = s0, s1, f0, f1
+    sp0, sp1 = _ordered_pair(sp0, sp1)
+    ph0, ph1 = _ordered_pair(ph0, ph1)
+    co[0], co[1], co[2], co[3] = ph0, ph1, sp0, sp1
+    _describe(sp0, sp1, fo, 7, co, 4, bo, 0)
+    _describe(ph0, ph1, fo, 12, co, 5, bo, 1)
+
+
+@_jit
+def _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status):
+    """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m)."""
+    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
+    ik = i % nk
+    r = i // nk
+    js = r % ns
+    r //= ns
+    im = r % nm
+    r //= nm
+    ih = r % nh
+    ia = r // nh
+    p = ptab[ia, js, ik]
+    h = altitudes[ih]
+    va = machs[im] * eq.speed_of_sound(h)
+    f = fo[i]
+    code = trim_point(p, h, va, gamma, 1.0, 0.0, f)
+    status[i] = code
+    lam = np.empty(4, dtype=np.complex128)
+    if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
+        a = np.empty((4, 4))
+        m = np.empty((4, 4))
+        w = np.empty((4, 4))
+        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], a)
+        c3, c2, c1, c0 = charpoly(a, m, w)
+        quartic(c3, c2, c1, c0, lam)
+    else:
+        for j in range(4):
+            lam[j] = complex(np.nan)
+    modes_point(lam, f, co[i], bo[i])
+    return va
+
+
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def grid_kernel(ptab, altitudes, machs, gamma, fo, co, bo, status, va):
+    """All points of a grid, in parallel; writes the float, complex, boolean, status and V_a outputs."""
+    for i in numba.prange(status.shape[0]):
+        va[i] = _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def grid_kernel_serial(ptab, altitudes, machs, gamma, fo, co, bo, status, va):
+    """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
+    for i in range(status.shape[0]):
+        va[i] = _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status)
+
+
+def parameter_table(cfg, shape) -> np.ndarray:
+    """The coefficients ``p`` of every configuration, float64 (*shape, len(PARAMS)), C-contiguous."""
+    return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape)
+                                          for v in eq.params(cfg)], axis=-1))
+
+
+def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool = True):
+    """Run the kernel on the grid (aircraft x altitude x Mach x m_s x k_m) of ``ptab`` (na, ns, nk, P).
+
+    Returns (status codes int8, floats (N, len(FLOATS)), complex (N, len(COMPLEX)), bools (N, 2), V_a (N,)).
+    """
+    n = ptab.shape[0] * len(altitudes) * len(machs) * ptab.shape[1] * ptab.shape[2]
+    fo = np.empty((n, len(FLOATS)))
+    co = np.empty((n, len(COMPLEX)), dtype=np.complex128)
+    bo = np.empty((n, len(BOOLS)), dtype=np.bool_)
+    status = np.empty(n, dtype=np.int8)
+    va = np.empty(n)
+    kernel = grid_kernel if parallel else grid_kernel_serial
+    kernel(np.ascontiguousarray(ptab, dtype=float), np.ascontiguousarray(altitudes, dtype=float),
+           np.ascontiguousarray(machs, dtype=float), float(gamma), fo, co, bo, status, va)
+    return status, fo, co, bo, va

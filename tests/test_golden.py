@@ -39,9 +39,11 @@ def recorded(name: str):
     return json.loads(text)
 
 
-#: Floats agree to this, relative; below ABS_TOL (round-off residuals such as 3e-17) absolute.
+#: Floats agree to this, relative; below ABS_TOL absolute.
 REL_TOL = 1e-12
 ABS_TOL = 1e-15
+#: The residual of a trim is round-off (1e-17 … 1e-14 m/s², far below RESIDUAL_TOL = 1e-9): absolute.
+RESIDUAL_ABS_TOL = 1e-12
 
 
 def _pairs_by_imaginary_part(eigs):
@@ -74,7 +76,8 @@ def differences(got, want, where="$"):
             return [f"{where}: {got!r} != {want!r}"]
         return [d for i, (g, w) in enumerate(zip(got, want)) for d in differences(g, w, f"{where}[{i}]")]
     if isinstance(want, float) and isinstance(got, (int, float)) and not isinstance(got, bool):
-        return [] if math.isclose(got, want, rel_tol=REL_TOL, abs_tol=ABS_TOL) else [f"{where}: {got!r} != {want!r}"]
+        abs_tol = RESIDUAL_ABS_TOL if where.endswith(".residual") else ABS_TOL
+        return [] if math.isclose(got, want, rel_tol=REL_TOL, abs_tol=abs_tol) else [f"{where}: {got!r} != {want!r}"]
     return [] if (type(got) is type(want) and got == want) else [f"{where}: {got!r} != {want!r}"]
 
 

@@ -97,6 +97,9 @@ H = _trim.COMPLEX_STEP
 CURVATURE_STEP = _trim.CURVATURE_STEP
 ITERATIONS = 100
 LN2 = float(np.log(2.0))
+ROOTS_OF_UNITY = np.exp(2j * np.pi * np.arange(3) / 3.0)
+#: Points per work unit of the parallel loop (work arrays allocated once per unit).
+BLOCK = 256
 
 CODE = {s: i for i, s in enumerate(STATUSES)}
 OK, THRUST_LIMITED, NO_EQUILIBRIUM, IDLE_LIMITED, NOT_CONVERGED = (
@@ -137,15 +140,10 @@ def _slope_curvature(alpha, rho, va, gamma, n, q, p):
 
 
 @_jit
-def _bracketed(lo, hi, x, which, ftol, rho, va, gamma, n, q, p):
-    """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``: Newton kept in the bracket.
-
-    The rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
+def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
+    """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``, ``f_lo`` the value at ``lo``:
+    Newton kept in the bracket, the rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
     """
-    if which == 0:
-        f_lo = _excess(lo, rho, va, gamma, n, q, p)
-    else:
-        f_lo = _excess_slope(lo, rho, va, gamma, n, q, p)[1]
     for _ in range(ITERATIONS):
         if which == 0:
             f, df = _excess_slope(x, rho, va, gamma, n, q, p)
@@ -168,29 +166,60 @@ def _bracketed(lo, hi, x, which, ftol, rho, va, gamma, n, q, p):
 
 
 @_jit
-def _front_side_end(c1, rho, va, gamma, n, q, p):
-    """(end of the front side, converged): min(peak of C_Le, first peak of the trimmed lift)."""
-    alpha_cl = eq.lift_peak_alpha(c1)
+def scan_slopes(p, out):
+    """The slopes of the coarse scan for a configuration, into ``out`` (2, SCAN_POINTS).
+
+    At q = 0 the coefficients do not depend on V_a, so the lift excess is affine in q̄S and in
+    W sin γ: E'(α) = q̄S · out[0] + sin γ · out[1], both columns by complex step of
+    :func:`~flightdyn.model.equations.trimmed_excess` (q̄S = 1, γ = 0; then q̄S = 0, γ = π/2).
+    Per point the scan is then a multiply-add per grid angle.
+    """
+    unit_rho = 2.0 / p[eq.WING_AREA]
     for k in range(SCAN_POINTS):
-        a = SCAN[k]
+        out[0, k] = _excess_slope(SCAN[k], unit_rho, 1.0, 0.0, 0.0, 0.0, p)[1]
+        out[1, k] = _excess_slope(SCAN[k], 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[1]
+
+
+@_jit
+def _front_side_end(c1, slopes, rho, va, gamma, n, p):
+    """(end of the front side, converged): min(peak of C_Le, first peak of the trimmed lift).
+
+    The coarse scan of the array path on the slopes of :func:`scan_slopes`, stopped where a peak of
+    the trimmed lift can no longer come before the peak of C_Le; where the first falling bracket
+    holds the peak of C_Le, the slope there decides (one sign change in a 2° bracket).
+    """
+    alpha_cl = eq.lift_peak_alpha(c1)
+    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
+    sin_g = np.sin(gamma)
+    for k in range(SCAN_POINTS):
         if k > 0 and SCAN[k - 1] >= alpha_cl:
             break  # a peak of the trimmed lift from here on comes after the peak of C_Le
-        if _excess_slope(a, rho, va, gamma, n, q, p)[1] < 0:
+        if qs * slopes[0, k] + sin_g * slopes[1, k] < 0:
             if k == 0:
                 return min(ALPHA0, alpha_cl), True
-            floor = 1e-13 * 0.5 * rho * va * va * p[eq.WING_AREA] * abs(c1)
-            peak, ok = _bracketed(SCAN[k - 1], a, 0.5 * (SCAN[k - 1] + a), 1, floor, rho, va, gamma, n, q, p)
+            lo, hi = SCAN[k - 1], SCAN[k]
+            if alpha_cl < hi:
+                if _excess_slope(alpha_cl, rho, va, gamma, n, 0.0, p)[1] >= 0:
+                    return alpha_cl, True
+                hi = alpha_cl
+            floor = 1e-13 * qs * abs(c1)
+            f_lo = _excess_slope(lo, rho, va, gamma, n, 0.0, p)[1]
+            peak, ok = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
             return min(peak, alpha_cl), ok
     return min(SEARCH_HIGH, alpha_cl), True
 
 
 @_jit
-def trim_point(p, h, va, gamma, n, q, out):
-    """Trim one point into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required]; returns the status code."""
+def trim_point(p, slopes, h, va, gamma, n, out):
+    """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
+
+    ``slopes``: :func:`scan_slopes` of the configuration ``p``. Returns the status code.
+    """
+    q = 0.0
     rho = eq.density(h)
     mach = va / eq.speed_of_sound(h)
     c1 = eq.trimmed_excess(ALPHA0 + 1j * H, rho, va, gamma, n, q, p)[3].imag / H
-    limit, peak_ok = _front_side_end(c1, rho, va, gamma, n, q, p)
+    limit, peak_ok = _front_side_end(c1, slopes, rho, va, gamma, n, p)
     required = n * p[eq.MASS] * G0 * np.cos(gamma)
     e_limit = _excess(limit, rho, va, gamma, n, q, p)
     out[5] = limit
@@ -204,7 +233,7 @@ def trim_point(p, h, va, gamma, n, q, out):
     guess = ALPHA0 + required / (qs * c1) if c1 > 0 else 0.5 * (ALPHA_LOW + limit)
     if not ALPHA_LOW < guess < limit:
         guess = 0.5 * (ALPHA_LOW + limit)
-    alpha, ok = _bracketed(ALPHA_LOW, limit, guess, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    alpha, ok = _bracketed(ALPHA_LOW, limit, guess, e_low, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
     _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
     dth = eq.trim_throttle(force, rho, mach, p)
     r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
@@ -260,7 +289,7 @@ def quartic(c3, c2, c1, c0, lam):
     u = u_minus if abs(u_minus) > abs(u_plus) else u_plus
     m = 0j
     for k in range(3):
-        uk = u * np.exp(2j * np.pi * k / 3.0)
+        uk = u * ROOTS_OF_UNITY[k]
         cand = (0j if uk == 0 else uk - big_p / (3.0 * uk)) - p / 3.0
         if k == 0 or abs(cand) > abs(m):
             m = cand
@@ -290,10 +319,17 @@ def charpoly(a, m, w):
     for i in range(4):
         for j in range(4):
             m[i, j] = a[i, j]
-    c = np.zeros(4)
+    c3 = c2 = c1 = c0 = 0.0
     for k in range(1, 5):
         ck = -(m[0, 0] + m[1, 1] + m[2, 2] + m[3, 3]) / k
-        c[k - 1] = ck
+        if k == 1:
+            c3 = ck
+        elif k == 2:
+            c2 = ck
+        elif k == 3:
+            c1 = ck
+        else:
+            c0 = ck
         if k < 4:
             for i in range(4):
                 m[i, i] += ck
@@ -306,7 +342,7 @@ def charpoly(a, m, w):
             for i in range(4):
                 for j in range(4):
                     m[i, j] = w[i, j]
-    return c[0], c[1], c[2], c[3]
+    return c3, c2, c1, c0
 
 
 @_jit
@@ -340,15 +376,18 @@ def _ordered_pair(x, y):
 
 
 @_jit
-def modes_point(lam, fo, co, bo):
-    """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`)."""
-    keys = np.empty((4, 3))
+def modes_point(lam, fo, co, bo, keys, order):
+    """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`).
+
+    ``keys`` (4, 3) and ``order`` (4,) are work arrays.
+    """
     for i in range(4):
         mag = abs(lam[i]) if np.isfinite(lam[i].real) and np.isfinite(lam[i].imag) else np.inf
         keys[i, 0] = 1.0 if abs(lam[i].imag) <= REAL_TOL * mag else 0.0
         keys[i, 1] = mag
         keys[i, 2] = lam[i].imag
-    order = np.arange(4)
+    for i in range(4):
+        order[i] = i
     for i in range(1, 4):  # insertion sort on (real?, |λ|, Im), the lexsort of the array path
         j = i
         while j > 0:
@@ -371,8 +410,8 @@ def modes_point(lam, fo, co, bo):
 
 
 @_jit
-def _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status):
-    """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m)."""
+def _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
+    """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
     nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
     ik = i % nk
     r = i // nk
@@ -386,35 +425,52 @@ def _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status):
     h = altitudes[ih]
     va = machs[im] * eq.speed_of_sound(h)
     f = fo[i]
-    code = trim_point(p, h, va, gamma, 1.0, 0.0, f)
+    code = trim_point(p, slopes[ia, js, ik], h, va, gamma, 1.0, f)
     status[i] = code
-    lam = np.empty(4, dtype=np.complex128)
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
-        a = np.empty((4, 4))
-        m = np.empty((4, 4))
-        w = np.empty((4, 4))
-        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], a)
-        c3, c2, c1, c0 = charpoly(a, m, w)
+        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], work[0])
+        c3, c2, c1, c0 = charpoly(work[0], work[1], work[2])
         quartic(c3, c2, c1, c0, lam)
     else:
         for j in range(4):
             lam[j] = complex(np.nan)
-    modes_point(lam, f, co[i], bo[i])
+    modes_point(lam, f, co[i], bo[i], keys, order)
     return va
 
 
+@_jit
+def _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
+    work = np.empty((3, 4, 4))
+    lam = np.empty(4, dtype=np.complex128)
+    keys = np.empty((4, 3))
+    order = np.empty(4, dtype=np.int64)
+    for i in range(b * BLOCK, min(status.shape[0], (b + 1) * BLOCK)):
+        va[i] = _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+
+
+@_jit
+def scan_table(ptab):
+    """:func:`scan_slopes` of every configuration of ``ptab`` (na, ns, nk, P) → (na, ns, nk, 2, SCAN_POINTS)."""
+    out = np.empty(ptab.shape[:3] + (2, SCAN_POINTS))
+    for i in range(ptab.shape[0]):
+        for j in range(ptab.shape[1]):
+            for k in range(ptab.shape[2]):
+                scan_slopes(ptab[i, j, k], out[i, j, k])
+    return out
+
+
 @numba.njit(cache=True, parallel=True, error_model="numpy")
-def grid_kernel(ptab, altitudes, machs, gamma, fo, co, bo, status, va):
-    """All points of a grid, in parallel; writes the float, complex, boolean, status and V_a outputs."""
-    for i in numba.prange(status.shape[0]):
-        va[i] = _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status)
+def grid_kernel(ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
+    """All points of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
+    for b in numba.prange((status.shape[0] + BLOCK - 1) // BLOCK):
+        _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def grid_kernel_serial(ptab, altitudes, machs, gamma, fo, co, bo, status, va):
+def grid_kernel_serial(ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
     """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
-    for i in range(status.shape[0]):
-        va[i] = _grid_point(i, ptab, altitudes, machs, gamma, fo, co, bo, status)
+    for b in range((status.shape[0] + BLOCK - 1) // BLOCK):
+        _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 def parameter_table(cfg, shape) -> np.ndarray:
@@ -435,6 +491,7 @@ def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool = True):
     status = np.empty(n, dtype=np.int8)
     va = np.empty(n)
     kernel = grid_kernel if parallel else grid_kernel_serial
-    kernel(np.ascontiguousarray(ptab, dtype=float), np.ascontiguousarray(altitudes, dtype=float),
+    ptab = np.ascontiguousarray(ptab, dtype=float)
+    kernel(ptab, scan_table(ptab), np.ascontiguousarray(altitudes, dtype=float),
            np.ascontiguousarray(machs, dtype=float), float(gamma), fo, co, bo, status, va)
     return status, fo, co, bo, va

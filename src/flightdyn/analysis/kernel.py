@@ -13,7 +13,7 @@ this kernel. Per point, with no allocation (``parallel=True``, one point per ``p
 4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
 5. A4 by complex step of :func:`~flightdyn.model.equations.derivative` (θ enters only through γ:
    its column in closed form), the characteristic polynomial (Faddeev–LeVerrier), its roots by
-   Ferrari + Newton polish (:func:`flightdyn.analysis.modes.quartic_roots`, scalar), and the
+   Ferrari in real arithmetic + Newton polish, and the
    modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
 
 Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
@@ -97,7 +97,6 @@ H = _trim.COMPLEX_STEP
 CURVATURE_STEP = _trim.CURVATURE_STEP
 ITERATIONS = 100
 LN2 = float(np.log(2.0))
-ROOTS_OF_UNITY = np.exp(2j * np.pi * np.arange(3) / 3.0)
 #: Points per work unit of the parallel loop (work arrays allocated once per unit).
 BLOCK = 256
 
@@ -166,74 +165,114 @@ def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
 
 
 @_jit
-def scan_slopes(p, out):
-    """The slopes of the coarse scan for a configuration, into ``out`` (2, SCAN_POINTS).
+def _affine_terms(alpha, p):
+    """(A, B, S, T) with E(α) = q̄S A + sin γ B − n m g cos γ and E'(α) = q̄S S + sin γ T at q = 0.
 
-    At q = 0 the coefficients do not depend on V_a, so the lift excess is affine in q̄S and in
-    W sin γ: E'(α) = q̄S · out[0] + sin γ · out[1], both columns by complex step of
-    :func:`~flightdyn.model.equations.trimmed_excess` (q̄S = 1, γ = 0; then q̄S = 0, γ = π/2).
-    Per point the scan is then a multiply-add per grid angle.
+    At q = 0 the coefficients do not depend on V_a, so the lift excess of
+    :func:`~flightdyn.model.equations.trimmed_excess` is affine in q̄S, sin γ and n cos γ; its
+    terms are that function (and its complex-step slope) at q̄S = 1, γ = 0, n = 0 (A, S) and at
+    q̄S = 0, γ = π/2, n = 0 (B, T).
     """
     unit_rho = 2.0 / p[eq.WING_AREA]
-    for k in range(SCAN_POINTS):
-        out[0, k] = _excess_slope(SCAN[k], unit_rho, 1.0, 0.0, 0.0, 0.0, p)[1]
-        out[1, k] = _excess_slope(SCAN[k], 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[1]
+    za = eq.trimmed_excess(alpha + 1j * H, unit_rho, 1.0, 0.0, 0.0, 0.0, p)[0]
+    zb = eq.trimmed_excess(alpha + 1j * H, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[0]
+    return za.real, zb.real, za.imag / H, zb.imag / H
+
+
+#: Layout of the per-configuration table: c1, α_CL, the terms at ALPHA_LOW and at α_CL, then per scan angle.
+T_C1, T_ALPHA_CL, T_LOW, T_CL, T_SCAN = 0, 1, 2, 6, 10
+TABLE = T_SCAN + 4 * SCAN_POINTS
 
 
 @_jit
-def _front_side_end(c1, slopes, rho, va, gamma, n, p):
-    """(end of the front side, converged): min(peak of C_Le, first peak of the trimmed lift).
+def configuration_table(p, out):
+    """Everything of the trim that depends on the configuration only (q = 0), into ``out`` (TABLE,).
 
-    The coarse scan of the array path on the slopes of :func:`scan_slopes`, stopped where a peak of
-    the trimmed lift can no longer come before the peak of C_Le; where the first falling bracket
-    holds the peak of C_Le, the slope there decides (one sign change in a 2° bracket).
+    c1 (the slope of the trimmed C_L without the stall term, at α0), α_CL of
+    :func:`~flightdyn.model.equations.lift_peak_alpha`, and the affine terms (:func:`_affine_terms`)
+    at ALPHA_LOW, at α_CL and at every angle of the coarse scan of the array path.
     """
+    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, 1.0, 1.0, 0.0, 1.0, 0.0, p)[3].imag / H
     alpha_cl = eq.lift_peak_alpha(c1)
-    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
-    sin_g = np.sin(gamma)
+    out[T_C1], out[T_ALPHA_CL] = c1, alpha_cl
+    out[T_LOW], out[T_LOW + 1], out[T_LOW + 2], out[T_LOW + 3] = _affine_terms(ALPHA_LOW, p)
+    out[T_CL], out[T_CL + 1], out[T_CL + 2], out[T_CL + 3] = _affine_terms(alpha_cl, p)
+    for k in range(SCAN_POINTS):
+        j = T_SCAN + 4 * k
+        out[j], out[j + 1], out[j + 2], out[j + 3] = _affine_terms(SCAN[k], p)
+
+
+@_jit
+def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
+    """(end of the front side k or −1, converged, α): min(peak of C_Le, first peak of the trimmed lift).
+
+    The coarse scan of the array path on the tabulated slopes, stopped where a peak of the trimmed
+    lift can no longer come before the peak of C_Le; where the first falling bracket holds the peak
+    of C_Le, the slope there decides (one sign change in a 2° bracket). Returns the index of the
+    last scan angle below the end (−1: none), the convergence and the end.
+    """
+    alpha_cl = t[T_ALPHA_CL]
+    last = -1
     for k in range(SCAN_POINTS):
         if k > 0 and SCAN[k - 1] >= alpha_cl:
             break  # a peak of the trimmed lift from here on comes after the peak of C_Le
-        if qs * slopes[0, k] + sin_g * slopes[1, k] < 0:
+        j = T_SCAN + 4 * k
+        if qs * t[j + 2] + sin_g * t[j + 3] < 0:
             if k == 0:
-                return min(ALPHA0, alpha_cl), True
+                return -1, True, min(ALPHA0, alpha_cl)
             lo, hi = SCAN[k - 1], SCAN[k]
             if alpha_cl < hi:
-                if _excess_slope(alpha_cl, rho, va, gamma, n, 0.0, p)[1] >= 0:
-                    return alpha_cl, True
+                if qs * t[T_CL + 2] + sin_g * t[T_CL + 3] >= 0:
+                    return k - 1, True, alpha_cl
                 hi = alpha_cl
-            floor = 1e-13 * qs * abs(c1)
-            f_lo = _excess_slope(lo, rho, va, gamma, n, 0.0, p)[1]
+            floor = 1e-13 * qs * abs(t[T_C1])
+            f_lo = qs * t[j - 2] + sin_g * t[j - 1]
             peak, ok = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
-            return min(peak, alpha_cl), ok
-    return min(SEARCH_HIGH, alpha_cl), True
+            return k - 1, ok, min(peak, alpha_cl)
+        last = k
+    return last, True, min(SEARCH_HIGH, alpha_cl)
 
 
 @_jit
-def trim_point(p, slopes, h, va, gamma, n, out):
+def trim_point(p, t, h, va, gamma, n, out):
     """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
 
-    ``slopes``: :func:`scan_slopes` of the configuration ``p``. Returns the status code.
+    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code.
     """
     q = 0.0
     rho = eq.density(h)
     mach = va / eq.speed_of_sound(h)
-    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, rho, va, gamma, n, q, p)[3].imag / H
-    limit, peak_ok = _front_side_end(c1, slopes, rho, va, gamma, n, p)
+    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
+    sin_g = np.sin(gamma)
     required = n * p[eq.MASS] * G0 * np.cos(gamma)
-    e_limit = _excess(limit, rho, va, gamma, n, q, p)
+    last, peak_ok, limit = _front_side_end(t, qs, sin_g, rho, va, gamma, n, p)
+    if limit == t[T_ALPHA_CL]:
+        e_limit = qs * t[T_CL] + sin_g * t[T_CL + 1] - required
+    else:
+        e_limit = _excess(limit, rho, va, gamma, n, q, p)
     out[5] = limit
     out[6] = (e_limit + required) / required
     for j in range(5):
         out[j] = np.nan
-    e_low = _excess(ALPHA_LOW, rho, va, gamma, n, q, p)
+    e_low = qs * t[T_LOW] + sin_g * t[T_LOW + 1] - required
     if not (e_limit >= 0 and e_low < 0):
         return NO_EQUILIBRIUM
-    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
-    guess = ALPHA0 + required / (qs * c1) if c1 > 0 else 0.5 * (ALPHA_LOW + limit)
+    # Regula falsi on the tabulated values (ALPHA_LOW, the scan angles below the end, the end): the start.
+    a, fa, b, fb = ALPHA_LOW, e_low, limit, e_limit
+    for k in range(last + 1):
+        if SCAN[k] <= ALPHA_LOW:
+            continue
+        j = T_SCAN + 4 * k
+        fk = qs * t[j] + sin_g * t[j + 1] - required
+        if fk < 0:
+            a, fa = SCAN[k], fk
+        else:
+            b, fb = SCAN[k], fk
+            break
+    guess = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
     if not ALPHA_LOW < guess < limit:
         guess = 0.5 * (ALPHA_LOW + limit)
-    alpha, ok = _bracketed(ALPHA_LOW, limit, guess, e_low, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    alpha, ok = _bracketed(a, b, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
     _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
     dth = eq.trim_throttle(force, rho, mach, p)
     r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
@@ -269,47 +308,79 @@ def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
 
 
 @_jit
-def _cbrt(z):
-    if z == 0:
-        return 0j
-    return np.exp(np.log(z) / 3.0)
+def _largest_resolvent_root(p, r, q):
+    """Largest real root m of m³ + p m² + (p²/4 − r) m − q²/8 (Cardano or trigonometric), Newton-polished."""
+    b1 = p * p / 4.0 - r
+    c0 = -q * q / 8.0
+    big_p = b1 - p * p / 3.0
+    big_q = 2.0 * p**3 / 27.0 - p * b1 / 3.0 + c0
+    disc = big_q * big_q / 4.0 + big_p**3 / 27.0
+    if disc > 0:
+        root = np.sqrt(disc)
+        t = np.cbrt(-big_q / 2.0 + root) + np.cbrt(-big_q / 2.0 - root)
+    elif big_p < 0:
+        arg = 1.5 * big_q / big_p * np.sqrt(-3.0 / big_p)
+        t = 2.0 * np.sqrt(-big_p / 3.0) * np.cos(np.arccos(min(1.0, max(-1.0, arg))) / 3.0)
+    else:
+        t = 0.0
+    m = t - p / 3.0
+    for _ in range(2):
+        g = ((m + p) * m + b1) * m + c0
+        dg = (3.0 * m + 2.0 * p) * m + b1
+        if dg != 0:
+            m -= g / dg
+    return m
+
+
+@_jit
+def _quadratic(b, c, lam, j, shift):
+    """Roots of y² + b y + c (real b, c) minus ``shift`` into lam[j], lam[j + 1]."""
+    disc = b * b - 4.0 * c
+    if disc >= 0:
+        root = np.sqrt(disc)
+        big = -0.5 * (b + root if b >= 0 else b - root)  # no cancellation
+        y1 = big
+        y2 = c / big if big != 0 else -b - big
+        lam[j] = complex(y1 - shift)
+        lam[j + 1] = complex(y2 - shift)
+    else:
+        im = 0.5 * np.sqrt(-disc)
+        lam[j] = complex(-0.5 * b - shift, im)
+        lam[j + 1] = complex(-0.5 * b - shift, -im)
 
 
 @_jit
 def quartic(c3, c2, c1, c0, lam):
-    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 into ``lam`` (4,): Ferrari, Cardano, three Newton polishes."""
-    c3, c2, c1, c0 = complex(c3), complex(c2), complex(c1), complex(c0)
-    p = c2 - 3.0 * c3**2 / 8.0
+    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
+
+    Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
+    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then two
+    Newton polishes per root on the original polynomial (the method of
+    :func:`flightdyn.analysis.modes.quartic_roots`).
+    """
+    p = c2 - 3.0 * c3 * c3 / 8.0
     q = c1 - c3 * c2 / 2.0 + c3**3 / 8.0
-    r = c0 - c3 * c1 / 4.0 + c3**2 * c2 / 16.0 - 3.0 * c3**4 / 256.0
-    big_p = (p**2 / 4.0 - r) - p**2 / 3.0
-    big_q = 2.0 * p**3 / 27.0 - p * (p**2 / 4.0 - r) / 3.0 - q**2 / 8.0
-    disc = np.sqrt(big_q**2 / 4.0 + big_p**3 / 27.0)
-    u_plus, u_minus = _cbrt(-big_q / 2.0 + disc), _cbrt(-big_q / 2.0 - disc)
-    u = u_minus if abs(u_minus) > abs(u_plus) else u_plus
-    m = 0j
-    for k in range(3):
-        uk = u * ROOTS_OF_UNITY[k]
-        cand = (0j if uk == 0 else uk - big_p / (3.0 * uk)) - p / 3.0
-        if k == 0 or abs(cand) > abs(m):
-            m = cand
-    s = np.sqrt(2.0 * m)
-    t = 0j if s == 0 else q / (2.0 * s)
-    j = 0
-    for sign in (1.0, -1.0):
-        b = -sign * s
-        d = np.sqrt(b**2 - 4.0 * (p / 2.0 + m + sign * t))
-        lam[j] = (-b + d) / 2.0 - c3 / 4.0
-        lam[j + 1] = (-b - d) / 2.0 - c3 / 4.0
-        j += 2
+    r = c0 - c3 * c1 / 4.0 + c3 * c3 * c2 / 16.0 - 3.0 * c3**4 / 256.0
+    m = _largest_resolvent_root(p, r, q)
+    shift = c3 / 4.0
+    if m > 0:
+        s = np.sqrt(2.0 * m)
+        t = q / (2.0 * s)
+        _quadratic(-s, p / 2.0 + m + t, lam, 0, shift)
+        _quadratic(s, p / 2.0 + m - t, lam, 2, shift)
+    else:  # q = 0: biquadratic, y² = z with z² + p z + r = 0
+        disc = complex(p * p - 4.0 * r)
+        for j, z in ((0, (-p + np.sqrt(disc)) / 2.0), (2, (-p - np.sqrt(disc)) / 2.0)):
+            y = np.sqrt(z)
+            lam[j] = y - shift
+            lam[j + 1] = -y - shift
     for i in range(4):
         x = lam[i]
-        for _ in range(3):
+        for _ in range(2):
             value = (((x + c3) * x + c2) * x + c1) * x + c0
             slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
-            step = value / slope
-            if np.isfinite(step.real) and np.isfinite(step.imag):
-                x = x - step
+            if slope != 0:
+                x = x - value / slope
         lam[i] = x
 
 
@@ -410,7 +481,7 @@ def modes_point(lam, fo, co, bo, keys, order):
 
 
 @_jit
-def _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
+def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
     """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
     nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
     ik = i % nk
@@ -425,7 +496,7 @@ def _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, wo
     h = altitudes[ih]
     va = machs[im] * eq.speed_of_sound(h)
     f = fo[i]
-    code = trim_point(p, slopes[ia, js, ik], h, va, gamma, 1.0, f)
+    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f)
     status[i] = code
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
         a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], work[0])
@@ -439,38 +510,38 @@ def _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, wo
 
 
 @_jit
-def _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
+def _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     work = np.empty((3, 4, 4))
     lam = np.empty(4, dtype=np.complex128)
     keys = np.empty((4, 3))
     order = np.empty(4, dtype=np.int64)
     for i in range(b * BLOCK, min(status.shape[0], (b + 1) * BLOCK)):
-        va[i] = _grid_point(i, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+        va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
 
 
 @_jit
-def scan_table(ptab):
-    """:func:`scan_slopes` of every configuration of ``ptab`` (na, ns, nk, P) → (na, ns, nk, 2, SCAN_POINTS)."""
-    out = np.empty(ptab.shape[:3] + (2, SCAN_POINTS))
+def configuration_tables(ptab):
+    """:func:`configuration_table` of every configuration of ``ptab`` (na, ns, nk, P) → (na, ns, nk, TABLE)."""
+    out = np.empty(ptab.shape[:3] + (TABLE,))
     for i in range(ptab.shape[0]):
         for j in range(ptab.shape[1]):
             for k in range(ptab.shape[2]):
-                scan_slopes(ptab[i, j, k], out[i, j, k])
+                configuration_table(ptab[i, j, k], out[i, j, k])
     return out
 
 
 @numba.njit(cache=True, parallel=True, error_model="numpy")
-def grid_kernel(ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
+def grid_kernel(ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """All points of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
     for b in numba.prange((status.shape[0] + BLOCK - 1) // BLOCK):
-        _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va)
+        _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def grid_kernel_serial(ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va):
+def grid_kernel_serial(ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
     for b in range((status.shape[0] + BLOCK - 1) // BLOCK):
-        _grid_block(b, ptab, slopes, altitudes, machs, gamma, fo, co, bo, status, va)
+        _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 def parameter_table(cfg, shape) -> np.ndarray:
@@ -479,9 +550,14 @@ def parameter_table(cfg, shape) -> np.ndarray:
                                           for v in eq.params(cfg)], axis=-1))
 
 
-def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool = True):
+#: Below this many points the grid runs on one thread: starting the threads costs more than it saves.
+PARALLEL_MIN_POINTS = 20_000
+
+
+def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = None):
     """Run the kernel on the grid (aircraft x altitude x Mach x m_s x k_m) of ``ptab`` (na, ns, nk, P).
 
+    ``parallel``: both cores (``numba.prange``) or one; default: both from :data:`PARALLEL_MIN_POINTS` on.
     Returns (status codes int8, floats (N, len(FLOATS)), complex (N, len(COMPLEX)), bools (N, 2), V_a (N,)).
     """
     n = ptab.shape[0] * len(altitudes) * len(machs) * ptab.shape[1] * ptab.shape[2]
@@ -490,8 +566,10 @@ def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool = True):
     bo = np.empty((n, len(BOOLS)), dtype=np.bool_)
     status = np.empty(n, dtype=np.int8)
     va = np.empty(n)
+    if parallel is None:
+        parallel = n >= PARALLEL_MIN_POINTS
     kernel = grid_kernel if parallel else grid_kernel_serial
     ptab = np.ascontiguousarray(ptab, dtype=float)
-    kernel(ptab, scan_table(ptab), np.ascontiguousarray(altitudes, dtype=float),
+    kernel(ptab, configuration_tables(ptab), np.ascontiguousarray(altitudes, dtype=float),
            np.ascontiguousarray(machs, dtype=float), float(gamma), fo, co, bo, status, va)
     return status, fo, co, bo, va

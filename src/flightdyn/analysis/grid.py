@@ -141,8 +141,13 @@ def evaluate_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamm
                         mode_prefixes=[prefix for prefix, _ in mode_sets], matrices=matrices)
 
 
-def compiled_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamma: float = 0.0) -> xr.Dataset:
-    """:func:`evaluate_grid` through the compiled kernel (:mod:`flightdyn.analysis.kernel`): same numbers."""
+def compiled_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamma: float = 0.0,
+                  chunk_points: int | None = None, progress=None) -> xr.Dataset:
+    """:func:`evaluate_grid` through the compiled kernel (:mod:`flightdyn.analysis.kernel`).
+
+    The kernel writes every output in place, so the memory is the output's; ``chunk_points`` only
+    sets how often ``progress(done, total)`` is called.
+    """
     from flightdyn.analysis import kernel  # lazy: numba is imported by grids only (start-up time)
 
     n_ac = len(aircraft)
@@ -151,16 +156,17 @@ def compiled_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamm
                                mass_coeff=axes["mass_coeff"].reshape(1, 1, -1))
     table_shape = (n_ac, len(axes["static_margin"]), len(axes["mass_coeff"]))
     ptab = kernel.parameter_table(cfg, table_shape)
-    codes, floats, cplx, bools, va = kernel.run_grid(ptab, axes["altitude"], axes["mach"], gamma)
+    codes, floats, cplx, bools, va = kernel.run_grid(ptab, axes["altitude"], axes["mach"], gamma,
+                                                     chunk_points=chunk_points, progress=progress)
     shape = (n_ac, len(axes["altitude"]), len(axes["mach"])) + table_shape[1:]
-    values = {name: floats[:, j].reshape(shape) for j, name in enumerate(kernel.FLOATS)}
+    values = {name: floats[j].reshape(shape) for j, name in enumerate(kernel.FLOATS)}
     values["va"] = va.reshape(shape)
     values["status"] = np.array([str(s) for s in STATUSES], dtype=STATUS_DTYPE)[codes].reshape(shape)
-    values["eigenvalues"] = cplx[:, :4].reshape(shape + (4,))
+    values["eigenvalues"] = np.moveaxis(cplx[:4].reshape((4,) + shape), 0, -1)
     for j, name in enumerate(kernel.COMPLEX[4:], start=4):
-        values[name] = cplx[:, j].reshape(shape)
+        values[name] = cplx[j].reshape(shape)
     for j, name in enumerate(kernel.BOOLS):
-        values[name] = bools[:, j].reshape(shape)
+        values[name] = bools[j].reshape(shape)
     mass = np.broadcast_to(np.broadcast_to(cfg.mass, table_shape)[:, None, None], shape)
     return grid_dataset(aircraft, axes, values, mass, gamma=gamma, mode_prefixes=["sp", "ph"])
 
@@ -324,6 +330,8 @@ def chunked_grid(fleet: list[Aircraft], axes: dict[str, np.ndarray], *, chunk_po
                  progress=None, **options) -> xr.Dataset:
     """:func:`evaluate_grid` block by block into preallocated arrays (bounded memory, same numbers)."""
     chunk_points = _check_chunk_points(chunk_points)
+    if not (options.get("include_matrices") or options.get("altitude_mode")):
+        return compiled_grid(fleet, axes, gamma=options.get("gamma", 0.0), chunk_points=chunk_points, progress=progress)
     names = ("aircraft",) + tuple(axes)
     sizes = (len(fleet),) + tuple(len(v) for v in axes.values())
     total = int(np.prod(sizes))

@@ -495,7 +495,7 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
     p = ptab[ia, js, ik]
     h = altitudes[ih]
     va = machs[im] * eq.speed_of_sound(h)
-    f = fo[i]
+    f = fo[:, i]
     code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f)
     status[i] = code
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
@@ -505,17 +505,17 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
     else:
         for j in range(4):
             lam[j] = complex(np.nan)
-    modes_point(lam, f, co[i], bo[i], keys, order)
+    modes_point(lam, f, co[:, i], bo[:, i], keys, order)
     return va
 
 
 @_jit
-def _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     work = np.empty((3, 4, 4))
     lam = np.empty(4, dtype=np.complex128)
     keys = np.empty((4, 3))
     order = np.empty(4, dtype=np.int64)
-    for i in range(b * BLOCK, min(status.shape[0], (b + 1) * BLOCK)):
+    for i in range(start + b * BLOCK, min(stop, start + (b + 1) * BLOCK)):
         va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
 
 
@@ -531,17 +531,17 @@ def configuration_tables(ptab):
 
 
 @numba.njit(cache=True, parallel=True, error_model="numpy")
-def grid_kernel(ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
-    """All points of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
-    for b in numba.prange((status.shape[0] + BLOCK - 1) // BLOCK):
-        _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
+def grid_kernel(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    """Points ``start`` to ``stop`` of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
+    for b in numba.prange((stop - start + BLOCK - 1) // BLOCK):
+        _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def grid_kernel_serial(ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+def grid_kernel_serial(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
-    for b in range((status.shape[0] + BLOCK - 1) // BLOCK):
-        _grid_block(b, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
+    for b in range((stop - start + BLOCK - 1) // BLOCK):
+        _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
 def parameter_table(cfg, shape) -> np.ndarray:
@@ -554,22 +554,32 @@ def parameter_table(cfg, shape) -> np.ndarray:
 PARALLEL_MIN_POINTS = 20_000
 
 
-def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = None):
+def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = None, chunk_points: int | None = None,
+             progress=None):
     """Run the kernel on the grid (aircraft x altitude x Mach x m_s x k_m) of ``ptab`` (na, ns, nk, P).
 
     ``parallel``: both cores (``numba.prange``) or one; default: both from :data:`PARALLEL_MIN_POINTS` on.
-    Returns (status codes int8, floats (N, len(FLOATS)), complex (N, len(COMPLEX)), bools (N, 2), V_a (N,)).
+    ``chunk_points``: the kernel is called on blocks of that many points (``progress(done, total)``
+    after each); the kernel writes into the outputs directly, so the blocks change nothing else.
+    Returns (status codes int8 (N,), floats (len(FLOATS), N), complex (len(COMPLEX), N), bools (2, N), V_a (N,)).
     """
     n = ptab.shape[0] * len(altitudes) * len(machs) * ptab.shape[1] * ptab.shape[2]
-    fo = np.empty((n, len(FLOATS)))
-    co = np.empty((n, len(COMPLEX)), dtype=np.complex128)
-    bo = np.empty((n, len(BOOLS)), dtype=np.bool_)
+    fo = np.empty((len(FLOATS), n))
+    co = np.empty((len(COMPLEX), n), dtype=np.complex128)
+    bo = np.empty((len(BOOLS), n), dtype=np.bool_)
     status = np.empty(n, dtype=np.int8)
     va = np.empty(n)
     if parallel is None:
         parallel = n >= PARALLEL_MIN_POINTS
     kernel = grid_kernel if parallel else grid_kernel_serial
     ptab = np.ascontiguousarray(ptab, dtype=float)
-    kernel(ptab, configuration_tables(ptab), np.ascontiguousarray(altitudes, dtype=float),
-           np.ascontiguousarray(machs, dtype=float), float(gamma), fo, co, bo, status, va)
+    tables = configuration_tables(ptab)
+    altitudes = np.ascontiguousarray(altitudes, dtype=float)
+    machs = np.ascontiguousarray(machs, dtype=float)
+    step = n if chunk_points is None else max(1, int(chunk_points))
+    for start in range(0, n, step):
+        stop = min(n, start + step)
+        kernel(start, stop, ptab, tables, altitudes, machs, float(gamma), fo, co, bo, status, va)
+        if progress:
+            progress(stop, n)
     return status, fo, co, bo, va

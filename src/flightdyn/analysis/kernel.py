@@ -71,6 +71,10 @@ class _ModelStamp:
         return super().from_function(py_func, py_file)
 
 
+class _UserProvidedModelLocator(_ModelStamp, caching.UserProvidedCacheLocator):
+    pass
+
+
 class _InTreeModelLocator(_ModelStamp, caching.InTreeCacheLocator):
     pass
 
@@ -79,7 +83,8 @@ class _UserWideModelLocator(_ModelStamp, caching.UserWideCacheLocator):
     pass
 
 
-for _locator in (_UserWideModelLocator, _InTreeModelLocator):
+# numba's own order (NUMBA_CACHE_DIR first, then next to the source, then the user's cache), ahead of numba's.
+for _locator in (_UserWideModelLocator, _InTreeModelLocator, _UserProvidedModelLocator):
     if _locator not in caching.CacheImpl._locator_classes:
         caching.CacheImpl._locator_classes.insert(0, _locator)
 

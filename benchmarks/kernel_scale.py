@@ -25,14 +25,11 @@ from pathlib import Path
 
 import numpy as np
 
-SHAPES = {  # (altitudes, Machs, static margins, mass coefficients) for one aircraft (A320)
-    10**2: (10, 10, 1, 1),
-    10**3: (10, 10, 10, 1),
-    10**4: (10, 10, 10, 10),
-    10**5: (100, 10, 10, 10),
-    10**6: (100, 100, 10, 10),
-    10**7: (100, 100, 100, 10),
-}
+sys.path.insert(0, str(Path(__file__).parent))
+from envelope import SHAPES as ENVELOPE_SHAPES  # noqa: E402  (the same grids, 10^2 … 10^6)
+
+#: (altitudes, Machs, static margins, mass coefficients) for one aircraft (A320).
+SHAPES = {**ENVELOPE_SHAPES, 10**7: (100, 100, 100, 10)}
 
 CHILD = r"""
 import json, resource, sys, time
@@ -82,7 +79,6 @@ print(f"{t1 - t0:.2f} {t2 - t1:.2f} {t3 - t2:.2f}")
 
 
 def course_per_point(sample: int) -> float:
-    sys.path.insert(0, str(Path(__file__).parent))
     from seed_grid import course_point
 
     import flightdyn as fd

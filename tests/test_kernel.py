@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 
 import flightdyn as fd
-from flightdyn.analysis import grid
 from flightdyn.analysis.linear import jacobians
 from flightdyn.model import equations as eq
 

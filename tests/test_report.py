@@ -8,7 +8,7 @@ import pytest
 
 from flightdyn.report import build_report
 
-from test_golden import recorded
+from test_golden import differences, recorded
 
 
 @pytest.mark.slow
@@ -17,7 +17,8 @@ def test_report_builds_with_contract(tmp_path):
     folder = path.parent
     assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # nothing else left behind
     summary = json.loads((folder / "summary.json").read_text())
-    assert summary == recorded("report_A320_summary.json")  # recorded before issue 11's restructuring
+    # recorded before issue 11's restructuring; floats to 1e-12 relative since issue 12 (test_golden.differences)
+    assert differences(summary, recorded("report_A320_summary.json")) == []
     assert {"max_lift_to_drag", "trim_counts", "chosen_trim", "phugoid", "feedback"} <= set(summary)
     assert [e["static_margin"] for e in summary["max_lift_to_drag"]] == [0.2, 1.0]
     assert set(summary["trim_counts"]) >= {"ok", "thrust-limited", "no-equilibrium"}

@@ -189,18 +189,20 @@ def test_the_model_functions_broadcast_and_take_complex():
     np.testing.assert_allclose(fz[2].real, f[2], rtol=1e-14)
 
 
-def test_cache_key_follows_the_model_sources(tmp_path, monkeypatch):
+def test_cache_key_follows_the_model_sources(tmp_path):
     from flightdyn.analysis import kernel
+    from flightdyn.model import compiled
 
+    assert [p.name for p in kernel.SOURCES] == ["kernel.py", "equations.py", "constants.py"]
     copies = []
-    for path in kernel._SOURCES:
+    for path in kernel.SOURCES:
         copy = tmp_path / path.name
         copy.write_bytes(path.read_bytes())
         copies.append(copy)
-    monkeypatch.setattr(kernel, "_SOURCES", tuple(copies))
-    before = kernel._ModelStamp().get_source_stamp()
+    before = compiled.source_stamp(copies)
+    assert before == compiled.source_stamp(kernel.SOURCES)
     copies[1].write_text(copies[1].read_text().replace("0.568", "0.569"))  # the thrust law of equations.py
-    assert kernel._ModelStamp().get_source_stamp() != before
+    assert compiled.source_stamp(copies) != before
 
 
 SWAP = textwrap.dedent("""

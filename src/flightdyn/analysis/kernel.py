@@ -1,8 +1,8 @@
 """The trim-grid kernel: trim, A4, eigenvalues and modes of every grid point, compiled by numba.
 
 Nothing of the model is written here: every equation is a function of
-:mod:`flightdyn.model.equations`, registered with numba (``register_jitable``) and compiled into
-this kernel. Per point, with no allocation (``parallel=True``, one point per ``prange`` step):
+:mod:`flightdyn.model.equations`, registered with numba by :mod:`flightdyn.model.compiled` and
+compiled into this kernel. Per point, with no allocation (``parallel=True``, one point per ``prange`` step):
 
 1. q̇ = 0 gives δ_PHRe linear in α, V̇ = 0 gives the thrust in closed form
    (:func:`~flightdyn.model.equations.trimmed_excess`);
@@ -19,74 +19,24 @@ this kernel. Per point, with no allocation (``parallel=True``, one point per ``p
 Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
 lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The
 compiled code is cached on disk (``cache=True``); the cache is keyed on the source of this module,
-of :mod:`flightdyn.model.equations` and of :mod:`flightdyn.core.constants`, so that a change of
-the model recompiles.
+of :mod:`flightdyn.model.equations` and of :mod:`flightdyn.core.constants`
+(:func:`flightdyn.model.compiled.cache_keyed_on_model`), so that a change of the model recompiles.
 """
 
 from __future__ import annotations
 
-import hashlib
-import inspect
-import os
-from pathlib import Path
-
 import numba
 import numpy as np
-from numba.core import caching
-from numba.extending import register_jitable
 
 from flightdyn.analysis import trim as _trim
 from flightdyn.analysis.modes import REAL_TOL
-from flightdyn.core import constants as _constants
 from flightdyn.core.constants import ALPHA0, G0
 from flightdyn.core.status import STATUSES, Status
+from flightdyn.model import compiled
 from flightdyn.model import equations as eq
 
-# --- the model, registered with numba ---------------------------------------------------------
-
-#: The functions of the model the kernel calls (each a plain function of :mod:`flightdyn.model.equations`).
-MODEL_FUNCTIONS = ("temperature", "density", "speed_of_sound", "thrust_lapse", "thrust", "stall_term",
-                   "lift_peak_alpha", "tail_incidence", "lift_coefficient", "drag_coefficient",
-                   "pitch_moment_coefficient", "trim_dphr", "derivative", "trimmed_excess", "trim_throttle",
-                   "trim_residual")
-for _name in MODEL_FUNCTIONS:
-    register_jitable(getattr(eq, _name))
-
-_SOURCES = (Path(__file__), Path(inspect.getfile(eq)), Path(inspect.getfile(_constants)))
-
-
-class _ModelStamp:
-    """Cache stamp of the kernel: the sources of the kernel, of the model equations and of the constants."""
-
-    def get_source_stamp(self):
-        digest = hashlib.sha256()
-        for path in _SOURCES:
-            digest.update(path.read_bytes())
-        return digest.hexdigest()
-
-    @classmethod
-    def from_function(cls, py_func, py_file):
-        if os.path.abspath(py_file) != os.path.abspath(__file__):
-            return None
-        return super().from_function(py_func, py_file)
-
-
-class _UserProvidedModelLocator(_ModelStamp, caching.UserProvidedCacheLocator):
-    pass
-
-
-class _InTreeModelLocator(_ModelStamp, caching.InTreeCacheLocator):
-    pass
-
-
-class _UserWideModelLocator(_ModelStamp, caching.UserWideCacheLocator):
-    pass
-
-
-# numba's own order (NUMBA_CACHE_DIR first, then next to the source, then the user's cache), ahead of numba's.
-for _locator in (_UserWideModelLocator, _InTreeModelLocator, _UserProvidedModelLocator):
-    if _locator not in caching.CacheImpl._locator_classes:
-        caching.CacheImpl._locator_classes.insert(0, _locator)
+#: The sources the compiled code of this module is cached on (this file, the equations, the constants).
+SOURCES = compiled.cache_keyed_on_model(__file__)
 
 # --- constants of the solver (those of the array path, one home) --------------------------------
 

@@ -1,0 +1,93 @@
+"""The model equations registered with numba, and numba caches keyed on the model's sources.
+
+Import this module (it imports numba, about 0.3 s) from a module that compiles code on the model:
+after ``from flightdyn.model import compiled``, every function of :data:`MODEL_FUNCTIONS` of
+:mod:`flightdyn.model.equations` can be called from ``numba.njit`` code (``register_jitable``), and
+:func:`cache_keyed_on_model` makes the ``cache=True`` functions of a module recompile when the model
+changes (numba alone keys a cache on the source file of the compiled function only, not on the
+functions it calls). The analysis kernel (:mod:`flightdyn.analysis.kernel`) uses both; a compiled
+integrator of eq. (3) calls :func:`flightdyn.model.equations.derivative` the same way.
+
+Examples
+--------
+>>> import numba
+>>> from flightdyn.model import compiled, equations as eq
+>>> rho0 = numba.njit(lambda h: eq.density(h))(0.0)
+>>> rho0
+1.225
+"""
+
+from __future__ import annotations
+
+import hashlib
+import inspect
+import os
+from pathlib import Path
+
+from numba.core import caching
+from numba.extending import register_jitable
+
+from flightdyn.core import constants
+from flightdyn.model import equations as eq
+
+#: The functions of :mod:`flightdyn.model.equations` callable from compiled code.
+MODEL_FUNCTIONS = ("temperature", "density", "speed_of_sound", "thrust_lapse", "thrust", "stall_term",
+                   "lift_peak_alpha", "tail_incidence", "lift_coefficient", "drag_coefficient",
+                   "pitch_moment_coefficient", "trim_dphr", "derivative", "trimmed_excess", "trim_throttle",
+                   "trim_residual")
+for _name in MODEL_FUNCTIONS:
+    register_jitable(getattr(eq, _name))
+
+#: The sources every compiled module of the model depends on.
+MODEL_SOURCES = (Path(inspect.getfile(eq)), Path(inspect.getfile(constants)))
+_KEYED: dict[str, tuple[Path, ...]] = {}
+
+
+def source_stamp(paths) -> str:
+    """SHA-256 of the contents of ``paths``, in order (the cache stamp)."""
+    digest = hashlib.sha256()
+    for path in paths:
+        digest.update(Path(path).read_bytes())
+    return digest.hexdigest()
+
+
+class _ModelStamp:
+    """A cache locator whose stamp covers the compiled module and the model's sources."""
+
+    def get_source_stamp(self):
+        return source_stamp(_KEYED[os.path.abspath(self._py_file)])
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if os.path.abspath(py_file) not in _KEYED:
+            return None
+        return super().from_function(py_func, py_file)
+
+
+class _UserProvidedModelLocator(_ModelStamp, caching.UserProvidedCacheLocator):
+    pass
+
+
+class _InTreeModelLocator(_ModelStamp, caching.InTreeCacheLocator):
+    pass
+
+
+class _UserWideModelLocator(_ModelStamp, caching.UserWideCacheLocator):
+    pass
+
+
+# numba's own order (NUMBA_CACHE_DIR first, then next to the source, then the user's cache), ahead of numba's.
+for _locator in (_UserWideModelLocator, _InTreeModelLocator, _UserProvidedModelLocator):
+    if _locator not in caching.CacheImpl._locator_classes:
+        caching.CacheImpl._locator_classes.insert(0, _locator)
+
+
+def cache_keyed_on_model(module_file) -> tuple[Path, ...]:
+    """Key the numba caches of the functions of ``module_file`` on it and on :data:`MODEL_SOURCES`.
+
+    Call it at the top of the module, before its ``numba.njit(cache=True)`` functions are defined;
+    returns the sources of the key.
+    """
+    sources = (Path(module_file), *MODEL_SOURCES)
+    _KEYED[os.path.abspath(module_file)] = sources
+    return sources

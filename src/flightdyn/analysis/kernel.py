@@ -1,0 +1,540 @@
+"""The trim-grid kernel: trim, A4, eigenvalues and modes of every grid point, compiled by numba.
+
+Nothing of the model is written here: every equation is a function of
+:mod:`flightdyn.model.equations`, registered with numba by :mod:`flightdyn.model.compiled` and
+compiled into this kernel. Per point, with no allocation (``parallel=True``, one point per ``prange`` step):
+
+1. q̇ = 0 gives δ_PHRe linear in α, V̇ = 0 gives the thrust in closed form
+   (:func:`~flightdyn.model.equations.trimmed_excess`);
+2. the end of the front side: the peak of the trimmed C_L (closed form) or the first peak of the
+   trimmed lift if it comes first (the coarse scan of :func:`flightdyn.analysis.trim.solve_trim`,
+   stopped as soon as it cannot come first);
+3. one safeguarded Newton iteration on α (complex-step slope), bracketed below that end;
+4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
+5. A4 by complex step of :func:`~flightdyn.model.equations.derivative` (θ enters only through γ:
+   its column in closed form), the characteristic polynomial (Faddeev–LeVerrier), its roots by
+   Ferrari in real arithmetic + Newton polish, and the
+   modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
+
+Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
+lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The
+compiled code is cached on disk (``cache=True``); the cache is keyed on the source of this module,
+of :mod:`flightdyn.model.equations` and of :mod:`flightdyn.core.constants`
+(:func:`flightdyn.model.compiled.cache_keyed_on_model`), so that a change of the model recompiles.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from flightdyn.analysis import trim as _trim
+from flightdyn.analysis.modes import REAL_TOL
+from flightdyn.core.constants import ALPHA0, G0
+from flightdyn.core.status import STATUSES, Status
+from flightdyn.model import compiled
+from flightdyn.model import equations as eq
+
+#: The sources the compiled code of this module is cached on (this file, the equations, the constants).
+SOURCES = compiled.cache_keyed_on_model(__file__)
+
+# --- constants of the solver (those of the array path, one home) --------------------------------
+
+ALPHA_LOW = _trim.ALPHA_SEARCH_LOW
+SCAN = np.arange(ALPHA0, _trim.ALPHA_SEARCH_HIGH + 0.5 * _trim.ALPHA_SCAN_STEP, _trim.ALPHA_SCAN_STEP)
+SCAN_POINTS = len(SCAN)
+SCAN_STEP = _trim.ALPHA_SCAN_STEP
+SCAN_LAST = float(SCAN[-1])
+SEARCH_HIGH = _trim.ALPHA_SEARCH_HIGH
+XTOL = _trim.NEWTON_XTOL
+RESIDUAL_TOL = _trim.RESIDUAL_TOL
+H = _trim.COMPLEX_STEP
+CURVATURE_STEP = _trim.CURVATURE_STEP
+ITERATIONS = 100
+LN2 = float(np.log(2.0))
+#: Points per work unit of the parallel loop (work arrays allocated once per unit).
+BLOCK = 256
+
+CODE = {s: i for i, s in enumerate(STATUSES)}
+OK, THRUST_LIMITED, NO_EQUILIBRIUM, IDLE_LIMITED, NOT_CONVERGED = (
+    CODE[Status.OK], CODE[Status.THRUST_LIMITED], CODE[Status.NO_EQUILIBRIUM], CODE[Status.IDLE_LIMITED],
+    CODE[Status.NOT_CONVERGED])
+
+#: Columns of the float output, per point.
+FLOATS = ("alpha", "dphr", "dth", "cl", "residual", "alpha_max", "max_trimmed_lift_ratio",
+          "sp_wn", "sp_zeta", "sp_period", "sp_t_half", "sp_t_double",
+          "ph_wn", "ph_zeta", "ph_period", "ph_t_half", "ph_t_double")
+#: Columns of the complex output: the four eigenvalues (phugoid pair, short-period pair), then the modes'.
+COMPLEX = ("eig0", "eig1", "eig2", "eig3", "sp_eigenvalue", "ph_eigenvalue")
+#: Columns of the boolean output.
+BOOLS = ("sp_oscillatory", "ph_oscillatory")
+
+_jit = numba.njit(cache=True, fastmath=False, error_model="numpy")
+
+
+# --- trim --------------------------------------------------------------------------------------
+
+@_jit
+def _excess(alpha, rho, va, gamma, n, q, p):
+    return eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)[0]
+
+
+@_jit
+def _excess_slope(alpha, rho, va, gamma, n, q, p):
+    z = eq.trimmed_excess(alpha + 1j * H, rho, va, gamma, n, q, p)[0]
+    return z.real, z.imag / H
+
+
+@_jit
+def _slope_curvature(alpha, rho, va, gamma, n, q, p):
+    slope = _excess_slope(alpha, rho, va, gamma, n, q, p)[1]
+    up = _excess_slope(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    down = _excess_slope(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    return slope, (up - down) / (2.0 * CURVATURE_STEP)
+
+
+@_jit
+def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
+    """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``, ``f_lo`` the value at ``lo``:
+    Newton kept in the bracket, the rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
+    """
+    for _ in range(ITERATIONS):
+        if which == 0:
+            f, df = _excess_slope(x, rho, va, gamma, n, q, p)
+        else:
+            f, df = _slope_curvature(x, rho, va, gamma, n, q, p)
+        step = f / df
+        tol = XTOL * max(1.0, abs(x))
+        if abs(step) <= tol or abs(hi - lo) <= tol or abs(f) <= ftol:
+            return x, True
+        if (f > 0) == (f_lo > 0) and (f < 0) == (f_lo < 0):
+            lo = x
+        else:
+            hi = x
+        newton = x - step
+        if np.isfinite(newton) and min(lo, hi) <= newton <= max(lo, hi):
+            x = newton
+        else:
+            x = 0.5 * (lo + hi)
+    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x))
+
+
+@_jit
+def _affine_terms(alpha, p):
+    """(A, B, S, T) with E(α) = q̄S A + sin γ B − n m g cos γ and E'(α) = q̄S S + sin γ T at q = 0.
+
+    At q = 0 the coefficients do not depend on V_a, so the lift excess of
+    :func:`~flightdyn.model.equations.trimmed_excess` is affine in q̄S, sin γ and n cos γ; its
+    terms are that function (and its complex-step slope) at q̄S = 1, γ = 0, n = 0 (A, S) and at
+    q̄S = 0, γ = π/2, n = 0 (B, T).
+    """
+    unit_rho = 2.0 / p[eq.WING_AREA]
+    za = eq.trimmed_excess(alpha + 1j * H, unit_rho, 1.0, 0.0, 0.0, 0.0, p)[0]
+    zb = eq.trimmed_excess(alpha + 1j * H, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[0]
+    return za.real, zb.real, za.imag / H, zb.imag / H
+
+
+#: Layout of the per-configuration table: c1, α_CL, the terms at ALPHA_LOW and at α_CL, then per scan angle.
+T_C1, T_ALPHA_CL, T_LOW, T_CL, T_SCAN = 0, 1, 2, 6, 10
+TABLE = T_SCAN + 4 * SCAN_POINTS
+
+
+@_jit
+def configuration_table(p, out):
+    """Everything of the trim that depends on the configuration only (q = 0), into ``out`` (TABLE,).
+
+    c1 (the slope of the trimmed C_L without the stall term, at α0), α_CL of
+    :func:`~flightdyn.model.equations.lift_peak_alpha`, and the affine terms (:func:`_affine_terms`)
+    at ALPHA_LOW, at α_CL and at every angle of the coarse scan of the array path.
+    """
+    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, 1.0, 1.0, 0.0, 1.0, 0.0, p)[3].imag / H
+    alpha_cl = eq.lift_peak_alpha(c1)
+    out[T_C1], out[T_ALPHA_CL] = c1, alpha_cl
+    out[T_LOW], out[T_LOW + 1], out[T_LOW + 2], out[T_LOW + 3] = _affine_terms(ALPHA_LOW, p)
+    out[T_CL], out[T_CL + 1], out[T_CL + 2], out[T_CL + 3] = _affine_terms(alpha_cl, p)
+    for k in range(SCAN_POINTS):
+        j = T_SCAN + 4 * k
+        out[j], out[j + 1], out[j + 2], out[j + 3] = _affine_terms(SCAN[k], p)
+
+
+@_jit
+def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
+    """(end of the front side k or −1, converged, α): min(peak of C_Le, first peak of the trimmed lift).
+
+    The coarse scan of the array path on the tabulated slopes, stopped where a peak of the trimmed
+    lift can no longer come before the peak of C_Le; where the first falling bracket holds the peak
+    of C_Le, the slope there decides (one sign change in a 2° bracket). Returns the index of the
+    last scan angle below the end (−1: none), the convergence and the end.
+    """
+    alpha_cl = t[T_ALPHA_CL]
+    last = -1
+    for k in range(SCAN_POINTS):
+        if k > 0 and SCAN[k - 1] >= alpha_cl:
+            break  # a peak of the trimmed lift from here on comes after the peak of C_Le
+        j = T_SCAN + 4 * k
+        if qs * t[j + 2] + sin_g * t[j + 3] < 0:
+            if k == 0:
+                return -1, True, min(ALPHA0, alpha_cl)
+            lo, hi = SCAN[k - 1], SCAN[k]
+            if alpha_cl < hi:
+                if qs * t[T_CL + 2] + sin_g * t[T_CL + 3] >= 0:
+                    return k - 1, True, alpha_cl
+                hi = alpha_cl
+            floor = 1e-13 * qs * abs(t[T_C1])
+            f_lo = qs * t[j - 2] + sin_g * t[j - 1]
+            peak, ok = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
+            return k - 1, ok, min(peak, alpha_cl)
+        last = k
+    return last, True, min(SEARCH_HIGH, alpha_cl)
+
+
+@_jit
+def trim_point(p, t, h, va, gamma, n, out):
+    """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
+
+    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code.
+    """
+    q = 0.0
+    rho = eq.density(h)
+    mach = va / eq.speed_of_sound(h)
+    qs = 0.5 * rho * va * va * p[eq.WING_AREA]
+    sin_g = np.sin(gamma)
+    required = n * p[eq.MASS] * G0 * np.cos(gamma)
+    last, peak_ok, limit = _front_side_end(t, qs, sin_g, rho, va, gamma, n, p)
+    if limit == t[T_ALPHA_CL]:
+        e_limit = qs * t[T_CL] + sin_g * t[T_CL + 1] - required
+    else:
+        e_limit = _excess(limit, rho, va, gamma, n, q, p)
+    out[5] = limit
+    out[6] = (e_limit + required) / required
+    for j in range(5):
+        out[j] = np.nan
+    e_low = qs * t[T_LOW] + sin_g * t[T_LOW + 1] - required
+    if not (e_limit >= 0 and e_low < 0):
+        return NO_EQUILIBRIUM
+    # Regula falsi on the tabulated values (ALPHA_LOW, the scan angles below the end, the end): the start.
+    a, fa, b, fb = ALPHA_LOW, e_low, limit, e_limit
+    for k in range(last + 1):
+        if SCAN[k] <= ALPHA_LOW:
+            continue
+        j = T_SCAN + 4 * k
+        fk = qs * t[j] + sin_g * t[j + 1] - required
+        if fk < 0:
+            a, fa = SCAN[k], fk
+        else:
+            b, fb = SCAN[k], fk
+            break
+    guess = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
+    if not ALPHA_LOW < guess < limit:
+        guess = 0.5 * (ALPHA_LOW + limit)
+    alpha, ok = _bracketed(a, b, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
+    dth = eq.trim_throttle(force, rho, mach, p)
+    r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
+    residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
+    if not (ok and peak_ok and residual < RESIDUAL_TOL):
+        return NOT_CONVERGED
+    out[0], out[1], out[2], out[3], out[4] = alpha, dphr, dth, cl, residual
+    if dth > 1.0:
+        return THRUST_LIMITED
+    if dth < 0.0:
+        return IDLE_LIMITED
+    return OK
+
+
+# --- A4, eigenvalues, modes -----------------------------------------------------------------------
+
+@_jit
+def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
+    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4), complex step on V_a, α, q."""
+    fv = eq.derivative(h, va + 1j * H, alpha, theta, q, dphr, dth, p, 0.0)
+    fa = eq.derivative(h, va, alpha + 1j * H, theta, q, dphr, dth, p, 0.0)
+    fq = eq.derivative(h, va, alpha, theta, q + 1j * H, dphr, dth, p, 0.0)
+    a[0, 0], a[1, 0], a[3, 0] = fv[2].imag / H, fv[3].imag / H, fv[5].imag / H
+    a[0, 1], a[1, 1], a[3, 1] = fa[2].imag / H, fa[3].imag / H, fa[5].imag / H
+    a[0, 3], a[1, 3], a[2, 3], a[3, 3] = fq[2].imag / H, fq[3].imag / H, fq[4].imag / H, fq[5].imag / H
+    gamma = theta - alpha
+    a[0, 2] = -G0 * np.cos(gamma)
+    a[1, 2] = -G0 * np.sin(gamma) / va
+    a[2, 2] = 0.0
+    a[3, 2] = 0.0
+    a[2, 1] = 0.0  # θ̇ = q exactly
+    a[2, 0] = 0.0
+
+
+@_jit
+def _largest_resolvent_root(p, r, q):
+    """Largest real root m of m³ + p m² + (p²/4 − r) m − q²/8 (Cardano or trigonometric), Newton-polished."""
+    b1 = p * p / 4.0 - r
+    c0 = -q * q / 8.0
+    big_p = b1 - p * p / 3.0
+    big_q = 2.0 * p**3 / 27.0 - p * b1 / 3.0 + c0
+    disc = big_q * big_q / 4.0 + big_p**3 / 27.0
+    if disc > 0:
+        root = np.sqrt(disc)
+        t = np.cbrt(-big_q / 2.0 + root) + np.cbrt(-big_q / 2.0 - root)
+    elif big_p < 0:
+        arg = 1.5 * big_q / big_p * np.sqrt(-3.0 / big_p)
+        t = 2.0 * np.sqrt(-big_p / 3.0) * np.cos(np.arccos(min(1.0, max(-1.0, arg))) / 3.0)
+    else:
+        t = 0.0
+    m = t - p / 3.0
+    for _ in range(2):
+        g = ((m + p) * m + b1) * m + c0
+        dg = (3.0 * m + 2.0 * p) * m + b1
+        if dg != 0:
+            m -= g / dg
+    return m
+
+
+@_jit
+def _quadratic(b, c, lam, j, shift):
+    """Roots of y² + b y + c (real b, c) minus ``shift`` into lam[j], lam[j + 1]."""
+    disc = b * b - 4.0 * c
+    if disc >= 0:
+        root = np.sqrt(disc)
+        big = -0.5 * (b + root if b >= 0 else b - root)  # no cancellation
+        y1 = big
+        y2 = c / big if big != 0 else -b - big
+        lam[j] = complex(y1 - shift)
+        lam[j + 1] = complex(y2 - shift)
+    else:
+        im = 0.5 * np.sqrt(-disc)
+        lam[j] = complex(-0.5 * b - shift, im)
+        lam[j + 1] = complex(-0.5 * b - shift, -im)
+
+
+@_jit
+def quartic(c3, c2, c1, c0, lam):
+    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
+
+    Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
+    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then two
+    Newton polishes per root on the original polynomial (the method of
+    :func:`flightdyn.analysis.modes.quartic_roots`).
+    """
+    p = c2 - 3.0 * c3 * c3 / 8.0
+    q = c1 - c3 * c2 / 2.0 + c3**3 / 8.0
+    r = c0 - c3 * c1 / 4.0 + c3 * c3 * c2 / 16.0 - 3.0 * c3**4 / 256.0
+    m = _largest_resolvent_root(p, r, q)
+    shift = c3 / 4.0
+    if m > 0:
+        s = np.sqrt(2.0 * m)
+        t = q / (2.0 * s)
+        _quadratic(-s, p / 2.0 + m + t, lam, 0, shift)
+        _quadratic(s, p / 2.0 + m - t, lam, 2, shift)
+    else:  # q = 0: biquadratic, y² = z with z² + p z + r = 0
+        disc = complex(p * p - 4.0 * r)
+        for j, z in ((0, (-p + np.sqrt(disc)) / 2.0), (2, (-p - np.sqrt(disc)) / 2.0)):
+            y = np.sqrt(z)
+            lam[j] = y - shift
+            lam[j + 1] = -y - shift
+    for i in range(4):
+        x = lam[i]
+        for _ in range(2):
+            value = (((x + c3) * x + c2) * x + c1) * x + c0
+            slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+            if slope != 0:
+                x = x - value / slope
+        lam[i] = x
+
+
+@_jit
+def charpoly(a, m, w):
+    """(c3, c2, c1, c0) of det(λI − A) by Faddeev–LeVerrier (``m``, ``w``: 4 x 4 work arrays)."""
+    for i in range(4):
+        for j in range(4):
+            m[i, j] = a[i, j]
+    c3 = c2 = c1 = c0 = 0.0
+    for k in range(1, 5):
+        ck = -(m[0, 0] + m[1, 1] + m[2, 2] + m[3, 3]) / k
+        if k == 1:
+            c3 = ck
+        elif k == 2:
+            c2 = ck
+        elif k == 3:
+            c1 = ck
+        else:
+            c0 = ck
+        if k < 4:
+            for i in range(4):
+                m[i, i] += ck
+            for i in range(4):
+                for j in range(4):
+                    acc = 0.0
+                    for l in range(4):
+                        acc += a[i, l] * m[l, j]
+                    w[i, j] = acc
+            for i in range(4):
+                for j in range(4):
+                    m[i, j] = w[i, j]
+    return c3, c2, c1, c0
+
+
+@_jit
+def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
+    """ω_n, ζ, period, t_half, t_double, eigenvalue, oscillatory of a pair (as :func:`~flightdyn.analysis.modes.describe_pair`)."""
+    scale = max(abs(l1), abs(l2))
+    finite = np.isfinite(scale)
+    oscillatory = abs(l1.imag) > REAL_TOL * scale and finite
+    upper = l1 if l1.imag >= 0 else l2
+    dominant = l1.real if l1.real >= l2.real else l2.real
+    product = (l1 * l2).real
+    wn = np.sqrt(abs(product)) if product > 0 else np.nan
+    zeta = -(l1 + l2).real / (2.0 * wn)
+    sigma = upper.real if oscillatory else dominant
+    fo[fbase] = wn
+    fo[fbase + 1] = zeta
+    fo[fbase + 2] = 2.0 * np.pi / abs(upper.imag) if oscillatory else np.nan
+    fo[fbase + 3] = LN2 / -sigma if sigma < 0 else np.nan
+    fo[fbase + 4] = LN2 / sigma if sigma > 0 else np.nan
+    eig = upper if oscillatory else complex(dominant)
+    co[cbase] = eig if finite else complex(np.nan)
+    bo[bbase] = oscillatory
+
+
+@_jit
+def _ordered_pair(x, y):
+    """A complex pair ordered by Im; a real pair as it is (:func:`flightdyn.analysis.modes._by_imaginary_part`)."""
+    if x.imag > y.imag and abs(x.imag) > REAL_TOL * abs(x):
+        return y, x
+    return x, y
+
+
+@_jit
+def modes_point(lam, fo, co, bo, keys, order):
+    """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`).
+
+    ``keys`` (4, 3) and ``order`` (4,) are work arrays.
+    """
+    for i in range(4):
+        mag = abs(lam[i]) if np.isfinite(lam[i].real) and np.isfinite(lam[i].imag) else np.inf
+        keys[i, 0] = 1.0 if abs(lam[i].imag) <= REAL_TOL * mag else 0.0
+        keys[i, 1] = mag
+        keys[i, 2] = lam[i].imag
+    for i in range(4):
+        order[i] = i
+    for i in range(1, 4):  # insertion sort on (real?, |λ|, Im), the lexsort of the array path
+        j = i
+        while j > 0:
+            a, b = order[j - 1], order[j]
+            if (keys[b, 0], keys[b, 1], keys[b, 2]) < (keys[a, 0], keys[a, 1], keys[a, 2]):
+                order[j - 1], order[j] = b, a
+                j -= 1
+            else:
+                break
+    f0, f1, s0, s1 = lam[order[0]], lam[order[1]], lam[order[2]], lam[order[3]]
+    if abs(f0 * f1) > abs(s0 * s1):
+        sp0, sp1, ph0, ph1 = f0, f1, s0, s1
+    else:
+        sp0, sp1, ph0, ph1 = s0, s1, f0, f1
+    sp0, sp1 = _ordered_pair(sp0, sp1)
+    ph0, ph1 = _ordered_pair(ph0, ph1)
+    co[0], co[1], co[2], co[3] = ph0, ph1, sp0, sp1
+    _describe(sp0, sp1, fo, 7, co, 4, bo, 0)
+    _describe(ph0, ph1, fo, 12, co, 5, bo, 1)
+
+
+@_jit
+def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
+    """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
+    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
+    ik = i % nk
+    r = i // nk
+    js = r % ns
+    r //= ns
+    im = r % nm
+    r //= nm
+    ih = r % nh
+    ia = r // nh
+    p = ptab[ia, js, ik]
+    h = altitudes[ih]
+    va = machs[im] * eq.speed_of_sound(h)
+    f = fo[:, i]
+    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f)
+    status[i] = code
+    if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
+        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], work[0])
+        c3, c2, c1, c0 = charpoly(work[0], work[1], work[2])
+        quartic(c3, c2, c1, c0, lam)
+    else:
+        for j in range(4):
+            lam[j] = complex(np.nan)
+    modes_point(lam, f, co[:, i], bo[:, i], keys, order)
+    return va
+
+
+@_jit
+def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    work = np.empty((3, 4, 4))
+    lam = np.empty(4, dtype=np.complex128)
+    keys = np.empty((4, 3))
+    order = np.empty(4, dtype=np.int64)
+    for i in range(start + b * BLOCK, min(stop, start + (b + 1) * BLOCK)):
+        va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+
+
+@_jit
+def configuration_tables(ptab):
+    """:func:`configuration_table` of every configuration of ``ptab`` (na, ns, nk, P) → (na, ns, nk, TABLE)."""
+    out = np.empty(ptab.shape[:3] + (TABLE,))
+    for i in range(ptab.shape[0]):
+        for j in range(ptab.shape[1]):
+            for k in range(ptab.shape[2]):
+                configuration_table(ptab[i, j, k], out[i, j, k])
+    return out
+
+
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def grid_kernel(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    """Points ``start`` to ``stop`` of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
+    for b in numba.prange((stop - start + BLOCK - 1) // BLOCK):
+        _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def grid_kernel_serial(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
+    for b in range((stop - start + BLOCK - 1) // BLOCK):
+        _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
+
+
+def parameter_table(cfg, shape) -> np.ndarray:
+    """The coefficients ``p`` of every configuration, float64 (*shape, len(PARAMS)), C-contiguous."""
+    return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape)
+                                          for v in eq.params(cfg)], axis=-1))
+
+
+#: Below this many points the grid runs on one thread: starting the threads costs more than it saves.
+PARALLEL_MIN_POINTS = 20_000
+
+
+def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = None, chunk_points: int | None = None,
+             progress=None):
+    """Run the kernel on the grid (aircraft x altitude x Mach x m_s x k_m) of ``ptab`` (na, ns, nk, P).
+
+    ``parallel``: both cores (``numba.prange``) or one; default: both from :data:`PARALLEL_MIN_POINTS` on.
+    ``chunk_points``: the kernel is called on blocks of that many points (``progress(done, total)``
+    after each); the kernel writes into the outputs directly, so the blocks change nothing else.
+    Returns (status codes int8 (N,), floats (len(FLOATS), N), complex (len(COMPLEX), N), bools (2, N), V_a (N,)).
+    """
+    n = ptab.shape[0] * len(altitudes) * len(machs) * ptab.shape[1] * ptab.shape[2]
+    fo = np.empty((len(FLOATS), n))
+    co = np.empty((len(COMPLEX), n), dtype=np.complex128)
+    bo = np.empty((len(BOOLS), n), dtype=np.bool_)
+    status = np.empty(n, dtype=np.int8)
+    va = np.empty(n)
+    if parallel is None:
+        parallel = n >= PARALLEL_MIN_POINTS
+    kernel = grid_kernel if parallel else grid_kernel_serial
+    ptab = np.ascontiguousarray(ptab, dtype=float)
+    tables = configuration_tables(ptab)
+    altitudes = np.ascontiguousarray(altitudes, dtype=float)
+    machs = np.ascontiguousarray(machs, dtype=float)
+    step = n if chunk_points is None else max(1, int(chunk_points))
+    for start in range(0, n, step):
+        stop = min(n, start + step)
+        kernel(start, stop, ptab, tables, altitudes, machs, float(gamma), fo, co, bo, status, va)
+        if progress:
+            progress(stop, n)
+    return status, fo, co, bo, va

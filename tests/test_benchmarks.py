@@ -65,7 +65,18 @@ def _web_load(out: str) -> None:
     assert len(shares) == 6 and abs(sum(shares) - 100) <= 3  # the parts of one /api/modes, rounded to 1 %
 
 
-CHECKS = {"seed_grid.py": _seed_grid, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
+def _kernel_scale(out: str) -> None:
+    course = float(re.search(rf"course's way: {NUMBER} us/point", out).group(1))
+    rows = re.findall(rf"^\s*(\d+)\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}x\s+(\d+)x\s+\d+$", out, flags=re.M)
+    assert [int(r[0]) for r in rows] == [100, 1000]
+    for _, one, two, grid, grid_over_kernel, course_over_grid in rows:
+        one, two, grid = float(one), float(two), float(grid)
+        # identities between the printed columns (each rounded as printed)
+        assert abs(float(grid_over_kernel) - grid / min(one, two)) <= 0.01 * grid / min(one, two) + 0.005
+        assert abs(int(course_over_grid) - course / grid) <= 0.5 + 1e-3 * course / grid
+
+
+CHECKS = {"seed_grid.py": _seed_grid, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
           "report_time.py": _report_time, "web_load.py": _web_load}
 
 

@@ -20,20 +20,10 @@ import pytest
 import xarray as xr
 
 import flightdyn as fd
-from flightdyn.simulation.batch import (
-    EXIT_REASONS,
-    STEP_MAX,
-    STEP_RULE,
-    STEPS_PER_SECOND,
-    _Coefficients,
-    _derivative,
-    acker_batch,
-    choose_step,
-    concat_trims,
-    design_phr_feedback_batch,
-    select_trims,
-    simulate_batch,
-)
+from flightdyn.qualities.feedback_batch import acker_batch, design_phr_feedback_batch
+from flightdyn.simulation.batch import EXIT_REASONS, STEP_MAX, STEP_RULE, STEPS_PER_SECOND, choose_step, simulate_batch
+from flightdyn.simulation.rhs import _Coefficients, _derivative
+from flightdyn.simulation.trims import concat_trims, select_trims
 from flightdyn.core.constants import G0
 from flightdyn.qualities.control_design import DesignError, design_phr_feedback
 from flightdyn.model.dynamics import IDX4, STATE_NAMES, forces, state_derivative

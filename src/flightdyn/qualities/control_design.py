@@ -33,13 +33,11 @@ Seed 000 §6, session 3, Q5; SPEC decisions 10 and 11; MIL-F-8785C §3.2.1.2, §
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
-from flightdyn.core.constants import G0
 from flightdyn.model.dynamics import IDX4
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.qualities.handling import (
@@ -56,19 +54,23 @@ from flightdyn.qualities.handling import (
 from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import modes_from_eigenvalues
 from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.qualities.pole_targets import (
+    CAP_MARGIN,
+    MAX_FREQUENCY_RATIO,
+    PH_ZETA_MIN,
+    SP_ZETA,
+    WN_MARGIN,
+    _number,
+    check_rule_options,
+    level1_rule,
+    pole_pairs,
+    sort_eigenvalues,
+)
 
 #: Names of the gains, in the order of x4 = [V_a, α, θ, q] (SPEC summary key ``feedback.K``).
 GAIN_NAMES = ("k_Va", "k_alpha", "k_theta", "k_q")
 #: Units of the gains: rad of δ_PHR per unit of each state.
 GAIN_UNITS = ("rad s m-1", "rad rad-1", "rad rad-1", "rad s rad-1")
-#: Defaults of the target rule (see the module docstring).
-SP_ZETA = 0.7
-PH_ZETA_MIN = 0.1
-PH_ZETA_MAX = 0.9
-CAP_MARGIN = 1.5
-WN_MARGIN = 1.1
-#: Largest ω_ph / ω_sp accepted for the targets.
-MAX_FREQUENCY_RATIO = 0.5
 #: Placement accepted when every closed-loop eigenvalue is within this x max(1, |p|) of its target.
 PLACEMENT_TOL = 1e-6
 METHODS = ("place", "acker")
@@ -105,11 +107,6 @@ class TargetPoles:
     reason: str
 
 
-def _sort(eigs) -> np.ndarray:
-    e = np.asarray(eigs, dtype=complex)
-    return e[np.lexsort((e.imag, np.abs(e)))]
-
-
 def pole_pair(wn: float, zeta: float) -> np.ndarray:
     """The two roots of s² + 2 ζ ω_n s + ω_n², s⁻¹.
 
@@ -135,21 +132,7 @@ def pole_pair(wn: float, zeta: float) -> np.ndarray:
         raise InputError(f"target zeta = {zeta:g} is not allowed: give zeta >= 0")
     if abs(zeta - 1.0) < 1e-9:
         raise InputError(f"target zeta = {zeta:g} gives a double root: use zeta != 1 (single-input placement)")
-    if zeta < 1:
-        d = wn * math.sqrt(1.0 - zeta * zeta)
-        return np.array([complex(-zeta * wn, d), complex(-zeta * wn, -d)])
-    d = wn * math.sqrt(zeta * zeta - 1.0)
-    return np.array([complex(-zeta * wn + d, 0.0), complex(-zeta * wn - d, 0.0)])
-
-
-def _number(value, name: str) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(x):
-        raise InputError(f"{name} = {x} is not allowed: give a finite number")
-    return x
+    return pole_pairs(wn, zeta)
 
 
 def _positive(value, name: str) -> float:
@@ -157,60 +140,6 @@ def _positive(value, name: str) -> float:
     if x <= 0:
         raise InputError(f"{name} = {x:g} is not allowed: it must be > 0")
     return x
-
-
-def _check_options(cat: str, sp_zeta, ph_zeta_min, cap_margin, wn_margin):
-    band = MIL_F_8785C_CLASS_III[cat]["sp_damping"][0]
-    z = _number(sp_zeta, "sp_zeta")
-    if not (band.low <= z <= band.high) or abs(z - 1.0) < 1e-9:
-        raise InputError(f"sp_zeta = {z:g} is not allowed: give a Level 1 value of category {cat}, "
-                         f"{band.low:g} to {band.high:g}, other than 1")
-    zp = _number(ph_zeta_min, "ph_zeta_min")
-    lim = MIL_F_8785C_CLASS_III[cat]["phugoid"][0].zeta_min
-    if not (lim <= zp <= PH_ZETA_MAX):
-        raise InputError(f"ph_zeta_min = {zp:g} is not allowed: give {lim:g} to {PH_ZETA_MAX:g} (Level 1 phugoid)")
-    m = _number(cap_margin, "cap_margin")
-    if not m >= 1.0:
-        raise InputError(f"cap_margin = {m:g} is not allowed: give a factor >= 1")
-    w = _number(wn_margin, "wn_margin")
-    if not w >= 1.0:
-        raise InputError(f"wn_margin = {w:g} is not allowed: give a factor >= 1")
-    return z, zp, m, w
-
-
-def _rule_sp(sp_pair, n_alpha: float, cat: str, sp_zeta: float, cap_margin: float, wn_margin: float):
-    band = MIL_F_8785C_CLASS_III[cat]["sp_frequency"][0]
-    wn, _, _ = equivalent_second_order(sp_pair)
-    wn = float(wn)
-    c = wn * wn / n_alpha
-    wn_text = f" and omega_sp >= {band.wn_min:g} rad/s" if band.wn_min > 0 else ""
-    if band.cap_low <= c <= band.cap_high and wn >= band.wn_min:
-        return wn, f"short period: omega_n {wn:.4g} rad/s kept (CAP {c:.3g} in the Level 1 band " \
-                   f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
-    c_target = min(max(c, band.cap_low * cap_margin), band.cap_high / cap_margin)
-    target = max(math.sqrt(c_target * n_alpha), band.wn_min * wn_margin if band.wn_min > 0 else 0.0)
-    c_new = target * target / n_alpha
-    if not band.cap_low <= c_new <= band.cap_high:
-        raise DesignError(f"no Level 1 short-period frequency at n/alpha = {n_alpha:.4g} g/rad in category {cat}: "
-                          f"omega_sp >= {band.wn_min * wn_margin:g} rad/s gives CAP {c_new:.3g} > {band.cap_high:g}")
-    return target, f"short period: omega_n {wn:.4g} -> {target:.4g} rad/s (CAP {c:.3g} -> {c_new:.3g}, Level 1 band " \
-                   f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
-
-
-def _rule_ph(ph_pair, va: float, ph_zeta_min: float):
-    pair = np.asarray(ph_pair, dtype=complex)
-    product = float((pair[0] * pair[1]).real)
-    if product > 0:
-        wn = math.sqrt(product)
-        _, zeta, _ = equivalent_second_order(pair)
-        zeta = float(zeta)
-        source = f"omega_n {wn:.4g} rad/s kept"
-    else:
-        wn = math.sqrt(2.0) * G0 / va
-        zeta = -math.inf
-        source = f"omega_n {wn:.4g} rad/s from Lanchester sqrt(2) g / V_a (open-loop pair divergent)"
-    target = min(max(zeta, ph_zeta_min), PH_ZETA_MAX)
-    return wn, target, f"phugoid: {source}; zeta {zeta:.3g} -> {target:.3g}"
 
 
 def _parse_targets(targets):
@@ -241,7 +170,22 @@ def _parse_targets(targets):
     gaps = np.where(np.eye(4, dtype=bool), np.inf, np.abs(poles[:, None] - poles[None, :]))
     if gaps.min() <= 1e-9 * scale:
         raise InputError(f"targets {poles.tolist()} has a repeated pole: single-input placement needs 4 distinct poles")
-    return _sort(np.where(np.abs(poles.imag) <= 1e-9 * scale, poles.real + 0j, poles)), {}
+    return sort_eigenvalues(np.where(np.abs(poles.imag) <= 1e-9 * scale, poles.real + 0j, poles)), {}
+
+
+def _sp_text(rule, n_alpha: float, cat: str, sp_zeta: float, wn_margin: float) -> str:
+    """What the rule did to the short period of one point, or DesignError when it has no Level 1 target."""
+    band = MIL_F_8785C_CLASS_III[cat]["sp_frequency"][0]
+    wn, c, target, c_new = (float(x) for x in (rule.sp_wn_open, rule.cap_open, rule.sp_wn, rule.cap))
+    wn_text = f" and omega_sp >= {band.wn_min:g} rad/s" if band.wn_min > 0 else ""
+    if rule.sp_kept:
+        return f"short period: omega_n {wn:.4g} rad/s kept (CAP {c:.3g} in the Level 1 band " \
+               f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
+    if not rule.sp_reachable:
+        raise DesignError(f"no Level 1 short-period frequency at n/alpha = {n_alpha:.4g} g/rad in category {cat}: "
+                          f"omega_sp >= {band.wn_min * wn_margin:g} rad/s gives CAP {c_new:.3g} > {band.cap_high:g}")
+    return f"short period: omega_n {wn:.4g} -> {target:.4g} rad/s (CAP {c:.3g} -> {c_new:.3g}, Level 1 band " \
+           f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
 
 
 def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> TargetPoles:
@@ -254,24 +198,27 @@ def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> Targ
         return TargetPoles(poles=poles, sp_wn=float(sp_wn), sp_zeta=float(sp_z), ph_wn=float(ph_wn),
                            ph_zeta=float(ph_z), source="poles", reason="target poles given by the caller")
     md = modes_from_eigenvalues(eig_ol)
+    rule = level1_rule(md.short_period.pair, md.phugoid.pair, n_alpha=n_alpha, va=va, category=cat,
+                       sp_zeta=sp_zeta, ph_zeta_min=ph_zeta_min, cap_margin=cap_margin, wn_margin=wn_margin)
     lines = []
     if "short_period" in pairs:
         sp_wn, sp_z = pairs["short_period"]
         lines.append(f"short period: (omega_n, zeta) = ({sp_wn:g} rad/s, {sp_z:g}) given by the caller")
     else:
-        sp_wn, text = _rule_sp(md.short_period.pair, n_alpha, cat, sp_zeta, cap_margin, wn_margin)
-        sp_z = sp_zeta
-        lines.append(text)
+        sp_wn, sp_z = float(rule.sp_wn), sp_zeta
+        lines.append(_sp_text(rule, n_alpha, cat, sp_zeta, wn_margin))
     if "phugoid" in pairs:
         ph_wn, ph_z = pairs["phugoid"]
         lines.append(f"phugoid: (omega_n, zeta) = ({ph_wn:g} rad/s, {ph_z:g}) given by the caller")
     else:
-        ph_wn, ph_z, text = _rule_ph(md.phugoid.pair, va, ph_zeta_min)
-        lines.append(text)
+        ph_wn, ph_z = float(rule.ph_wn), float(rule.ph_zeta)
+        source = (f"omega_n {ph_wn:.4g} rad/s kept" if rule.ph_kept else
+                  f"omega_n {ph_wn:.4g} rad/s from Lanchester sqrt(2) g / V_a (open-loop pair divergent)")
+        lines.append(f"phugoid: {source}; zeta {float(rule.ph_zeta_open):.3g} -> {ph_z:.3g}")
     if ph_wn > MAX_FREQUENCY_RATIO * sp_wn:
         raise DesignError(f"phugoid target omega_n {ph_wn:.4g} rad/s is not below {MAX_FREQUENCY_RATIO:g} x the "
                           f"short-period target {sp_wn:.4g} rad/s: give targets= explicitly")
-    poles = _sort(np.concatenate([pole_pair(ph_wn, ph_z), pole_pair(sp_wn, sp_z)]))
+    poles = sort_eigenvalues(np.concatenate([pole_pair(ph_wn, ph_z), pole_pair(sp_wn, sp_z)]))
     return TargetPoles(poles=poles, sp_wn=float(sp_wn), sp_zeta=float(sp_z), ph_wn=float(ph_wn), ph_zeta=float(ph_z),
                        source="pairs" if pairs else "rule", reason="; ".join(lines))
 
@@ -316,7 +263,7 @@ def _place(a4, b, poles, method: str) -> np.ndarray:
 
 
 def _check_placement(eig_cl, poles) -> float:
-    cl, tg = _sort(eig_cl), _sort(poles)
+    cl, tg = sort_eigenvalues(eig_cl), sort_eigenvalues(poles)
     err = float(np.max(np.abs(cl - tg)))
     if err > PLACEMENT_TOL * max(1.0, float(np.abs(tg).max())):
         raise DesignError(f"closed-loop eigenvalues {cl.tolist()} miss the targets {tg.tolist()} by {err:.3g}")
@@ -444,7 +391,7 @@ def level1_targets(system, *, category: str = DEFAULT_CATEGORY, n_alpha=None, sp
     (2.582, 0.7, 0.1)
     """
     cat = check_category(category)
-    opts = _check_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
+    opts = check_rule_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
     a4, _, _, _, va, na = _resolve(system, n_alpha)
     return _targets(np.linalg.eigvals(a4), na, va, cat, None, opts)
 
@@ -497,15 +444,15 @@ def design_phr_feedback(system, *, category: str = DEFAULT_CATEGORY, targets=Non
     0.0
     """
     cat = check_category(category)
-    opts = _check_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
+    opts = check_rule_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
     if method not in METHODS:
         raise InputError(f"method = {method!r} is not allowed: use 'place' or 'acker'")
     a4, b, x4e, dphr_e, va, na = _resolve(system, n_alpha)
-    eig_ol = _sort(np.linalg.eigvals(a4))
+    eig_ol = sort_eigenvalues(np.linalg.eigvals(a4))
     tgt = _targets(eig_ol, na, va, cat, targets, opts)
     k = _place(a4, b, tgt.poles, method)
     a_cl = a4 - b @ k[None, :]
-    eig_cl = _sort(np.linalg.eigvals(a_cl))
+    eig_cl = sort_eigenvalues(np.linalg.eigvals(a_cl))
     err = _check_placement(eig_cl, tgt.poles)
     return FeedbackDesign(K=k, targets=tgt, closed_loop_eigenvalues=eig_cl, open_loop_eigenvalues=eig_ol,
                           closed_loop_matrix=a_cl, levels_before=_levels_from_eigenvalues(eig_ol, na, cat),
@@ -653,7 +600,7 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
     (True, True)
     """
     cat = check_category(category)
-    opts = _check_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
+    opts = check_rule_options(cat, sp_zeta, ph_zeta_min, cap_margin, wn_margin)
     if method not in METHODS:
         raise InputError(f"method = {method!r} is not allowed: use 'place' or 'acker'")
     if "A" not in ds.variables or "B" not in ds.variables:
@@ -681,10 +628,10 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
     for index in zip(*np.nonzero(candidate)):
         index = tuple(int(i) for i in index)
         try:
-            ol = _sort(np.linalg.eigvals(a4[index]))
+            ol = sort_eigenvalues(np.linalg.eigvals(a4[index]))
             tgt = _targets(ol, float(na[index]), float(va[index]), cat, None, opts)
             k = _place(a4[index], b1[index], tgt.poles, method)
-            cl = _sort(np.linalg.eigvals(a4[index] - b1[index] @ k[None, :]))
+            cl = sort_eigenvalues(np.linalg.eigvals(a4[index] - b1[index] @ k[None, :]))
             _check_placement(cl, tgt.poles)
         except DesignError as exc:
             failures.append((index, str(exc)))

@@ -32,7 +32,7 @@ Feedback
 --------
 ``"off"``: open loop, controls held at trim (the seed's session 3). ``"on"``: the PHR state
 feedback δ_PHR = δ_PHRe − K (x4 − x4e) designed at each run's trim with the Level 1 target rule
-of :mod:`flightdyn.qualities.control_design` (batched, :func:`flightdyn.simulation.batch.design_phr_feedback_batch`);
+of :mod:`flightdyn.qualities.control_design` (batched, :func:`flightdyn.qualities.feedback_batch.design_phr_feedback_batch`);
 runs whose design fails are counted and not flown with feedback. ``"both"``: both, in one
 batched integration.
 
@@ -53,14 +53,10 @@ import xarray as xr
 
 from flightdyn.model.aircraft import Aircraft
 from flightdyn.model.registry import get_aircraft
-from flightdyn.simulation.batch import (
-    EXIT_REASONS,
-    _check_duration,
-    _check_step,
-    design_phr_feedback_batch,
-    select_trims,
-    simulate_batch,
-)
+from flightdyn.qualities.feedback_batch import design_phr_feedback_batch
+from flightdyn.simulation.batch import EXIT_REASONS, _check_step, simulate_batch
+from flightdyn.simulation.trajectory import _check_duration
+from flightdyn.simulation.trims import select_trims
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import to_jsonable_tree

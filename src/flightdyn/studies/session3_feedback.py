@@ -205,7 +205,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
     both_l1 = {c: ok & (np.asarray(v["a4"].overall) == 1) & (np.asarray(v["a5"].overall) == 1) for c, v in levels.items()}
     counts = {c: {mdl: level_counts(lv, ok) for mdl, lv in v.items()} for c, v in levels.items()}
     # Non-linear check with the stabiliser's limits: every ok point, both gain sets, one batch.
-    from flightdyn.simulation.batch import concat_trims
+    from flightdyn.simulation.trims import concat_trims
 
     flat = trim(ac, altitude=h[ok], mach=m[ok], static_margin=ds.static_margin.broadcast_like(ds.status)
                 .transpose(*dims).values[ok], mass_coeff=ds.mass_coeff.broadcast_like(ds.status).transpose(*dims).values[ok])

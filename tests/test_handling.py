@@ -29,7 +29,7 @@ from flightdyn.qualities.handling import (
     handling_levels,
     n_per_alpha,
 )
-from flightdyn.plotting.handling_charts import cap_chart, short_period_chart
+from flightdyn.plotting.handling import cap_chart, short_period_chart
 
 INF = math.inf
 # SPEC decision 10 (MIL-F-8785C): (low, high) per level; frequency: (CAP low, CAP high, ω_sp min).

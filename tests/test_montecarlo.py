@@ -18,9 +18,9 @@ from flightdyn.simulation.montecarlo import (
     Distribution,
     MonteCarloResult,
     monte_carlo,
-    monte_carlo_figure,
     parse_distribution,
 )
+from flightdyn.plotting.montecarlo import monte_carlo_figure
 from flightdyn.simulation.trajectory import wind_shear
 
 COND = dict(altitude=8000.0, mach=0.7)

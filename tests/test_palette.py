@@ -86,7 +86,8 @@ def test_report_figures_use_the_palette():
     matplotlib.use("Agg")
     from matplotlib.colors import to_hex
 
-    from flightdyn.envelope import envelope_maps, plot_envelope
+    from flightdyn.envelope import envelope_maps
+    from flightdyn.plotting.envelope import plot_envelope
 
     ds = envelope_maps("A320", altitude=[2000.0, 11000.0], mach=[0.3, 0.7], static_margin=0.2, mass_coeff=1.0)
     fig = plot_envelope(ds)

@@ -13,15 +13,19 @@ import xarray as xr
 
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 
 DEFAULT_ALTITUDES = np.linspace(0.0, 11000.0, 45)
 DEFAULT_MACHS = np.round(np.linspace(0.25, 0.9, 53), 4)
-STATUS_CODES = {"ok": 0, "thrust-limited": 1, "idle-limited": 2, "no-equilibrium": 3, "not-converged": 4}
+#: Integer code of each trim status in the maps' ``status_code`` (the order of the palette's
+#: colours, :data:`flightdyn.core.palette.STATUS_COLOURS`, not the order of :class:`Status`).
+STATUS_CODES: dict[Status, int] = {Status.OK: 0, Status.THRUST_LIMITED: 1, Status.IDLE_LIMITED: 2,
+                                   Status.NO_EQUILIBRIUM: 3, Status.NOT_CONVERGED: 4}
 MAX_POINTS = 250_000
 
 
 def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 0.2, mass_coeff: float = 0.5,
-                  category: str = "B", turn: bool = True) -> xr.Dataset:
+                  category: str = DEFAULT_CATEGORY, turn: bool = True) -> xr.Dataset:
     """Status, handling levels and turn limits over altitude x Mach.
 
     Parameters
@@ -102,56 +106,3 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
         ds["real_max_mach"] = ("altitude", max_operating_mach(ac, alt),
                                {"units": "1", "long_name": "real envelope's speed boundary min(M_MO, Mach of V_MO)"})
     return ds
-
-
-def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None):
-    """Four maps: trim status, short-period and phugoid levels, limiting bank (16:9 figure)."""
-    from matplotlib.colors import BoundaryNorm, ListedColormap
-
-    from flightdyn.i18n import pick, text, translate_fr
-    from flightdyn.plotting.style import HATCH_COLOR, axes, hatch_categories, new_figure
-
-    fig = fig if fig is not None else new_figure()
-    grid = axes(fig, 2, 2, sharex=True, sharey=True)
-    x, y = ds.mach.values, ds.altitude.values
-    from flightdyn.core.palette import LEVEL_HATCHES, STATUS_HATCHES, level_colours, status_colours
-
-    status_cmap = ListedColormap(status_colours())
-    status_norm = BoundaryNorm(np.arange(-0.5, 5.5), status_cmap.N)
-    a = grid[0, 0]
-    a.pcolormesh(x, y, ds.status_code.values, cmap=status_cmap, norm=status_norm, shading="nearest", rasterized=True)
-    hatch_categories(a, x, y, ds.status_code.values, {STATUS_CODES[k]: h for k, h in STATUS_HATCHES.items()})
-    a.set_title(pick("trim status", "statut du trim", lang))
-    from matplotlib.patches import Patch
-
-    present = sorted(set(np.unique(ds.status_code.values)))
-    names = {v: k for k, v in STATUS_CODES.items()}
-    status_handles = [Patch(facecolor=status_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=STATUS_HATCHES[names[int(c)]],
-                            label=translate_fr(names[int(c)]) if lang == "fr" else names[int(c)]) for c in present]
-    a.legend(handles=status_handles, fontsize=10, loc="lower right")
-    level_cmap = ListedColormap(level_colours())
-    level_norm = BoundaryNorm(np.arange(-0.5, 5.5), level_cmap.N)
-    for a, name, title in ((grid[0, 1], "level_sp_damping", pick("short-period damping level", "niveau d'amortissement d'incidence", lang)),
-                           (grid[1, 0], "level_phugoid", pick("phugoid level", "niveau de la phugoïde", lang))):
-        a.pcolormesh(x, y, ds[name].values, cmap=level_cmap, norm=level_norm, shading="nearest", rasterized=True)
-        hatch_categories(a, x, y, ds[name].values, LEVEL_HATCHES)
-        a.set_title(f"{title} ({pick('category', 'catégorie', lang)} {ds.attrs.get('category', 'B')})")
-        present = sorted(set(np.unique(ds[name].values)))
-        a.legend(handles=[Patch(facecolor=level_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=LEVEL_HATCHES[int(c)], label=pick("not assessed", "non évalué", lang) if c == 0 else
-                                f"{pick('Level', 'Niveau', lang)} {int(c)}" if c < 4 else pick("worse than 3", "pire que 3", lang))
-                          for c in present], fontsize=10, loc="lower right")
-    a = grid[1, 1]
-    if "max_bank" in ds:
-        mesh = a.pcolormesh(x, y, np.rad2deg(ds.max_bank.values), cmap="viridis", shading="nearest", rasterized=True)
-        fig.colorbar(mesh, ax=a, label=pick("limiting bank (deg)", "inclinaison limite (deg)", lang))
-        a.set_title(pick("steepest level turn", "virage en palier le plus serré", lang))
-    if "real_max_mach" in ds:
-        lines = [a.plot(ds.real_max_mach.values, y, "k-", lw=2)[0] for a in grid.ravel()]
-        lines[0].set_label(pick("real limit (V_MO, M_MO)", "limite réelle (V_MO, M_MO)", lang))
-        grid[0, 0].legend(handles=status_handles + [lines[0]], fontsize=10, loc="lower right")
-    for a in grid[1, :]:
-        a.set_xlabel(text("mach", lang))
-    for a in grid[:, 0]:
-        a.set_ylabel(text("altitude_m", lang))
-    fig.suptitle(f"{ds.attrs.get('aircraft', '')} — k_m = {ds.attrs.get('mass_coeff'):g}, m_s = {ds.attrs.get('static_margin'):g}")
-    return fig

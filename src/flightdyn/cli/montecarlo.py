@@ -86,7 +86,7 @@ def register(subparsers) -> None:
 
 def cmd_montecarlo(args) -> int:
     """``flightdyn montecarlo``."""
-    from flightdyn.simulation.montecarlo import monte_carlo, monte_carlo_figure
+    from flightdyn.simulation.montecarlo import monte_carlo
 
     from flightdyn.core.files import check_output_file
 
@@ -103,6 +103,8 @@ def cmd_montecarlo(args) -> int:
         result.to_netcdf(args.out)
         files["netcdf"] = args.out
     if args.figure:
+        from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
+
         monte_carlo_figure(result, path=args.figure)
         files["figure"] = args.figure
     if args.json:

@@ -41,7 +41,7 @@ def _pyplot():
 
 def new_figure(nrows: int = 1, ncols: int = 1):
     """A 16:9 figure in the house style (no axes yet unless asked for by the plotter)."""
-    plt = _pyplot()
+    _pyplot()
     from matplotlib.figure import Figure
 
     return Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")

@@ -12,7 +12,8 @@ from flightdyn.studies.base import Study
 
 def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5) -> Study:
     """One map figure and the areas of each status and level."""
-    from flightdyn.envelope import envelope_maps, plot_envelope
+    from flightdyn.envelope import envelope_maps
+    from flightdyn.plotting.envelope import plot_envelope
 
     ac = get_aircraft(aircraft)
     ds = envelope_maps(ac, static_margin=static_margin, mass_coeff=mass_coeff)

@@ -297,7 +297,7 @@ def q5_handling(aircraft, *, category: str = "B") -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
     from flightdyn.qualities.handling import handling_dataset
-    from flightdyn.plotting.handling_charts import cap_chart, short_period_chart
+    from flightdyn.plotting.handling import cap_chart, short_period_chart
     from flightdyn.studies.session3_feedback import both_models
 
     ac = get_aircraft(aircraft)

@@ -1,6 +1,6 @@
 """Handling-quality charts (MIL-F-8785C, Class III) in English or French: ζ_sp against CAP and ω_sp
-against n/α with the level regions of a category (moved out of :mod:`flightdyn.qualities.handling`, which
-keeps the criteria; the physics never imports plotting)."""
+against n/α with the level regions of a category, in the house style of :mod:`flightdyn.plotting.style`
+(:mod:`flightdyn.qualities.handling` keeps the criteria; the physics never imports plotting)."""
 
 from __future__ import annotations
 
@@ -12,9 +12,8 @@ from flightdyn.core.errors import InputError
 from flightdyn.qualities.handling import DEFAULT_CATEGORY, MIL_F_8785C_CLASS_III, NOT_ASSESSED, HandlingLevels, check_category
 from flightdyn.i18n import pick
 from flightdyn.core.palette import LEVEL_COLOURS
+from flightdyn.plotting.style import RC, axes, new_figure
 
-_FIGSIZE = (12.8, 7.2)  # 16:9; 1920 x 1080 at 150 dpi
-_FONT = {"label": 16, "tick": 14, "title": 18, "legend": 13}
 _LEVEL_COLOURS = {k: LEVEL_COLOURS[k] for k in (1, 2, 3)}  # colour-blind safe (flightdyn.core.palette)
 _POINT_STYLE = {
     "open": {"marker": "o", "facecolors": "none", "edgecolors": "#1f3b73", "linewidths": 1.8, "s": 120},
@@ -23,11 +22,10 @@ _POINT_STYLE = {
 
 
 def _figure(ax):
-    from matplotlib.figure import Figure
-
+    """The given axes and their figure, else one panel of a new figure in the house style."""
     if ax is None:
-        fig = Figure(figsize=_FIGSIZE, layout="constrained")
-        return fig, fig.add_subplot()
+        fig = new_figure()
+        return fig, axes(fig)
     return ax.figure, ax
 
 
@@ -43,8 +41,8 @@ def _chart_points(levels, name: str):
 
 
 def _style(ax, title):
-    ax.tick_params(labelsize=_FONT["tick"])
-    ax.set_title(title, fontsize=_FONT["title"])
+    ax.tick_params(labelsize=RC["xtick.labelsize"])
+    ax.set_title(title, fontsize=RC["axes.titlesize"])
     ax.grid(True, which="major", alpha=0.4)
     ax.grid(True, which="minor", alpha=0.15)
 
@@ -122,10 +120,10 @@ def short_period_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_C
     ax.set_yscale("log")
     ax.set_xlim(-0.04 * x_max, x_max)  # the 0 tick clear of the log axis labels
     ax.set_ylim(y_lo, y_hi)
-    ax.set_xlabel(pick("short-period damping ratio ζ_sp (-)", "amortissement de l'incidence ζ_sp (-)", lang), fontsize=_FONT["label"])
-    ax.set_ylabel("CAP = ω_sp² / (n/α) (rad s⁻² g⁻¹)", fontsize=_FONT["label"])
+    ax.set_xlabel(pick("short-period damping ratio ζ_sp (-)", "amortissement de l'incidence ζ_sp (-)", lang), fontsize=RC["axes.labelsize"])
+    ax.set_ylabel("CAP = ω_sp² / (n/α) (rad s⁻² g⁻¹)", fontsize=RC["axes.labelsize"])
     _style(ax, title or pick(f"Short-period damping vs CAP — MIL-F-8785C Class III, Category {cat}", f"Amortissement d'incidence et CAP — MIL-F-8785C classe III, catégorie {cat}", lang))
-    ax.legend(fontsize=_FONT["legend"], loc="upper right", framealpha=0.9)
+    ax.legend(fontsize=RC["legend.fontsize"], loc="upper right", framealpha=0.9)
     return fig
 
 
@@ -195,7 +193,7 @@ def cap_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_CATEGORY,
         if f.wn_min > 0 and level < 3:
             ax.axhline(f.wn_min, color="black", linestyle=":", linewidth=1.2)
             ax.annotate(f"ω_sp = {f.wn_min:g} rad/s ({pick('Level', 'niveau', lang)} {level}{pick(' & 3', ' et 3', lang) if level == 2 else ''})",
-                        (x[0], f.wn_min), xytext=(6, 4), textcoords="offset points", fontsize=_FONT["legend"])
+                        (x[0], f.wn_min), xytext=(6, 4), textcoords="offset points", fontsize=RC["legend.fontsize"])
     for key, pts, label in (("open", pts_open, labels[0]), ("closed", pts_closed, labels[1])):
         if pts is not None:
             ax.scatter(pts["n_alpha"], pts["sp_wn"], label=f"{label} ({pts['cap'].size} points)", zorder=3,
@@ -204,8 +202,8 @@ def cap_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_CATEGORY,
     ax.set_yscale("log")
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(y_lo, y_hi)
-    ax.set_xlabel("n/α = q̄ S C_Lα / (m g) (g/rad)", fontsize=_FONT["label"])
-    ax.set_ylabel(pick("short-period natural frequency ω_sp (rad/s)", "pulsation propre de l'incidence ω_sp (rad/s)", lang), fontsize=_FONT["label"])
+    ax.set_xlabel("n/α = q̄ S C_Lα / (m g) (g/rad)", fontsize=RC["axes.labelsize"])
+    ax.set_ylabel(pick("short-period natural frequency ω_sp (rad/s)", "pulsation propre de l'incidence ω_sp (rad/s)", lang), fontsize=RC["axes.labelsize"])
     _style(ax, title or pick(f"Short-period frequency requirement — MIL-F-8785C Class III, Category {cat}", f"Exigence de pulsation d'incidence — MIL-F-8785C classe III, catégorie {cat}", lang))
-    ax.legend(fontsize=_FONT["legend"], loc="lower right", framealpha=0.9)
+    ax.legend(fontsize=RC["legend.fontsize"], loc="lower right", framealpha=0.9)
     return fig

@@ -158,7 +158,7 @@ def test_stability_batched_and_margins():
     assert st.fastest_t_double[1] == pytest.approx(math.log(2) / 0.02) and math.isnan(st.slowest_t_half[1])
     assert st.min_damping[0] == pytest.approx(0.01 / math.hypot(0.01, 0.05))
     one = stability(stable)
-    assert one.stable is True and one.eigenvalues[0].real == pytest.approx(-0.01)
+    assert one.stable.shape == () and bool(one.stable) is True and one.eigenvalues[0].real == pytest.approx(-0.01)
 
 
 def test_analyze_stability_refuses_batches():

@@ -220,38 +220,33 @@ def modal_form(a, b=None, *, real_tol: float = REAL_TOL) -> ModalForm:
 
 @dataclass(frozen=True)
 class Stability:
-    """Asymptotic stability of ẋ = A x (one point or a batch; arrays of the batch shape).
+    """Asymptotic stability of ẋ = A x (one point or a batch; arrays of the batch shape, 0-d for one point).
 
     Attributes
     ----------
     eigenvalues : ndarray, complex, shape (..., n)
         Sorted by decreasing real part, then imaginary part (the slowest mode first).
-    stable : bool or ndarray of bool
+    stable : ndarray of bool
         Every Re λ < 0.
-    max_real_part : float or ndarray
+    max_real_part : ndarray
         max Re λ, s⁻¹.
-    margin : float or ndarray
+    margin : ndarray
         −max Re λ, s⁻¹: distance of the spectrum to the imaginary axis (> 0 when stable).
-    slowest_t_half : float or ndarray
+    slowest_t_half : ndarray
         ln 2 / margin, s: time to half amplitude of the slowest mode (NaN when not stable).
-    fastest_t_double : float or ndarray
+    fastest_t_double : ndarray
         ln 2 / max Re λ, s, when unstable (NaN when stable).
-    min_damping : float or ndarray
+    min_damping : ndarray
         Smallest ζ = −Re λ / |λ| over the eigenvalues (1 for a stable real eigenvalue).
     """
 
     eigenvalues: np.ndarray
-    stable: object
-    max_real_part: object
-    margin: object
-    slowest_t_half: object
-    fastest_t_double: object
-    min_damping: object
-
-
-def _scalar(x):
-    arr = np.asarray(x)
-    return arr.item() if arr.ndim == 0 else arr
+    stable: np.ndarray
+    max_real_part: np.ndarray
+    margin: np.ndarray
+    slowest_t_half: np.ndarray
+    fastest_t_double: np.ndarray
+    min_damping: np.ndarray
 
 
 def stability(a) -> Stability:
@@ -281,7 +276,7 @@ def stability(a) -> Stability:
     >>> import flightdyn as fd
     >>> lin = fd.linearize(fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5))
     >>> st = stability(lin.A4)
-    >>> st.stable, round(st.margin, 5), round(st.slowest_t_half, 1)
+    >>> bool(st.stable), round(float(st.margin), 5), round(float(st.slowest_t_half), 1)
     (True, 0.0042, 165.0)
     """
     arr = np.asarray(a)
@@ -299,9 +294,8 @@ def stability(a) -> Stability:
         zeta = np.where(mag > 0, -w.real / np.where(mag > 0, mag, 1.0), 0.0)
         t_half = np.where(stable, np.log(2.0) / -max_re, np.nan)
         t_double = np.where(max_re > 0, np.log(2.0) / max_re, np.nan)
-    return Stability(eigenvalues=w, stable=_scalar(stable), max_real_part=_scalar(max_re), margin=_scalar(-max_re),
-                     slowest_t_half=_scalar(t_half), fastest_t_double=_scalar(t_double),
-                     min_damping=_scalar(zeta.min(axis=-1)))
+    return Stability(eigenvalues=w, stable=stable, max_real_part=max_re, margin=-max_re, slowest_t_half=t_half,
+                     fastest_t_double=t_double, min_damping=zeta.min(axis=-1))
 
 
 def _rank(m: np.ndarray, rtol: float | None) -> tuple[int, np.ndarray]:
@@ -481,7 +475,7 @@ def analyze_stability(linear_model: LinearModel, *, rtol: float | None = None) -
     >>> import flightdyn as fd
     >>> lin = fd.linearize(fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5))
     >>> q4 = analyze_stability(lin)
-    >>> q4.stability.stable, q4.phr.rank, q4.both.rank, q4.pbh_agrees_with_kalman
+    >>> bool(q4.stability.stable), q4.phr.rank, q4.both.rank, q4.pbh_agrees_with_kalman
     (True, 4, 4, True)
     """
     if not isinstance(linear_model, LinearModel):

@@ -225,23 +225,22 @@ def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> Targ
 
 def _resolve(system, n_alpha):
     """(A4, b, x4e, δ_PHRe, V_a, n/α) of one point from a TrimResult or a LinearModel."""
+    if not isinstance(system, (TrimResult, LinearModel)):
+        raise InputError(f"expected a TrimResult or a LinearModel, got {type(system).__name__}")
+    shape = np.shape(system.status) if isinstance(system, TrimResult) else np.shape(system.A4)[:-2]
+    if shape:
+        raise InputError(f"the design needs a single point, got a batch of shape {shape}: index it or use "
+                         "design_grid_feedback")
     if isinstance(system, TrimResult):
-        if np.ndim(system.status) != 0:
-            raise InputError("the design needs a single trim point, got a batch: index it or use design_grid_feedback")
         if system.status not in EQUILIBRIUM_STATUSES:
             raise InputError(f"trim status is {system.status!r}: there is no equilibrium to stabilise")
         lin = linearize(system)
         na = n_per_alpha_from_trim(system) if n_alpha is None else n_alpha
-    elif isinstance(system, LinearModel):
-        lin = system
+    else:
         if n_alpha is None:
             raise InputError("n_alpha is required with a LinearModel: give n_alpha= (g/rad) or pass the TrimResult")
-        na = n_alpha
-    else:
-        raise InputError(f"expected a TrimResult or a LinearModel, got {type(system).__name__}")
+        lin, na = system, n_alpha
     a4 = np.asarray(lin.A4, dtype=float)
-    if a4.ndim != 2:
-        raise InputError(f"the design needs a single point, got a batch of shape {a4.shape[:-2]}: index it first")
     if not (np.isfinite(a4).all() and np.isfinite(lin.B4).all()):
         raise InputError("A4 or B4 contains NaN (no equilibrium): nothing to design")
     state = np.asarray(lin.state, dtype=float)
@@ -323,7 +322,7 @@ class FeedbackDesign:
     @property
     def level1(self) -> bool:
         """True when the closed loop is Level 1 on every criterion."""
-        return self.levels_after.overall == 1
+        return bool(self.levels_after.overall == 1)
 
     def dphr(self, x4):
         """The commanded δ_PHR (rad) at states ``x4`` (..., 4): δ_PHRe − K (x4 − x4e).

@@ -32,7 +32,7 @@ table sets Level 3 to the Level 2 lower CAP bound and ω_sp minimum with no uppe
 CAP above 10 is Level 3, a CAP (or ω_sp) below the Level 2 minimum is worse than Level 3.
 
 All functions are batched: inputs broadcast to any shape and every level is an integer array of
-that shape (a Python int for a single point). SI inside: ω in rad/s, n/α in g per rad, CAP in
+that shape (0-d for a single point). SI inside: ω in rad/s, n/α in g per rad, CAP in
 rad s⁻² g⁻¹ (i.e. 1/(g s²) per radian), times in s.
 
 References
@@ -44,9 +44,7 @@ acceleration sensitivity), §3.2.2.1.2 (short-period damping). Seed 000 §6, ses
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -57,140 +55,19 @@ from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues
 from flightdyn.analysis.modes import modes_from_eigenvalues
 from flightdyn.analysis.trim import TrimResult
-from flightdyn.core.status import EQUILIBRIUM_STATUSES
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES
 
-# Flight-phase categories of MIL-F-8785C §1.8 (A non-terminal, rapid manoeuvring or precise
-# tracking; B non-terminal, gradual manoeuvres: climb, cruise, descent; C terminal: take-off,
-# approach, landing) and the default, B (SPEC decision 10: the seed's grid is climb/cruise/descent).
-from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Category  # noqa: E402  (re-exported)
-#: Level value meaning "worse than Level 3".
-WORSE_THAN_LEVEL_3 = 4
-#: Level value meaning "not assessed" (point without an equilibrium).
-NOT_ASSESSED = 0
-
-
-class PhugoidLimit(NamedTuple):
-    """One level of §3.2.1.2: ζ_p >= ``zeta_min`` and time to double >= ``t_double_min`` (s)."""
-
-    zeta_min: float
-    t_double_min: float
-
-
-class DampingBand(NamedTuple):
-    """One level of §3.2.2.1.2: ``low`` <= ζ_sp <= ``high``."""
-
-    low: float
-    high: float
-
-
-class FrequencyBand(NamedTuple):
-    """One level of §3.2.2.1.1: ``cap_low`` <= CAP <= ``cap_high`` (rad s⁻² g⁻¹), ω_sp >= ``wn_min`` (rad/s)."""
-
-    cap_low: float
-    cap_high: float
-    wn_min: float
-
-
-_INF = math.inf
-#: The phugoid requirement of §3.2.1.2 is the same for every category.
-_PHUGOID = (
-    PhugoidLimit(zeta_min=0.04, t_double_min=0.0),  # Level 1
-    PhugoidLimit(zeta_min=0.0, t_double_min=0.0),  # Level 2
-    PhugoidLimit(zeta_min=-_INF, t_double_min=55.0),  # Level 3
+from flightdyn.qualities.criteria import (
+    CRITERIA,
+    MIL_F_8785C_CLASS_III,
+    NOT_ASSESSED,
+    WORSE_THAN_LEVEL_3,
+    DampingBand,
+    FrequencyBand,
+    PhugoidLimit,
+    check_category,
+    criteria,
 )
-
-#: MIL-F-8785C criteria for Class III airplanes, per flight-phase category, Levels 1, 2, 3 in
-#: that order (SPEC decision 10). Level 3 of ``sp_frequency`` is this module's reading of the
-#: figures (see the module docstring): the Level 2 lower bounds, no upper CAP bound.
-MIL_F_8785C_CLASS_III: dict[str, dict[str, tuple]] = {
-    "A": {
-        "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF)),
-        "sp_frequency": (
-            FrequencyBand(0.28, 3.6, 1.0),
-            FrequencyBand(0.16, 10.0, 0.6),
-            FrequencyBand(0.16, _INF, 0.6),
-        ),
-    },
-    "B": {
-        "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.30, 2.00), DampingBand(0.20, 2.00), DampingBand(0.15, _INF)),
-        "sp_frequency": (
-            FrequencyBand(0.085, 3.6, 0.0),
-            FrequencyBand(0.038, 10.0, 0.0),
-            FrequencyBand(0.038, _INF, 0.0),
-        ),
-    },
-    "C": {
-        "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF)),
-        "sp_frequency": (
-            FrequencyBand(0.16, 3.6, 0.7),
-            FrequencyBand(0.096, 10.0, 0.4),
-            FrequencyBand(0.096, _INF, 0.4),
-        ),
-    },
-}
-
-CRITERIA: tuple[str, ...] = ("phugoid", "sp_damping", "sp_frequency")
-
-
-def check_category(category) -> str:
-    """Return the flight-phase category as ``"A"``, ``"B"`` or ``"C"`` (case-insensitive).
-
-    Parameters
-    ----------
-    category : str
-        MIL-F-8785C flight-phase category.
-
-    Returns
-    -------
-    str
-
-    Raises
-    ------
-    InputError
-        For anything else.
-
-    Examples
-    --------
-    >>> check_category("b")
-    'B'
-    """
-    if isinstance(category, str) and category.strip().upper() in MIL_F_8785C_CLASS_III:
-        return category.strip().upper()
-    raise InputError(f"category = {category!r} is not allowed: use 'A', 'B' or 'C' (MIL-F-8785C flight phases)")
-
-
-def criteria(category: str = DEFAULT_CATEGORY) -> dict[str, tuple]:
-    """The criteria of one category: ``{"phugoid": …, "sp_damping": …, "sp_frequency": …}``.
-
-    Parameters
-    ----------
-    category : {"A", "B", "C"}, optional
-        Flight-phase category; default B.
-
-    Returns
-    -------
-    dict
-        Each value is a tuple of three limits (Levels 1, 2, 3): :class:`PhugoidLimit`,
-        :class:`DampingBand`, :class:`FrequencyBand`.
-
-    References
-    ----------
-    MIL-F-8785C §3.2.1.2, §3.2.2.1.1, §3.2.2.1.2; SPEC decision 10.
-
-    Examples
-    --------
-    >>> criteria("A")["sp_frequency"][0]
-    FrequencyBand(cap_low=0.28, cap_high=3.6, wn_min=1.0)
-    """
-    return MIL_F_8785C_CLASS_III[check_category(category)]
-
-
-def _scalar(x):
-    a = np.asarray(x)
-    return a.item() if a.ndim == 0 else a
 
 
 def _array(value, name: str, *, low: float | None = None, low_open: bool = False, allow_inf: bool = False):
@@ -230,7 +107,7 @@ def n_per_alpha(*, va, altitude, wing_area, mass, cl_alpha):
 
     Returns
     -------
-    float or ndarray
+    ndarray
         n/α, g per rad, of the broadcast shape; q̄ = ½ ρ V_a², g = g0 = 9.80665 m/s².
 
     References
@@ -247,7 +124,7 @@ def n_per_alpha(*, va, altitude, wing_area, mass, cl_alpha):
     s = _array(wing_area, "wing area S (m2)", low=0.0, low_open=True)
     m = _array(mass, "mass m (kg)", low=0.0, low_open=True)
     cla = _array(cl_alpha, "lift slope C_L_alpha (1/rad)", low=0.0, low_open=True)
-    return _scalar(0.5 * _density(h) * v * v * s * cla / (m * G0))
+    return np.asarray(0.5 * _density(h) * v * v * s * cla / (m * G0))
 
 
 def n_per_alpha_from_trim(trim_result: TrimResult):
@@ -260,7 +137,7 @@ def n_per_alpha_from_trim(trim_result: TrimResult):
 
     Returns
     -------
-    float or ndarray
+    ndarray
         n/α, g per rad, of the trim's shape.
 
     References
@@ -293,7 +170,7 @@ def cap(sp_wn, n_alpha):
 
     Returns
     -------
-    float or ndarray
+    ndarray
 
     References
     ----------
@@ -301,12 +178,12 @@ def cap(sp_wn, n_alpha):
 
     Examples
     --------
-    >>> cap(2.0, 25.0)
+    >>> float(cap(2.0, 25.0))
     0.16
     """
     wn = _array(sp_wn, "short-period frequency sp_wn (rad/s)", low=0.0)
     na = _array(n_alpha, "n_alpha (g/rad)", low=0.0, low_open=True)
-    return _scalar(wn * wn / na)
+    return np.asarray(wn * wn / na)
 
 
 @dataclass(frozen=True)
@@ -317,49 +194,49 @@ class HandlingLevels:
     ----------
     category : str
         Flight-phase category, ``"A"``, ``"B"`` or ``"C"``.
-    overall : int or ndarray of int
+    overall : ndarray of int
         Worst of the three criteria: 1, 2, 3, 4 (worse than Level 3) or 0 (not assessed).
-    phugoid : int or ndarray of int
+    phugoid : ndarray of int
         Level of the phugoid (§3.2.1.2).
-    sp_damping : int or ndarray of int
+    sp_damping : ndarray of int
         Level of the short-period damping (§3.2.2.1.2).
-    sp_frequency : int or ndarray of int
+    sp_frequency : ndarray of int
         Level of the short-period frequency through CAP and the ω_sp minimum (§3.2.2.1.1).
-    cap : float or ndarray
+    cap : ndarray
         CAP = ω_sp² / (n/α), rad s⁻² g⁻¹ (NaN where not assessed).
-    n_alpha : float or ndarray
+    n_alpha : ndarray
         n/α, g per rad.
-    sp_wn : float or ndarray
+    sp_wn : ndarray
         Short-period ω_n, rad/s (0 for a divergence).
-    sp_zeta : float or ndarray
+    sp_zeta : ndarray
         Short-period ζ (−inf for a divergence).
-    ph_zeta : float or ndarray
+    ph_zeta : ndarray
         Phugoid ζ (−inf for a divergent real pair).
-    ph_t_double : float or ndarray
+    ph_t_double : ndarray
         Phugoid time to double amplitude, s (inf when the mode does not diverge).
     """
 
     category: str
-    overall: object
-    phugoid: object
-    sp_damping: object
-    sp_frequency: object
-    cap: object
-    n_alpha: object
-    sp_wn: object
-    sp_zeta: object
-    ph_zeta: object
-    ph_t_double: object
+    overall: np.ndarray
+    phugoid: np.ndarray
+    sp_damping: np.ndarray
+    sp_frequency: np.ndarray
+    cap: np.ndarray
+    n_alpha: np.ndarray
+    sp_wn: np.ndarray
+    sp_zeta: np.ndarray
+    ph_zeta: np.ndarray
+    ph_t_double: np.ndarray
 
     @property
     def level1(self):
         """True where every criterion is Level 1."""
-        return _scalar(np.asarray(self.overall) == 1)
+        return np.asarray(self.overall) == 1
 
     @property
     def assessed(self):
         """True where the point was assessed (it has an equilibrium)."""
-        return _scalar(np.asarray(self.overall) != NOT_ASSESSED)
+        return np.asarray(self.overall) != NOT_ASSESSED
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -394,9 +271,9 @@ class HandlingLevels:
                              f"{self.shape}") from None
         out = {}
         for name in ("overall", "phugoid", "sp_damping", "sp_frequency"):
-            out[name] = _scalar(np.where(keep, getattr(self, name), NOT_ASSESSED))
+            out[name] = np.asarray(np.where(keep, getattr(self, name), NOT_ASSESSED))
         for name in ("cap", "n_alpha", "sp_wn", "sp_zeta", "ph_zeta", "ph_t_double"):
-            out[name] = _scalar(np.where(keep, getattr(self, name), np.nan))
+            out[name] = np.asarray(np.where(keep, getattr(self, name), np.nan))
         return HandlingLevels(category=self.category, **out)
 
 
@@ -429,8 +306,8 @@ def _levels(sp_wn, sp_zeta, ph_zeta, ph_t_double, n_alpha, category: str, assess
         ok = np.broadcast_to(np.asarray(assessed, dtype=bool), shape)
         levels = {k: np.where(ok, v, NOT_ASSESSED) for k, v in levels.items()}
         values = {k: np.where(ok, v, np.nan) for k, v in values.items()}
-    return HandlingLevels(category=category, **{k: _scalar(v) for k, v in levels.items()},
-                          **{k: _scalar(v) for k, v in values.items()})
+    return HandlingLevels(category=category, **{k: np.asarray(v) for k, v in levels.items()},
+                          **{k: np.asarray(v) for k, v in values.items()})
 
 
 def handling_levels(*, sp_wn, sp_zeta, ph_zeta, ph_t_double, n_alpha,
@@ -457,7 +334,7 @@ def handling_levels(*, sp_wn, sp_zeta, ph_zeta, ph_t_double, n_alpha,
     Returns
     -------
     HandlingLevels
-        Arrays of the broadcast shape (Python ints and floats for a single point).
+        Arrays of the broadcast shape (0-d for a single point).
 
     Raises
     ------
@@ -473,8 +350,8 @@ def handling_levels(*, sp_wn, sp_zeta, ph_zeta, ph_t_double, n_alpha,
     Examples
     --------
     >>> hl = handling_levels(sp_wn=1.6, sp_zeta=0.25, ph_zeta=0.03, ph_t_double=np.inf, n_alpha=15.0)
-    >>> hl.phugoid, hl.sp_damping, hl.sp_frequency, hl.overall
-    (2, 2, 1, 2)
+    >>> [int(x) for x in (hl.phugoid, hl.sp_damping, hl.sp_frequency, hl.overall)]
+    [2, 2, 1, 2]
     >>> handling_levels(sp_wn=[1.6, 0.5], sp_zeta=0.5, ph_zeta=0.1, ph_t_double=np.inf,
     ...                 n_alpha=15.0, category="A").sp_frequency.tolist()
     [2, 4]
@@ -580,7 +457,7 @@ def handling_from_eigenvalues(eigs, *, n_alpha, category: str = DEFAULT_CATEGORY
     --------
     >>> eigs = [-0.004 + 0.055j, -0.004 - 0.055j, -0.87 + 1.36j, -0.87 - 1.36j]
     >>> hl = handling_from_eigenvalues(eigs, n_alpha=15.9)
-    >>> hl.overall, round(hl.ph_zeta, 3)
+    >>> int(hl.overall), round(float(hl.ph_zeta), 3)
     (1, 0.073)
     """
     cat = check_category(category)
@@ -632,7 +509,7 @@ def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_al
     >>> import flightdyn as fd
     >>> tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     >>> hl = handling_from_trim(tr)
-    >>> hl.overall, round(hl.cap, 3), round(hl.n_alpha, 2)
+    >>> int(hl.overall), round(float(hl.cap), 3), round(float(hl.n_alpha), 2)
     (1, 0.165, 15.87)
     """
     cat = check_category(category)
@@ -809,3 +686,10 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
     out["n_alpha"].attrs.update(units="g rad-1", long_name="load factor per angle of attack qbar S C_Lalpha/(m g)")
     out.attrs.update(source="flightdyn.qualities.handling: MIL-F-8785C Class III (SPEC decision 10)")
     return out
+
+
+__all__ = ["CATEGORIES", "CRITERIA", "DEFAULT_CATEGORY", "MIL_F_8785C_CLASS_III", "NOT_ASSESSED",
+           "WORSE_THAN_LEVEL_3", "DampingBand", "FrequencyBand", "HandlingLevels", "PhugoidLimit", "cap",
+           "check_category", "criteria", "equivalent_second_order", "grid_n_per_alpha", "handling_dataset",
+           "handling_from_eigenvalues", "handling_from_grid", "handling_from_trim", "handling_levels",
+           "n_per_alpha", "n_per_alpha_from_trim"]

@@ -195,7 +195,7 @@ class PeriodEstimate:
 def _check_trim(trim_result) -> TrimResult:
     if not isinstance(trim_result, TrimResult):
         raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
-    if np.ndim(trim_result.status) != 0 or np.shape(trim_result.state) != (6,):
+    if np.ndim(trim_result.status) != 0:
         raise InputError(
             f"trim_result holds a batch of shape {np.shape(trim_result.status)}: simulate one trim point at a time"
         )

@@ -24,14 +24,13 @@ from flightdyn.simulation.trajectory import (
     ALPHA_MAX,
     ALPHA_MIN,
     VARIABLES,
-    PeriodEstimate,
     SimulationResult,
-    oscillation_period,
     simulate,
     simulate_linear,
     wind_shear,
     wind_shear_deviation,
 )
+from flightdyn.simulation.period import PeriodEstimate, oscillation_period
 
 G = 9.80665
 SESSION3 = dict(altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)

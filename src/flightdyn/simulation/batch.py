@@ -69,7 +69,8 @@ from flightdyn.model.aircraft import Configuration
 from flightdyn.model.dynamics import IDX4
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.simulation.rk4 import InputSignal, _input_values, _Integrator
-from flightdyn.simulation.trajectory import LONG_NAMES, UNITS, VARIABLES, _check_duration
+from flightdyn.simulation.inputs import _check_duration
+from flightdyn.simulation.trajectory import LONG_NAMES, UNITS, VARIABLES
 from flightdyn.simulation.trims import _trim_shape, concat_trims, select_trims
 
 #: Step rule of the automatic step: h = STEP_RULE / max |λ| (see the module docstring).

@@ -55,7 +55,7 @@ from flightdyn.model.aircraft import Aircraft
 from flightdyn.model.registry import get_aircraft
 from flightdyn.qualities.feedback_batch import design_phr_feedback_batch
 from flightdyn.simulation.batch import EXIT_REASONS, _check_step, simulate_batch
-from flightdyn.simulation.trajectory import _check_duration
+from flightdyn.simulation.inputs import _check_duration
 from flightdyn.simulation.trims import select_trims
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.core.errors import InputError

@@ -13,8 +13,8 @@ and Q5 (the closed loop of the PHR state feedback); SPEC decisions 7, 8 and 11.
   with a zero-order hold on the input (matrix exponential of the augmented matrix).
 - :func:`wind_shear_deviation` and :func:`wind_shear`: the session-3 initial condition
   α(0) = α_e + atan(W_h / V_ae) (SPEC decision 7) and the response to it.
-- :func:`oscillation_period`: the damped period measured on a response (the phugoid of the
-  240 s wind-shear response, to compare with the eigenvalues of A4 and A5).
+- :func:`flightdyn.simulation.period.oscillation_period` measures the damped period on a
+  response; the argument checks are in :mod:`flightdyn.simulation.inputs`.
 
 Both simulators return a :class:`SimulationResult` whose ``data`` is an ``xarray.Dataset`` on
 the dimension ``time`` (s) with the same variables, in absolute values and SI units:
@@ -34,15 +34,26 @@ from scipy.linalg import expm
 
 from flightdyn.core.checks import check_range
 from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
-from flightdyn.model.dynamics import IDX4, IDX5, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS, forces, state_derivative
+from flightdyn.model.dynamics import IDX4, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS, forces, state_derivative
 from flightdyn.core.errors import InputError
 from flightdyn.analysis.linear import LinearModel, linearize
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.simulation.inputs import (
+    SAMPLES_MAX,
+    _check_deviation,
+    _check_dt,
+    _check_duration,
+    _check_gain,
+    _check_linear_model,
+    _check_order,
+    _check_tolerances,
+    _check_trim,
+    _describe,
+    _MODEL_INDICES,
+    _signal_value,
+    _time_grid,
+)
 
-#: Longest simulated time accepted, s (one hour of flight).
-DURATION_MAX = 3600.0
-#: Most output samples accepted (time grid length).
-SAMPLES_MAX = 2_000_000
 #: Output samples when neither ``dt`` nor ``t_eval`` is given: ``duration / DEFAULT_STEPS``.
 DEFAULT_STEPS = 2000
 #: Domain of the model, checked by the terminal events of :func:`simulate`.
@@ -53,14 +64,9 @@ ALPHA_MAX = float(np.deg2rad(60.0))
 #: 11 000 m (allowed by the atmosphere model) can then be simulated, m and rad.
 ALTITUDE_MARGIN = 1e-3
 ALPHA_MARGIN = 1e-9
-#: Default absolute tolerance of :func:`simulate` per state is ``rtol * ATOL_SCALE``:
-#: 1 m, 1 m, 1 m/s, 1e-3 rad, 1e-3 rad, 1e-3 rad/s (the size of a small deviation).
-ATOL_SCALE = np.array([1.0, 1.0, 1.0, 1e-3, 1e-3, 1e-3])
-
 #: The methods of :func:`scipy.integrate.solve_ivp` (an ``OdeSolver`` subclass is accepted too).
 SOLVER_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
 
-_MODEL_INDICES = {4: IDX4, 5: IDX5, 6: tuple(range(6))}
 
 LONG_NAMES = {
     "x_G": "horizontal position of the centre of mass",
@@ -164,149 +170,6 @@ class SimulationResult:
             out[name].attrs = dict(self.data[name].attrs, long_name=f"deviation of the {LONG_NAMES[name]} from the trim")
         out.attrs = dict(self.data.attrs, content="deviations from the trim")
         return out
-
-
-@dataclass(frozen=True)
-class PeriodEstimate:
-    """A damped period measured on a time response by :func:`oscillation_period`.
-
-    Attributes
-    ----------
-    period : float
-        Damped period, s; NaN when it cannot be measured (see ``reason``).
-    crossings : ndarray, shape (n,)
-        Times of the zero crossings used, s (alternating directions).
-    reason : str
-        Empty when ``period`` is a number; otherwise why not.
-    """
-
-    period: float
-    crossings: np.ndarray
-    reason: str = ""
-
-    def __float__(self) -> float:
-        return float(self.period)
-
-
-# --------------------------------------------------------------------------------------------
-# Checks at the boundary
-
-
-def _check_trim(trim_result) -> TrimResult:
-    if not isinstance(trim_result, TrimResult):
-        raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
-    if np.ndim(trim_result.status) != 0:
-        raise InputError(
-            f"trim_result holds a batch of shape {np.shape(trim_result.status)}: simulate one trim point at a time"
-        )
-    if trim_result.status not in EQUILIBRIUM_STATUSES or not np.all(np.isfinite(trim_result.state)):
-        raise InputError(
-            f"trim status is {trim_result.status!r}: there is no equilibrium to start from; "
-            f"simulate a trim whose status is one of {', '.join(EQUILIBRIUM_STATUSES)}"
-        )
-    return trim_result
-
-
-def _check_linear_model(linear_model) -> LinearModel:
-    if not isinstance(linear_model, LinearModel):
-        raise InputError(
-            f"linear_model must be a LinearModel from flightdyn.linearize(), got {type(linear_model).__name__}"
-        )
-    if np.shape(linear_model.A) != (6, 6) or np.shape(linear_model.B) != (6, 2):
-        raise InputError(
-            f"linear_model holds a batch (A of shape {np.shape(linear_model.A)}): simulate one point at a time"
-        )
-    status = linear_model.status
-    if (isinstance(status, str) and status not in EQUILIBRIUM_STATUSES) or not (
-        np.all(np.isfinite(linear_model.A)) and np.all(np.isfinite(linear_model.B))
-        and np.all(np.isfinite(linear_model.state)) and np.all(np.isfinite(linear_model.control))
-    ):
-        raise InputError(f"linear model status is {status!r}: there is no equilibrium, so no linear model to simulate")
-    return linear_model
-
-
-def _check_duration(duration) -> float:
-    if np.ndim(duration) != 0:
-        raise InputError(f"duration must be one number of seconds, got shape {np.shape(duration)}")
-    value = float(check_range(duration, "duration (s)", low=0.0, high=DURATION_MAX, low_open=True,
-                              hint=f"simulate more than 0 s and at most {DURATION_MAX:g} s"))
-    return value
-
-
-def _check_dt(dt, duration: float) -> float:
-    if np.ndim(dt) != 0:
-        raise InputError(f"dt must be one number of seconds, got shape {np.shape(dt)}")
-    value = float(check_range(dt, "dt (s)", low=0.0, high=duration, low_open=True,
-                              hint="the sample step must be positive and at most the duration"))
-    if duration / value > SAMPLES_MAX:
-        raise InputError(
-            f"dt = {value:g} s gives {duration / value:.3g} samples over {duration:g} s; "
-            f"at most {SAMPLES_MAX} are allowed: use a larger dt"
-        )
-    return value
-
-
-def _vector(value, name: str, size: int, what: str) -> np.ndarray:
-    arr = np.asarray(value)
-    if arr.dtype.kind not in "fiub" or arr.shape != (size,):
-        raise InputError(f"{name} must be {size} real numbers {what}, got {_describe(value)}")
-    check_range(arr, name)
-    return arr.astype(float)
-
-
-def _describe(value) -> str:
-    arr = np.asarray(value)
-    return f"shape {arr.shape} ({arr.dtype})" if arr.dtype.kind != "O" else repr(value)
-
-
-def _check_deviation(initial_deviation) -> np.ndarray:
-    if initial_deviation is None:
-        return np.zeros(6)
-    return _vector(initial_deviation, "initial_deviation", 6, "[dx_G (m), dh_G (m), dV_a (m/s), dalpha, dtheta (rad), dq (rad/s)]")
-
-
-def _check_gain(feedback) -> np.ndarray | None:
-    if feedback is None:
-        return None
-    arr = np.asarray(feedback)
-    if arr.shape in ((1, 4), (4, 1)):
-        arr = arr.reshape(4)
-    return _vector(arr, "feedback gain K", 4, "[k_Va (rad s/m), k_alpha (1), k_theta (1), k_q (s)] on [V_a, alpha, theta, q]")
-
-
-def _check_order(order) -> int:
-    if isinstance(order, bool) or order not in _MODEL_INDICES:
-        raise InputError(f"order = {order!r} is not allowed: use 4 ([V_a, alpha, theta, q]), 5 (adds h_G) or 6 (full state)")
-    return int(order)
-
-
-def _check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
-    if np.ndim(rtol) != 0:
-        raise InputError(f"rtol must be one number, got shape {np.shape(rtol)}")
-    rtol = float(check_range(rtol, "rtol", low=1e-14, high=1e-2, hint="relative tolerance of solve_ivp"))
-    if atol is None:
-        return rtol, rtol * ATOL_SCALE
-    atol = np.asarray(check_range(atol, "atol", low=0.0, low_open=True), dtype=float)
-    if atol.shape not in ((), (6,)):
-        raise InputError(f"atol must be one number or 6 (one per state), got shape {atol.shape}")
-    return rtol, np.broadcast_to(atol, (6,)).copy()
-
-
-def _signal_value(signal: Callable, t: float, name: str, what: str) -> np.ndarray:
-    value = np.asarray(signal(t))
-    if value.dtype.kind not in "fiub" or value.shape != (2,) or not np.all(np.isfinite(value)):
-        raise InputError(f"{name}(t = {t:g} s) must return 2 finite numbers {what}, got {_describe(value)}: {value!r}")
-    return value.astype(float)
-
-
-def _time_grid(duration: float, dt: float) -> np.ndarray:
-    n = int(np.floor(duration / dt * (1.0 + 1e-12)))
-    times = np.arange(n + 1) * dt
-    if duration - times[-1] > 1e-9 * dt:
-        times = np.append(times, duration)
-    else:
-        times[-1] = min(times[-1], duration)
-    return times
 
 
 # --------------------------------------------------------------------------------------------
@@ -822,81 +685,3 @@ def wind_shear(
         return simulate_linear(linearize(trim_result), duration=duration, dt=dt, initial_deviation=deviation,
                                feedback=feedback, order=order)
     return simulate(trim_result, duration=duration, dt=dt, initial_deviation=deviation, feedback=feedback)
-
-
-# --------------------------------------------------------------------------------------------
-# Measured period
-
-
-def oscillation_period(time, signal, *, t_start: float = 0.0, derivative: int = 1) -> PeriodEstimate:
-    """Damped period of the oscillation in a sampled response, from its zero crossings.
-
-    Method: the signal is differentiated ``derivative`` times (second-order finite differences,
-    :func:`numpy.gradient`), which removes a constant offset and attenuates a slow drift such
-    as the real altitude mode (each derivative multiplies it by its small rate) while leaving
-    a damped sinusoid e^{σt} cos(ω_d t + φ) a damped sinusoid of the same ω_d. The zero
-    crossings of the result after ``t_start`` are located by linear interpolation between
-    samples; every crossing is one half-period after the previous one of the opposite
-    direction, so the period is the mean spacing of successive *same-direction* crossings,
-    (c_{k+2} − c_k) averaged over k, which also cancels a residual offset to first order.
-    For a pure damped sinusoid it is exact up to the interpolation error, O((ω dt)²).
-
-    Parameters
-    ----------
-    time : array_like, shape (n_t,)
-        Increasing sample times, s.
-    signal : array_like, shape (n_t,)
-        The response (any unit).
-    t_start : float, optional
-        Ignore crossings before this time, s (e.g. a few short-period time constants). Default 0.
-    derivative : {0, 1, 2}, optional
-        Number of differentiations before the crossings are found. Default 1 (the extrema
-        of the signal).
-
-    Returns
-    -------
-    PeriodEstimate
-        ``period`` (s) and the crossing times; ``period`` is NaN with a ``reason`` when
-        fewer than 3 crossings (2 in the same direction) are found.
-
-    Examples
-    --------
-    >>> t = np.linspace(0.0, 240.0, 4801)
-    >>> est = oscillation_period(t, 3.0 + np.exp(-0.004 * t) * np.cos(2 * np.pi * t / 100.0))
-    >>> round(est.period, 3)
-    100.0
-    >>> bool(np.isnan(oscillation_period(t, t).period))
-    True
-    """
-    t = np.asarray(time, dtype=float)
-    y = np.asarray(signal, dtype=float)
-    if t.ndim != 1 or y.shape != t.shape or t.size < 3:
-        raise InputError(f"time and signal must be 1-d arrays of the same length >= 3, got shapes {t.shape} and {y.shape}")
-    check_range(t, "time (s)")
-    check_range(y, "signal")
-    if np.any(np.diff(t) <= 0):
-        raise InputError("time must be strictly increasing")
-    if derivative not in (0, 1, 2) or isinstance(derivative, bool):
-        raise InputError(f"derivative = {derivative!r} is not allowed: use 0, 1 or 2")
-    check_range(t_start, "t_start (s)")
-    # Values below rounding noise of the signal (and of its differences) count as zero.
-    noise = 1e-10 * np.max(np.abs(y)) / (t[-1] - t[0]) ** derivative
-    for _ in range(derivative):
-        y = np.gradient(y, t, edge_order=2)
-    sign = np.sign(y)
-    sign[np.abs(y) <= noise] = 0.0
-    if not sign.any():
-        return PeriodEstimate(float("nan"), np.empty(0), "the signal is constant: no oscillation")
-    nonzero = np.flatnonzero(sign)
-    i, j = nonzero[:-1], nonzero[1:]
-    change = sign[i] != sign[j]
-    i, j = i[change], j[change]
-    # Linear interpolation between the last sample of one sign and the first of the other.
-    crossings = t[i] + (t[j] - t[i]) * y[i] / (y[i] - y[j])
-    crossings = crossings[crossings >= t_start]
-    if crossings.size < 3:
-        return PeriodEstimate(float("nan"), crossings,
-                              f"only {crossings.size} zero crossing(s) after t = {t_start:g} s: "
-                              "need 3 (two in the same direction) to measure a period; simulate longer")
-    period = float(np.mean(crossings[2:] - crossings[:-2]))
-    return PeriodEstimate(period, crossings)

@@ -19,7 +19,8 @@ from flightdyn.i18n import pick, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.analysis.modes import modes
 from flightdyn.records import trim_record
-from flightdyn.simulation.trajectory import oscillation_period, wind_shear
+from flightdyn.simulation.period import oscillation_period
+from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point

@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
@@ -71,7 +72,7 @@ def register(subparsers) -> None:
                    help="distribution of m_s (default 'uniform(0.1, 0.5)')")
     p.add_argument("--feedback", choices=("both", "on", "off"), default="both",
                    help="open loop (off), PHR feedback designed per run (on), or both (default)")
-    p.add_argument("--category", choices=("A", "B", "C"), default="B",
+    p.add_argument("--category", choices=("A", "B", "C"), default=DEFAULT_CATEGORY,
                    help="MIL-F-8785C category of the feedback's Level 1 targets (default B)")
     p.add_argument("--duration", type=typed(parse_duration, "duration"), default=240.0,
                    help="simulated time (240, 240s, 4min; default 240 s)")
@@ -122,7 +123,7 @@ def _summary_text(result, files: dict) -> str:
         f"Mach {result.mach:g}; {result.n_runs} runs, seed {result.seed}",
         f"  draws: W_h {doc['distributions']['w_h_mps']} m/s; k_m {doc['distributions']['mass_coeff']} "
         f"({doc['clipped']['mass_coeff']} clipped to [0.1, 1]); m_s {doc['distributions']['static_margin']}",
-        "  trims: " + ", ".join(f"{n} {s}" for s, n in counts.items() if n or s in ("ok", "no-equilibrium"))
+        "  trims: " + ", ".join(f"{n} {s}" for s, n in counts.items() if n or s in (Status.OK, Status.NO_EQUILIBRIUM))
         + f" -> {result.n_trimmed} flown, {doc['not_flown_no_equilibrium']} without equilibrium not flown",
         f"  flight: {result.duration:g} s from alpha_e + atan(W_h / V), RK4 with dt = {fmt(result.dt)} s; "
         f"feedback: {', '.join(result.feedback)} (category {result.category} Level 1 targets)",

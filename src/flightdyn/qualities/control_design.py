@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from flightdyn.core.status import Status
 from flightdyn.model.dynamics import IDX4
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.qualities.handling import (
@@ -553,7 +554,7 @@ class GridFeedback:
         return ds
 
 
-def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None, statuses=("ok",),
+def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None, statuses=(Status.OK,),
                          sp_zeta: float = SP_ZETA, ph_zeta_min: float = PH_ZETA_MIN, cap_margin: float = CAP_MARGIN,
                          wn_margin: float = WN_MARGIN, method: str = "place") -> GridFeedback:
     """Design the PHR feedback at every grid point whose status is ``ok`` and that fails Level 1.
@@ -570,7 +571,7 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
     aircraft : sequence of Aircraft, optional
         For n/α, see :func:`flightdyn.qualities.handling.grid_n_per_alpha`.
     statuses : sequence of str, optional
-        Trim statuses whose points are candidates (default ``("ok",)``, the seed's question).
+        Trim statuses whose points are candidates (default ``(Status.OK,)``, the seed's question).
     sp_zeta, ph_zeta_min, cap_margin, wn_margin : float, optional
         Options of the target rule, see :func:`level1_targets`.
     method : {"place", "acker"}, optional

@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.core.status import Status
 from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
@@ -136,7 +137,7 @@ def summarise(ac, numbers: dict) -> dict:
         summary["max_lift_to_drag"] = numbers["s1q6"]["max_lift_to_drag"]
     if "s2q5" in numbers:
         counts = numbers["s2q5"]["status_counts"]
-        summary["trim_counts"] = {k: int(counts.get(k, 0)) for k in ("ok", "thrust-limited", "no-equilibrium")}
+        summary["trim_counts"] = {k: int(counts.get(k, 0)) for k in (Status.OK, Status.THRUST_LIMITED, Status.NO_EQUILIBRIUM)}
         summary["trim_counts"].update({k: int(v) for k, v in counts.items() if k not in summary["trim_counts"]})
     for found in numbers.values():
         summary.update(found.get("summary", {}))

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from flightdyn.core.status import Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.studies.base import Study
 
@@ -30,7 +31,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     j = np.unravel_index(np.nanargmax(real_bank), real_bank.shape)
     real_best = {"altitude_m": float(ds.altitude.values[j[0]]), "mach": float(ds.mach.values[j[1]]),
                  "bank_deg": float(real_bank[j]), "limited_by": str(ds.limited_by.values[j])}
-    feasible = np.isin(ds.status.values, ("ok", "idle-limited"))
+    feasible = np.isin(ds.status.values, (Status.OK, Status.IDLE_LIMITED))
     outside_feasible = float((feasible & ~inside).sum()) / total
     numbers = {"status_share": status_share, "level_share": level_share, "steepest_turn": best,
                "steepest_real_turn": real_best, "ok_outside_real_envelope_share": outside_feasible,

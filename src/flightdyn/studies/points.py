@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from flightdyn.core.status import Status
 from flightdyn.core.errors import InputError
 
 #: The point the rule aims for: a cruise-like condition of the seed grid.
@@ -15,7 +16,7 @@ POINT_DIMS = ("altitude", "mach", "static_margin", "mass_coeff")
 def stable_ok(ds: xr.Dataset) -> xr.DataArray:
     """Points with status ``ok`` whose four eigenvalues of A4 all have a negative real part."""
     eig = ds["eigenvalues"]
-    return (ds["status"] == "ok") & (np.real(eig) < 0).all("eig")
+    return (ds["status"] == Status.OK) & (np.real(eig) < 0).all("eig")
 
 
 def choose_point(ds: xr.Dataset, *, preferred: dict | None = None) -> dict:

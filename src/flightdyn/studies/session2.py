@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.core.status import Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
@@ -26,7 +27,7 @@ def _combos():
 
 
 def _status_masks(status):
-    return status == "ok", status == "thrust-limited", status == "no-equilibrium"
+    return status == Status.OK, status == Status.THRUST_LIMITED, status == Status.NO_EQUILIBRIUM
 
 
 def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) -> Study:
@@ -48,7 +49,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
             sel = ds.sel(static_margin=ms, mass_coeff=km, altitude=alt)
             weight = float(sel.mass.values.ravel()[0]) * G0 if "mass" in sel else np.nan
             need = sel.thrust_needed.values
-            ok = sel.status.values == "ok"
+            ok = sel.status.values == Status.OK
             i = int(np.nanargmin(need)) if np.isfinite(need).any() else None
             rows.append({"m_s": ms, "k_m": km, "altitude (m)": alt,
                          "min thrust needed (kN)": need[i] / 1e3 if i is not None else np.nan,
@@ -128,8 +129,8 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
                          "δ_PHRe (deg)": _pair(np.rad2deg(sel.dphr.values)),
                          "δ_th": _pair(sel.dth.values),
                          "no equilibrium above (m)": (f"{sel.altitude.values[st == 'no-equilibrium'].min():.0f}"
-                                                      if (st == "no-equilibrium").any() else "-"),
-                         "thrust-limited at (m)": (_span(sel.altitude.values[st == "thrust-limited"]))})
+                                                      if (st == Status.NO_EQUILIBRIUM).any() else "-"),
+                         "thrust-limited at (m)": (_span(sel.altitude.values[st == Status.THRUST_LIMITED]))})
     trend = {}
     for m in machs:
         for name in ("alpha", "dth"):
@@ -248,7 +249,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     rows = []
     flat = ds.stack(p=("altitude", "mach", "static_margin", "mass_coeff"))
     for i, (h, m, ms, km) in enumerate(flat.indexes["p"]):
-        if flat.status.values[i] != "ok":
+        if flat.status.values[i] != Status.OK:
             continue
         est = small_alpha_estimate(ac, h, m, ms, km)
         rows.append({"altitude": h, "mach": m, "static_margin": ms, "mass_coeff": km, "cl_small": est["cl"],
@@ -331,7 +332,7 @@ def eigen_trends(ds: xr.Dataset) -> pd.DataFrame:
     rows = []
     for p in _PARAMS:
         lo, hi = ds.isel({p: 0}), ds.isel({p: -1})
-        both = lo.status.isin(["ok", "thrust-limited"]) & hi.status.isin(["ok", "thrust-limited"])
+        both = lo.status.isin([Status.OK, Status.THRUST_LIMITED]) & hi.status.isin([Status.OK, Status.THRUST_LIMITED])
         for var, label in _QUANTITIES:
             a, b = lo[var].where(both).values.ravel(), hi[var].where(both).values.ravel()
             keep = np.isfinite(a) & np.isfinite(b)
@@ -360,7 +361,7 @@ def q5_eigenvalues(aircraft) -> Study:
     ds = trim_grid(ac).squeeze("aircraft", drop=True)
     trends = eigen_trends(ds)
     counts = {k: int(v) for k, v in zip(*np.unique(ds.status.values, return_counts=True))}
-    has = ds.status != "no-equilibrium"
+    has = ds.status != Status.NO_EQUILIBRIUM
     unstable = int((has & (np.real(ds.eigenvalues) > 0).any("eig")).sum())
     all_complex = bool((ds.sp_oscillatory.where(has, True) & ds.ph_oscillatory.where(has, True)).all())
     pairs_en = ("Two complex pairs at every point: the short period (fast) and the phugoid (slow, lightly damped)."

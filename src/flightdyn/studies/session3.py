@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import trim_grid
@@ -294,7 +295,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(5))
 
 
-def q5_handling(aircraft, *, category: str = "B") -> Study:
+def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
     from flightdyn.qualities.handling import handling_dataset
@@ -306,7 +307,7 @@ def q5_handling(aircraft, *, category: str = "B") -> Study:
     levels = handling_dataset(ds)
     both = both_models(ds, category=category)
     ok = both["ok"]
-    n_ok, n_tl = int(ok.sum()), int((ds.status.values == "thrust-limited").sum())
+    n_ok, n_tl = int(ok.sum()), int((ds.status.values == Status.THRUST_LIMITED).sum())
     counts = {}
     for cat in levels.category.values:
         overall = levels["level_overall"].sel(category=cat).values[0][ok]
@@ -314,7 +315,7 @@ def q5_handling(aircraft, *, category: str = "B") -> Study:
     crit = both["criteria"]
     fails = int(both["fail"].sum())
     closed = both["closed_counts"]
-    tl = (ds.status.values[0] == "thrust-limited")
+    tl = (ds.status.values[0] == Status.THRUST_LIMITED)
     tl_fail = int((tl & (np.asarray(both["levels_a5"].overall) > 1)).sum())
     tl_fail4 = int((tl & (np.asarray(both["levels_a4"].overall) > 1)).sum())
     handling_counts = {m: crit[m]["overall"] for m in ("a4", "a5")}
@@ -401,7 +402,7 @@ def reason_text(targets, lang: str) -> str:
 DEMO_PHUGOID_ZETA = 0.5
 
 
-def q5_feedback(aircraft, *, point: dict | None = None, category: str = "B", ph_zeta_min: float = DEMO_PHUGOID_ZETA) -> Study:
+def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = DEMO_PHUGOID_ZETA) -> Study:
     """Q5 (second part): the PHR feedback at the chosen trim, proven on the linear and non-linear models.
 
     The targets follow :func:`~flightdyn.qualities.control_design.level1_targets` with the phugoid damping

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.i18n import pick, text
@@ -36,7 +37,7 @@ def _counts_line(c: dict, lang: str) -> str:
                 lang)
 
 
-def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) -> dict:
+def both_models(ds, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.
 
     The design at each failing point is :func:`~flightdyn.qualities.control_design.design_phr_feedback`
@@ -44,7 +45,7 @@ def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) ->
     both models (A5 − b5 [0, K]).
     """
     one = ds.squeeze("aircraft") if "aircraft" in ds.dims else ds
-    ok = one.status.values == "ok"
+    ok = one.status.values == Status.OK
     l4, l5 = grid_levels(one, model="a4", category=category), grid_levels(one, model="a5", category=category)
     fail = ok & ((np.asarray(l4.overall) > 1) | (np.asarray(l5.overall) > 1))
     gains = np.full(ok.shape + (4,), np.nan)
@@ -61,7 +62,7 @@ def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) ->
             "criteria": crit, "closed_counts": closed, "dims": one.status.dims, "grid": one}
 
 
-def point_levels(tr, lin, k, category: str = "B") -> dict:
+def point_levels(tr, lin, k, category: str = DEFAULT_CATEGORY) -> dict:
     """Overall levels at one trim, open and closed loop with gain ``k``, on A4 and on the 5-state model."""
     ds = xr.Dataset({"A": (("row", "col"), lin.A), "B": (("row", "input"), lin.B), "status": ((), tr.status),
                      "va": ((), tr.va), "mass": ((), float(tr.configuration.mass)), "altitude": ((), float(tr.state[1]))},
@@ -96,7 +97,7 @@ def _limited_series(run, k=0):
     return run.time, {"V_a": s[:, 2], "alpha": s[:, 3], "theta": s[:, 4], "dphr": run.dphr[:, k]}
 
 
-def q5_failing_point(aircraft, *, point: dict | None = None, category: str = "B") -> Study:
+def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY) -> Study:
     """The PHR feedback where it is needed: a point that fails Level 1 open loop (issue 13, item 17)."""
     ac = get_aircraft(aircraft)
     point = dict(point or FAILING_POINT)
@@ -184,14 +185,14 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = "B"
                  data, numbers, {"en": en, "fr": fr}, plot, table)
 
 
-def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
+def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:
     """One gain flown over the whole grid, then a gain schedule over altitude and Mach (issue 13, item 18)."""
     from flightdyn.analysis.grid import trim_grid
 
     ac = get_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True).squeeze("aircraft", drop=True)
     ds = ds.assign_coords(aircraft=ac.name)
-    ok = ds.status.values == "ok"
+    ok = ds.status.values == Status.OK
     k_single = design_phr_feedback(trim(ac, **point), category=category, ph_zeta_min=PH_ZETA_MIN).K
     sched = gain_schedule(ac, altitudes=SCHEDULE_ALTITUDES, machs=SCHEDULE_MACHS, static_margin=point["static_margin"],
                           mass_coeff=point["mass_coeff"], category=category, ph_zeta_min=PH_ZETA_MIN)
@@ -302,7 +303,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
                 l5 = study.data[f"level_{c}_a5"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
                 l4 = study.data[f"level_{c}_a4"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
                 st = ds.status.sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
-                show = np.where(st == "ok", l5, 0)
+                show = np.where(st == Status.OK, l5, 0)
                 a.pcolormesh(x, y, show, cmap=cmap, norm=norm, shading="nearest")
                 beyond = study.data["trim_outside_phr_travel"].sel(static_margin=ms, mass_coeff=km).transpose(
                     "altitude", "mach").values
@@ -310,7 +311,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
                 a.plot(jj[beyond], ii[beyond], "x", color="0.15", ms=6, mew=1.5)
                 for ii, alt in enumerate(y):
                     for jj, mach in enumerate(x):
-                        if st[ii, jj] == "ok" and l4[ii, jj] != l5[ii, jj]:
+                        if st[ii, jj] == Status.OK and l4[ii, jj] != l5[ii, jj]:
                             a.text(mach, alt, f"A4 : {l4[ii, jj]}" if lang == "fr" else f"A4: {l4[ii, jj]}",
                                    ha="center", va="center", fontsize=8)
                 a.grid(False)

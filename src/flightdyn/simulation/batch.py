@@ -69,7 +69,7 @@ from flightdyn.model.aircraft import Configuration
 from flightdyn.model.dynamics import IDX4
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.simulation.rk4 import InputSignal, _input_values, _Integrator
-from flightdyn.simulation.inputs import _check_duration
+from flightdyn.simulation.inputs import _check_dt, _check_duration
 from flightdyn.simulation.trajectory import LONG_NAMES, UNITS, VARIABLES
 from flightdyn.simulation.trims import _trim_shape, concat_trims, select_trims
 
@@ -153,20 +153,8 @@ def _n_runs(*leading: int | None) -> int:
 
 
 def _check_step(dt, duration: float) -> float:
-    if np.ndim(dt) != 0:
-        raise InputError(f"dt must be one number of seconds, got shape {np.shape(dt)}")
-    value = float(check_range(dt, "dt (s)", low=0.0, high=duration, low_open=True,
-                              hint="the integration step must be positive and at most the duration"))
-    if duration / value > STEPS_MAX:
-        raise InputError(f"dt = {value:g} s gives {duration / value:.3g} steps over {duration:g} s; at most "
-                         f"{STEPS_MAX} are allowed: use a larger dt")
-    return value
-
-
-
-
-# --------------------------------------------------------------------------------------------
-# Step size
+    """The integration step dt (s): positive, at most the duration and :data:`STEPS_MAX` steps."""
+    return _check_dt(dt, duration, count="steps", most=STEPS_MAX, what="the integration step")
 
 
 def choose_step(trim_result: TrimResult, *, feedback=None, configuration: Configuration | None = None) -> float:

@@ -74,16 +74,16 @@ def _check_duration(duration) -> float:
     return value
 
 
-def _check_dt(dt, duration: float) -> float:
+def _check_dt(dt, duration: float, *, count: str = "samples", most: int = SAMPLES_MAX,
+              what: str = "the sample step") -> float:
+    """A step dt (s) in (0, duration] giving at most ``most`` ``count`` over ``duration``."""
     if np.ndim(dt) != 0:
         raise InputError(f"dt must be one number of seconds, got shape {np.shape(dt)}")
     value = float(check_range(dt, "dt (s)", low=0.0, high=duration, low_open=True,
-                              hint="the sample step must be positive and at most the duration"))
-    if duration / value > SAMPLES_MAX:
-        raise InputError(
-            f"dt = {value:g} s gives {duration / value:.3g} samples over {duration:g} s; "
-            f"at most {SAMPLES_MAX} are allowed: use a larger dt"
-        )
+                              hint=f"{what} must be positive and at most the duration"))
+    if duration / value > most:
+        raise InputError(f"dt = {value:g} s gives {duration / value:.3g} {count} over {duration:g} s; "
+                         f"at most {most} are allowed: use a larger dt")
     return value
 
 

@@ -41,8 +41,8 @@ from flightdyn.simulation.trajectory import (
     ALPHA_MAX,
     ALPHA_MIN,
     ALTITUDE_MARGIN,
-    ATOL_SCALE,
 )
+from flightdyn.simulation.inputs import ATOL_SCALE
 
 DURATION = 240.0
 #: solve_ivp settings tried as baselines (the first one is the reference).

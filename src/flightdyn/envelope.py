@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from flightdyn.qualities.handling import check_category
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
@@ -55,6 +56,7 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
     >>> ds.status.sel(altitude=10000.0, mach=0.4).item(), ds.status.sel(altitude=3000.0, mach=0.4).item()
     ('no-equilibrium', 'ok')
     """
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.analysis.grid import trim_grid
     from flightdyn.qualities.handling import handling_from_grid
 

@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.constants import G0
@@ -298,6 +299,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
 def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.handling import handling_dataset
     from flightdyn.plotting.handling import cap_chart, short_period_chart
     from flightdyn.studies.session3_feedback import both_models
@@ -408,6 +410,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
     The targets follow :func:`~flightdyn.qualities.control_design.level1_targets` with the phugoid damping
     raised to at least ``ph_zeta_min`` (default 0.5).
     """
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.control_design import design_phr_feedback
 
     ac = get_aircraft(aircraft)

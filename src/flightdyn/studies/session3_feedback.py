@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
@@ -99,6 +100,7 @@ def _limited_series(run, k=0):
 
 def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY) -> Study:
     """The PHR feedback where it is needed: a point that fails Level 1 open loop (issue 13, item 17)."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     ac = get_aircraft(aircraft)
     point = dict(point or FAILING_POINT)
     tr = trim(ac, **point)
@@ -187,6 +189,7 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
 
 def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:
     """One gain flown over the whole grid, then a gain schedule over altitude and Mach (issue 13, item 18)."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.analysis.grid import trim_grid
 
     ac = get_aircraft(aircraft)

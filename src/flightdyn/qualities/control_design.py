@@ -189,6 +189,13 @@ def _sp_text(rule, n_alpha: float, cat: str, sp_zeta: float, wn_margin: float) -
            f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
 
 
+def _check_ratio(ph_wn: float, sp_wn: float) -> None:
+    """DesignError when the phugoid target is not at least twice slower than the short-period one."""
+    if ph_wn > MAX_FREQUENCY_RATIO * sp_wn:
+        raise DesignError(f"phugoid target omega_n {ph_wn:.4g} rad/s is not below {MAX_FREQUENCY_RATIO:g} x the "
+                          f"short-period target {sp_wn:.4g} rad/s: give targets= explicitly")
+
+
 def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> TargetPoles:
     sp_zeta, ph_zeta_min, cap_margin, wn_margin = opts
     poles, pairs = _parse_targets(targets)
@@ -216,9 +223,7 @@ def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> Targ
         source = (f"omega_n {ph_wn:.4g} rad/s kept" if rule.ph_kept else
                   f"omega_n {ph_wn:.4g} rad/s from Lanchester sqrt(2) g / V_a (open-loop pair divergent)")
         lines.append(f"phugoid: {source}; zeta {float(rule.ph_zeta_open):.3g} -> {ph_z:.3g}")
-    if ph_wn > MAX_FREQUENCY_RATIO * sp_wn:
-        raise DesignError(f"phugoid target omega_n {ph_wn:.4g} rad/s is not below {MAX_FREQUENCY_RATIO:g} x the "
-                          f"short-period target {sp_wn:.4g} rad/s: give targets= explicitly")
+    _check_ratio(ph_wn, sp_wn)
     poles = sort_eigenvalues(np.concatenate([pole_pair(ph_wn, ph_z), pole_pair(sp_wn, sp_z)]))
     return TargetPoles(poles=poles, sp_wn=float(sp_wn), sp_zeta=float(sp_z), ph_wn=float(ph_wn), ph_zeta=float(ph_z),
                        source="pairs" if pairs else "rule", reason="; ".join(lines))
@@ -625,19 +630,26 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
     poles = np.full(shape + (4,), np.nan + 0j)
     eig_cl = np.full(shape + (4,), np.nan + 0j)
     failures = []
-    for index in zip(*np.nonzero(candidate)):
+    where = np.nonzero(candidate)
+    # The Level 1 rule over every candidate at once; the placements one point at a time.
+    ol = sort_eigenvalues(np.linalg.eigvals(a4[where]))
+    md = modes_from_eigenvalues(ol)
+    sp_zeta, ph_zeta_min, cap_margin, wn_margin = opts
+    rule = level1_rule(md.short_period.pair, md.phugoid.pair, n_alpha=na[where], va=va[where], category=cat,
+                       sp_zeta=sp_zeta, ph_zeta_min=ph_zeta_min, cap_margin=cap_margin, wn_margin=wn_margin)
+    for j, index in enumerate(zip(*where)):
         index = tuple(int(i) for i in index)
         try:
-            ol = sort_eigenvalues(np.linalg.eigvals(a4[index]))
-            tgt = _targets(ol, float(na[index]), float(va[index]), cat, None, opts)
-            k = _place(a4[index], b1[index], tgt.poles, method)
+            _sp_text(rule[j], float(na[index]), cat, sp_zeta, wn_margin)
+            _check_ratio(float(rule.ph_wn[j]), float(rule.sp_wn[j]))
+            k = _place(a4[index], b1[index], rule.poles[j], method)
             cl = sort_eigenvalues(np.linalg.eigvals(a4[index] - b1[index] @ k[None, :]))
-            _check_placement(cl, tgt.poles)
+            _check_placement(cl, rule.poles[j])
         except DesignError as exc:
             failures.append((index, str(exc)))
             continue
         designed[index] = True
-        gains[index], poles[index], eig_cl[index] = k, tgt.poles, cl
+        gains[index], poles[index], eig_cl[index] = k, rule.poles[j], cl
     eig_after = np.where(designed[..., None], eig_cl, eig_all)
     assessed = np.isin(np.asarray(ds["status"].values), EQUILIBRIUM_STATUSES)
     after = _levels_from_eigenvalues(eig_after, na, cat, assessed=assessed)

@@ -25,7 +25,7 @@ Seed 000 §6, session 3, Q5; SPEC decisions 10 and 11; MIL-F-8785C §3.2.1.2, §
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -184,6 +184,10 @@ class RuleTargets:
     ph_zeta: np.ndarray
     ratio_ok: np.ndarray
     poles: np.ndarray
+
+    def __getitem__(self, index) -> "RuleTargets":
+        """The targets of the points ``index`` of the batch (``poles`` keeps its last axis)."""
+        return RuleTargets(**{f.name: np.asarray(getattr(self, f.name))[index] for f in fields(self)})
 
     @property
     def valid(self) -> np.ndarray:

@@ -56,13 +56,16 @@ _PHUGOID = (
     PhugoidLimit(zeta_min=-_INF, t_double_min=55.0),  # Level 3
 )
 
+#: The short-period damping bands of §3.2.2.1.2 are the same for categories A and C.
+_SP_DAMPING_A_C = (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF))
+
 #: MIL-F-8785C criteria for Class III airplanes, per flight-phase category, Levels 1, 2, 3 in
 #: that order (SPEC decision 10). Level 3 of ``sp_frequency`` is this module's reading of the
 #: figures (see the module docstring): the Level 2 lower bounds, no upper CAP bound.
 MIL_F_8785C_CLASS_III: dict[str, dict[str, tuple]] = {
     "A": {
         "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF)),
+        "sp_damping": _SP_DAMPING_A_C,
         "sp_frequency": (
             FrequencyBand(0.28, 3.6, 1.0),
             FrequencyBand(0.16, 10.0, 0.6),
@@ -80,7 +83,7 @@ MIL_F_8785C_CLASS_III: dict[str, dict[str, tuple]] = {
     },
     "C": {
         "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF)),
+        "sp_damping": _SP_DAMPING_A_C,
         "sp_frequency": (
             FrequencyBand(0.16, 3.6, 0.7),
             FrequencyBand(0.096, 10.0, 0.4),

@@ -7,6 +7,7 @@ study functions from their numbers, one template per language.
 from __future__ import annotations
 
 from flightdyn.core.errors import InputError
+from flightdyn.core.status import Status
 
 LANGUAGES = ("en", "fr")
 
@@ -133,7 +134,7 @@ def number(value: float, digits: int = 4) -> str:
 #: handling) and table headers or cells, with their French translation. Applied, longest first,
 #: to every text of a French figure and to French tables.
 FR_PHRASES: dict[str, str] = {
-    # flightdyn.turns.relations.plot_rule_error_map
+    # flightdyn.plotting.turns.plot_rule_error_map
     "Rules of thumb of the level turn against the exact relations": "Règles pratiques du virage en palier et relations exactes",
     "|relative error| of the rule (%)": "|erreur relative| de la règle (%)",
     "true airspeed V (kt)": "vitesse propre V (kt)",
@@ -142,7 +143,7 @@ FR_PHRASES: dict[str, str] = {
     "general": "cas général",
     "general ·": "cas général ·",
     "rate one": "taux 1",
-    # flightdyn.turns.performance.plot_turn_performance
+    # flightdyn.plotting.turns.plot_turn_performance
     "steepest coordinated level turn": "virage coordonné en palier le plus serré",
     "Mach number M": "nombre de Mach M",
     "limiting bank φ (°)": "inclinaison limite φ (°)",
@@ -153,9 +154,9 @@ FR_PHRASES: dict[str, str] = {
     "limit load factor": "facteur de charge limite",
     "the model alone": "le modèle seul",
     # trim statuses as displayed (the JSON keys stay as the contract says)
-    "no-equilibrium": "pas d'équilibre",
-    "thrust-limited": "poussée insuffisante",
-    "idle-limited": "ralenti insuffisant",
+    Status.NO_EQUILIBRIUM: "pas d'équilibre",
+    Status.THRUST_LIMITED: "poussée insuffisante",
+    Status.IDLE_LIMITED: "ralenti insuffisant",
     # table headers and cells
     "min thrust needed (kN)": "poussée minimale nécessaire (kN)",
     "thrust needed at (L/D)max, W/(L/D)max (kN)": "poussée à finesse max., W/(L/D)max (kN)",
@@ -237,7 +238,6 @@ FR_PHRASES: dict[str, str] = {
     "half turn (s)": "demi-tour (s)",
     "rule of thumb": "règle pratique",
     "relative error": "écart relatif",
-    "speed (kt)": "vitesse (kt)",
     "seed bank (deg)": "inclinaison du document (deg)",
     "rule 0.15 V (deg)": "règle 0,15 V (deg)",
     "exact bank (deg)": "inclinaison exacte (deg)",
@@ -265,7 +265,6 @@ FR_PHRASES: dict[str, str] = {
     "(peak Δα)": "(Δα maximal)",
     "seed": "document",
     "seed − exact": "document − exact",
-    "rate one": "taux 1",
     ": bank (deg)": " : inclinaison (deg)",
     ": radius (NM)": " : rayon (NM)",
     ": half turn (s)": " : demi-tour (s)",

@@ -14,6 +14,8 @@ in a grey print.
 
 from __future__ import annotations
 
+from flightdyn.core.status import Status
+
 #: The Okabe–Ito colours used here, by their published names.
 OKABE_ITO: dict[str, str] = {
     "black": "#000000",
@@ -31,11 +33,11 @@ NEUTRAL_GREY = "#BBBBBB"
 #: Trim status (SPEC decision 4, plus the trim's own ``idle-limited`` and ``not-converged``) ->
 #: colour, in the order of the status codes of :data:`flightdyn.envelope.STATUS_CODES`.
 STATUS_COLOURS: dict[str, str] = {
-    "ok": OKABE_ITO["blue"],
-    "thrust-limited": OKABE_ITO["yellow"],
-    "idle-limited": OKABE_ITO["sky blue"],
-    "no-equilibrium": OKABE_ITO["vermillion"],
-    "not-converged": OKABE_ITO["black"],
+    Status.OK: OKABE_ITO["blue"],
+    Status.THRUST_LIMITED: OKABE_ITO["yellow"],
+    Status.IDLE_LIMITED: OKABE_ITO["sky blue"],
+    Status.NO_EQUILIBRIUM: OKABE_ITO["vermillion"],
+    Status.NOT_CONVERGED: OKABE_ITO["black"],
 }
 #: Handling level (0 not assessed, 1–3 MIL-F-8785C levels, 4 worse than Level 3) -> colour.
 LEVEL_COLOURS: dict[int, str] = {
@@ -47,13 +49,34 @@ LEVEL_COLOURS: dict[int, str] = {
 }
 #: Hatch patterns (matplotlib codes) beside the colours, by status and by level.
 STATUS_HATCHES: dict[str, str] = {
-    "ok": "",
-    "thrust-limited": "//",
-    "idle-limited": "..",
-    "no-equilibrium": "xx",
-    "not-converged": "--",
+    Status.OK: "",
+    Status.THRUST_LIMITED: "//",
+    Status.IDLE_LIMITED: "..",
+    Status.NO_EQUILIBRIUM: "xx",
+    Status.NOT_CONVERGED: "--",
 }
 LEVEL_HATCHES: dict[int, str] = {0: "..", 1: "", 2: "//", 3: "xx", 4: "--"}
+
+
+def relative_luminance(colour: str) -> float:
+    """WCAG 2 relative luminance of a ``#RRGGBB`` colour, 0 (black) to 1 (white).
+
+    >>> relative_luminance("#FFFFFF"), relative_luminance("#000000")
+    (1.0, 0.0)
+    """
+    channels = [int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)]
+    r, g, b = [c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in channels]
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+def readable_text_colour(background: str) -> str:
+    """Black or white, whichever has the higher WCAG contrast ratio on ``background``.
+
+    >>> readable_text_colour(OKABE_ITO["yellow"]), readable_text_colour(OKABE_ITO["black"])
+    ('#000000', '#FFFFFF')
+    """
+    lum = relative_luminance(background)
+    return "#000000" if (lum + 0.05) / 0.05 >= 1.05 / (lum + 0.05) else "#FFFFFF"
 
 
 def status_colours() -> tuple[str, ...]:

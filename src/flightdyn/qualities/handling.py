@@ -55,7 +55,7 @@ from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues
 from flightdyn.analysis.modes import modes_from_eigenvalues
 from flightdyn.analysis.trim import TrimResult
-from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES, Category
 
 from flightdyn.qualities.criteria import (
     CRITERIA,
@@ -688,7 +688,7 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
     return out
 
 
-__all__ = ["CATEGORIES", "CRITERIA", "DEFAULT_CATEGORY", "MIL_F_8785C_CLASS_III", "NOT_ASSESSED",
+__all__ = ["CATEGORIES", "CRITERIA", "Category", "DEFAULT_CATEGORY", "MIL_F_8785C_CLASS_III", "NOT_ASSESSED",
            "WORSE_THAN_LEVEL_3", "DampingBand", "FrequencyBand", "HandlingLevels", "PhugoidLimit", "cap",
            "check_category", "criteria", "equivalent_second_order", "grid_n_per_alpha", "handling_dataset",
            "handling_from_eigenvalues", "handling_from_grid", "handling_from_trim", "handling_levels",

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from flightdyn.core.status import Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.studies.base import Study
+from flightdyn.core.status import Status
 
 
 def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5) -> Study:

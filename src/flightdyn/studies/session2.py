@@ -6,7 +6,6 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from flightdyn.core.status import Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
@@ -17,6 +16,7 @@ from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import _alpha_axis, stall_alpha, trimmed_coefficients
 from flightdyn.plotting.style import COLORS, axes
+from flightdyn.core.status import Status
 
 Q1_MACHS = np.round(np.arange(0.30, 0.8501, 0.01), 2)
 Q2_ALTITUDES = np.arange(3000.0, 10000.1, 250.0)

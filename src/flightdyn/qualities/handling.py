@@ -55,9 +55,8 @@ from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues
 from flightdyn.analysis.modes import modes_from_eigenvalues
 from flightdyn.analysis.trim import TrimResult
-from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES, Category
-
-from flightdyn.qualities.criteria import (
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES, Category  # noqa: F401  (re-exported)
+from flightdyn.qualities.criteria import (  # noqa: F401  (re-exported: the criteria table lives in qualities.criteria)
     CRITERIA,
     MIL_F_8785C_CLASS_III,
     NOT_ASSESSED,
@@ -686,10 +685,3 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
     out["n_alpha"].attrs.update(units="g rad-1", long_name="load factor per angle of attack qbar S C_Lalpha/(m g)")
     out.attrs.update(source="flightdyn.qualities.handling: MIL-F-8785C Class III (SPEC decision 10)")
     return out
-
-
-__all__ = ["CATEGORIES", "CRITERIA", "Category", "DEFAULT_CATEGORY", "MIL_F_8785C_CLASS_III", "NOT_ASSESSED",
-           "WORSE_THAN_LEVEL_3", "DampingBand", "FrequencyBand", "HandlingLevels", "PhugoidLimit", "cap",
-           "check_category", "criteria", "equivalent_second_order", "grid_n_per_alpha", "handling_dataset",
-           "handling_from_eigenvalues", "handling_from_grid", "handling_from_trim", "handling_levels",
-           "n_per_alpha", "n_per_alpha_from_trim"]

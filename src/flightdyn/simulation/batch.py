@@ -71,7 +71,8 @@ from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.simulation.rk4 import InputSignal, _input_values, _Integrator
 from flightdyn.simulation.inputs import _check_dt, _check_duration
 from flightdyn.simulation.trajectory import LONG_NAMES, UNITS, VARIABLES
-from flightdyn.simulation.trims import _trim_shape, concat_trims, select_trims
+from flightdyn.simulation.trims import _trim_shape
+from flightdyn.simulation.trims import concat_trims, select_trims  # noqa: F401  (re-exported for scripts)
 
 #: Step rule of the automatic step: h = STEP_RULE / max |λ| (see the module docstring).
 STEP_RULE = 0.08
@@ -499,7 +500,5 @@ __all__ = [
     "EXIT_REASONS",
     "STEP_RULE",
     "choose_step",
-    "concat_trims",
-    "select_trims",
     "simulate_batch",
 ]

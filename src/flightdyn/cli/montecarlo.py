@@ -7,9 +7,10 @@ import sys
 
 import numpy as np
 
-from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
+from flightdyn.core.files import check_output_file
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Status
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
 from flightdyn.cli._common import fmt, print_json, table, typed
 
@@ -72,8 +73,8 @@ def register(subparsers) -> None:
                    help="distribution of m_s (default 'uniform(0.1, 0.5)')")
     p.add_argument("--feedback", choices=("both", "on", "off"), default="both",
                    help="open loop (off), PHR feedback designed per run (on), or both (default)")
-    p.add_argument("--category", choices=("A", "B", "C"), default=DEFAULT_CATEGORY,
-                   help="MIL-F-8785C category of the feedback's Level 1 targets (default B)")
+    p.add_argument("--category", choices=[str(c) for c in CATEGORIES], default=str(DEFAULT_CATEGORY),
+                   help=f"MIL-F-8785C category of the feedback's Level 1 targets (default {DEFAULT_CATEGORY})")
     p.add_argument("--duration", type=typed(parse_duration, "duration"), default=240.0,
                    help="simulated time (240, 240s, 4min; default 240 s)")
     p.add_argument("--dt", type=typed(parse_duration, "duration"), default=None,
@@ -87,9 +88,8 @@ def register(subparsers) -> None:
 
 def cmd_montecarlo(args) -> int:
     """``flightdyn montecarlo``."""
+    # lazy: the Monte-Carlo module imports scipy, xarray and pandas (about 1 s)
     from flightdyn.simulation.montecarlo import monte_carlo
-
-    from flightdyn.core.files import check_output_file
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc",), what="--out")

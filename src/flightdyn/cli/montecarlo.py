@@ -89,7 +89,7 @@ def register(subparsers) -> None:
 def cmd_montecarlo(args) -> int:
     """``flightdyn montecarlo``."""
     # lazy: the Monte-Carlo module imports scipy, xarray and pandas (about 1 s)
-    from flightdyn.simulation.montecarlo import monte_carlo, monte_carlo_figure
+    from flightdyn.simulation.montecarlo import monte_carlo
 
     if args.out is not None:
         check_output_file(args.out, suffixes=(".nc",), what="--out")
@@ -104,6 +104,8 @@ def cmd_montecarlo(args) -> int:
         result.to_netcdf(args.out)
         files["netcdf"] = args.out
     if args.figure:
+        from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
+
         monte_carlo_figure(result, path=args.figure)
         files["figure"] = args.figure
     if args.json:

@@ -12,6 +12,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.qualities.handling import check_category
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import trim_grid
@@ -19,12 +21,12 @@ from flightdyn.i18n import pick, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.analysis.modes import modes
 from flightdyn.records import trim_record
-from flightdyn.simulation.trajectory import oscillation_period, wind_shear
+from flightdyn.simulation.period import oscillation_period
+from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes
-from flightdyn.core.status import Status
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -294,11 +296,12 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(5))
 
 
-def q5_handling(aircraft, *, category: str = "B") -> Study:
+def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.handling import handling_dataset
-    from flightdyn.plotting.handling_charts import cap_chart, short_period_chart
+    from flightdyn.plotting.handling import cap_chart, short_period_chart
     from flightdyn.studies.session3_feedback import both_models
 
     ac = get_aircraft(aircraft)
@@ -401,12 +404,13 @@ def reason_text(targets, lang: str) -> str:
 DEMO_PHUGOID_ZETA = 0.5
 
 
-def q5_feedback(aircraft, *, point: dict | None = None, category: str = "B", ph_zeta_min: float = DEMO_PHUGOID_ZETA) -> Study:
+def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = DEMO_PHUGOID_ZETA) -> Study:
     """Q5 (second part): the PHR feedback at the chosen trim, proven on the linear and non-linear models.
 
     The targets follow :func:`~flightdyn.qualities.control_design.level1_targets` with the phugoid damping
     raised to at least ``ph_zeta_min`` (default 0.5).
     """
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.control_design import design_phr_feedback
 
     ac = get_aircraft(aircraft)

@@ -8,6 +8,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from flightdyn.qualities.handling import check_category
+from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.registry import get_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.i18n import pick, text
@@ -18,7 +20,6 @@ from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.plotting.style import COLORS, axes
-from flightdyn.core.status import Status
 
 W_H = 2.0  # m/s, SPEC decision 7
 #: The failing point of issue 13: ζ_sp ≈ 0.185 on the A320, worse than Level 1 in category B.
@@ -37,7 +38,7 @@ def _counts_line(c: dict, lang: str) -> str:
                 lang)
 
 
-def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) -> dict:
+def both_models(ds, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.
 
     The design at each failing point is :func:`~flightdyn.qualities.control_design.design_phr_feedback`
@@ -62,7 +63,7 @@ def both_models(ds, *, category: str = "B", ph_zeta_min: float = PH_ZETA_MIN) ->
             "criteria": crit, "closed_counts": closed, "dims": one.status.dims, "grid": one}
 
 
-def point_levels(tr, lin, k, category: str = "B") -> dict:
+def point_levels(tr, lin, k, category: str = DEFAULT_CATEGORY) -> dict:
     """Overall levels at one trim, open and closed loop with gain ``k``, on A4 and on the 5-state model."""
     ds = xr.Dataset({"A": (("row", "col"), lin.A), "B": (("row", "input"), lin.B), "status": ((), tr.status),
                      "va": ((), tr.va), "mass": ((), float(tr.configuration.mass)), "altitude": ((), float(tr.state[1]))},
@@ -97,8 +98,9 @@ def _limited_series(run, k=0):
     return run.time, {"V_a": s[:, 2], "alpha": s[:, 3], "theta": s[:, 4], "dphr": run.dphr[:, k]}
 
 
-def q5_failing_point(aircraft, *, point: dict | None = None, category: str = "B") -> Study:
+def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY) -> Study:
     """The PHR feedback where it is needed: a point that fails Level 1 open loop (issue 13, item 17)."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     ac = get_aircraft(aircraft)
     point = dict(point or FAILING_POINT)
     tr = trim(ac, **point)
@@ -185,8 +187,9 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = "B"
                  data, numbers, {"en": en, "fr": fr}, plot, table)
 
 
-def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
+def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:
     """One gain flown over the whole grid, then a gain schedule over altitude and Mach (issue 13, item 18)."""
+    category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.analysis.grid import trim_grid
 
     ac = get_aircraft(aircraft)
@@ -206,7 +209,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = "B") -> Study:
     both_l1 = {c: ok & (np.asarray(v["a4"].overall) == 1) & (np.asarray(v["a5"].overall) == 1) for c, v in levels.items()}
     counts = {c: {mdl: level_counts(lv, ok) for mdl, lv in v.items()} for c, v in levels.items()}
     # Non-linear check with the stabiliser's limits: every ok point, both gain sets, one batch.
-    from flightdyn.simulation.batch import concat_trims
+    from flightdyn.simulation.trims import concat_trims
 
     flat = trim(ac, altitude=h[ok], mach=m[ok], static_margin=ds.static_margin.broadcast_like(ds.status)
                 .transpose(*dims).values[ok], mass_coeff=ds.mass_coeff.broadcast_like(ds.status).transpose(*dims).values[ok])

@@ -136,6 +136,9 @@ class LinearModel(display.Displayed):
         return control.ss(a, b, np.eye(len(idx)), np.zeros((len(idx), 2)),
                           states=names, inputs=list(INPUT_NAMES), outputs=names)
 
+    def _table(self) -> display.Table:
+        return linear_table(self)
+
 
 def linearize(trim_result: TrimResult) -> LinearModel:
     """Linear model A, B of eq. (3) at a trim (one point or a batch).
@@ -150,3 +153,19 @@ def linearize(trim_result: TrimResult) -> LinearModel:
     a, b = jacobians(trim_result.state, trim_result.control, trim_result.configuration)
     return LinearModel(A=a, B=b, state=np.asarray(trim_result.state), control=np.asarray(trim_result.control),
                        status=trim_result.status)
+
+
+def linear_table(lin) -> display.Table:
+    """The :class:`Table` of a :class:`~flightdyn.analysis.linear.LinearModel`: A4 and B4 for one point."""
+    names = [STATE_NAMES[i] for i in IDX4]
+    if display.is_batch(lin.status):
+        rows = (display.shape_row(np.shape(lin.status)), ("A", f"(..., {lin.A.shape[-2]}, {lin.A.shape[-1]})", "SI"),
+                ("B", f"(..., {lin.B.shape[-2]}, {lin.B.shape[-1]})", "SI"))
+        return display.Table("LinearModel", display.status_counts(lin.status), rows, summary=display.pick(rows, "shape"))
+    a4, b4 = np.asarray(lin.A4), np.asarray(lin.B4)
+    x = ", ".join(f"{n}={display.fmt(v)}" for n, v in zip(STATE_NAMES, np.asarray(lin.state)))
+    rows = tuple((f"d{names[i]}/dt", tuple(display.fmt(v) for v in a4[i]) + tuple(display.fmt(v) for v in b4[i]), "")
+                 for i in range(4))
+    return display.Table("LinearModel — A4 | B4", display.status_counts(lin.status), rows,
+                         header=tuple(names) + INPUT_NAMES, note="x = [V_a (m/s), α (rad), θ (rad), q (rad/s)], u = [δ_PHR (rad), δ_th]; "
+                         "ẋ − ẋ_e = A4 (x − x_e) + B4 (u − u_e)", summary=f"A (6, 6), B (6, 2) at {x}")

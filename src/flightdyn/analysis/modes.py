@@ -60,6 +60,9 @@ class ModeTable(display.Displayed):
     short_period: Mode
     phugoid: Mode
 
+    def _table(self) -> display.Table:
+        return display.modes_table(self)
+
 
 
 def _scalar(x):

@@ -115,6 +115,9 @@ class TrimResult(display.Displayed):
         """Aircraft mass m, kg (eq. (8))."""
         return _scalar(self.configuration.mass)
 
+    def _table(self) -> display.Table:
+        return display.trim_table(self)
+
 
 def _scalar(value):
     arr = np.asarray(value)

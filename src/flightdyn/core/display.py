@@ -77,7 +77,7 @@ def fmt(value) -> str:
     return "nan" if np.isnan(v) else f"{v:.{DIGITS}g}"
 
 
-def _is_batch(value) -> bool:
+def is_batch(value) -> bool:
     return np.ndim(value) > 0
 
 
@@ -92,7 +92,7 @@ def _range(value) -> str:
 
 
 def _value(value, scale=1.0) -> str:
-    if _is_batch(value):
+    if is_batch(value):
         return _range(np.asarray(value, dtype=float) * scale)
     return fmt(float(value) * scale)
 
@@ -100,21 +100,21 @@ def _value(value, scale=1.0) -> str:
 def status_counts(status) -> tuple:
     """(status, count) pairs of an array of statuses, known statuses first in the order of
     :data:`STATUS_COLOURS`; (status, None) for one point."""
-    if not _is_batch(status):
+    if not is_batch(status):
         return ((str(status), None),)
     counts = Counter(np.asarray(status).ravel().tolist())
     order = {s: i for i, s in enumerate(STATUS_COLOURS)}
     return tuple(sorted(counts.items(), key=lambda item: (order.get(item[0], len(order)), item[0])))
 
 
-def _pick(rows, *labels) -> str:
+def pick(rows, *labels) -> str:
     """``label=value unit`` of the rows named ``labels``, for a one-line summary."""
     chosen = {label: (value, unit) for label, value, unit in rows if label in labels}
     return ", ".join(f"{label}={chosen[label][0]}{' ' + chosen[label][1] if chosen[label][1] else ''}"
                      for label in labels if label in chosen)
 
 
-def _shape_row(shape) -> tuple:
+def shape_row(shape) -> tuple:
     n = int(np.prod(shape)) if shape else 1
     return ("shape", f"{tuple(int(s) for s in shape)} ({n} points)", "")
 
@@ -127,7 +127,7 @@ def trim_table(tr) -> Table:
     """The :class:`Table` of a :class:`~flightdyn.analysis.trim.TrimResult`."""
     name = tr.aircraft.name if tr.aircraft is not None else "aircraft"
     deg = np.rad2deg(1.0)
-    rows = [_shape_row(np.shape(tr.status))] if _is_batch(tr.status) else []
+    rows = [shape_row(np.shape(tr.status))] if is_batch(tr.status) else []
     rows += [
         ("altitude h", _value(tr.altitude), "m"),
         ("Mach", _value(tr.mach), ""),
@@ -144,33 +144,15 @@ def trim_table(tr) -> Table:
     ]
     if np.any(np.asarray(tr.load_factor) != 1.0):
         rows.insert(4, ("load factor n", _value(tr.load_factor), ""))
-    summary = _pick(rows, "shape", "altitude h", "Mach", "α_e", "δ_PHR,e", "δ_th,e")
+    summary = pick(rows, "shape", "altitude h", "Mach", "α_e", "δ_PHR,e", "δ_th,e")
     return Table(f"TrimResult — {name}", status_counts(tr.status), tuple(rows), summary=summary)
-
-
-def linear_table(lin) -> Table:
-    """The :class:`Table` of a :class:`~flightdyn.analysis.linear.LinearModel`: A4 and B4 for one point."""
-    from flightdyn.model.dynamics import IDX4, INPUT_NAMES, STATE_NAMES
-
-    names = [STATE_NAMES[i] for i in IDX4]
-    if _is_batch(lin.status):
-        rows = (_shape_row(np.shape(lin.status)), ("A", f"(..., {lin.A.shape[-2]}, {lin.A.shape[-1]})", "SI"),
-                ("B", f"(..., {lin.B.shape[-2]}, {lin.B.shape[-1]})", "SI"))
-        return Table("LinearModel", status_counts(lin.status), rows, summary=_pick(rows, "shape"))
-    a4, b4 = np.asarray(lin.A4), np.asarray(lin.B4)
-    x = ", ".join(f"{n}={fmt(v)}" for n, v in zip(STATE_NAMES, np.asarray(lin.state)))
-    rows = tuple((f"d{names[i]}/dt", tuple(fmt(v) for v in a4[i]) + tuple(fmt(v) for v in b4[i]), "")
-                 for i in range(4))
-    return Table("LinearModel — A4 | B4", status_counts(lin.status), rows, header=tuple(names) + INPUT_NAMES,
-                 note="x = [V_a (m/s), α (rad), θ (rad), q (rad/s)], u = [δ_PHR (rad), δ_th]; "
-                      "ẋ − ẋ_e = A4 (x − x_e) + B4 (u − u_e)", summary=f"A (6, 6), B (6, 2) at {x}")
 
 
 MODE_COLUMNS = ("eigenvalue (1/s)", "ω_n (rad/s)", "ζ", "period (s)", "t_half (s)", "t_double (s)")
 
 
 def _mode_cells(mode) -> tuple:
-    if _is_batch(mode.wn):
+    if is_batch(mode.wn):
         re = np.real(mode.eigenvalue)
         im = np.where(np.isfinite(re), np.abs(np.imag(mode.eigenvalue)), np.nan)
         eig = f"Re {_range(re)}, Im {_range(im)}"
@@ -189,7 +171,7 @@ def modes_table(md) -> Table:
 
 def level_turn_table(turn) -> Table:
     """The :class:`Table` of a :class:`~flightdyn.turns.relations.LevelTurn`."""
-    rows = [_shape_row(np.shape(turn.speed))] if _is_batch(turn.speed) else []
+    rows = [shape_row(np.shape(turn.speed))] if is_batch(turn.speed) else []
     rows += [
         ("speed V", _value(turn.speed), "m/s"),
         ("speed V", _value(turn.speed, 1.0 / KNOT), "kt"),
@@ -202,13 +184,13 @@ def level_turn_table(turn) -> Table:
         ("gravity g", fmt(turn.g), "m/s²"),
     ]
     return Table("LevelTurn", (), tuple(rows),
-                 summary=_pick(rows, "shape", "bank φ", "radius R", "rate ω", "half turn T180", "load factor n"))
+                 summary=pick(rows, "shape", "bank φ", "radius R", "rate ω", "half turn T180", "load factor n"))
 
 
 def turn_limits_table(lim) -> Table:
     """The :class:`Table` of a :class:`~flightdyn.turns.performance.TurnLimits`."""
     deg = np.rad2deg(1.0)
-    rows = [_shape_row(np.shape(lim.max_bank))] if _is_batch(lim.max_bank) else []
+    rows = [shape_row(np.shape(lim.max_bank))] if is_batch(lim.max_bank) else []
     rows += [
         ("altitude h", _value(lim.altitude), "m"),
         ("Mach", _value(lim.mach), ""),
@@ -225,19 +207,8 @@ def turn_limits_table(lim) -> Table:
         ("max rate ω", _value(lim.max_rate, deg), "deg/s"),
         ("max load factor n", _value(lim.max_load_factor), ""),
     ]
-    summary = _pick(rows, "shape", "altitude h", "Mach", "limited by", "max bank φ", "max load factor n")
+    summary = pick(rows, "shape", "altitude h", "Mach", "limited by", "max bank φ", "max load factor n")
     return Table(f"TurnLimits — {lim.aircraft.name}", (), tuple(rows), summary=summary)
-
-
-def aircraft_table(ac) -> Table:
-    """The :class:`Table` of an :class:`~flightdyn.model.aircraft.Aircraft` (tables 1–3)."""
-    from flightdyn.model.aircraft import NUMERIC_FIELDS
-
-    rows = [("full name", ac.full_name, ""), ("team", ac.team, ""), ("engine", ac.engine, ""),
-            ("engines", str(ac.engine_count), "")]
-    rows += [(key, fmt(getattr(ac, key)), "" if unit == "1" else unit.replace("m2", "m²"))
-             for key, unit in NUMERIC_FIELDS.items()]
-    return Table(f"Aircraft — {ac.name}", (), tuple(rows), summary=_pick(rows, "full name", "max_thrust", "wing_area", "mtow"))
 
 
 #: Fields of a Configuration with their units, in display order.
@@ -251,10 +222,10 @@ CONFIGURATION_FIELDS = {
 def configuration_table(cfg) -> Table:
     """The :class:`Table` of a :class:`~flightdyn.model.aircraft.Configuration`."""
     shape = cfg.shape
-    rows = [_shape_row(shape)] if shape else []
+    rows = [shape_row(shape)] if shape else []
     rows += [(key, _value(getattr(cfg, key)), unit) for key, unit in CONFIGURATION_FIELDS.items()]
     return Table("Configuration", (), tuple(rows),
-                 summary=_pick(rows, "shape", "static_margin", "mass_coeff", "mass", "cm_alpha"))
+                 summary=pick(rows, "shape", "static_margin", "mass_coeff", "mass", "cm_alpha"))
 
 
 # --------------------------------------------------------------------------------------------
@@ -325,14 +296,9 @@ def short_repr(table: Table) -> str:
     return f"<{table.title}{status}: {table.summary}>" if table.summary else f"<{table.title}{status}>"
 
 
-_TABLES = {"TrimResult": trim_table, "LinearModel": linear_table, "ModeTable": modes_table,
-           "LevelTurn": level_turn_table, "TurnLimits": turn_limits_table, "Aircraft": aircraft_table,
-           "Configuration": configuration_table}
-
-
 def table(obj) -> Table:
-    """The :class:`Table` of any displayable result (dispatch on its class name)."""
-    return _TABLES[type(obj).__name__](obj)
+    """The :class:`Table` of any displayable result: its ``_table()``."""
+    return obj._table()
 
 
 def text(obj) -> str:
@@ -358,6 +324,10 @@ class Displayed:
     """
 
     __slots__ = ()
+
+    def _table(self) -> Table:
+        """The :class:`Table` of this object (each class says which rows it shows)."""
+        raise NotImplementedError(f"{type(self).__name__} has no display table")
 
     def __repr__(self) -> str:
         return one_line(self)

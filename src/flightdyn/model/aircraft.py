@@ -77,6 +77,9 @@ class Aircraft(display.Displayed):
         """The numeric fields as a dict (the inputs of :func:`configure_parameters`)."""
         return {key: getattr(self, key) for key in NUMERIC_FIELDS}
 
+    def _table(self) -> display.Table:
+        return aircraft_table(self)
+
 
 @dataclass(frozen=True, repr=False)
 class Configuration(display.Displayed):
@@ -124,6 +127,9 @@ class Configuration(display.Displayed):
     def __getitem__(self, index) -> "Configuration":
         shape = self.shape
         return Configuration(**{f.name: np.broadcast_to(getattr(self, f.name), shape)[index] for f in fields(self)})
+
+    def _table(self) -> display.Table:
+        return display.configuration_table(self)
 
 
 def lift_gradient(aspect_ratio):
@@ -240,3 +246,13 @@ def configure(aircraft: Aircraft, *, static_margin, mass_coeff, tail_volume_scal
     return configure_parameters(
         aircraft.numeric(), static_margin=static_margin, mass_coeff=mass_coeff, tail_volume_scale=tail_volume_scale
     )
+
+
+def aircraft_table(ac) -> display.Table:
+    """The :class:`Table` of an :class:`~flightdyn.model.aircraft.Aircraft` (tables 1–3)."""
+    rows = [("full name", ac.full_name, ""), ("team", ac.team, ""), ("engine", ac.engine, ""),
+            ("engines", str(ac.engine_count), "")]
+    rows += [(key, display.fmt(getattr(ac, key)), "" if unit == "1" else unit.replace("m2", "m²"))
+             for key, unit in NUMERIC_FIELDS.items()]
+    return display.Table(f"Aircraft — {ac.name}", (), tuple(rows),
+                         summary=display.pick(rows, "full name", "max_thrust", "wing_area", "mtow"))

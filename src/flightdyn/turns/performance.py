@@ -198,6 +198,9 @@ class TurnLimits(display.Displayed):
         return ({"aircraft": self.aircraft.name} | {k: np.asarray(v).tolist() for k, v in values.items()}
                 | {"load_factor_limit": self.load_factor_limit})
 
+    def _table(self) -> display.Table:
+        return display.turn_limits_table(self)
+
 
 def turn_limits(
     aircraft: Aircraft | str,

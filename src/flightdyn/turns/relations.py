@@ -166,6 +166,9 @@ class LevelTurn(display.Displayed):
         }
         return {k: np.asarray(v).tolist() for k, v in values.items()} | {"g_mps2": float(self.g)}
 
+    def _table(self) -> display.Table:
+        return display.level_turn_table(self)
+
 
 _QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn_time")
 

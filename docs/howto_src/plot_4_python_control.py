@@ -25,7 +25,7 @@ sys
 # ``control.damp`` prints ω_n and ζ of each pole; they match :func:`flightdyn.analysis.modes`.
 wn, zeta, poles = control.damp(sys)
 md = fd.modes(lin)
-print("flightdyn:", round(md.short_period.wn, 6), round(md.phugoid.wn, 6))
+print("flightdyn:", round(float(md.short_period.wn), 6), round(float(md.phugoid.wn), 6))
 
 # %%
 # Step response to the stabiliser

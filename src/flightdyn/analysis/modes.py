@@ -22,7 +22,7 @@ REAL_TOL = 1e-9
 
 @dataclass(frozen=True)
 class Mode:
-    """One mode (a pair of eigenvalues); every field is a float or an array of the batch shape.
+    """One mode (a pair of eigenvalues); every field is an array of the batch shape (0-d for one point).
 
     Attributes
     ----------
@@ -42,14 +42,14 @@ class Mode:
     oscillatory : bool
     """
 
-    eigenvalue: object
+    eigenvalue: np.ndarray
     pair: np.ndarray
-    wn: object
-    zeta: object
-    period: object
-    t_half: object
-    t_double: object
-    oscillatory: object
+    wn: np.ndarray
+    zeta: np.ndarray
+    period: np.ndarray
+    t_half: np.ndarray
+    t_double: np.ndarray
+    oscillatory: np.ndarray
 
 
 @dataclass(frozen=True, repr=False)
@@ -63,11 +63,6 @@ class ModeTable(display.Displayed):
     def _table(self) -> display.Table:
         return display.modes_table(self)
 
-
-
-def _scalar(x):
-    a = np.asarray(x)
-    return a.item() if a.ndim == 0 else a
 
 
 def describe_pair(pair) -> Mode:
@@ -88,16 +83,8 @@ def describe_pair(pair) -> Mode:
         t_double = np.where(sigma > 0, np.log(2.0) / sigma, np.nan)
     eig = np.where(oscillatory, upper, dominant + 0j)
     eig = np.where(np.isfinite(scale), eig, np.nan + 0j)
-    return Mode(
-        eigenvalue=_scalar(eig),
-        pair=pair,
-        wn=_scalar(wn),
-        zeta=_scalar(zeta),
-        period=_scalar(period),
-        t_half=_scalar(t_half),
-        t_double=_scalar(t_double),
-        oscillatory=_scalar(oscillatory),
-    )
+    return Mode(eigenvalue=eig, pair=pair, wn=wn, zeta=zeta, period=period, t_half=t_half, t_double=t_double,
+                oscillatory=oscillatory)
 
 
 def charpoly4(a):
@@ -229,7 +216,7 @@ def modes(linear_model: LinearModel, *, order: int = 4) -> ModeTable:
     --------
     >>> import flightdyn as fd
     >>> md = fd.modes(fd.linearize(fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)))
-    >>> md.short_period.wn > md.phugoid.wn
+    >>> bool(md.short_period.wn > md.phugoid.wn)
     True
     """
     if order == 4:

@@ -59,71 +59,64 @@ RESIDUAL_TOL = 1e-9
 
 @dataclass(frozen=True, repr=False)
 class TrimResult(display.Displayed):
-    """Trim of one point or a batch of points (arrays of a common shape).
+    """Trim of one point or a batch of points: every field an array of the batch shape, 0-d for one point.
 
     Attributes
     ----------
-    status : str or ndarray of str
+    status : ndarray of str
         One of :data:`STATUSES` per point (SPEC decision 4).
-    alpha, dphr, dth : float or ndarray
+    alpha, dphr, dth : ndarray
         α_e (rad), δ_PHRe (rad), δ_th,e (1); NaN where there is no equilibrium.
-    va, mach, altitude, gamma, load_factor, pitch_rate : float or ndarray
+    va, mach, altitude, gamma, load_factor, pitch_rate : ndarray
         The flight condition: V_a (m/s), Mach, h (m), γ (rad), n, q (rad/s).
     state : ndarray, shape (..., 6)
         x_e = [0, h, V_a, α_e, θ_e = α_e + γ, q].
     control : ndarray, shape (..., 2)
         u_e = [δ_PHRe, δ_th,e].
-    residual : float or ndarray
+    residual : ndarray
         max |r| over the trim equations (components 3, 4, 6 of f for level flight), SI.
-    cl : float or ndarray
+    cl : ndarray
         Trimmed lift coefficient C_Le.
-    max_trimmed_lift_ratio : float or ndarray
+    max_trimmed_lift_ratio : ndarray
         Trimmed lift H = L + F sin α at the end of the front side over the lift required: below 1
         means no equilibrium.
-    alpha_max : float or ndarray
+    alpha_max : ndarray
         α at the end of the front side (the peak of C_Le, or of H if earlier), rad.
     configuration : Configuration
     aircraft : Aircraft or None
     """
 
-    status: object
-    alpha: object
-    dphr: object
-    dth: object
-    va: object
-    mach: object
-    altitude: object
-    gamma: object
-    load_factor: object
-    pitch_rate: object
+    status: np.ndarray
+    alpha: np.ndarray
+    dphr: np.ndarray
+    dth: np.ndarray
+    va: np.ndarray
+    mach: np.ndarray
+    altitude: np.ndarray
+    gamma: np.ndarray
+    load_factor: np.ndarray
+    pitch_rate: np.ndarray
     state: np.ndarray
     control: np.ndarray
-    residual: object
-    cl: object
-    max_trimmed_lift_ratio: object
-    alpha_max: object
+    residual: np.ndarray
+    cl: np.ndarray
+    max_trimmed_lift_ratio: np.ndarray
+    alpha_max: np.ndarray
     configuration: Configuration
     aircraft: Aircraft | None = None
 
     @property
     def success(self):
         """True where an equilibrium exists (status ok, thrust-limited or idle-limited)."""
-        return np.isin(self.status, EQUILIBRIUM_STATUSES) if np.ndim(self.status) else self.status in EQUILIBRIUM_STATUSES
+        return np.isin(self.status, EQUILIBRIUM_STATUSES)
 
     @property
     def mass(self):
         """Aircraft mass m, kg (eq. (8))."""
-        return _scalar(self.configuration.mass)
+        return np.asarray(self.configuration.mass)
 
     def _table(self) -> display.Table:
         return display.trim_table(self)
-
-
-def _scalar(value):
-    arr = np.asarray(value)
-    if arr.ndim == 0:
-        return arr.item()
-    return arr
 
 
 #: Complex step h of the derivatives of the trimmed lift excess (dE/dα = Im E(α + i h) / h).
@@ -402,7 +395,7 @@ def trim(
     Returns
     -------
     TrimResult
-        Scalars for a single point, arrays of the broadcast shape otherwise.
+        Arrays of the broadcast shape (0-d for a single point).
 
     References
     ----------
@@ -411,7 +404,7 @@ def trim(
     Examples
     --------
     >>> tr = trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
-    >>> tr.status, tr.residual < 1e-9
+    >>> str(tr.status), bool(tr.residual < 1e-9)
     ('ok', True)
     """
     ac = get_aircraft(aircraft)
@@ -426,5 +419,5 @@ def trim(
 
 def result_from_solution(out: dict, *, aircraft: Aircraft | None = None) -> TrimResult:
     """Wrap the arrays of :func:`solve_trim` in a :class:`TrimResult` (scalars for 0-d)."""
-    fields = {k: (out[k] if k in ("state", "control", "configuration") else _scalar(out[k])) for k in out}
+    fields = {k: (out[k] if k == "configuration" else np.asarray(out[k])) for k in out}
     return TrimResult(aircraft=aircraft, **fields)

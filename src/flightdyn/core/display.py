@@ -65,19 +65,20 @@ def fmt(value) -> str:
     >>> fmt(0.123456789), fmt(float("nan")), fmt(-0.5 + 2j)
     ('0.123457', 'nan', '-0.5 + 2j')
     """
-    if isinstance(value, (complex, np.complexfloating)):
+    if np.iscomplexobj(value):
         re, im = float(np.real(value)), float(np.imag(value))
         if np.isnan(re) or np.isnan(im):
             return "nan"
         sign = "-" if im < 0 else "+"
         return f"{re:.{DIGITS}g} {sign} {abs(im):.{DIGITS}g}j"
-    if isinstance(value, (str, np.str_)):
+    if isinstance(value, (str, np.str_)) or np.asarray(value).dtype.kind in "OU":
         return str(value)
     v = float(value)
     return "nan" if np.isnan(v) else f"{v:.{DIGITS}g}"
 
 
 def is_batch(value) -> bool:
+    """True for a batch (an array of one or more dimensions), False for one point (0-d)."""
     return np.ndim(value) > 0
 
 
@@ -115,6 +116,7 @@ def pick(rows, *labels) -> str:
 
 
 def shape_row(shape) -> tuple:
+    """The row that shows a batch's shape and its number of points."""
     n = int(np.prod(shape)) if shape else 1
     return ("shape", f"{tuple(int(s) for s in shape)} ({n} points)", "")
 

@@ -239,7 +239,7 @@ def _resolve(system, n_alpha):
                          "design_grid_feedback")
     if isinstance(system, TrimResult):
         if system.status not in EQUILIBRIUM_STATUSES:
-            raise InputError(f"trim status is {system.status!r}: there is no equilibrium to stabilise")
+            raise InputError(f"trim status is {str(system.status)!r}: there is no equilibrium to stabilise")
         lin = linearize(system)
         na = n_per_alpha_from_trim(system) if n_alpha is None else n_alpha
     else:

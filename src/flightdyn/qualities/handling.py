@@ -515,7 +515,7 @@ def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_al
     if isinstance(trim_or_linear, TrimResult):
         status = trim_or_linear.status
         if np.ndim(status) == 0 and status not in EQUILIBRIUM_STATUSES:
-            raise InputError(f"trim status is {status!r}: there is no equilibrium, hence no modes to assess")
+            raise InputError(f"trim status is {str(status)!r}: there is no equilibrium, hence no modes to assess")
         lin = linearize(trim_or_linear)
         na = n_per_alpha_from_trim(trim_or_linear) if n_alpha is None else n_alpha
     elif isinstance(trim_or_linear, LinearModel):

@@ -42,7 +42,7 @@ def _check_trim(trim_result) -> TrimResult:
         )
     if trim_result.status not in EQUILIBRIUM_STATUSES or not np.all(np.isfinite(trim_result.state)):
         raise InputError(
-            f"trim status is {trim_result.status!r}: there is no equilibrium to start from; "
+            f"trim status is {str(trim_result.status)!r}: there is no equilibrium to start from; "
             f"simulate a trim whose status is one of {', '.join(EQUILIBRIUM_STATUSES)}"
         )
     return trim_result
@@ -62,7 +62,7 @@ def _check_linear_model(linear_model) -> LinearModel:
         np.all(np.isfinite(linear_model.A)) and np.all(np.isfinite(linear_model.B))
         and np.all(np.isfinite(linear_model.state)) and np.all(np.isfinite(linear_model.control))
     ):
-        raise InputError(f"linear model status is {status!r}: there is no equilibrium, so no linear model to simulate")
+        raise InputError(f"linear model status is {str(status)!r}: there is no equilibrium, so no linear model to simulate")
     return linear_model
 
 

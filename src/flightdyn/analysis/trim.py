@@ -10,7 +10,8 @@ which leaves one scalar equation in α, the lift balance of α̇ = 0:
 
     H(α) = L(α) + F(α) sin α = n m g cos γ.
 
-H is the *trimmed lift*; the stall term (59) makes it, and the trimmed lift coefficient C_Le,
+H is the *trimmed lift* and E(α) = H(α) − n m g cos γ the *lift excess* the solver drives to
+zero; the stall term (59) makes H, and the trimmed lift coefficient C_Le,
 peak. With δ_PHRe linear in α, H is an explicit function of α
 (:func:`flightdyn.model.equations.trimmed_excess`, the model equations themselves); its slope
 comes from a complex step of that function. The front side ends at the peak of C_Le (closed form)
@@ -272,12 +273,12 @@ def solve_trim(cfg: Configuration, altitude, va, *, gamma=0.0, load_factor=1.0, 
         control = np.stack([dphr, dth], axis=-1)
         residual = np.abs(trim_residual(state, control, cfg, load_factor=n)).max(axis=-1)
 
-    status = np.full(shape, "no-equilibrium", dtype=object)
+    status = np.full(shape, Status.NO_EQUILIBRIUM.value, dtype=object)
     ok_numbers = exists & converged & (residual < RESIDUAL_TOL)
-    status[exists & ~ok_numbers] = "not-converged"
-    status[ok_numbers] = "ok"
-    status[ok_numbers & (dth > 1.0)] = "thrust-limited"
-    status[ok_numbers & (dth < 0.0)] = "idle-limited"
+    status[exists & ~ok_numbers] = Status.NOT_CONVERGED.value
+    status[ok_numbers] = Status.OK.value
+    status[ok_numbers & (dth > 1.0)] = Status.THRUST_LIMITED.value
+    status[ok_numbers & (dth < 0.0)] = Status.IDLE_LIMITED.value
     blank = ~ok_numbers
     nan = np.where(blank, np.nan, 1.0)
     return {

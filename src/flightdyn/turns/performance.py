@@ -24,6 +24,7 @@ import numpy as np
 from flightdyn.analysis.trim import check_flight_condition, trim
 from flightdyn.core import display
 from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
+from flightdyn.core.status import Status
 from flightdyn.core.errors import InputError
 from flightdyn.model.aircraft import Aircraft
 from flightdyn.model.limits import limits_known, real_limits
@@ -296,28 +297,28 @@ def turn_limits(
     for _ in range(iterations):
         mid = 0.5 * (low + high)
         status_mid, _ = statuses(mid)
-        exists = status_mid[0] != "no-equilibrium"
-        within_thrust = np.isin(status_mid[1], ("ok", "idle-limited"))
+        exists = status_mid[0] != Status.NO_EQUILIBRIUM
+        within_thrust = np.isin(status_mid[1], (Status.OK, Status.IDLE_LIMITED))
         low[0] = np.where(exists, mid[0], low[0])
         high[0] = np.where(exists, high[0], mid[0])
         low[1] = np.where(within_thrust, mid[1], low[1])
         high[1] = np.where(within_thrust, high[1], mid[1])
         status_high_thrust = np.where(within_thrust, status_high_thrust, status_mid[1])
 
-    level_exists = level_status != "no-equilibrium"
-    level_ok = np.isin(level_status, ("ok", "idle-limited"))
-    top_exists = status_top != "no-equilibrium"
+    level_exists = level_status != Status.NO_EQUILIBRIUM
+    level_ok = np.isin(level_status, (Status.OK, Status.IDLE_LIMITED))
+    top_exists = status_top != Status.NO_EQUILIBRIUM
     stall_bank = np.where(level_exists & ~top_exists, low[0], np.nan)
-    thrust_reached = level_ok & (status_high_thrust == "thrust-limited")
+    thrust_reached = level_ok & (status_high_thrust == Status.THRUST_LIMITED)
     thrust_bank = np.where(thrust_reached, low[1], np.nan)
     max_bank = np.where(level_ok, low[1], np.nan)
 
     limited_by = np.full(shape, "not-converged", dtype=object)
-    limited_by[status_high_thrust == "thrust-limited"] = "thrust"
-    limited_by[status_high_thrust == "no-equilibrium"] = "stall"
-    limited_by[np.isin(status_high_thrust, ("ok", "idle-limited"))] = "search-limit"
-    limited_by[level_status == "thrust-limited"] = "thrust"
-    limited_by[level_status == "no-equilibrium"] = "stall"
+    limited_by[status_high_thrust == Status.THRUST_LIMITED] = "thrust"
+    limited_by[status_high_thrust == Status.NO_EQUILIBRIUM] = "stall"
+    limited_by[np.isin(status_high_thrust, (Status.OK, Status.IDLE_LIMITED))] = "search-limit"
+    limited_by[level_status == Status.THRUST_LIMITED] = "thrust"
+    limited_by[level_status == Status.NO_EQUILIBRIUM] = "stall"
     limited_by[level_status == "not-converged"] = "not-converged"
     limited_by = limited_by.astype(str)
 

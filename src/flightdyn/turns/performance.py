@@ -218,16 +218,9 @@ def turn_limits(
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        An aircraft or any name :func:`~flightdyn.get_aircraft` accepts.
-    altitude : float or array_like
-        Pressure altitude h, m (0–11 000).
-    mach, va : float or array_like
-        Exactly one: Mach number (0 < M < 1) or true airspeed V (m/s), held in the turn.
-    static_margin : float or array_like
-        m_s, eq. (78) of seed 000.
-    mass_coeff : float or array_like
-        k_m in [0.1, 1], eq. (8) of seed 000.
+    aircraft, altitude, mach, va, static_margin, mass_coeff
+        The flight condition and configuration, as for :func:`~flightdyn.trim` (the speed is held
+        in the turn); all broadcast together.
     bank_tolerance : float, optional
         Bisection tolerance on φ, rad (default :data:`BANK_TOLERANCE`).
     load_factor_limit : "aircraft", float or None, optional

@@ -500,7 +500,7 @@ def grid_kernel_serial(start, stop, ptab, tables, altitudes, machs, gamma, fo, c
 
 
 def parameter_table(cfg, shape) -> np.ndarray:
-    """The coefficients ``p`` of every configuration, float64 (*shape, len(PARAMS)), C-contiguous."""
+    """The coefficients ``p`` of every configuration, float64 of shape ``(*shape, len(PARAMS))``, C-contiguous."""
     return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape)
                                           for v in eq.params(cfg)], axis=-1))
 

@@ -211,9 +211,10 @@ SWAP = textwrap.dedent("""
     from flightdyn.model import equations as eq
 
     if sys.argv[1] == "swap":
-        def thrust_lapse(rho, mach):  # Mattingly's density term, no Mach effect: 0.9 F_0 (ρ/ρ0)^0.6
-            return (rho / eq.RHO0) ** 0.6 * 0.9 + 0.0 * mach
-        eq.thrust_lapse = thrust_lapse   # the one change, before anything compiles
+        def thrust_lapse_jet(rho, mach):  # Mattingly's density term, no Mach effect: 0.9 F_0 (ρ/ρ0)^0.6
+            return ((rho / eq.RHO0) ** 0.6 * 0.9 + 0.0 * mach, 0.54 / eq.RHO0 * (rho / eq.RHO0) ** -0.4 + 0.0 * mach,
+                    0.0 * mach)
+        eq.thrust_lapse_jet = thrust_lapse_jet   # the one change (value and partials), before anything compiles
     import flightdyn as fd
     from flightdyn.analysis.linear import jacobians
 
@@ -222,12 +223,15 @@ SWAP = textwrap.dedent("""
     x, u = np.asarray(tr.state), np.asarray(tr.control)
     a, b = jacobians(x, u, cfg)
     ds = fd.trim_grid("A320", altitude=[9000.0], mach=[0.5, 0.7], static_margin=[0.2], mass_coeff=[0.5, 1.0])
-    print(json.dumps({
+    print(json.dumps(default=lambda z: [z.real, z.imag], obj={
         "dth": float(tr.dth), "residual": float(np.abs(fd.state_derivative(x, u, cfg)[[2, 3, 5]]).max()),
         "dvdot_ddth": float(b[2, 1]), "dvdot_dv": float(a[2, 2]),
         "grid_dth": ds.dth.sel(mach=0.7, mass_coeff=0.5).values.ravel().tolist(),
         "grid_a4": [float(x) for x in ds.eigenvalues.sel(mach=0.7, mass_coeff=0.5).values.ravel().real],
         "grid_status": ds.status.values.ravel().tolist(),
+        "array_a4_eigs": sorted(np.linalg.eigvals(a[2:, 2:]).tolist(), key=lambda z: (z.real, z.imag)),
+        "grid_eigs": sorted(ds.eigenvalues.sel(mach=0.7, mass_coeff=0.5).values.ravel().tolist(),
+                            key=lambda z: (z.real, z.imag)),
     }))
 """)
 
@@ -257,3 +261,72 @@ def test_swapping_the_thrust_law_in_one_place_moves_trim_jacobian_and_kernel(tmp
     assert seed["grid_dth"][0] == pytest.approx(seed["dth"], rel=1e-12)
     assert swap["grid_a4"] != pytest.approx(seed["grid_a4"], rel=1e-6)
     assert swap["dvdot_dv"] != pytest.approx(seed["dvdot_dv"], rel=1e-9)
+    # the kernel's A4 (real-arithmetic partials of the jets) is the array path's (complex step) in both models
+    for run in (seed, swap):
+        got, want = np.array(run["grid_eigs"]), np.array(run["array_a4_eigs"])
+        assert np.abs((got[:, 0] + 1j * got[:, 1]) - (want[:, 0] + 1j * want[:, 1])).max() <= 1e-9
+
+
+def _jets_and_arguments():
+    """Every jet of flightdyn.model.equations: (name, value function, the arguments, indices of the differentiated ones)."""
+    cfg = fd.configure(fd.get_aircraft("A319"), static_margin=0.4, mass_coeff=0.7)
+    p = tuple(float(v) for v in eq.params(cfg))
+    rng = np.random.default_rng(3)
+    out = []
+    for _ in range(6):
+        h, va, alpha, q = rng.uniform(0, 11000), rng.uniform(60, 280), rng.uniform(-0.1, 0.3), rng.uniform(-0.1, 0.1)
+        dphr, dth, theta, n = rng.uniform(-0.3, 0.1), rng.uniform(0, 1), rng.uniform(-0.2, 0.3), rng.uniform(0.8, 2)
+        rho, mach = eq.density(h), va / eq.speed_of_sound(h)
+        out += [("density", (h,), (0,)), ("speed_of_sound", (h,), (0,)),
+                ("thrust_lapse", (rho, mach), (0, 1)), ("thrust", (rho, mach, dth, p[eq.MAX_THRUST]), (0, 1, 2)),
+                ("stall_term", (alpha,), (0,)),
+                ("tail_incidence", (alpha, dphr, q, va, p), (0, 1, 2, 3)),
+                ("lift_coefficient", (alpha, dphr, q, va, p), (0, 1, 2, 3)),
+                ("drag_coefficient", (alpha, dphr, q, va, p), (0, 1, 2, 3)),
+                ("pitch_moment_coefficient", (alpha, dphr, q, va, p, 0.01), (0, 1, 2, 3)),
+                ("trim_dphr", (alpha, q, va, p, 0.0), (0, 1, 2)),
+                ("trimmed_excess", (alpha, rho, va, theta - alpha, n, q, p), (0,)),
+                ("derivative", (h, va, alpha, theta, q, dphr, dth, p, 0.0), (1, 2, 3, 4))]
+    return out
+
+
+def _complex_step(fun, args, i, part=lambda v: v):
+    z = list(args)
+    z[i] = z[i] + 1e-30j
+    return np.imag(part(fun(*z))) / 1e-30
+
+
+@pytest.mark.parametrize("jitted", [False, True])
+def test_every_jet_equals_the_complex_step_of_its_value_function(jitted):
+    """Each model function's hand-written partials (its ``*_jet``) against the complex step of the
+    value function of the array API (1e-10), in numpy and compiled by numba: a partial that does not
+    follow its value cannot pass."""
+    if jitted:
+        import numba
+
+        from flightdyn.model import compiled  # noqa: F401  (registers the model with numba)
+    checked, compiled_jets = set(), {}
+    for name, args, wrt in _jets_and_arguments():
+        value, jet = getattr(eq, name), getattr(eq, name + "_jet")
+        if jitted:
+            jet = compiled_jets.setdefault(name, numba.njit(jet))
+        got = jet(*args)
+        if name == "derivative":
+            f, rows = got
+            np.testing.assert_array_equal(np.array(f), np.array(value(*args)))
+            for r, row in zip((2, 3, 5), rows):
+                for k, i in enumerate(wrt):
+                    want = _complex_step(value, args, i, lambda v, r=r: v[r])
+                    assert row[k] == pytest.approx(want, rel=1e-10, abs=1e-12 * max(1.0, abs(want))), (name, r, i)
+        elif name == "trimmed_excess":
+            assert got[0] == value(*args)[0] and got[2:5] == tuple(value(*args)[1:])
+            assert got[1] == pytest.approx(_complex_step(value, args, 0, lambda v: v[0]), rel=1e-10)
+            assert got[5] == pytest.approx(_complex_step(value, args, 0, lambda v: v[3]), rel=1e-10, abs=1e-12)
+        else:
+            assert got[0] == value(*args), name
+            for k, i in enumerate(wrt):
+                want = _complex_step(value, args, i)
+                assert got[1 + k] == pytest.approx(want, rel=1e-10, abs=1e-14), (name, i)
+        checked.add(name)
+    jets = {n[:-4] for n in dir(eq) if n.endswith("_jet")}
+    assert jets == checked  # no jet left unchecked

@@ -9,10 +9,11 @@ compiled into this kernel. Per point, with no allocation (``parallel=True``, one
 2. the end of the front side: the peak of the trimmed C_L (closed form) or the first peak of the
    trimmed lift if it comes first (the coarse scan of :func:`flightdyn.analysis.trim.solve_trim`,
    stopped as soon as it cannot come first);
-3. one safeguarded Newton iteration on α (complex-step slope), bracketed below that end;
+3. one safeguarded Newton iteration on α (slope in real arithmetic,
+   :func:`~flightdyn.model.equations.trimmed_excess_jet`), bracketed below that end;
 4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
-5. A4 by complex step of :func:`~flightdyn.model.equations.derivative` (θ enters only through γ:
-   its column in closed form), the characteristic polynomial (Faddeev–LeVerrier), its roots by
+5. A4 from the real-arithmetic partials of :func:`~flightdyn.model.equations.derivative_jet`
+   (forward-mode derivatives written with each model function), the characteristic polynomial (Faddeev–LeVerrier), its roots by
    Ferrari in real arithmetic + Newton polish, and the
    modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
 
@@ -48,7 +49,6 @@ SCAN_LAST = float(SCAN[-1])
 SEARCH_HIGH = _trim.ALPHA_SEARCH_HIGH
 XTOL = _trim.NEWTON_XTOL
 RESIDUAL_TOL = _trim.RESIDUAL_TOL
-H = _trim.COMPLEX_STEP
 CURVATURE_STEP = _trim.CURVATURE_STEP
 ITERATIONS = 100
 LN2 = float(np.log(2.0))
@@ -81,8 +81,8 @@ def _excess(alpha, rho, va, gamma, n, q, p):
 
 @_jit
 def _excess_slope(alpha, rho, va, gamma, n, q, p):
-    z = eq.trimmed_excess(alpha + 1j * H, rho, va, gamma, n, q, p)[0]
-    return z.real, z.imag / H
+    z = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)
+    return z[0], z[1]
 
 
 @_jit
@@ -125,13 +125,13 @@ def _affine_terms(alpha, p):
 
     At q = 0 the coefficients do not depend on V_a, so the lift excess of
     :func:`~flightdyn.model.equations.trimmed_excess` is affine in q̄S, sin γ and n cos γ; its
-    terms are that function (and its complex-step slope) at q̄S = 1, γ = 0, n = 0 (A, S) and at
-    q̄S = 0, γ = π/2, n = 0 (B, T).
+    terms are that function (and its slope, :func:`~flightdyn.model.equations.trimmed_excess_jet`) at
+    q̄S = 1, γ = 0, n = 0 (A, S) and at q̄S = 0, γ = π/2, n = 0 (B, T).
     """
     unit_rho = 2.0 / p[eq.WING_AREA]
-    za = eq.trimmed_excess(alpha + 1j * H, unit_rho, 1.0, 0.0, 0.0, 0.0, p)[0]
-    zb = eq.trimmed_excess(alpha + 1j * H, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[0]
-    return za.real, zb.real, za.imag / H, zb.imag / H
+    za = eq.trimmed_excess_jet(alpha, unit_rho, 1.0, 0.0, 0.0, 0.0, p)
+    zb = eq.trimmed_excess_jet(alpha, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)
+    return za[0], zb[0], za[1], zb[1]
 
 
 #: Layout of the per-configuration table: c1, α_CL, the terms at ALPHA_LOW and at α_CL, then per scan angle.
@@ -147,7 +147,7 @@ def configuration_table(p, out):
     :func:`~flightdyn.model.equations.lift_peak_alpha`, and the affine terms (:func:`_affine_terms`)
     at ALPHA_LOW, at α_CL and at every angle of the coarse scan of the array path.
     """
-    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, 1.0, 1.0, 0.0, 1.0, 0.0, p)[3].imag / H
+    c1 = eq.trimmed_excess_jet(ALPHA0, 1.0, 1.0, 0.0, 1.0, 0.0, p)[5]
     alpha_cl = eq.lift_peak_alpha(c1)
     out[T_C1], out[T_ALPHA_CL] = c1, alpha_cl
     out[T_LOW], out[T_LOW + 1], out[T_LOW + 2], out[T_LOW + 3] = _affine_terms(ALPHA_LOW, p)
@@ -246,20 +246,13 @@ def trim_point(p, t, h, va, gamma, n, out):
 
 @_jit
 def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
-    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4), complex step on V_a, α, q."""
-    fv = eq.derivative(h, va + 1j * H, alpha, theta, q, dphr, dth, p, 0.0)
-    fa = eq.derivative(h, va, alpha + 1j * H, theta, q, dphr, dth, p, 0.0)
-    fq = eq.derivative(h, va, alpha, theta, q + 1j * H, dphr, dth, p, 0.0)
-    a[0, 0], a[1, 0], a[3, 0] = fv[2].imag / H, fv[3].imag / H, fv[5].imag / H
-    a[0, 1], a[1, 1], a[3, 1] = fa[2].imag / H, fa[3].imag / H, fa[5].imag / H
-    a[0, 3], a[1, 3], a[2, 3], a[3, 3] = fq[2].imag / H, fq[3].imag / H, fq[4].imag / H, fq[5].imag / H
-    gamma = theta - alpha
-    a[0, 2] = -G0 * np.cos(gamma)
-    a[1, 2] = -G0 * np.sin(gamma) / va
-    a[2, 2] = 0.0
-    a[3, 2] = 0.0
-    a[2, 1] = 0.0  # θ̇ = q exactly
-    a[2, 0] = 0.0
+    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4): the real-arithmetic partials of
+    :func:`~flightdyn.model.equations.derivative_jet` (θ̇ = q exactly)."""
+    v_dot, alpha_dot, q_dot = eq.derivative_jet(h, va, alpha, theta, q, dphr, dth, p, 0.0)[1]
+    a[0, 0], a[0, 1], a[0, 2], a[0, 3] = v_dot
+    a[1, 0], a[1, 1], a[1, 2], a[1, 3] = alpha_dot
+    a[2, 0], a[2, 1], a[2, 2], a[2, 3] = 0.0, 0.0, 0.0, 1.0
+    a[3, 0], a[3, 1], a[3, 2], a[3, 3] = q_dot
 
 
 @_jit

@@ -31,10 +31,12 @@ from flightdyn.core import constants
 from flightdyn.model import equations as eq
 
 #: The functions of :mod:`flightdyn.model.equations` callable from compiled code.
-MODEL_FUNCTIONS = ("temperature", "density", "speed_of_sound", "thrust_lapse", "thrust", "stall_term",
-                   "lift_peak_alpha", "tail_incidence", "lift_coefficient", "drag_coefficient",
-                   "pitch_moment_coefficient", "trim_dphr", "derivative", "trimmed_excess", "trim_throttle",
-                   "trim_residual")
+MODEL_FUNCTIONS = ("temperature", "density_jet", "density", "speed_of_sound_jet", "speed_of_sound",
+                   "thrust_lapse_jet", "thrust_lapse", "thrust_jet", "thrust", "stall_term_jet", "stall_term",
+                   "lift_peak_alpha", "tail_incidence_jet", "tail_incidence", "lift_coefficient_jet",
+                   "lift_coefficient", "drag_coefficient_jet", "drag_coefficient", "pitch_moment_coefficient_jet",
+                   "pitch_moment_coefficient", "trim_dphr_jet", "trim_dphr", "derivative_jet", "derivative",
+                   "trimmed_excess_jet", "trimmed_excess", "trim_throttle", "trim_residual")
 for _name in MODEL_FUNCTIONS:
     register_jitable(getattr(eq, _name))
 

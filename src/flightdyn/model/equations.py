@@ -50,40 +50,79 @@ def params(cfg) -> tuple:
 
 
 # --- ISA troposphere, eqs. (18)–(23) --------------------------------------------------------
+#
+# Forward-mode derivatives are written in the function that defines each quantity: a ``*_jet``
+# function returns (value, partials) and the value function is its first element, so that a change
+# of the model changes the value and its partials together, in one place (tests/test_kernel.py
+# checks every jet against the complex step of its value function).
 
 def temperature(h):
     """T = T0 + T_h h, K, eq. (18)."""
     return T0 + T_H * h
 
 
+def density_jet(h):
+    """(ρ, dρ/dh): ρ = ρ0 (T/T0)^(−g/(R_s T_h) − 1), kg/m³, eq. (21)."""
+    base = 1.0 + T_H / T0 * h
+    rho = RHO0 * base ** DENSITY_EXPONENT
+    return rho, RHO0 * DENSITY_EXPONENT * T_H / T0 * base ** (DENSITY_EXPONENT - 1.0)
+
+
 def density(h):
     """ρ = ρ0 (T/T0)^(−g/(R_s T_h) − 1), kg/m³, eq. (21)."""
-    return RHO0 * (1.0 + T_H / T0 * h) ** DENSITY_EXPONENT
+    return density_jet(h)[0]
+
+
+def speed_of_sound_jet(h):
+    """(a, da/dh): a = √(κ R_s T), m/s, eq. (23)."""
+    a = np.sqrt(KAPPA * R_S * temperature(h))
+    return a, 0.5 * KAPPA * R_S * T_H / a
 
 
 def speed_of_sound(h):
     """a = √(κ R_s T), m/s, eq. (23)."""
-    return np.sqrt(KAPPA * R_S * temperature(h))
+    return speed_of_sound_jet(h)[0]
 
 
 # --- Thrust, eq. (24) ------------------------------------------------------------------------
 
+def thrust_lapse_jet(rho, mach):
+    """(F_max / F_0, ∂/∂ρ, ∂/∂M): (ρ/ρ0)^0.6 (0.568 + 0.25 (1.2 − M)³), eq. (24) (Mattingly, high bypass)."""
+    e = THRUST_DENSITY_EXPONENT
+    dens = (rho / RHO0) ** e
+    machs = 0.568 + 0.25 * (1.2 - mach) ** 3
+    return (dens * machs, e / RHO0 * (rho / RHO0) ** (e - 1.0) * machs, dens * (-0.75 * (1.2 - mach) ** 2))
+
+
 def thrust_lapse(rho, mach):
     """F_max / F_0 = (ρ/ρ0)^0.6 (0.568 + 0.25 (1.2 − M)³), eq. (24) (Mattingly, high bypass)."""
-    return (rho / RHO0) ** THRUST_DENSITY_EXPONENT * (0.568 + 0.25 * (1.2 - mach) ** 3)
+    return thrust_lapse_jet(rho, mach)[0]
+
+
+def thrust_jet(rho, mach, dth, max_thrust):
+    """(F, ∂F/∂ρ, ∂F/∂M, ∂F/∂δ_th): F = F_0 · lapse(ρ, M) · δ_th, N, eq. (24)."""
+    lapse, d_rho, d_mach = thrust_lapse_jet(rho, mach)
+    return max_thrust * lapse * dth, max_thrust * d_rho * dth, max_thrust * d_mach * dth, max_thrust * lapse
 
 
 def thrust(rho, mach, dth, max_thrust):
     """F = F_0 · lapse(ρ, M) · δ_th, N, eq. (24) (linear in δ_th: the trim relies on it)."""
-    return max_thrust * thrust_lapse(rho, mach) * dth
+    return thrust_jet(rho, mach, dth, max_thrust)[0]
 
 
 # --- Aerodynamic coefficients, eqs. (59)–(80) --------------------------------------------------
+# The jets of the coefficients give the partials with respect to (α, δ_PHR, q, V_a), in that order.
+
+def stall_term_jet(alpha):
+    """(stall, d stall/dα): C_stall (180/π)^N |α − α0|^N of eq. (59), with (68)."""
+    x = alpha - ALPHA0
+    x2 = x * x
+    return STALL_FACTOR * x2 ** (N_STALL / 2.0), STALL_FACTOR * N_STALL * x2 ** (N_STALL / 2.0 - 1.0) * x
+
 
 def stall_term(alpha):
     """C_stall (180/π)^N |α − α0|^N of eq. (59), with (68)."""
-    x = alpha - ALPHA0
-    return STALL_FACTOR * (x * x) ** (N_STALL / 2.0)
+    return stall_term_jet(alpha)[0]
 
 
 def lift_peak_alpha(trimmed_slope):
@@ -95,38 +134,116 @@ def lift_peak_alpha(trimmed_slope):
     return ALPHA0 + (c1 / (STALL_FACTOR * N_STALL)) ** (1.0 / (N_STALL - 1.0))
 
 
+def tail_incidence_jet(alpha, dphr, q, va, p):
+    """(α_t, ∂α, ∂δ, ∂q, ∂V): α_t = α − dε/dα (α − α0) + δ_PHR + C_Ltq q l_t / V_a, eqs. (70), (74)."""
+    k = C_LTQ * p[TAIL_ARM] / va
+    return (alpha - DEPSILON_DALPHA * (alpha - ALPHA0) + dphr + C_LTQ * q * p[TAIL_ARM] / va,
+            1.0 - DEPSILON_DALPHA, 1.0, k, -k * q / va)
+
+
 def tail_incidence(alpha, dphr, q, va, p):
     """α_t = α − dε/dα (α − α0) + δ_PHR + C_Ltq q l_t / V_a, eqs. (70), (74)."""
-    return alpha - DEPSILON_DALPHA * (alpha - ALPHA0) + dphr + C_LTQ * q * p[TAIL_ARM] / va
+    return tail_incidence_jet(alpha, dphr, q, va, p)[0]
+
+
+def lift_coefficient_jet(alpha, dphr, q, va, p):
+    """(C_L, ∂α, ∂δ, ∂q, ∂V): C_L = C_L0 + C_Lα α + C_Lδ δ_PHR + C_Lq q/V_a − stall, eq. (59)."""
+    stall, d_stall = stall_term_jet(alpha)
+    return (p[CL0] + p[CL_ALPHA] * alpha + p[CL_DPHR] * dphr + p[CL_Q] * q / va - stall,
+            p[CL_ALPHA] - d_stall, p[CL_DPHR], p[CL_Q] / va, -p[CL_Q] * q / (va * va))
 
 
 def lift_coefficient(alpha, dphr, q, va, p):
     """C_L = C_L0 + C_Lα α + C_Lδ δ_PHR + C_Lq q/V_a − stall, eq. (59)."""
-    return p[CL0] + p[CL_ALPHA] * alpha + p[CL_DPHR] * dphr + p[CL_Q] * q / va - stall_term(alpha)
+    return lift_coefficient_jet(alpha, dphr, q, va, p)[0]
+
+
+def drag_coefficient_jet(alpha, dphr, q, va, p):
+    """(C_D, ∂α, ∂δ, ∂q, ∂V): C_D0 + C_Lw²/(π λ) + (S_t/S) C_Lt²/(π λ_t) + (S_t/S) C_Lt C_Lw/(π λ), eqs. (69)–(74)."""
+    clw = p[CL_W_ALPHA] * (alpha - ALPHA0)
+    at, at_a, at_d, at_q, at_v = tail_incidence_jet(alpha, dphr, q, va, p)
+    clt = p[CL_T_ALPHA] * at
+    ratio = p[AREA_RATIO]
+    wing, tail = np.pi * p[ASPECT_RATIO], np.pi * p[TAIL_ASPECT_RATIO]
+    induced = (clw * clw / (np.pi * p[ASPECT_RATIO]) + ratio * clt * clt / (np.pi * p[TAIL_ASPECT_RATIO])
+               + ratio * clt * clw / (np.pi * p[ASPECT_RATIO]))
+    # ∂/∂C_Lt of the induced drag, times ∂C_Lt/∂x; C_Lw depends on α only
+    by_clt = (2.0 * ratio * clt / tail + ratio * clw / wing) * p[CL_T_ALPHA]
+    by_clw = (2.0 * clw / wing + ratio * clt / wing) * p[CL_W_ALPHA]
+    return C_D0 + induced, by_clw + by_clt * at_a, by_clt * at_d, by_clt * at_q, by_clt * at_v
 
 
 def drag_coefficient(alpha, dphr, q, va, p):
     """C_D = C_D0 + C_Lw²/(π λ) + (S_t/S) C_Lt²/(π λ_t) + (S_t/S) C_Lt C_Lw/(π λ), eqs. (69)–(74)."""
-    clw = p[CL_W_ALPHA] * (alpha - ALPHA0)
-    clt = p[CL_T_ALPHA] * tail_incidence(alpha, dphr, q, va, p)
-    ratio = p[AREA_RATIO]
-    induced = (clw * clw / (np.pi * p[ASPECT_RATIO]) + ratio * clt * clt / (np.pi * p[TAIL_ASPECT_RATIO])
-               + ratio * clt * clw / (np.pi * p[ASPECT_RATIO]))
-    return C_D0 + induced
+    return drag_coefficient_jet(alpha, dphr, q, va, p)[0]
+
+
+def pitch_moment_coefficient_jet(alpha, dphr, q, va, p, delta_el):
+    """(C_m, ∂α, ∂δ, ∂q, ∂V): C_m = C_m0 + C_mα (α − α0) + C_mδ δ_PHR + C_mq q l_t / V_a + C_mel δ_el, eq. (75)."""
+    k = p[CM_Q] * p[TAIL_ARM] / va
+    return ((C_M0 + p[CM_ALPHA] * (alpha - ALPHA0) + p[CM_DPHR] * dphr + p[CM_Q] * q * p[TAIL_ARM] / va
+             + C_MEL * delta_el), p[CM_ALPHA], p[CM_DPHR], k, -k * q / va)
 
 
 def pitch_moment_coefficient(alpha, dphr, q, va, p, delta_el):
     """C_m = C_m0 + C_mα (α − α0) + C_mδ δ_PHR + C_mq q l_t / V_a + C_mel δ_el, eq. (75)."""
-    return (C_M0 + p[CM_ALPHA] * (alpha - ALPHA0) + p[CM_DPHR] * dphr + p[CM_Q] * q * p[TAIL_ARM] / va
-            + C_MEL * delta_el)
+    return pitch_moment_coefficient_jet(alpha, dphr, q, va, p, delta_el)[0]
+
+
+def trim_dphr_jet(alpha, q, va, p, delta_el):
+    """(δ_PHRe, ∂α, ∂q, ∂V): C_m = 0 at (α, q, V_a); eq. (75) is linear in δ_PHR, so δ = −C_m(δ=0)/C_mδ."""
+    cm, cm_a, _, cm_q, cm_v = pitch_moment_coefficient_jet(alpha, 0.0, q, va, p, delta_el)
+    k = -1.0 / p[CM_DPHR]
+    return -cm / p[CM_DPHR], k * cm_a, k * cm_q, k * cm_v
 
 
 def trim_dphr(alpha, q, va, p, delta_el):
     """δ_PHRe making C_m = 0 at (α, q, V_a): eq. (75) is linear in δ_PHR, so δ = −C_m(δ=0)/C_mδ."""
-    return -pitch_moment_coefficient(alpha, 0.0, q, va, p, delta_el) / p[CM_DPHR]
+    return trim_dphr_jet(alpha, q, va, p, delta_el)[0]
 
 
 # --- State equations, eq. (3) ----------------------------------------------------------------
+
+def derivative_jet(h, va, alpha, theta, q, dphr, dth, p, delta_el):
+    """(ẋ, ∂(V̇_a, α̇, q̇)/∂(V_a, α, θ, q)): :func:`derivative` and the rows of A4 that are not θ̇ = q.
+
+    Returns the six components of ẋ and three rows of four partials (V_a, α, θ, q), chain rule of
+    the jets of this module (θ enters through γ = θ − α only).
+    """
+    rho = density(h)
+    sound = speed_of_sound(h)
+    mach = va / sound
+    qbar_s = 0.5 * rho * va * va * p[WING_AREA]
+    qs_v = rho * va * p[WING_AREA]
+    cl, cl_a, _, cl_q, cl_v = lift_coefficient_jet(alpha, dphr, q, va, p)
+    cd, cd_a, _, cd_q, cd_v = drag_coefficient_jet(alpha, dphr, q, va, p)
+    cm, cm_a, _, cm_q, cm_v = pitch_moment_coefficient_jet(alpha, dphr, q, va, p, delta_el)
+    lift = qbar_s * cl
+    drag = qbar_s * cd
+    chord = p[MEAN_CHORD]
+    moment = qbar_s * chord * cm
+    force, _, force_m, _ = thrust_jet(rho, mach, dth, p[MAX_THRUST])
+    force_v = force_m / sound
+    gamma = theta - alpha
+    m = p[MASS]
+    cos_g, sin_g = np.cos(gamma), np.sin(gamma)
+    cos_a, sin_a = np.cos(alpha), np.sin(alpha)
+    f = (va * cos_g, va * sin_g,
+         (force * cos_a - drag) / m - G0 * sin_g,
+         q - (lift + force * sin_a) / (m * va) + G0 / va * cos_g,
+         q,
+         moment / p[INERTIA])
+    lift_v, drag_v = qs_v * cl + qbar_s * cl_v, qs_v * cd + qbar_s * cd_v
+    mva = m * va
+    v_dot = ((force_v * cos_a - drag_v) / m, (-force * sin_a - qbar_s * cd_a) / m + G0 * cos_g, -G0 * cos_g,
+             -qbar_s * cd_q / m)
+    alpha_dot = (-(lift_v + force_v * sin_a) / mva + (lift + force * sin_a) / (mva * va) - G0 * cos_g / (va * va),
+                 -(qbar_s * cl_a + force * cos_a) / mva + G0 * sin_g / va, -G0 * sin_g / va,
+                 1.0 - qbar_s * cl_q / mva)
+    k = chord / p[INERTIA]
+    q_dot = (k * (qs_v * cm + qbar_s * cm_v), k * qbar_s * cm_a, 0.0 * k, k * qbar_s * cm_q)
+    return f, (v_dot, alpha_dot, q_dot)
+
 
 def derivative(h, va, alpha, theta, q, dphr, dth, p, delta_el):
     """ẋ = f(x, u) of eq. (3), component by component: (ẋ_G, ḣ_G, V̇_a, α̇, θ̇, q̇).
@@ -135,37 +252,34 @@ def derivative(h, va, alpha, theta, q, dphr, dth, p, delta_el):
     α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a, θ̇ = q, q̇ = M / I_yy, γ = θ − α (2);
     L, D, M = ½ ρ V_a² S (C_L, C_D, c̄ C_m) (4), (5) and F of (24). x_G does not enter f.
     """
-    rho = density(h)
-    mach = va / speed_of_sound(h)
-    qbar_s = 0.5 * rho * va * va * p[WING_AREA]
-    lift = qbar_s * lift_coefficient(alpha, dphr, q, va, p)
-    drag = qbar_s * drag_coefficient(alpha, dphr, q, va, p)
-    moment = qbar_s * p[MEAN_CHORD] * pitch_moment_coefficient(alpha, dphr, q, va, p, delta_el)
-    force = thrust(rho, mach, dth, p[MAX_THRUST])
-    gamma = theta - alpha
-    m = p[MASS]
-    cos_g, sin_g = np.cos(gamma), np.sin(gamma)
-    return (va * cos_g, va * sin_g,
-            (force * np.cos(alpha) - drag) / m - G0 * sin_g,
-            q - (lift + force * np.sin(alpha)) / (m * va) + G0 / va * cos_g,
-            q,
-            moment / p[INERTIA])
+    return derivative_jet(h, va, alpha, theta, q, dphr, dth, p, delta_el)[0]
 
 
 # --- Trim balances (SPEC decision 4) -----------------------------------------------------------
+
+def trimmed_excess_jet(alpha, rho, va, gamma, load_factor, q, p):
+    """(E, dE/dα, δ_PHRe, F, C_L, dC_L/dα) of :func:`trimmed_excess`, the slopes along the trimmed δ_PHRe(α)."""
+    dphr, dphr_a, _, _ = trim_dphr_jet(alpha, q, va, p, 0.0)
+    qbar_s = 0.5 * rho * va * va * p[WING_AREA]
+    cl, cl_a, cl_d, _, _ = lift_coefficient_jet(alpha, dphr, q, va, p)
+    cd, cd_a, cd_d, _, _ = drag_coefficient_jet(alpha, dphr, q, va, p)
+    weight = p[MASS] * G0
+    cos_a, sin_a = np.cos(alpha), np.sin(alpha)
+    force = (qbar_s * cd + weight * np.sin(gamma)) / cos_a
+    excess = qbar_s * cl + force * sin_a - load_factor * weight * np.cos(gamma)
+    cl_t = cl_a + cl_d * dphr_a
+    force_a = (qbar_s * (cd_a + cd_d * dphr_a) + force * sin_a) / cos_a
+    return excess, qbar_s * cl_t + force_a * sin_a + force * cos_a, dphr, force, cl, cl_t
+
 
 def trimmed_excess(alpha, rho, va, gamma, load_factor, q, p):
     """Lift excess E(α) = L + F sin α − n m g cos γ (N) with q̇ = 0 and V̇ = 0 solved in closed form.
 
     δ_PHR = δ_PHRe(α) (:func:`trim_dphr`) and F = (D + m g sin γ)/cos α; returns
-    (E, δ_PHRe, F, C_L). With complex α, Im E / h is dE/dα (complex step).
+    (E, δ_PHRe, F, C_L). With complex α, Im E / h is dE/dα (complex step); :func:`trimmed_excess_jet`
+    gives it in real arithmetic.
     """
-    dphr = trim_dphr(alpha, q, va, p, 0.0)
-    qbar_s = 0.5 * rho * va * va * p[WING_AREA]
-    cl = lift_coefficient(alpha, dphr, q, va, p)
-    weight = p[MASS] * G0
-    force = (qbar_s * drag_coefficient(alpha, dphr, q, va, p) + weight * np.sin(gamma)) / np.cos(alpha)
-    excess = qbar_s * cl + force * np.sin(alpha) - load_factor * weight * np.cos(gamma)
+    excess, _, dphr, force, cl, _ = trimmed_excess_jet(alpha, rho, va, gamma, load_factor, q, p)
     return excess, dphr, force, cl
 
 

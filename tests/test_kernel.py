@@ -330,3 +330,14 @@ def test_every_jet_equals_the_complex_step_of_its_value_function(jitted):
         checked.add(name)
     jets = {n[:-4] for n in dir(eq) if n.endswith("_jet")}
     assert jets == checked  # no jet left unchecked
+
+
+def test_closed_form_characteristic_polynomial_is_numpys():
+    from flightdyn.analysis import kernel
+
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        a = rng.normal(size=(4, 4)) * rng.uniform(0.01, 100, size=4)
+        want = np.poly(a)[1:]
+        got = np.array(kernel.charpoly(a))
+        assert np.abs(got - want).max() <= 1e-12 * max(1.0, np.abs(want).max())

@@ -80,33 +80,31 @@ def _excess(alpha, rho, va, gamma, n, q, p):
 
 
 @_jit
-def _excess_slope(alpha, rho, va, gamma, n, q, p):
-    z = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)
-    return z[0], z[1]
-
-
-@_jit
 def _slope_curvature(alpha, rho, va, gamma, n, q, p):
-    slope = _excess_slope(alpha, rho, va, gamma, n, q, p)[1]
-    up = _excess_slope(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
-    down = _excess_slope(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
-    return slope, (up - down) / (2.0 * CURVATURE_STEP)
+    """(E', E'', 0, 0, 0, 0): the layout of :func:`~flightdyn.model.equations.trimmed_excess_jet` (E, E', …)."""
+    slope = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)[1]
+    up = eq.trimmed_excess_jet(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    down = eq.trimmed_excess_jet(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    return slope, (up - down) / (2.0 * CURVATURE_STEP), 0.0, 0.0, 0.0, 0.0
 
 
 @_jit
 def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
     """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``, ``f_lo`` the value at ``lo``:
     Newton kept in the bracket, the rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
+    Returns (root, converged, the jet at the root (:func:`_slope_curvature` layout for which = 1), whether
+    that jet was evaluated at the root).
     """
     for _ in range(ITERATIONS):
         if which == 0:
-            f, df = _excess_slope(x, rho, va, gamma, n, q, p)
+            z = eq.trimmed_excess_jet(x, rho, va, gamma, n, q, p)
         else:
-            f, df = _slope_curvature(x, rho, va, gamma, n, q, p)
+            z = _slope_curvature(x, rho, va, gamma, n, q, p)
+        f, df = z[0], z[1]
         step = f / df
         tol = XTOL * max(1.0, abs(x))
         if abs(step) <= tol or abs(hi - lo) <= tol or abs(f) <= ftol:
-            return x, True
+            return x, True, z, True
         if (f > 0) == (f_lo > 0) and (f < 0) == (f_lo < 0):
             lo = x
         else:
@@ -116,7 +114,7 @@ def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
             x = newton
         else:
             x = 0.5 * (lo + hi)
-    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x))
+    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x)), z, False
 
 
 @_jit
@@ -182,17 +180,19 @@ def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
                 hi = alpha_cl
             floor = 1e-13 * qs * abs(t[T_C1])
             f_lo = qs * t[j - 2] + sin_g * t[j - 1]
-            peak, ok = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
+            peak, ok, _, _ = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
             return k - 1, ok, min(peak, alpha_cl)
         last = k
     return last, True, min(SEARCH_HIGH, alpha_cl)
 
 
 @_jit
-def trim_point(p, t, h, va, gamma, n, out):
+def trim_point(p, t, h, va, gamma, n, out, a):
     """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
 
-    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code.
+    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code; where
+    the trim converged, A4 at the trim point is in ``a`` (4, 4) (:func:`a4_from_jet`): the one
+    evaluation of :func:`~flightdyn.model.equations.derivative_jet` gives the residual and A4.
     """
     q = 0.0
     rho = eq.density(h)
@@ -213,24 +213,28 @@ def trim_point(p, t, h, va, gamma, n, out):
     if not (e_limit >= 0 and e_low < 0):
         return NO_EQUILIBRIUM
     # Regula falsi on the tabulated values (ALPHA_LOW, the scan angles below the end, the end): the start.
-    a, fa, b, fb = ALPHA_LOW, e_low, limit, e_limit
+    lo, fa, hi, fb = ALPHA_LOW, e_low, limit, e_limit
     for k in range(last + 1):
         if SCAN[k] <= ALPHA_LOW:
             continue
         j = T_SCAN + 4 * k
         fk = qs * t[j] + sin_g * t[j + 1] - required
         if fk < 0:
-            a, fa = SCAN[k], fk
+            lo, fa = SCAN[k], fk
         else:
-            b, fb = SCAN[k], fk
+            hi, fb = SCAN[k], fk
             break
-    guess = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
+    guess = lo - fa * (hi - lo) / (fb - fa) if fb != fa else 0.5 * (lo + hi)
     if not ALPHA_LOW < guess < limit:
         guess = 0.5 * (ALPHA_LOW + limit)
-    alpha, ok = _bracketed(a, b, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
-    _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
+    alpha, ok, z, fresh = _bracketed(lo, hi, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    if not fresh:
+        z = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)
+    dphr, force, cl = z[2], z[3], z[4]
     dth = eq.trim_throttle(force, rho, mach, p)
-    r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
+    f, rows = eq.derivative_jet(h, va, alpha, alpha + gamma, q, dphr, dth, p, 0.0)
+    r = eq.trim_balance(f, va, alpha, alpha + gamma, q, n)
+    a4_from_jet(rows, a)
     residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
     if not (ok and peak_ok and residual < RESIDUAL_TOL):
         return NOT_CONVERGED
@@ -248,7 +252,13 @@ def trim_point(p, t, h, va, gamma, n, out):
 def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
     """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4): the real-arithmetic partials of
     :func:`~flightdyn.model.equations.derivative_jet` (θ̇ = q exactly)."""
-    v_dot, alpha_dot, q_dot = eq.derivative_jet(h, va, alpha, theta, q, dphr, dth, p, 0.0)[1]
+    a4_from_jet(eq.derivative_jet(h, va, alpha, theta, q, dphr, dth, p, 0.0)[1], a)
+
+
+@_jit
+def a4_from_jet(rows, a):
+    """A4 into ``a`` (4, 4) from the rows (V̇_a, α̇, q̇) of :func:`~flightdyn.model.equations.derivative_jet`."""
+    v_dot, alpha_dot, q_dot = rows
     a[0, 0], a[0, 1], a[0, 2], a[0, 3] = v_dot
     a[1, 0], a[1, 1], a[1, 2], a[1, 3] = alpha_dot
     a[2, 0], a[2, 1], a[2, 2], a[2, 3] = 0.0, 0.0, 0.0, 1.0
@@ -333,35 +343,30 @@ def quartic(c3, c2, c1, c0, lam):
 
 
 @_jit
-def charpoly(a, m, w):
-    """(c3, c2, c1, c0) of det(λI − A) by Faddeev–LeVerrier (``m``, ``w``: 4 x 4 work arrays)."""
-    for i in range(4):
-        for j in range(4):
-            m[i, j] = a[i, j]
-    c3 = c2 = c1 = c0 = 0.0
-    for k in range(1, 5):
-        ck = -(m[0, 0] + m[1, 1] + m[2, 2] + m[3, 3]) / k
-        if k == 1:
-            c3 = ck
-        elif k == 2:
-            c2 = ck
-        elif k == 3:
-            c1 = ck
-        else:
-            c0 = ck
-        if k < 4:
-            for i in range(4):
-                m[i, i] += ck
-            for i in range(4):
-                for j in range(4):
-                    acc = 0.0
-                    for l in range(4):
-                        acc += a[i, l] * m[l, j]
-                    w[i, j] = acc
-            for i in range(4):
-                for j in range(4):
-                    m[i, j] = w[i, j]
-    return c3, c2, c1, c0
+def charpoly(a):
+    """(c3, c2, c1, c0) of det(λI − A) = λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 of a 4 x 4 ``a``, in closed form.
+
+    c3 = −tr A, c2 = Σ of the 2 x 2 principal minors, c1 = −Σ of the 3 x 3 ones, c0 = det A
+    (Laplace expansion on 2 x 2 minors of the first two rows and of the last two).
+    """
+    a00, a01, a02, a03 = a[0, 0], a[0, 1], a[0, 2], a[0, 3]
+    a10, a11, a12, a13 = a[1, 0], a[1, 1], a[1, 2], a[1, 3]
+    a20, a21, a22, a23 = a[2, 0], a[2, 1], a[2, 2], a[2, 3]
+    a30, a31, a32, a33 = a[3, 0], a[3, 1], a[3, 2], a[3, 3]
+    # 2 x 2 minors of rows (0, 1) and of rows (2, 3), columns (i, j)
+    s01, s02, s03 = a00 * a11 - a01 * a10, a00 * a12 - a02 * a10, a00 * a13 - a03 * a10
+    s12, s13, s23 = a01 * a12 - a02 * a11, a01 * a13 - a03 * a11, a02 * a13 - a03 * a12
+    c01, c02, c03 = a20 * a31 - a21 * a30, a20 * a32 - a22 * a30, a20 * a33 - a23 * a30
+    c12, c13, c23 = a21 * a32 - a22 * a31, a21 * a33 - a23 * a31, a22 * a33 - a23 * a32
+    det = s01 * c23 - s02 * c13 + s03 * c12 + s12 * c03 - s13 * c02 + s23 * c01
+    minors2 = (s01 + c23 + (a00 * a22 - a02 * a20) + (a00 * a33 - a03 * a30) + (a11 * a22 - a12 * a21)
+               + (a11 * a33 - a13 * a31))
+    # 3 x 3 principal minors: drop index 3, 2, 1, 0
+    m3 = a00 * (a11 * a22 - a12 * a21) - a01 * (a10 * a22 - a12 * a20) + a02 * (a10 * a21 - a11 * a20)
+    m2 = a00 * (a11 * a33 - a13 * a31) - a01 * (a10 * a33 - a13 * a30) + a03 * (a10 * a31 - a11 * a30)
+    m1 = a00 * c23 - a02 * (a20 * a33 - a23 * a30) + a03 * (a20 * a32 - a22 * a30)
+    m0 = a11 * c23 - a12 * (a21 * a33 - a23 * a31) + a13 * (a21 * a32 - a22 * a31)
+    return -(a00 + a11 + a22 + a33), minors2, -(m3 + m2 + m1 + m0), det
 
 
 @_jit
@@ -444,11 +449,10 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
     h = altitudes[ih]
     va = machs[im] * eq.speed_of_sound(h)
     f = fo[:, i]
-    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f)
+    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f, work[0])
     status[i] = code
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
-        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], work[0])
-        c3, c2, c1, c0 = charpoly(work[0], work[1], work[2])
+        c3, c2, c1, c0 = charpoly(work[0])
         quartic(c3, c2, c1, c0, lam)
     else:
         for j in range(4):

@@ -36,7 +36,8 @@ MODEL_FUNCTIONS = ("temperature", "density_jet", "density", "speed_of_sound_jet"
                    "lift_peak_alpha", "tail_incidence_jet", "tail_incidence", "lift_coefficient_jet",
                    "lift_coefficient", "drag_coefficient_jet", "drag_coefficient", "pitch_moment_coefficient_jet",
                    "pitch_moment_coefficient", "trim_dphr_jet", "trim_dphr", "derivative_jet", "derivative",
-                   "trimmed_excess_jet", "trimmed_excess", "trim_throttle", "trim_residual")
+                   "trimmed_excess_jet", "trimmed_excess", "trim_throttle", "trim_balance",
+                   "trim_residual")
 for _name in MODEL_FUNCTIONS:
     register_jitable(getattr(eq, _name))
 

@@ -288,11 +288,15 @@ def trim_throttle(force, rho, mach, p):
     return force / thrust(rho, mach, 1.0, p[MAX_THRUST])
 
 
+def trim_balance(f, va, alpha, theta, q, load_factor):
+    """The trim residual (V̇_a, lift balance, q̇) from ẋ = ``f`` of :func:`derivative`, SI (see :func:`trim_residual`)."""
+    return f[2], f[3] - q + (load_factor - 1.0) * G0 * np.cos(theta - alpha) / va, f[5]
+
+
 def trim_residual(h, va, alpha, theta, q, dphr, dth, load_factor, p):
     """Residual of the trim equations (V̇_a, lift balance, q̇), SI.
 
     For n = 1, q = 0 this is [V̇_a, α̇, q̇] of eq. (3); for a turn trim (n, q) the second
     component is α̇ − q + (n − 1) g cos γ / V_a, zero when L + F sin α = n m g cos γ.
     """
-    f = derivative(h, va, alpha, theta, q, dphr, dth, p, 0.0)
-    return f[2], f[3] - q + (load_factor - 1.0) * G0 * np.cos(theta - alpha) / va, f[5]
+    return trim_balance(derivative(h, va, alpha, theta, q, dphr, dth, p, 0.0), va, alpha, theta, q, load_factor)

@@ -312,8 +312,8 @@ def quartic(c3, c2, c1, c0, lam):
     """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
 
     Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
-    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then two
-    Newton polishes per root on the original polynomial (the method of
+    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then one
+    Newton polish per root on the original polynomial (the method of
     :func:`flightdyn.analysis.modes.quartic_roots`).
     """
     p = c2 - 3.0 * c3 * c3 / 8.0
@@ -332,14 +332,14 @@ def quartic(c3, c2, c1, c0, lam):
             y = np.sqrt(z)
             lam[j] = y - shift
             lam[j + 1] = -y - shift
-    for i in range(4):
+    for i in range(4):  # one Newton polish per root, the complex division written out (no branches)
         x = lam[i]
-        for _ in range(2):
-            value = (((x + c3) * x + c2) * x + c1) * x + c0
-            slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
-            if slope != 0:
-                x = x - value / slope
-        lam[i] = x
+        value = (((x + c3) * x + c2) * x + c1) * x + c0
+        slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+        norm = slope.real * slope.real + slope.imag * slope.imag
+        if norm > 0:
+            lam[i] = complex(x.real - (value.real * slope.real + value.imag * slope.imag) / norm,
+                             x.imag - (value.imag * slope.real - value.real * slope.imag) / norm)
 
 
 @_jit

@@ -176,48 +176,57 @@ _ORDER = ("status", "alpha", "dphr", "dth", "va", "mass", "cl", "residual", "alp
           "eigenvalues", "inside_envelope", "envelope_code")
 
 
+def _variable(name, dims, data, units, long_name, **extra):
+    attrs = {"units": units, "long_name": long_name} if units else {"long_name": long_name}
+    return xr.Variable(dims, data, {**attrs, **extra}, fastpath=True)
+
+
 def grid_dataset(aircraft: list[Aircraft], axes: dict[str, np.ndarray], values: dict, mass, *, gamma: float,
                  mode_prefixes, matrices: dict | None = None) -> xr.Dataset:
-    """The Dataset of a grid from its arrays (shape aircraft x altitude x Mach x m_s x k_m), with attributes."""
-    h = axes["altitude"].reshape(1, -1, 1, 1, 1)
-    coords = {"aircraft": [a.name for a in aircraft], **axes, "eig": np.arange(4)}
-    values = dict(values, mass=mass, **{k: v for k, v in _envelope_flags(aircraft, h, axes["mach"].reshape(1, 1, -1, 1, 1),
-                                                                         mass).items()})
-    data = {name: (DIMS + (("eig",) if name == "eigenvalues" else ()), values[name]) for name in _ORDER}
-    for prefix in mode_prefixes:
-        for key in (*_MODE_ATTRS, "eigenvalue", "oscillatory"):
-            data[f"{prefix}_{key}"] = (DIMS, values[f"{prefix}_{key}"])
-    matrices = matrices or {}
-    if matrices:
-        data["A"] = (DIMS + ("row", "col"), matrices["A"])
-        data["B"] = (DIMS + ("row", "input"), matrices["B"])
-    include_matrices = bool(matrices)
-    mode_sets = [(prefix, None) for prefix in mode_prefixes]
-    ds = xr.Dataset(data, coords=coords)
-    var = ds.variables  # attribute updates on the variables themselves (no DataArray built)
-    for name, (units, long_name) in _ATTRS.items():
-        var[name].attrs.update({"units": units, "long_name": long_name} if units else {"long_name": long_name})
-    for prefix, _ in mode_sets:
-        label = _MODE_NAMES[prefix]
-        for key, (units, long_name) in _MODE_ATTRS.items():
-            var[f"{prefix}_{key}"].attrs.update(units=units, long_name=f"{label}: {long_name}")
-        var[f"{prefix}_eigenvalue"].attrs.update(units="s-1", long_name=f"{label}: eigenvalue (Im >= 0; dominant if real)")
-        var[f"{prefix}_oscillatory"].attrs.update(long_name=f"{label}: complex pair (True) or real pair (False)")
-    if include_matrices:
-        var["A"].attrs.update(long_name="state Jacobian df/dx, state [x_G, h_G, V_a, alpha, theta, q]", units="SI")
-        var["B"].attrs.update(long_name="input Jacobian df/du, input [dphr, dth]", units="SI")
+    """The Dataset of a grid from its arrays (shape aircraft x altitude x Mach x m_s x k_m), with attributes.
+
+    The arrays become the Dataset's variables as they are (no copy); each variable is built once with
+    its attributes, and the coordinates (one pandas index per dimension) once.
+    """
     from flightdyn.model.limits import REASONS
 
-    var["envelope_code"].attrs.update(flag_masks=[1 << k for k in range(len(REASONS))],
-                                      flag_meanings=" ".join(r.replace(" ", "_") for r in REASONS))
-    var["eig"].attrs.update(long_name="eigenvalue index (0-1 phugoid, 2-3 short period)")
-    var["aircraft"].attrs.update(long_name="aircraft")
-    ds.attrs.update(
+    h = axes["altitude"].reshape(1, -1, 1, 1, 1)
+    values = dict(values, mass=mass, **_envelope_flags(aircraft, h, axes["mach"].reshape(1, 1, -1, 1, 1), mass))
+    coords = xr.Coordinates({"aircraft": [a.name for a in aircraft], **axes, "eig": np.arange(4)})
+    data = {}
+    for name in _ORDER:
+        dims = DIMS + (("eig",) if name == "eigenvalues" else ())
+        units, long_name = _ATTRS[name] if name in _ATTRS else ("", name)
+        extra = {}
+        if name == "envelope_code":
+            extra = dict(flag_masks=[1 << k for k in range(len(REASONS))],
+                         flag_meanings=" ".join(r.replace(" ", "_") for r in REASONS))
+        data[name] = _variable(name, dims, values[name], units, long_name, **extra)
+    for prefix in mode_prefixes:
+        label = _MODE_NAMES[prefix]
+        for key, (units, long_name) in _MODE_ATTRS.items():
+            data[f"{prefix}_{key}"] = _variable(f"{prefix}_{key}", DIMS, values[f"{prefix}_{key}"], units,
+                                                f"{label}: {long_name}")
+        data[f"{prefix}_eigenvalue"] = _variable(f"{prefix}_eigenvalue", DIMS, values[f"{prefix}_eigenvalue"], "s-1",
+                                                 f"{label}: eigenvalue (Im >= 0; dominant if real)")
+        data[f"{prefix}_oscillatory"] = _variable(f"{prefix}_oscillatory", DIMS, values[f"{prefix}_oscillatory"], "",
+                                                  f"{label}: complex pair (True) or real pair (False)")
+    if matrices:
+        data["A"] = _variable("A", DIMS + ("row", "col"), matrices["A"], "SI",
+                              "state Jacobian df/dx, state [x_G, h_G, V_a, alpha, theta, q]")
+        data["B"] = _variable("B", DIMS + ("row", "input"), matrices["B"], "SI", "input Jacobian df/du, input [dphr, dth]")
+    ds = xr.Dataset(data, coords=coords, attrs=dict(
         title="flightdyn trim grid",
         source="flightdyn: seed 000 model, eqs. (3), (18)-(24), (59)-(80)",
         gamma_rad=float(gamma),
         Conventions="CF-1.8",
-    )
+    ))
+    var = ds.variables  # attribute updates on the variables themselves (no DataArray built)
+    for name in axes:
+        units, long_name = _ATTRS[name]
+        var[name].attrs.update({"units": units, "long_name": long_name})
+    var["eig"].attrs.update(long_name="eigenvalue index (0-1 phugoid, 2-3 short period)")
+    var["aircraft"].attrs.update(long_name="aircraft")
     return ds
 
 
@@ -225,15 +234,21 @@ def _envelope_flags(aircraft: list[Aircraft], altitude, mach, mass) -> dict:
     """``inside_envelope`` and ``envelope_code`` of every grid point (:func:`flightdyn.model.limits.envelope_code`).
 
     The reasons are kept as bit flags (one byte a point, CF ``flag_masks``) so that big grids stay
-    small; :func:`flightdyn.model.limits.reason_text` turns them into text.
+    small; :func:`flightdyn.model.limits.reason_text` turns them into text. One batched call for the
+    whole fleet (the limits of each aircraft along the first axis).
     """
     from flightdyn.model.limits import UNKNOWN_CODE, limit_arrays
 
-    code = np.empty(mass.shape, dtype=np.int8)
-    for i, ac in enumerate(aircraft):
-        found = limit_arrays(ac)
-        code[i] = UNKNOWN_CODE if found is None else envelope_code(altitude[0], mach[0], mass=mass[i], load_factor=1.0,
-                                                                    **found)
+    found = [limit_arrays(ac) for ac in aircraft]
+    unknown = np.array([f is None for f in found]).reshape(-1, 1, 1, 1, 1)
+    keys = next((tuple(f) for f in found if f is not None), ())
+    limits = {k: np.array([np.nan if f is None else f[k] for f in found]).reshape(-1, 1, 1, 1, 1) for k in keys}
+    shape = np.shape(mass)
+    if keys:
+        code = envelope_code(altitude, mach, mass=mass, load_factor=1.0, **limits)
+        code = np.where(unknown, np.int8(UNKNOWN_CODE), np.broadcast_to(code, shape)).astype(np.int8, copy=False)
+    else:
+        code = np.full(shape, UNKNOWN_CODE, dtype=np.int8)
     return {"inside_envelope": code == 0, "envelope_code": code}
 
 

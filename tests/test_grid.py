@@ -76,3 +76,33 @@ def test_netcdf_and_csv_round_trip(tmp_path):
     assert len(table) == 160 and {"status", "alpha", "eigreal0", "eigimag3"} <= set(table.columns)
     with pytest.raises(fd.InputError, match="suffix"):
         write_grid(ds, tmp_path / "g.txt")
+
+
+def test_assembled_dataset_is_the_one_of_xarrays_public_constructor():
+    """grid_dataset assembles the Dataset directly (no merge): the same as xarray.Dataset(...) would build."""
+    import xarray as xr
+
+    from flightdyn.analysis.grid import assemble_dataset
+
+    for ds in (fd.trim_grid(["A320", "A321"], altitude=[3000.0, 9000.0], mach=[0.5, 0.7]),
+               fd.trim_grid("A319", altitude=[5000.0], mach=[0.6], static_margin=[0.3], include_matrices=True)):
+        coords = {name: ds[name].values for name in ds.dims if name in ds.coords}
+        public = xr.Dataset({k: (v.dims, v.values, v.attrs) for k, v in ds.data_vars.items()},
+                            coords={k: (k, v, ds[k].attrs) for k, v in coords.items()}, attrs=ds.attrs)
+        assert ds.identical(public)
+        again = assemble_dataset({k: ds[k].variable for k in ds.data_vars}, coords,
+                                 {k: ds[k].attrs for k in coords}, ds.attrs)
+        assert again.identical(public) and list(again.data_vars) == list(ds.data_vars)
+        assert dict(again.sizes) == dict(ds.sizes)
+
+
+def test_assembled_dataset_without_the_direct_constructor(monkeypatch):
+    import xarray as xr
+
+    ds = fd.trim_grid("A320", altitude=[3000.0, 9000.0], mach=[0.5, 0.7])
+
+    def other_signature(*args, **kwargs):
+        raise TypeError("another xarray")
+
+    monkeypatch.setattr(xr.Dataset, "_construct_direct", other_signature, raising=False)
+    assert fd.trim_grid("A320", altitude=[3000.0, 9000.0], mach=[0.5, 0.7]).identical(ds)

@@ -11,7 +11,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+import pandas as pd
 import xarray as xr
+from xarray.indexes import PandasIndex
 
 from flightdyn.model.aircraft import Aircraft, NUMERIC_FIELDS, check_mass_coeff, check_static_margin, configure_parameters
 from flightdyn.model.registry import get_aircraft, list_aircraft
@@ -192,7 +194,6 @@ def grid_dataset(aircraft: list[Aircraft], axes: dict[str, np.ndarray], values: 
 
     h = axes["altitude"].reshape(1, -1, 1, 1, 1)
     values = dict(values, mass=mass, **_envelope_flags(aircraft, h, axes["mach"].reshape(1, 1, -1, 1, 1), mass))
-    coords = xr.Coordinates({"aircraft": [a.name for a in aircraft], **axes, "eig": np.arange(4)})
     data = {}
     for name in _ORDER:
         dims = DIMS + (("eig",) if name == "eigenvalues" else ())
@@ -215,19 +216,38 @@ def grid_dataset(aircraft: list[Aircraft], axes: dict[str, np.ndarray], values: 
         data["A"] = _variable("A", DIMS + ("row", "col"), matrices["A"], "SI",
                               "state Jacobian df/dx, state [x_G, h_G, V_a, alpha, theta, q]")
         data["B"] = _variable("B", DIMS + ("row", "input"), matrices["B"], "SI", "input Jacobian df/du, input [dphr, dth]")
-    ds = xr.Dataset(data, coords=coords, attrs=dict(
-        title="flightdyn trim grid",
-        source="flightdyn: seed 000 model, eqs. (3), (18)-(24), (59)-(80)",
-        gamma_rad=float(gamma),
-        Conventions="CF-1.8",
-    ))
-    var = ds.variables  # attribute updates on the variables themselves (no DataArray built)
-    for name in axes:
-        units, long_name = _ATTRS[name]
-        var[name].attrs.update({"units": units, "long_name": long_name})
-    var["eig"].attrs.update(long_name="eigenvalue index (0-1 phugoid, 2-3 short period)")
-    var["aircraft"].attrs.update(long_name="aircraft")
-    return ds
+    attrs = dict(title="flightdyn trim grid", source="flightdyn: seed 000 model, eqs. (3), (18)-(24), (59)-(80)",
+                 gamma_rad=float(gamma), Conventions="CF-1.8")
+    coord_attrs = {name: {"units": _ATTRS[name][0], "long_name": _ATTRS[name][1]} for name in axes}
+    coord_attrs["eig"] = {"long_name": "eigenvalue index (0-1 phugoid, 2-3 short period)"}
+    coord_attrs["aircraft"] = {"long_name": "aircraft"}
+    return assemble_dataset(data, {"aircraft": np.array([a.name for a in aircraft]), **axes, "eig": np.arange(4)},
+                            coord_attrs, attrs)
+
+
+def assemble_dataset(data: dict, coords: dict, coord_attrs: dict, attrs: dict) -> xr.Dataset:
+    """An ``xarray.Dataset`` of the variables ``data`` on the 1-D dimension coordinates ``coords``.
+
+    Each coordinate gets its pandas index once and the variables are taken as they are (no copy, no
+    alignment: they are built on these dimensions); through ``Dataset._construct_direct``, the
+    constructor xarray itself uses after a merge, or the public constructor (the same Dataset) if
+    this xarray has no such method.
+    """
+    indexes = {name: PandasIndex(pd.Index(np.asarray(values)), name) for name, values in coords.items()}
+    variables = {}
+    for name, index in indexes.items():
+        for key, var in index.create_variables().items():
+            var.attrs.update(coord_attrs.get(key, {}))
+            variables[key] = var
+    construct = getattr(xr.Dataset, "_construct_direct", None)
+    if construct is not None:
+        try:
+            sizes = {dim: n for var in data.values() for dim, n in zip(var.dims, var.shape)}
+            return construct({**data, **variables}, set(variables), {**sizes, **{k: len(v) for k, v in coords.items()}},
+                             dict(attrs), indexes)
+        except TypeError:  # another signature: the public way
+            pass
+    return xr.Dataset(data, coords=xr.Coordinates(variables, indexes=indexes), attrs=attrs)
 
 
 def _envelope_flags(aircraft: list[Aircraft], altitude, mach, mass) -> dict:

@@ -97,12 +97,8 @@ def test_assembled_dataset_is_the_one_of_xarrays_public_constructor():
 
 
 def test_assembled_dataset_without_the_direct_constructor(monkeypatch):
-    import xarray as xr
+    from flightdyn.analysis import grid
 
     ds = fd.trim_grid("A320", altitude=[3000.0, 9000.0], mach=[0.5, 0.7])
-
-    def other_signature(*args, **kwargs):
-        raise TypeError("another xarray")
-
-    monkeypatch.setattr(xr.Dataset, "_construct_direct", other_signature, raising=False)
+    monkeypatch.setattr(grid, "_CONSTRUCT_DIRECT", None)
     assert fd.trim_grid("A320", altitude=[3000.0, 9000.0], mach=[0.5, 0.7]).identical(ds)

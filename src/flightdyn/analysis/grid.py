@@ -225,6 +225,10 @@ def grid_dataset(aircraft: list[Aircraft], axes: dict[str, np.ndarray], values: 
                             coord_attrs, attrs)
 
 
+#: xarray's constructor of a Dataset from checked parts (None: build through the public constructor).
+_CONSTRUCT_DIRECT = getattr(xr.Dataset, "_construct_direct", None)
+
+
 def assemble_dataset(data: dict, coords: dict, coord_attrs: dict, attrs: dict) -> xr.Dataset:
     """An ``xarray.Dataset`` of the variables ``data`` on the 1-D dimension coordinates ``coords``.
 
@@ -239,7 +243,7 @@ def assemble_dataset(data: dict, coords: dict, coord_attrs: dict, attrs: dict) -
         for key, var in index.create_variables().items():
             var.attrs.update(coord_attrs.get(key, {}))
             variables[key] = var
-    construct = getattr(xr.Dataset, "_construct_direct", None)
+    construct = _CONSTRUCT_DIRECT
     if construct is not None:
         try:
             sizes = {dim: n for var in data.values() for dim, n in zip(var.dims, var.shape)}

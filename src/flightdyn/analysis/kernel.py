@@ -187,16 +187,16 @@ def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
 
 
 @_jit
-def trim_point(p, t, h, va, gamma, n, out, a):
+def trim_point(p, t, rho, sound, va, gamma, n, out, a):
     """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
 
-    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code; where
+    ``t``: :func:`configuration_table` of the configuration ``p``; ``rho``, ``sound``: density and speed
+    of sound at the altitude (:func:`altitude_table`). Returns the status code; where
     the trim converged, A4 at the trim point is in ``a`` (4, 4) (:func:`a4_from_jet`): the one
     evaluation of :func:`~flightdyn.model.equations.derivative_jet` gives the residual and A4.
     """
     q = 0.0
-    rho = eq.density(h)
-    mach = va / eq.speed_of_sound(h)
+    mach = va / sound
     qs = 0.5 * rho * va * va * p[eq.WING_AREA]
     sin_g = np.sin(gamma)
     required = n * p[eq.MASS] * G0 * np.cos(gamma)
@@ -232,7 +232,7 @@ def trim_point(p, t, h, va, gamma, n, out, a):
         z = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)
     dphr, force, cl = z[2], z[3], z[4]
     dth = eq.trim_throttle(force, rho, mach, p)
-    f, rows = eq.derivative_jet(h, va, alpha, alpha + gamma, q, dphr, dth, p, 0.0)
+    f, rows = eq.derivative_jet_at(rho, sound, va, alpha, alpha + gamma, q, dphr, dth, p, 0.0)
     r = eq.trim_balance(f, va, alpha, alpha + gamma, q, n)
     a4_from_jet(rows, a)
     residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
@@ -435,6 +435,7 @@ def modes_point(lam, fo, co, bo, keys, order):
 
 @_jit
 def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
+    # altitudes: (nh, 2) density and speed of sound of each altitude (:func:`altitude_table`)
     """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
     nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
     ik = i % nk
@@ -446,10 +447,10 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
     ih = r % nh
     ia = r // nh
     p = ptab[ia, js, ik]
-    h = altitudes[ih]
-    va = machs[im] * eq.speed_of_sound(h)
+    rho, sound = altitudes[ih, 0], altitudes[ih, 1]
+    va = machs[im] * sound
     f = fo[:, i]
-    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f, work[0])
+    code = trim_point(p, tables[ia, js, ik], rho, sound, va, gamma, 1.0, f, work[0])
     status[i] = code
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
         c3, c2, c1, c0 = charpoly(work[0])
@@ -469,6 +470,16 @@ def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, b
     order = np.empty(4, dtype=np.int64)
     for i in range(start + b * BLOCK, min(stop, start + (b + 1) * BLOCK)):
         va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+
+
+@_jit
+def altitude_table(altitudes):
+    """(ρ, a) of every altitude (eqs. (21), (23)) → (nh, 2): computed once per altitude of a grid."""
+    out = np.empty((altitudes.shape[0], 2))
+    for i in range(altitudes.shape[0]):
+        out[i, 0] = eq.density(altitudes[i])
+        out[i, 1] = eq.speed_of_sound(altitudes[i])
+    return out
 
 
 @_jit
@@ -526,7 +537,7 @@ def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = No
     kernel = grid_kernel if parallel else grid_kernel_serial
     ptab = np.ascontiguousarray(ptab, dtype=float)
     tables = configuration_tables(ptab)
-    altitudes = np.ascontiguousarray(altitudes, dtype=float)
+    altitudes = altitude_table(np.ascontiguousarray(altitudes, dtype=float))
     machs = np.ascontiguousarray(machs, dtype=float)
     step = n if chunk_points is None else max(1, int(chunk_points))
     for start in range(0, n, step):

@@ -35,7 +35,7 @@ MODEL_FUNCTIONS = ("temperature", "density_jet", "density", "speed_of_sound_jet"
                    "thrust_lapse_jet", "thrust_lapse", "thrust_jet", "thrust", "stall_term_jet", "stall_term",
                    "lift_peak_alpha", "tail_incidence_jet", "tail_incidence", "lift_coefficient_jet",
                    "lift_coefficient", "drag_coefficient_jet", "drag_coefficient", "pitch_moment_coefficient_jet",
-                   "pitch_moment_coefficient", "trim_dphr_jet", "trim_dphr", "derivative_jet", "derivative",
+                   "pitch_moment_coefficient", "trim_dphr_jet", "trim_dphr", "derivative_jet_at", "derivative_jet", "derivative",
                    "trimmed_excess_jet", "trimmed_excess", "trim_throttle", "trim_balance",
                    "trim_residual")
 for _name in MODEL_FUNCTIONS:

@@ -211,8 +211,11 @@ def derivative_jet(h, va, alpha, theta, q, dphr, dth, p, delta_el):
     Returns the six components of ẋ and three rows of four partials (V_a, α, θ, q), chain rule of
     the jets of this module (θ enters through γ = θ − α only).
     """
-    rho = density(h)
-    sound = speed_of_sound(h)
+    return derivative_jet_at(density(h), speed_of_sound(h), va, alpha, theta, q, dphr, dth, p, delta_el)
+
+
+def derivative_jet_at(rho, sound, va, alpha, theta, q, dphr, dth, p, delta_el):
+    """:func:`derivative_jet` at the altitude of density ``rho`` and speed of sound ``sound`` (ISA, (21), (23))."""
     mach = va / sound
     qbar_s = 0.5 * rho * va * va * p[WING_AREA]
     qs_v = rho * va * p[WING_AREA]

@@ -163,7 +163,7 @@ def compiled_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamm
     shape = (n_ac, len(axes["altitude"]), len(axes["mach"])) + table_shape[1:]
     values = {name: floats[j].reshape(shape) for j, name in enumerate(kernel.FLOATS)}
     values["va"] = va.reshape(shape)
-    values["status"] = np.array([str(s) for s in STATUSES], dtype=STATUS_DTYPE)[codes].reshape(shape)
+    values["status"] = np.take(np.array([str(s) for s in STATUSES], dtype=STATUS_DTYPE), codes).reshape(shape)
     values["eigenvalues"] = np.moveaxis(cplx[:4].reshape((4,) + shape), 0, -1)
     for j, name in enumerate(kernel.COMPLEX[4:], start=4):
         values[name] = cplx[j].reshape(shape)

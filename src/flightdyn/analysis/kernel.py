@@ -13,9 +13,10 @@ compiled into this kernel. Per point, with no allocation (``parallel=True``, one
    :func:`~flightdyn.model.equations.trimmed_excess_jet`), bracketed below that end;
 4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
 5. A4 from the real-arithmetic partials of :func:`~flightdyn.model.equations.derivative_jet`
-   (forward-mode derivatives written with each model function), the characteristic polynomial (Faddeev–LeVerrier), its roots by
-   Ferrari in real arithmetic + Newton polish, and the
-   modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
+   (forward-mode derivatives written with each model function; the same evaluation gives the
+   residual of step 4), the characteristic polynomial in closed form (principal minors), its roots
+   by Ferrari in real arithmetic + one Newton polish per root, and the modes
+   (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
 
 Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
 lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The

@@ -117,8 +117,7 @@ def stall_term_jet(alpha):
     """(stall, d stall/dα): C_stall (180/π)^N |α − α0|^N of eq. (59), with (68)."""
     x = alpha - ALPHA0
     x2 = x * x
-    w = STALL_FACTOR * x2 ** (N_STALL / 2.0 - 1.0)  # one power for the value and the slope
-    return w * x2, N_STALL * w * x
+    return STALL_FACTOR * x2 ** (N_STALL / 2.0), STALL_FACTOR * N_STALL * x2 ** (N_STALL / 2.0 - 1.0) * x
 
 
 def stall_term(alpha):

@@ -9,12 +9,14 @@ compiled into this kernel. Per point, with no allocation (``parallel=True``, one
 2. the end of the front side: the peak of the trimmed C_L (closed form) or the first peak of the
    trimmed lift if it comes first (the coarse scan of :func:`flightdyn.analysis.trim.solve_trim`,
    stopped as soon as it cannot come first);
-3. one safeguarded Newton iteration on α (complex-step slope), bracketed below that end;
+3. one safeguarded Newton iteration on α (slope in real arithmetic,
+   :func:`~flightdyn.model.equations.trimmed_excess_jet`), bracketed below that end;
 4. the residual of eq. (3) re-checked with the full model (< :data:`~flightdyn.analysis.trim.RESIDUAL_TOL`) and the status;
-5. A4 by complex step of :func:`~flightdyn.model.equations.derivative` (θ enters only through γ:
-   its column in closed form), the characteristic polynomial (Faddeev–LeVerrier), its roots by
-   Ferrari in real arithmetic + Newton polish, and the
-   modes (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
+5. A4 from the real-arithmetic partials of :func:`~flightdyn.model.equations.derivative_jet`
+   (forward-mode derivatives written with each model function; the same evaluation gives the
+   residual of step 4), the characteristic polynomial in closed form (principal minors), its roots
+   by Ferrari in real arithmetic + one Newton polish per root, and the modes
+   (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
 
 Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
 lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The
@@ -48,7 +50,6 @@ SCAN_LAST = float(SCAN[-1])
 SEARCH_HIGH = _trim.ALPHA_SEARCH_HIGH
 XTOL = _trim.NEWTON_XTOL
 RESIDUAL_TOL = _trim.RESIDUAL_TOL
-H = _trim.COMPLEX_STEP
 CURVATURE_STEP = _trim.CURVATURE_STEP
 ITERATIONS = 100
 LN2 = float(np.log(2.0))
@@ -80,33 +81,31 @@ def _excess(alpha, rho, va, gamma, n, q, p):
 
 
 @_jit
-def _excess_slope(alpha, rho, va, gamma, n, q, p):
-    z = eq.trimmed_excess(alpha + 1j * H, rho, va, gamma, n, q, p)[0]
-    return z.real, z.imag / H
-
-
-@_jit
 def _slope_curvature(alpha, rho, va, gamma, n, q, p):
-    slope = _excess_slope(alpha, rho, va, gamma, n, q, p)[1]
-    up = _excess_slope(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
-    down = _excess_slope(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
-    return slope, (up - down) / (2.0 * CURVATURE_STEP)
+    """(E', E'', 0, 0, 0, 0): the layout of :func:`~flightdyn.model.equations.trimmed_excess_jet` (E, E', …)."""
+    slope = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)[1]
+    up = eq.trimmed_excess_jet(alpha + CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    down = eq.trimmed_excess_jet(alpha - CURVATURE_STEP, rho, va, gamma, n, q, p)[1]
+    return slope, (up - down) / (2.0 * CURVATURE_STEP), 0.0, 0.0, 0.0, 0.0
 
 
 @_jit
 def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
     """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``, ``f_lo`` the value at ``lo``:
     Newton kept in the bracket, the rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
+    Returns (root, converged, the jet at the root (:func:`_slope_curvature` layout for which = 1), whether
+    that jet was evaluated at the root).
     """
     for _ in range(ITERATIONS):
         if which == 0:
-            f, df = _excess_slope(x, rho, va, gamma, n, q, p)
+            z = eq.trimmed_excess_jet(x, rho, va, gamma, n, q, p)
         else:
-            f, df = _slope_curvature(x, rho, va, gamma, n, q, p)
+            z = _slope_curvature(x, rho, va, gamma, n, q, p)
+        f, df = z[0], z[1]
         step = f / df
         tol = XTOL * max(1.0, abs(x))
         if abs(step) <= tol or abs(hi - lo) <= tol or abs(f) <= ftol:
-            return x, True
+            return x, True, z, True
         if (f > 0) == (f_lo > 0) and (f < 0) == (f_lo < 0):
             lo = x
         else:
@@ -116,7 +115,7 @@ def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
             x = newton
         else:
             x = 0.5 * (lo + hi)
-    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x))
+    return x, abs(hi - lo) <= XTOL * max(1.0, abs(x)), z, False
 
 
 @_jit
@@ -125,13 +124,13 @@ def _affine_terms(alpha, p):
 
     At q = 0 the coefficients do not depend on V_a, so the lift excess of
     :func:`~flightdyn.model.equations.trimmed_excess` is affine in q̄S, sin γ and n cos γ; its
-    terms are that function (and its complex-step slope) at q̄S = 1, γ = 0, n = 0 (A, S) and at
-    q̄S = 0, γ = π/2, n = 0 (B, T).
+    terms are that function (and its slope, :func:`~flightdyn.model.equations.trimmed_excess_jet`) at
+    q̄S = 1, γ = 0, n = 0 (A, S) and at q̄S = 0, γ = π/2, n = 0 (B, T).
     """
     unit_rho = 2.0 / p[eq.WING_AREA]
-    za = eq.trimmed_excess(alpha + 1j * H, unit_rho, 1.0, 0.0, 0.0, 0.0, p)[0]
-    zb = eq.trimmed_excess(alpha + 1j * H, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)[0]
-    return za.real, zb.real, za.imag / H, zb.imag / H
+    za = eq.trimmed_excess_jet(alpha, unit_rho, 1.0, 0.0, 0.0, 0.0, p)
+    zb = eq.trimmed_excess_jet(alpha, 0.0, 1.0, 0.5 * np.pi, 0.0, 0.0, p)
+    return za[0], zb[0], za[1], zb[1]
 
 
 #: Layout of the per-configuration table: c1, α_CL, the terms at ALPHA_LOW and at α_CL, then per scan angle.
@@ -147,7 +146,7 @@ def configuration_table(p, out):
     :func:`~flightdyn.model.equations.lift_peak_alpha`, and the affine terms (:func:`_affine_terms`)
     at ALPHA_LOW, at α_CL and at every angle of the coarse scan of the array path.
     """
-    c1 = eq.trimmed_excess(ALPHA0 + 1j * H, 1.0, 1.0, 0.0, 1.0, 0.0, p)[3].imag / H
+    c1 = eq.trimmed_excess_jet(ALPHA0, 1.0, 1.0, 0.0, 1.0, 0.0, p)[5]
     alpha_cl = eq.lift_peak_alpha(c1)
     out[T_C1], out[T_ALPHA_CL] = c1, alpha_cl
     out[T_LOW], out[T_LOW + 1], out[T_LOW + 2], out[T_LOW + 3] = _affine_terms(ALPHA_LOW, p)
@@ -182,21 +181,23 @@ def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
                 hi = alpha_cl
             floor = 1e-13 * qs * abs(t[T_C1])
             f_lo = qs * t[j - 2] + sin_g * t[j - 1]
-            peak, ok = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
+            peak, ok, _, _ = _bracketed(lo, hi, 0.5 * (lo + hi), f_lo, 1, floor, rho, va, gamma, n, 0.0, p)
             return k - 1, ok, min(peak, alpha_cl)
         last = k
     return last, True, min(SEARCH_HIGH, alpha_cl)
 
 
 @_jit
-def trim_point(p, t, h, va, gamma, n, out):
+def trim_point(p, t, rho, sound, va, gamma, n, out, a):
     """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
 
-    ``t``: :func:`configuration_table` of the configuration ``p``. Returns the status code.
+    ``t``: :func:`configuration_table` of the configuration ``p``; ``rho``, ``sound``: density and speed
+    of sound at the altitude (:func:`altitude_table`). Returns the status code; where
+    the trim converged, A4 at the trim point is in ``a`` (4, 4) (:func:`a4_from_jet`): the one
+    evaluation of :func:`~flightdyn.model.equations.derivative_jet` gives the residual and A4.
     """
     q = 0.0
-    rho = eq.density(h)
-    mach = va / eq.speed_of_sound(h)
+    mach = va / sound
     qs = 0.5 * rho * va * va * p[eq.WING_AREA]
     sin_g = np.sin(gamma)
     required = n * p[eq.MASS] * G0 * np.cos(gamma)
@@ -213,24 +214,28 @@ def trim_point(p, t, h, va, gamma, n, out):
     if not (e_limit >= 0 and e_low < 0):
         return NO_EQUILIBRIUM
     # Regula falsi on the tabulated values (ALPHA_LOW, the scan angles below the end, the end): the start.
-    a, fa, b, fb = ALPHA_LOW, e_low, limit, e_limit
+    lo, fa, hi, fb = ALPHA_LOW, e_low, limit, e_limit
     for k in range(last + 1):
         if SCAN[k] <= ALPHA_LOW:
             continue
         j = T_SCAN + 4 * k
         fk = qs * t[j] + sin_g * t[j + 1] - required
         if fk < 0:
-            a, fa = SCAN[k], fk
+            lo, fa = SCAN[k], fk
         else:
-            b, fb = SCAN[k], fk
+            hi, fb = SCAN[k], fk
             break
-    guess = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
+    guess = lo - fa * (hi - lo) / (fb - fa) if fb != fa else 0.5 * (lo + hi)
     if not ALPHA_LOW < guess < limit:
         guess = 0.5 * (ALPHA_LOW + limit)
-    alpha, ok = _bracketed(a, b, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
-    _, dphr, force, cl = eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)
+    alpha, ok, z, fresh = _bracketed(lo, hi, guess, fa, 0, 1e-13 * abs(required), rho, va, gamma, n, q, p)
+    if not fresh:
+        z = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)
+    dphr, force, cl = z[2], z[3], z[4]
     dth = eq.trim_throttle(force, rho, mach, p)
-    r = eq.trim_residual(h, va, alpha, alpha + gamma, q, dphr, dth, n, p)
+    f, rows = eq.derivative_jet_at(rho, sound, va, alpha, alpha + gamma, q, dphr, dth, p, 0.0)
+    r = eq.trim_balance(f, va, alpha, alpha + gamma, q, n)
+    a4_from_jet(rows, a)
     residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
     if not (ok and peak_ok and residual < RESIDUAL_TOL):
         return NOT_CONVERGED
@@ -246,20 +251,19 @@ def trim_point(p, t, h, va, gamma, n, out):
 
 @_jit
 def a4_point(p, h, va, alpha, theta, q, dphr, dth, a):
-    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4), complex step on V_a, α, q."""
-    fv = eq.derivative(h, va + 1j * H, alpha, theta, q, dphr, dth, p, 0.0)
-    fa = eq.derivative(h, va, alpha + 1j * H, theta, q, dphr, dth, p, 0.0)
-    fq = eq.derivative(h, va, alpha, theta, q + 1j * H, dphr, dth, p, 0.0)
-    a[0, 0], a[1, 0], a[3, 0] = fv[2].imag / H, fv[3].imag / H, fv[5].imag / H
-    a[0, 1], a[1, 1], a[3, 1] = fa[2].imag / H, fa[3].imag / H, fa[5].imag / H
-    a[0, 3], a[1, 3], a[2, 3], a[3, 3] = fq[2].imag / H, fq[3].imag / H, fq[4].imag / H, fq[5].imag / H
-    gamma = theta - alpha
-    a[0, 2] = -G0 * np.cos(gamma)
-    a[1, 2] = -G0 * np.sin(gamma) / va
-    a[2, 2] = 0.0
-    a[3, 2] = 0.0
-    a[2, 1] = 0.0  # θ̇ = q exactly
-    a[2, 0] = 0.0
+    """A4 = ∂[V̇_a, α̇, θ̇, q̇]/∂[V_a, α, θ, q] into ``a`` (4, 4): the real-arithmetic partials of
+    :func:`~flightdyn.model.equations.derivative_jet` (θ̇ = q exactly)."""
+    a4_from_jet(eq.derivative_jet(h, va, alpha, theta, q, dphr, dth, p, 0.0)[1], a)
+
+
+@_jit
+def a4_from_jet(rows, a):
+    """A4 into ``a`` (4, 4) from the rows (V̇_a, α̇, q̇) of :func:`~flightdyn.model.equations.derivative_jet`."""
+    v_dot, alpha_dot, q_dot = rows
+    a[0, 0], a[0, 1], a[0, 2], a[0, 3] = v_dot
+    a[1, 0], a[1, 1], a[1, 2], a[1, 3] = alpha_dot
+    a[2, 0], a[2, 1], a[2, 2], a[2, 3] = 0.0, 0.0, 0.0, 1.0
+    a[3, 0], a[3, 1], a[3, 2], a[3, 3] = q_dot
 
 
 @_jit
@@ -309,8 +313,8 @@ def quartic(c3, c2, c1, c0, lam):
     """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
 
     Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
-    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then two
-    Newton polishes per root on the original polynomial (the method of
+    of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then one
+    Newton polish per root on the original polynomial (the method of
     :func:`flightdyn.analysis.modes.quartic_roots`).
     """
     p = c2 - 3.0 * c3 * c3 / 8.0
@@ -329,46 +333,41 @@ def quartic(c3, c2, c1, c0, lam):
             y = np.sqrt(z)
             lam[j] = y - shift
             lam[j + 1] = -y - shift
-    for i in range(4):
+    for i in range(4):  # one Newton polish per root, the complex division written out (no branches)
         x = lam[i]
-        for _ in range(2):
-            value = (((x + c3) * x + c2) * x + c1) * x + c0
-            slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
-            if slope != 0:
-                x = x - value / slope
-        lam[i] = x
+        value = (((x + c3) * x + c2) * x + c1) * x + c0
+        slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+        norm = slope.real * slope.real + slope.imag * slope.imag
+        if norm > 0:
+            lam[i] = complex(x.real - (value.real * slope.real + value.imag * slope.imag) / norm,
+                             x.imag - (value.imag * slope.real - value.real * slope.imag) / norm)
 
 
 @_jit
-def charpoly(a, m, w):
-    """(c3, c2, c1, c0) of det(λI − A) by Faddeev–LeVerrier (``m``, ``w``: 4 x 4 work arrays)."""
-    for i in range(4):
-        for j in range(4):
-            m[i, j] = a[i, j]
-    c3 = c2 = c1 = c0 = 0.0
-    for k in range(1, 5):
-        ck = -(m[0, 0] + m[1, 1] + m[2, 2] + m[3, 3]) / k
-        if k == 1:
-            c3 = ck
-        elif k == 2:
-            c2 = ck
-        elif k == 3:
-            c1 = ck
-        else:
-            c0 = ck
-        if k < 4:
-            for i in range(4):
-                m[i, i] += ck
-            for i in range(4):
-                for j in range(4):
-                    acc = 0.0
-                    for l in range(4):
-                        acc += a[i, l] * m[l, j]
-                    w[i, j] = acc
-            for i in range(4):
-                for j in range(4):
-                    m[i, j] = w[i, j]
-    return c3, c2, c1, c0
+def charpoly(a):
+    """(c3, c2, c1, c0) of det(λI − A) = λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 of a 4 x 4 ``a``, in closed form.
+
+    c3 = −tr A, c2 = Σ of the 2 x 2 principal minors, c1 = −Σ of the 3 x 3 ones, c0 = det A
+    (Laplace expansion on 2 x 2 minors of the first two rows and of the last two).
+    """
+    a00, a01, a02, a03 = a[0, 0], a[0, 1], a[0, 2], a[0, 3]
+    a10, a11, a12, a13 = a[1, 0], a[1, 1], a[1, 2], a[1, 3]
+    a20, a21, a22, a23 = a[2, 0], a[2, 1], a[2, 2], a[2, 3]
+    a30, a31, a32, a33 = a[3, 0], a[3, 1], a[3, 2], a[3, 3]
+    # 2 x 2 minors of rows (0, 1) and of rows (2, 3), columns (i, j)
+    s01, s02, s03 = a00 * a11 - a01 * a10, a00 * a12 - a02 * a10, a00 * a13 - a03 * a10
+    s12, s13, s23 = a01 * a12 - a02 * a11, a01 * a13 - a03 * a11, a02 * a13 - a03 * a12
+    c01, c02, c03 = a20 * a31 - a21 * a30, a20 * a32 - a22 * a30, a20 * a33 - a23 * a30
+    c12, c13, c23 = a21 * a32 - a22 * a31, a21 * a33 - a23 * a31, a22 * a33 - a23 * a32
+    det = s01 * c23 - s02 * c13 + s03 * c12 + s12 * c03 - s13 * c02 + s23 * c01
+    minors2 = (s01 + c23 + (a00 * a22 - a02 * a20) + (a00 * a33 - a03 * a30) + (a11 * a22 - a12 * a21)
+               + (a11 * a33 - a13 * a31))
+    # 3 x 3 principal minors: drop index 3, 2, 1, 0
+    m3 = a00 * (a11 * a22 - a12 * a21) - a01 * (a10 * a22 - a12 * a20) + a02 * (a10 * a21 - a11 * a20)
+    m2 = a00 * (a11 * a33 - a13 * a31) - a01 * (a10 * a33 - a13 * a30) + a03 * (a10 * a31 - a11 * a30)
+    m1 = a00 * c23 - a02 * (a20 * a33 - a23 * a30) + a03 * (a20 * a32 - a22 * a30)
+    m0 = a11 * c23 - a12 * (a21 * a33 - a23 * a31) + a13 * (a21 * a32 - a22 * a31)
+    return -(a00 + a11 + a22 + a33), minors2, -(m3 + m2 + m1 + m0), det
 
 
 @_jit
@@ -437,6 +436,7 @@ def modes_point(lam, fo, co, bo, keys, order):
 
 @_jit
 def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
+    # altitudes: (nh, 2) density and speed of sound of each altitude (:func:`altitude_table`)
     """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
     nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
     ik = i % nk
@@ -448,14 +448,13 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
     ih = r % nh
     ia = r // nh
     p = ptab[ia, js, ik]
-    h = altitudes[ih]
-    va = machs[im] * eq.speed_of_sound(h)
+    rho, sound = altitudes[ih, 0], altitudes[ih, 1]
+    va = machs[im] * sound
     f = fo[:, i]
-    code = trim_point(p, tables[ia, js, ik], h, va, gamma, 1.0, f)
+    code = trim_point(p, tables[ia, js, ik], rho, sound, va, gamma, 1.0, f, work[0])
     status[i] = code
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
-        a4_point(p, h, va, f[0], f[0] + gamma, 0.0, f[1], f[2], work[0])
-        c3, c2, c1, c0 = charpoly(work[0], work[1], work[2])
+        c3, c2, c1, c0 = charpoly(work[0])
         quartic(c3, c2, c1, c0, lam)
     else:
         for j in range(4):
@@ -472,6 +471,16 @@ def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, b
     order = np.empty(4, dtype=np.int64)
     for i in range(start + b * BLOCK, min(stop, start + (b + 1) * BLOCK)):
         va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+
+
+@_jit
+def altitude_table(altitudes):
+    """(ρ, a) of every altitude (eqs. (21), (23)) → (nh, 2): computed once per altitude of a grid."""
+    out = np.empty((altitudes.shape[0], 2))
+    for i in range(altitudes.shape[0]):
+        out[i, 0] = eq.density(altitudes[i])
+        out[i, 1] = eq.speed_of_sound(altitudes[i])
+    return out
 
 
 @_jit
@@ -529,7 +538,7 @@ def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = No
     kernel = grid_kernel if parallel else grid_kernel_serial
     ptab = np.ascontiguousarray(ptab, dtype=float)
     tables = configuration_tables(ptab)
-    altitudes = np.ascontiguousarray(altitudes, dtype=float)
+    altitudes = altitude_table(np.ascontiguousarray(altitudes, dtype=float))
     machs = np.ascontiguousarray(machs, dtype=float)
     step = n if chunk_points is None else max(1, int(chunk_points))
     for start in range(0, n, step):

@@ -133,20 +133,10 @@ def cap_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_CATEGORY,
 
     Parameters
     ----------
-    open_loop : HandlingLevels
-        Points drawn as open circles (points not assessed are skipped).
-    closed_loop : HandlingLevels, optional
-        Points drawn as filled diamonds.
-    category : {"A", "B", "C"}, optional
-        Category whose boundaries are drawn; default B.
-    labels : tuple of str, optional
-        Legend names of the two point sets.
+    open_loop, closed_loop, category, labels, ax, lang
+        As for :func:`short_period_chart` (the points stand at their n/α and ω_sp, not joined).
     title : str, optional
         Default: "Short-period frequency requirement — MIL-F-8785C Class III, Category <c>".
-    ax : matplotlib.axes.Axes, optional
-        Draw into this axes; default a new 16:9 figure (12.8 x 7.2 in).
-    lang : {"en", "fr"}, optional
-        Language of the labels; default English.
 
     Returns
     -------

@@ -408,16 +408,12 @@ def design_phr_feedback(system, *, category: str = DEFAULT_CATEGORY, targets=Non
 
     Parameters
     ----------
-    system : TrimResult or LinearModel
-        One point; with a LinearModel, ``n_alpha`` is required.
-    category : {"A", "B", "C"}, optional
-        MIL-F-8785C flight-phase category; default B.
+    system, category, n_alpha
+        The point, its flight-phase category and n/α, as for :func:`level1_targets`.
     targets : array_like of 4 complex, or mapping, optional
         Explicit target poles (s⁻¹, conjugate pairs, distinct), or
         ``{"short_period": (wn, zeta), "phugoid": (wn, zeta)}`` (rad/s, 1; a missing mode is
         chosen by the rule). Default: :func:`level1_targets`.
-    n_alpha : float, optional
-        n/α, g per rad (default: from the trim).
     sp_zeta, ph_zeta_min, cap_margin, wn_margin : float, optional
         Options of the target rule, see :func:`level1_targets`.
     method : {"place", "acker"}, optional

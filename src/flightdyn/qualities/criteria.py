@@ -59,37 +59,38 @@ _PHUGOID = (
 #: The short-period damping bands of §3.2.2.1.2 are the same for categories A and C.
 _SP_DAMPING_A_C = (DampingBand(0.35, 1.30), DampingBand(0.25, 2.00), DampingBand(0.15, _INF))
 
+#: CAP bounds of §3.2.2.1.1 (figures 1–3) per category: the lower CAP bound and ω_sp minimum of
+#: Level 1, then those of Level 2, rad s⁻² g⁻¹ and rad/s. The upper CAP bound is 3.6 at Level 1
+#: and 10 at Level 2 in every category.
+_SP_FREQUENCY_LOWS = {
+    #    (CAP low, ω_sp min) Level 1, (CAP low, ω_sp min) Level 2
+    "A": ((0.28, 1.0), (0.16, 0.6)),
+    "B": ((0.085, 0.0), (0.038, 0.0)),
+    "C": ((0.16, 0.7), (0.096, 0.4)),
+}
+
+
+def _sp_frequency_bands(level1, level2) -> tuple[FrequencyBand, FrequencyBand, FrequencyBand]:
+    """Levels 1, 2, 3 of §3.2.2.1.1 from the (CAP low, ω_sp min) of Levels 1 and 2; Level 3 is
+    this module's reading of the figures: the Level 2 lower bounds, no upper CAP bound."""
+    return (FrequencyBand(level1[0], 3.6, level1[1]), FrequencyBand(level2[0], 10.0, level2[1]),
+            FrequencyBand(level2[0], _INF, level2[1]))
+
+
 #: MIL-F-8785C criteria for Class III airplanes, per flight-phase category, Levels 1, 2, 3 in
 #: that order (SPEC decision 10). Level 3 of ``sp_frequency`` is this module's reading of the
 #: figures (see the module docstring): the Level 2 lower bounds, no upper CAP bound.
 MIL_F_8785C_CLASS_III: dict[str, dict[str, tuple]] = {
-    "A": {
+    category: {
         "phugoid": _PHUGOID,
-        "sp_damping": _SP_DAMPING_A_C,
-        "sp_frequency": (
-            FrequencyBand(0.28, 3.6, 1.0),
-            FrequencyBand(0.16, 10.0, 0.6),
-            FrequencyBand(0.16, _INF, 0.6),
-        ),
-    },
-    "B": {
-        "phugoid": _PHUGOID,
-        "sp_damping": (DampingBand(0.30, 2.00), DampingBand(0.20, 2.00), DampingBand(0.15, _INF)),
-        "sp_frequency": (
-            FrequencyBand(0.085, 3.6, 0.0),
-            FrequencyBand(0.038, 10.0, 0.0),
-            FrequencyBand(0.038, _INF, 0.0),
-        ),
-    },
-    "C": {
-        "phugoid": _PHUGOID,
-        "sp_damping": _SP_DAMPING_A_C,
-        "sp_frequency": (
-            FrequencyBand(0.16, 3.6, 0.7),
-            FrequencyBand(0.096, 10.0, 0.4),
-            FrequencyBand(0.096, _INF, 0.4),
-        ),
-    },
+        "sp_damping": damping,
+        "sp_frequency": _sp_frequency_bands(*_SP_FREQUENCY_LOWS[category]),
+    }
+    for category, damping in (
+        ("A", _SP_DAMPING_A_C),
+        ("B", (DampingBand(0.30, 2.00), DampingBand(0.20, 2.00), DampingBand(0.15, _INF))),
+        ("C", _SP_DAMPING_A_C),
+    )
 }
 
 CRITERIA: tuple[str, ...] = ("phugoid", "sp_damping", "sp_frequency")

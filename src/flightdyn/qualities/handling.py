@@ -540,6 +540,8 @@ def _dims_of(ds):
 def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     """n/α (g per rad) at every point of a :func:`~flightdyn.trim_grid` dataset.
 
+    The grid counterpart of :func:`n_per_alpha_from_trim` (same equations and references).
+
     Parameters
     ----------
     ds : xarray.Dataset
@@ -552,10 +554,6 @@ def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     -------
     ndarray
         Shape of ``ds["status"]``; NaN where ``va`` or ``mass`` is NaN.
-
-    References
-    ----------
-    MIL-F-8785C §3.2.2.1.1; seed 000 eqs. (8), (21), (64).
 
     Examples
     --------
@@ -594,6 +592,8 @@ def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
 def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -> HandlingLevels:
     """Levels at every point of a :func:`~flightdyn.trim_grid` dataset, from its A4 eigenvalues.
 
+    The grid counterpart of :func:`handling_from_trim` (same criteria and references).
+
     Parameters
     ----------
     ds : xarray.Dataset
@@ -610,10 +610,6 @@ def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -
         Arrays of the shape of ``ds["status"]`` (dims ``ds["status"].dims``); level 0 (not
         assessed) where there is no equilibrium. ``thrust-limited`` points are assessed (their
         equilibrium exists, SPEC decision 4); select ``status == "ok"`` for the seed's question.
-
-    References
-    ----------
-    MIL-F-8785C §3.2.1.2, §3.2.2.1.1, §3.2.2.1.2; seed 000 §6, session 3, Q5.
 
     Examples
     --------
@@ -634,6 +630,8 @@ def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -
 def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
     """Levels for several categories as an ``xarray.Dataset`` aligned with a trim grid.
 
+    The levels of :func:`handling_from_grid` per category (same criteria and references).
+
     Parameters
     ----------
     ds : xarray.Dataset
@@ -649,10 +647,6 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
         Dims ``("category",) + ds["status"].dims``; variables ``level_overall``,
         ``level_phugoid``, ``level_sp_damping``, ``level_sp_frequency`` (int: 1–3, 4 worse than
         Level 3, 0 not assessed) and, without the category dim, ``cap`` and ``n_alpha``.
-
-    References
-    ----------
-    MIL-F-8785C §3.2.1.2, §3.2.2.1.1, §3.2.2.1.2; seed 000 §6, session 3, Q5.
 
     Examples
     --------

@@ -18,12 +18,9 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        One of the six airliners.
-    static_margin : float, optional
-        m_s of the seed's trims (default 0.2).
-    mass_coeff : float, optional
-        k_m of the OpenAP comparison (default 0.5; JSBSim's comparison uses JSBSim's mass).
+    aircraft, static_margin, mass_coeff
+        As for :func:`~flightdyn.validation.openap_compare.compare_openap` (JSBSim's comparison
+        uses JSBSim's mass, not ``mass_coeff``).
     jsbsim : bool, optional
         Include the JSBSim comparison (a few seconds).
     conditions : sequence of (altitude m, Mach), optional

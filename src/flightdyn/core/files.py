@@ -56,6 +56,41 @@ def safe_name(name: str) -> str:
     return name
 
 
+def check_regular_file(path, error: type[Exception], *, unreadable: str, not_regular: str) -> None:
+    """Raise ``error`` unless ``path`` (links followed) is a regular file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    error : type of Exception
+        The exception raised, e.g. :class:`~flightdyn.core.errors.InputError`.
+    unreadable : str
+        Start of the message when the file cannot be examined; the system's reason follows ": ".
+    not_regular : str
+        The message when it is a folder, a device or a pipe.
+
+    Raises
+    ------
+    error
+        With one of the two messages.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> check_regular_file(tempfile.gettempdir(), ValueError, unreadable="x", not_regular="a folder")
+    Traceback (most recent call last):
+    ...
+    ValueError: a folder
+    """
+    try:
+        mode = Path(path).stat().st_mode
+    except OSError as exc:
+        raise error(f"{unreadable}: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(mode):
+        raise error(not_regular)
+
+
 def _describe(path: Path) -> str:
     return repr(str(path))
 
@@ -163,12 +198,8 @@ def _check_output_file(path, *, suffixes: Sequence[str], what: str = "--out") ->
     if target.suffix.lower() not in suffixes:
         raise InputError(f"{what} {text!r}: the suffix must be {' or '.join(suffixes)}")
     if target.exists() or target.is_symlink():
-        try:
-            mode = target.stat().st_mode
-        except OSError as exc:
-            raise InputError(f"{what} {text!r}: {exc.strerror or exc}") from None
-        if not stat.S_ISREG(mode):
-            raise InputError(f"{what} {text!r} exists and is not a regular file: choose another name")
+        check_regular_file(target, InputError, unreadable=f"{what} {text!r}",
+                           not_regular=f"{what} {text!r} exists and is not a regular file: choose another name")
     _check_folder(target.parent if str(target.parent) else Path("."), f"{what} {text!r}")
     return target
 

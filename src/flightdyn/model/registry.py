@@ -9,14 +9,13 @@ from __future__ import annotations
 import json
 import math
 import re
-import stat
 import tomllib
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
 from flightdyn.core.errors import AircraftDataError, InputError
-from flightdyn.core.files import SAFE_NAME
+from flightdyn.core.files import SAFE_NAME, check_regular_file
 from flightdyn.model.aircraft import Aircraft
 
 #: File keys (with their unit) → Aircraft attribute.
@@ -135,12 +134,8 @@ def load_aircraft_file(path: str | Path) -> tuple[Aircraft, ...]:
     """
     path = Path(path)
     shown = _shown(str(path), 120)
-    try:
-        mode = path.stat().st_mode
-    except OSError as exc:
-        raise AircraftDataError(f"cannot read aircraft file {shown}: {exc.strerror or exc}") from None
-    if not stat.S_ISREG(mode):
-        raise AircraftDataError(f"aircraft file {shown} is not a regular file (a folder, device or pipe)")
+    check_regular_file(path, AircraftDataError, unreadable=f"cannot read aircraft file {shown}",
+                       not_regular=f"aircraft file {shown} is not a regular file (a folder, device or pipe)")
     try:
         with path.open("rb") as handle:
             raw = handle.read(MAX_FILE_BYTES + 1)

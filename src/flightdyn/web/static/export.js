@@ -4,8 +4,7 @@
 "use strict";
 
 (() => {
-  const t = (k, v) => window.I18N.t(k, v);
-  const plain = (s) => window.I18N.plain(s);
+  const {t, plain} = window.I18N;
 
   function csvField(v) {
     if (v === null || v === undefined) return "";

@@ -6,8 +6,7 @@
 (() => {
   const $ = (id) => document.getElementById(id);
   const I = window.I18N;
-  const t = (k, v) => I.t(k, v);
-  const plain = (s) => I.plain(s);
+  const {t, plain} = I;
   const plotConfig = () => ({displaylogo: false, responsive: true, locale: I.lang,
                              modeBarButtonsToRemove: ["sendDataToCloud", "toImage"]});
 
@@ -455,5 +454,5 @@
     fillRows($("limits-table").querySelector("tbody"), rows);
   }
 
-  window.FDV = {plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
+  window.FDV = {$, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
 })();

@@ -54,11 +54,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return _run(argv)
     except Terminated:
-        print("flightdyn: terminated", file=sys.stderr)
-        return 143
+        return _exit("terminated", 143)
     except KeyboardInterrupt:
-        print("flightdyn: interrupted", file=sys.stderr)
-        return 130
+        return _exit("interrupted", 130)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
@@ -70,35 +68,34 @@ def _run(argv) -> int:
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
             commands = ", ".join(sorted(parser._subparsers._group_actions[0].choices))
-            print(f"flightdyn: error: give a command: {commands} (see 'flightdyn --help')", file=sys.stderr)
-            return 2
+            return _exit(f"error: give a command: {commands} (see 'flightdyn --help')", 2)
         with warnings.catch_warnings():
             if getattr(args, "strict_numerics", True):  # the server keeps its own policy per request
                 warnings.simplefilter("error", RuntimeWarning)
             return int(args.func(args) or 0)
     except InputError as exc:
-        print(f"flightdyn: error: {_one_line(exc)}", file=sys.stderr)
-        return 2
+        return _exit(f"error: {_one_line(exc)}", 2)
     except FlightdynError as exc:
-        print(f"flightdyn: failure: {_one_line(exc)}", file=sys.stderr)
-        return 1
+        return _exit(f"failure: {_one_line(exc)}", 1)
     except BrokenPipeError:
         return 0
     except RuntimeWarning as exc:
-        print(f"flightdyn: failure: numerical trouble ({_one_line(exc)}): an input is outside what the model "
-              "can compute", file=sys.stderr)
-        return 1
+        return _exit(f"failure: numerical trouble ({_one_line(exc)}): an input is outside what the model "
+                     "can compute", 1)
     except MemoryError:
-        print("flightdyn: failure: out of memory: ask for fewer points", file=sys.stderr)
-        return 1
+        return _exit("failure: out of memory: ask for fewer points", 1)
     except RecursionError:
-        print("flightdyn: failure: an input is nested too deeply", file=sys.stderr)
-        return 1
+        return _exit("failure: an input is nested too deeply", 1)
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # noqa: BLE001 - the contract is one line, never a traceback
-        print(f"flightdyn: failure: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
-        return 1
+        return _exit(f"failure: {type(exc).__name__}: {_one_line(exc)}", 1)
+
+
+def _exit(message: str, status: int) -> int:
+    """Print ``flightdyn: <message>`` on stderr (the one line of the contract); return ``status``."""
+    print(f"flightdyn: {message}", file=sys.stderr)
+    return status
 
 
 def _one_line(exc: BaseException) -> str:

@@ -29,6 +29,12 @@ class ArgumentParser(argparse.ArgumentParser):
         return super()._get_values(action, arg_strings)
 
 
+def add_command(subparsers, name: str, *, help: str, description: str, epilog: str | None = None):
+    """Add the sub-command ``name`` whose description and epilog are printed as written (line breaks kept)."""
+    return subparsers.add_parser(name, help=help, description=description, epilog=epilog,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
 def typed(parse, what: str):
     """Wrap a parser from :mod:`flightdyn.core.units` for argparse: InputError stays one line."""
 

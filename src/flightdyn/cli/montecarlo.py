@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import sys
 
 import numpy as np
@@ -12,7 +11,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.files import check_output_file
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Status
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
-from flightdyn.cli._common import fmt, print_json, table, typed
+from flightdyn.cli._common import add_command, fmt, print_json, table, typed
 
 _EPILOG = """examples:
   flightdyn montecarlo --aircraft A320 --altitude 8000 --mach 0.7 --runs 1000 --seed 1
@@ -43,19 +42,18 @@ def _whole(text: str, what: str, low: int) -> int:
     return value
 
 
+#: The ``montecarlo --help`` description (printed as written).
+_DESCRIPTION = """Draw the wind-shear gust W_h, the mass coefficient k_m and the static margin m_s from
+distributions, trim every run, fly the session-3 wind shear (alpha = alpha_e + atan(W_h / V))
+with the batched RK4 integrator, open loop and/or with a PHR state feedback designed per run
+(Level 1 targets), and report the distributions of the peak alpha excursion, load factor and
+PHR excursion, and how many runs leave the model's domain."""
+
+
 def register(subparsers) -> None:
     """Add the ``montecarlo`` sub-command to ``subparsers``."""
-    p = subparsers.add_parser(
-        "montecarlo",
-        help="Monte-Carlo wind shear: drawn W_h, k_m, m_s; peak alpha, load factor, PHR; feedback off/on",
-        description="Draw the wind-shear gust W_h, the mass coefficient k_m and the static margin m_s from\n"
-        "distributions, trim every run, fly the session-3 wind shear (alpha = alpha_e + atan(W_h / V))\n"
-        "with the batched RK4 integrator, open loop and/or with a PHR state feedback designed per run\n"
-        "(Level 1 targets), and report the distributions of the peak alpha excursion, load factor and\n"
-        "PHR excursion, and how many runs leave the model's domain.",
-        epilog=_EPILOG,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
+    p = add_command(subparsers, "montecarlo", description=_DESCRIPTION, epilog=_EPILOG,
+                    help="Monte-Carlo wind shear: drawn W_h, k_m, m_s; peak alpha, load factor, PHR; feedback off/on")
     p.add_argument("--aircraft", required=True, type=typed(get_aircraft, "aircraft"),
                    help="A320, B737-800, A319, A321, B737-700, B737-300 (any case, dash optional), or a .toml file")
     p.add_argument("--altitude", required=True, type=typed(parse_altitude, "altitude"),

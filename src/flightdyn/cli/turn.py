@@ -12,7 +12,6 @@ Forms (exactly one):
 
 from __future__ import annotations
 
-import argparse
 import csv
 import io
 import sys
@@ -33,7 +32,7 @@ from flightdyn.core.units import (
     parse_speed,
     parse_values,
 )
-from flightdyn.cli._common import fmt, print_json, table, typed
+from flightdyn.cli._common import add_command, fmt, print_json, table, typed
 from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin, true_airspeed
 from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.turns.performance import turn_limits
@@ -70,15 +69,13 @@ _QUANTITY_FLAGS = (("speed", "--speed"), ("bank", "--bank"), ("radius", "--radiu
 
 def register(subparsers) -> None:
     """Add the ``turn`` sub-command to ``subparsers``."""
-    p = subparsers.add_parser(
-        "turn",
+    p = add_command(
+        subparsers, "turn", epilog=_EPILOG,
         help="coordinated level turn: radius, rate, bank; rules of thumb; the seed's tables; aircraft limits",
         description="Coordinated level turn at constant speed and altitude (seed 001): give any two of "
         "speed, bank, radius, rate and half-turn time and get the others, with the pilots' rules of thumb "
         "beside the exact values; or print the seed's tables; or the rate 1/2, 1, 2 turns at a speed; or "
         "the steepest turn an aircraft of the model can hold.",
-        epilog=_EPILOG,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     q = p.add_argument_group("turn quantities (give any two)")
     q.add_argument("--speed", type=typed(parse_speed, "speed"), metavar="V",

@@ -39,6 +39,16 @@ def _pyplot():
     return plt
 
 
+def label_axes(ax, xlabel: str, ylabel: str, title: str | None = None, *, legend: bool = True, **legend_kw) -> None:
+    """Name the axes of ``ax``, give it ``title`` (if any) and draw its legend (with ``legend_kw``)."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title)
+    if legend:
+        ax.legend(**legend_kw)
+
+
 def new_figure(nrows: int = 1, ncols: int = 1):
     """A 16:9 figure in the house style (no axes yet unless asked for by the plotter)."""
     _pyplot()

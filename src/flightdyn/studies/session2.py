@@ -15,7 +15,7 @@ from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import _alpha_axis, stall_alpha, trimmed_coefficients
-from flightdyn.plotting.style import COLORS, axes
+from flightdyn.plotting.style import COLORS, axes, label_axes
 from flightdyn.core.status import Status
 
 Q1_MACHS = np.round(np.arange(0.30, 0.8501, 0.01), 2)
@@ -303,19 +303,16 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
         a.plot(np.rad2deg(alpha), cle, label=f"C_Le(α), m_s = {point['static_margin']:g}")
         a.axhline(c.cl_small, color=COLORS[1], ls="--", lw=1.5, label=f"C_L = mg/(q̄S) = {c.cl_small:.3f}")
         a.axvline(np.rad2deg(c.alpha_small), color=COLORS[2], ls="--", lw=1.5, label=f"α_e ≈ {np.rad2deg(c.alpha_small):.2f}°")
-        a.set_xlabel(text("alpha_e_deg", lang))
-        a.set_ylabel(text("cle", lang))
-        a.legend(fontsize=11)
-        a.set_title(pick("Graphical reading", "Lecture graphique", lang))
+        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), pick("Graphical reading", "Lecture graphique", lang),
+                   fontsize=11)
         f = study.data
         b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.alpha_small - f.alpha_trim), "o", ms=4, label="α_e (deg)")
         b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.dphr_small - f.dphr_trim), "s", ms=4, label="δ_PHRe (deg)")
         b.plot(np.rad2deg(f.alpha_trim), 100 * (f.dth_small / f.dth_trim - 1), "^", ms=4, label="δ_th (%)")
         b.axhline(0, color="0.3", lw=1)
-        b.set_xlabel(pick("numerical trim α_e (deg)", "α_e du trim numérique (deg)", lang))
-        b.set_ylabel(pick("small-α error", "écart de la méthode α petit", lang))
-        b.set_title(pick(f"The {solved} ok points with a solution", f"Les {solved} points ok avec solution", lang))
-        b.legend(fontsize=11)
+        label_axes(b, pick("numerical trim α_e (deg)", "α_e du trim numérique (deg)", lang),
+                   pick("small-α error", "écart de la méthode α petit", lang),
+                   pick(f"The {solved} ok points with a solution", f"Les {solved} points ok avec solution", lang), fontsize=11)
         fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
 
     return Study("s2q3", {"en": "Small angle-of-attack method vs numerical trim", "fr": "Méthode « α petit » et trim numérique"},

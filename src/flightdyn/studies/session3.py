@@ -26,7 +26,7 @@ from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.style import COLORS, axes
+from flightdyn.plotting.style import COLORS, axes, label_axes
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -277,9 +277,8 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
         for lam, name in zip(mf.block_eigenvalues, mf.block_names):
             a.annotate(name, (lam.real, lam.imag), textcoords="offset points", xytext=(8, 8), fontsize=12)
         a.axvline(0, color="0.3", lw=1)
-        a.set_xlabel(text("real", lang))
-        a.set_ylabel(text("imag", lang))
-        a.set_title(pick("eigenvalues of A4", "valeurs propres de A4", lang))
+        label_axes(a, text("real", lang), text("imag", lang), pick("eigenvalues of A4", "valeurs propres de A4", lang),
+                   legend=False)
         m = mf.A_modal
         scale = np.max(np.abs(m))
         b.imshow(np.abs(m) / scale, cmap="Blues", vmin=0, vmax=1)

@@ -13,7 +13,7 @@ import pandas as pd
 from flightdyn.model.registry import get_aircraft
 from flightdyn.i18n import pick, text
 from flightdyn.studies.base import Study
-from flightdyn.plotting.style import axes
+from flightdyn.plotting.style import axes, label_axes
 
 
 def _n(x, digits: int = 2, lang: str = "en") -> str:
@@ -279,10 +279,9 @@ def approximations_study(ac, doc) -> Study:
         a.plot(v, lanchester_period(v), "k-", label="Lanchester π√2 V/g")
         a.plot(pts["va_mps"], pts["lanchester_density_s"], "k+", ms=9,
                label=pick("Lanchester with the density gradient", "Lanchester avec le gradient de densité", lang))
-        a.set_xlabel(text("va_mps", lang))
-        a.set_ylabel(pick("phugoid period (s)", "période de la phugoïde (s)", lang))
-        a.set_title(pick(f"{ac.name}: phugoid period, exact and approximate", f"{ac.name} : période de la phugoïde, exacte et approchée", lang))
-        a.legend()
+        label_axes(a, text("va_mps", lang), pick("phugoid period (s)", "période de la phugoïde (s)", lang),
+                   pick(f"{ac.name}: phugoid period, exact and approximate",
+                        f"{ac.name} : période de la phugoïde, exacte et approchée", lang))
 
     return Study("v4", {"en": "Lanchester and the textbook approximations", "fr": "Lanchester et les approximations classiques"},
                  table, {"summary_ratios": s}, {"en": en, "fr": fr}, plot, table.round(3))

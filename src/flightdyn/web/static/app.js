@@ -6,7 +6,7 @@
 (() => {
   const I = window.I18N;
   const {t, plain} = I;
-  const {$, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
+  const {$, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
   const KNOT = 1852 / 3600;
   const DEG = 180 / Math.PI;
   const DEBOUNCE_MS = 120;
@@ -183,27 +183,6 @@
       for (const k of Object.keys(stale)) stale[k] = true;
       refresh(activeTab);
     });
-  }
-
-  /** Each .slider of index.html as a label (its own label text and unit), a range, a typed value and a hint. */
-  function buildSliders() {
-    for (const box of document.querySelectorAll(".slider[data-range]")) {
-      const name = box.dataset.name;
-      const [min, max, step] = box.dataset.range.split(" ");
-      const label = document.createElement("label");
-      label.htmlFor = `${name}-range`;
-      const unit = document.createElement("span");
-      unit.className = "unit";
-      unit.textContent = box.dataset.unit;
-      label.append(...box.childNodes, " ", unit);
-      const range = Object.assign(document.createElement("input"), {type: "range", id: `${name}-range`, min, max, step,
-                                                                     value: box.dataset.value});
-      const text = Object.assign(document.createElement("input"), {type: "text", id: `${name}-text`, className: "typed",
-                                                                    value: box.dataset.value});
-      text.dataset.i18nTitle = `${name}.tip`;
-      const hint = Object.assign(document.createElement("span"), {className: "hint", id: `${name}-hint`});
-      box.replaceChildren(label, range, text, hint);
-    }
   }
 
   function setupSliders() {

@@ -10,6 +10,27 @@
   const plotConfig = () => ({displaylogo: false, responsive: true, locale: I.lang,
                              modeBarButtonsToRemove: ["sendDataToCloud", "toImage"]});
 
+  /** Each .slider of index.html as a label (its own label text and unit), a range, a typed value and a hint. */
+  function buildSliders() {
+    for (const box of document.querySelectorAll(".slider[data-range]")) {
+      const name = box.dataset.name;
+      const [min, max, step] = box.dataset.range.split(" ");
+      const label = document.createElement("label");
+      label.htmlFor = `${name}-range`;
+      const unit = document.createElement("span");
+      unit.className = "unit";
+      unit.textContent = box.dataset.unit;
+      label.append(...box.childNodes, " ", unit);
+      const range = Object.assign(document.createElement("input"), {type: "range", id: `${name}-range`, min, max, step,
+                                                                     value: box.dataset.value});
+      const text = Object.assign(document.createElement("input"), {type: "text", id: `${name}-text`, className: "typed",
+                                                                    value: box.dataset.value});
+      text.dataset.i18nTitle = `${name}.tip`;
+      const hint = Object.assign(document.createElement("span"), {className: "hint", id: `${name}-hint`});
+      box.replaceChildren(label, range, text, hint);
+    }
+  }
+
   const finite = (v) => typeof v === "number" && Number.isFinite(v);
 
   const short = (v) => (finite(v) ? I.fixed(v, Math.max(0, Math.min(6, -Math.floor(Math.log10(Math.abs(v) || 1)) + 3)))
@@ -454,5 +475,5 @@
     fillRows($("limits-table").querySelector("tbody"), rows);
   }
 
-  window.FDV = {$, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
+  window.FDV = {$, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
 })();

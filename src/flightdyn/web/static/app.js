@@ -4,11 +4,9 @@
 "use strict";
 
 (() => {
-  const $ = (id) => document.getElementById(id);
   const I = window.I18N;
-  const t = (k, v) => I.t(k, v);
-  const plain = (s) => I.plain(s);
-  const {plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
+  const {t, plain} = I;
+  const {$, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
   const KNOT = 1852 / 3600;
   const DEG = 180 / Math.PI;
   const DEBOUNCE_MS = 120;
@@ -699,6 +697,7 @@
   /* ---------- start ---------- */
   async function start() {
     document.body.dataset.busy = "0";
+    buildSliders();
     const q = new URLSearchParams(location.search);
     const lang = q.get("lang") === "fr" || q.get("lang") === "en" ? q.get("lang") : I.browserLang();
     I.setLang(lang);

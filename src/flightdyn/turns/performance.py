@@ -204,15 +204,8 @@ class TurnLimits(display.Displayed):
 
 
 def turn_limits(
-    aircraft: Aircraft | str,
-    *,
-    altitude,
-    mach=None,
-    va=None,
-    static_margin,
-    mass_coeff,
-    bank_tolerance: float = BANK_TOLERANCE,
-    load_factor_limit="aircraft",
+    aircraft: Aircraft | str, *, altitude, mach=None, va=None, static_margin, mass_coeff,
+    bank_tolerance: float = BANK_TOLERANCE, load_factor_limit="aircraft",
 ) -> TurnLimits:
     """Largest bank of a coordinated level turn before the stall, δ_th = 1 and the limit load factor.
 

@@ -1,6 +1,7 @@
 """Batched non-linear simulation (issue 5, item 4) against independent truth.
 
-- the fused right-hand side = ``flightdyn.model.dynamics.state_derivative`` (rounding only);
+- the compiled right-hand side (``flightdyn.model.equations.derivative`` through numba) =
+  ``flightdyn.model.dynamics.state_derivative`` (the same source on arrays, rounding only);
 - the batched RK4 = ``solve_ivp(DOP853, rtol=1e-10)`` (via ``flightdyn.simulation.trajectory``) within 1e-6 of
   the response amplitude at the automatic step, on the wind shear of the six aircraft at
   different conditions, open and closed loop, and with input signals;
@@ -22,7 +23,7 @@ import xarray as xr
 import flightdyn as fd
 from flightdyn.qualities.feedback_batch import acker_batch, design_phr_feedback_batch
 from flightdyn.simulation.batch import EXIT_REASONS, STEP_MAX, STEP_RULE, STEPS_PER_SECOND, choose_step, simulate_batch
-from flightdyn.simulation.rhs import _Coefficients, _derivative
+from flightdyn.simulation import rk4
 from flightdyn.simulation.trims import concat_trims, select_trims
 from flightdyn.core.constants import G0
 from flightdyn.qualities.control_design import DesignError, design_phr_feedback
@@ -97,23 +98,24 @@ def batch_states(res, i):
 
 
 # --------------------------------------------------------------------------------------------
-# The fused right-hand side
+# The compiled right-hand side
 
 
 @pytest.mark.parametrize("name", AIRCRAFT_NAMES)
-def test_fused_derivative_equals_state_derivative(name):
+def test_compiled_derivative_equals_state_derivative(name):
     rng = np.random.default_rng(7)
-    n = 4000
+    n = 400
     ac = fd.get_aircraft(name)
     cfg = fd.configure(ac, static_margin=rng.uniform(-0.2, 1.0, n), mass_coeff=rng.uniform(0.1, 1.0, n))
     x = np.column_stack([rng.uniform(0, 1e5, n), rng.uniform(0, 11000, n), rng.uniform(30, 320, n),
                          rng.uniform(-0.5, 1.0, n), rng.uniform(-1.5, 1.5, n), rng.uniform(-0.5, 0.5, n)])
     u = np.column_stack([rng.uniform(-0.3, 0.3, n), rng.uniform(0, 1.2, n)])
     expected = state_derivative(x, u, cfg)
-    out = np.empty((6, n))
-    nz = _derivative(_Coefficients.from_configuration(cfg, n), np.ascontiguousarray(x.T), u[:, 0], u[:, 1], out)
+    ptab = rk4._Integrator(cfg, x, u, None, None, 0.1, n).ptab
+    out = np.empty((n, 6))
+    nz = np.array([rk4._rhs_nz(ptab[i], x[i], u[i, 0], u[i, 1], out[i]) for i in range(n)])
     scale = np.abs(expected).max(axis=0)
-    np.testing.assert_allclose(out.T, expected, rtol=1e-12, atol=1e-13 * scale.max())
+    np.testing.assert_allclose(out, expected, rtol=1e-12, atol=1e-13 * scale.max())
     f = forces(x, u, cfg)
     np.testing.assert_allclose(nz, (f.lift + f.thrust * np.sin(x[:, 3])) / (cfg.mass * G0), rtol=1e-12, atol=1e-14)
 

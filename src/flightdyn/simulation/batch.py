@@ -1,21 +1,19 @@
-"""Many non-linear trajectories at once: one vectorised fixed-step integrator of eq. (3).
+"""Many non-linear trajectories at once: one compiled fixed-step integrator of eq. (3).
 
-:func:`simulate_batch` flies ``n_runs`` trajectories of the non-linear model in lock step with
-the classical fourth-order Runge–Kutta method: the state of every run is one row of an
-``(n_runs, 6)`` array and each of the four stages of a step is one numpy evaluation over all
-runs. The runs may differ in everything: trim (aircraft, flight condition, m_s, k_m),
-configuration flown, initial deviation, input signal and PHR feedback gain. There is no Python
-loop over the runs, only over the time steps.
+:func:`simulate_batch` flies ``n_runs`` trajectories of the non-linear model on the same time
+grid with the classical fourth-order Runge–Kutta method: the state of every run is one row of an
+``(n_runs, 6)`` array, and the compiled loop integrates the runs on both cores. The runs may
+differ in everything: trim (aircraft, flight condition, m_s, k_m), configuration flown, initial
+deviation, input signal and PHR feedback gain. There is no Python loop over the runs or the steps.
 
 Integrator
 ----------
-Classical RK4 with a fixed step h (every run sees the same time grid). The evaluation of
-f(x, u) is a fused form of :func:`flightdyn.model.dynamics.state_derivative` — the same equations
-(3), (4), (5), (18)–(24), (59)–(80) with δ_el = 0 (SPEC decision 5), the per-run coefficients
-combined once before the loop, sin/cos from the half-angle tangent, the density and the
-thrust lapse from one logarithm — which is about twice as fast and agrees with it to rounding
-(tested to 1e-12 relative). Working arrays are stored component-major, ``(6, n_live)``,
-inside the loop only (each state a contiguous row); inputs and outputs are ``(n_runs, 6)``.
+Classical RK4 with a fixed step h (every run sees the same time grid), compiled by numba
+(:mod:`flightdyn.simulation.rk4`): the right-hand side is the model's single source,
+:func:`flightdyn.model.equations.derivative` (eq. (3) with δ_el = 0, SPEC decision 5), and the
+runs are shared between the cores (``prange``), each integrated on its own with no allocation
+per step. Inputs and outputs are ``(n_runs, 6)``. A Python ``input`` signal is evaluated on the
+time grid beforehand (at t_k + h/2 and t_k + h, in blocks of steps).
 
 The step, unless given, is ``h = STEP_RULE / max |λ|`` over the runs, λ the eigenvalues of the
 (closed-loop) A4 at the trims, rounded down to 1/n s (n = 10, 16, 20, 25, 32, 40 …)
@@ -44,8 +42,8 @@ O((ω h)⁴) like the integrator, instead of O((ω h)²) for the raw samples). S
 the integrator's accuracy even when only every k-th step, or no trajectory at all, is stored;
 memory is then O(n_runs).
 Layout: :mod:`flightdyn.simulation.trims` (selecting and joining trims),
-:mod:`flightdyn.simulation.rhs` (the fused right-hand side), :mod:`flightdyn.simulation.rk4`
-(the integrator and the domain exits), :mod:`flightdyn.simulation.peaks` (peak tracking); the
+:mod:`flightdyn.simulation.rk4` (the compiled integrator, the domain exits and the peak
+tracking); the
 PHR feedback of many trims at once is :func:`flightdyn.qualities.feedback_batch.design_phr_feedback_batch`.
 
 References
@@ -311,7 +309,7 @@ def simulate_batch(
     trajectories: bool = True,
     progress: bool = False,
 ) -> BatchSimulationResult:
-    """Fly many trajectories of the non-linear model, eq. (3), at once (vectorised fixed-step RK4).
+    """Fly many trajectories of the non-linear model, eq. (3), at once (compiled fixed-step RK4).
 
     Run i starts at x(0) = x_e,i + ``initial_deviation[i]`` and flies the configuration
     ``configuration[i]`` (default: the one it was trimmed in) with the controls
@@ -482,7 +480,7 @@ def _result(tr, cfg, state_e, control_e, gains, out, h, n_steps, store_every, sa
     attrs = {
         "aircraft": name,
         "model": "non-linear, eq. (3)",
-        "method": "classical Runge-Kutta 4, fixed step, vectorised over the runs",
+        "method": "classical Runge-Kutta 4, fixed step, compiled, runs shared between the cores",
         "dt": h,
         "n_steps": n_steps,
         "duration": n_steps * h,

@@ -1,16 +1,31 @@
-"""The batched fixed-step integrator: classical RK4 over all runs at once, with domain exits.
+"""The batched fixed-step integrator: classical RK4 compiled by numba, one run per ``prange`` step.
 
-:class:`_Integrator` advances the ``(6, n_live)`` state of every live run by one classical
-fourth-order Runge–Kutta step per iteration (the right-hand side of
-:mod:`flightdyn.simulation.rhs`), tracks the peaks (:mod:`flightdyn.simulation.peaks`) and
-stores the samples. A run that crosses a limit of the model's domain (V_a <= 0, α outside
-[−30°, 60°], h_G outside [0, 11 000] m) is located inside the step on the cubic Hermite
-interpolant of the step (:func:`_crossing`), frozen there and removed from the working arrays;
-a run whose state becomes non-finite is frozen at its last finite state.
+Nothing of the model is written here: the right-hand side is
+:func:`flightdyn.model.equations.derivative` (eq. (3)), registered with numba by
+:mod:`flightdyn.model.compiled` and compiled into the loop. Each run is integrated on its own
+(``parallel=True``: the runs are shared between the cores), with no allocation per step:
+
+1. one classical fourth-order Runge–Kutta step with the controls u = u_in − K (x4 − x4e) of each
+   stage (the input at t_k + h/2 and t_k + h, given per step: :func:`fly`);
+2. the limits of the model's domain (V_a <= 0, α outside [−30°, 60°], h_G outside [0, 11 000] m)
+   checked at the end of the step; a run that crossed one is located inside the step on the cubic
+   Hermite interpolant of the step (:func:`_crossing`), frozen there and not integrated any more; a
+   run whose state becomes non-finite is frozen at its last finite state;
+3. the running extremes of Δα, n_z and Δδ_PHR updated and refined on the cubic through four
+   successive steps (:func:`_update`, :func:`_refine`);
+4. the samples stored every ``store_every`` steps.
+
+The controls and the load factor at the frozen states need the input at the exit instants, which
+compiled code cannot call: :class:`_Integrator` evaluates them after the loop (:func:`exit_values`).
+A Python input signal is evaluated on the time grid beforehand, per step and half step, in blocks
+of steps (:data:`BLOCK_VALUES` values at most) between which the loop is resumed.
+
+Importing this module imports numba (about 0.3 s) and loads or compiles the loop (cached on disk,
+keyed on this file and on the model's sources: :func:`flightdyn.model.compiled.cache_keyed_on_model`).
 
 References
 ----------
-Seed 000, eq. (3); SPEC decision 7.
+Seed 000, eq. (3); SPEC decisions 6, 7, 11.
 """
 
 from __future__ import annotations
@@ -18,27 +33,37 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
+import numba
 import numpy as np
 
-from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN
+from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
 from flightdyn.core.errors import InputError
+from flightdyn.model import compiled
+from flightdyn.model import equations as eq
 from flightdyn.model.dynamics import IDX4
-from flightdyn.simulation.peaks import _Extremes
-from flightdyn.simulation.rhs import _Coefficients, _derivative
 from flightdyn.simulation.trajectory import AIRSPEED_MIN, ALPHA_MARGIN, ALPHA_MAX, ALPHA_MIN, ALTITUDE_MARGIN
+
+#: The sources the compiled code of this module is cached on (this file, the equations, the constants).
+SOURCES = compiled.cache_keyed_on_model(__file__)
 
 #: Event functions g(x) = sign x_j + offset (the run ends when g crosses 0), in the order of
 #: the reasons 1..4 of EXIT_REASONS (alpha and altitude have a low and a high limit).
-_EVENTS = (
-    (2, 1.0, -AIRSPEED_MIN, 1),
-    (3, 1.0, -(ALPHA_MIN - ALPHA_MARGIN), 2),
-    (3, -1.0, ALPHA_MAX + ALPHA_MARGIN, 2),
-    (1, 1.0, -(ALTITUDE_MIN - ALTITUDE_MARGIN), 3),
-    (1, -1.0, ALTITUDE_MAX + ALTITUDE_MARGIN, 3),
-)
+_EVENT_STATE = np.array([2, 3, 3, 1, 1])
+_EVENT_SIGN = np.array([1.0, 1.0, -1.0, 1.0, -1.0])
+_EVENT_OFFSET = np.array([-AIRSPEED_MIN, -(ALPHA_MIN - ALPHA_MARGIN), ALPHA_MAX + ALPHA_MARGIN,
+                          -(ALTITUDE_MIN - ALTITUDE_MARGIN), ALTITUDE_MAX + ALTITUDE_MARGIN])
+_EVENT_CODE = np.array([1, 2, 2, 3, 3])
 _NON_FINITE = 4
+_ALT_LOW, _ALT_HIGH = ALTITUDE_MIN - ALTITUDE_MARGIN, ALTITUDE_MAX + ALTITUDE_MARGIN
+_ALPHA_LOW, _ALPHA_HIGH = ALPHA_MIN - ALPHA_MARGIN, ALPHA_MAX + ALPHA_MARGIN
+#: Scan points of the crossing search on [0, 1], then bisection steps.
+_SCAN, _BISECTIONS = 33, 60
+#: Most input values (steps x runs) evaluated beforehand per block of steps.
+BLOCK_VALUES = 1 << 21
 
 InputSignal = Callable[[float], np.ndarray]
+
+_jit = numba.njit(cache=True, error_model="numpy")
 
 
 def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
@@ -50,255 +75,373 @@ def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
                          f"{exc}") from None
 
 
-class _Integrator:
-    """State of one batched RK4 integration (private: :func:`simulate_batch` is the interface)."""
+# --- one run --------------------------------------------------------------------------------------
 
-    def __init__(self, cfg, state_e, control_e, gains, signal, h, n):
-        self.coeffs = _Coefficients.from_configuration(cfg, n)
-        self.x4e = np.ascontiguousarray(state_e[:, list(IDX4)].T)  # (4, n)
-        self.alpha_e = np.ascontiguousarray(state_e[:, 3])
-        self.dphr_e = np.ascontiguousarray(control_e[:, 0])
-        self.u_e = np.ascontiguousarray(control_e.T)  # (2, n)
-        self.gains = None if gains is None else np.ascontiguousarray(gains.T)  # (4, n)
-        self.signal = signal
-        self.h = h
-        self.n = n
-
-    # controls at component-major states xs (6, n_live) for the live runs
-    def controls(self, u_in, xs):
-        if self.gains is None:
-            return u_in[0], u_in[1]
-        dphr = u_in[0] - np.einsum("ij,ij->j", self.gains, xs[2:6] - self.x4e)
-        return dphr, u_in[1]
-
-    def inputs(self, t, live):
-        if self.signal is None:
-            return self.u_e
-        value = _input_values(self.signal, t, self.n)
-        return np.ascontiguousarray((value if live is None else value[live]).T)
-
-    def _take(self, keep):
-        self.coeffs = self.coeffs.take(keep)
-        self.x4e = self.x4e[:, keep]
-        self.alpha_e = self.alpha_e[keep]
-        self.dphr_e = self.dphr_e[keep]
-        self.u_e = self.u_e[:, keep]
-        if self.gains is not None:
-            self.gains = self.gains[:, keep]
-
-    def fly(self, x0, u_in0, n_steps, sample_steps, progress):
-        n, h = self.n, self.h
-        nan = np.full(n, np.nan)
-        out = {
-            "exit_time": nan.copy(), "exit_reason": np.zeros(n, dtype=np.int8),
-            "frozen": np.full((n, 9), np.nan), "last_sample": np.full(n, -1, dtype=np.int64),
-            "high": np.full((3, n), np.nan), "low": np.full((3, n), np.nan),
-            "samples": np.full((9, n, sample_steps.size), np.nan) if sample_steps.size else None,
-            "times": sample_steps * h,
-        }
-        x = np.ascontiguousarray(x0.T)  # (6, n)
-        live = None  # all runs; else the indices of the live runs
-        k1 = np.empty_like(x)
-        dphr, dth = self.controls(np.ascontiguousarray(u_in0.T), x)
-        with np.errstate(all="ignore"):
-            nz = _derivative(self.coeffs, x, dphr, dth, k1)
-        track_dphr = self.gains is not None or self.signal is not None
-        tracks = _Extremes(self.signals(x, nz, dphr, track_dphr))
-
-        # Runs that start outside the domain end at t = 0.
-        reason0 = _violated(x)
-        if reason0.any():
-            keep = reason0 == 0
-            idx = np.flatnonzero(~keep)
-            out["exit_time"][idx] = 0.0
-            out["exit_reason"][idx] = reason0[idx]
-            out["frozen"][idx] = np.column_stack([x[:, idx].T, dphr[idx], dth[idx], nz[idx]])
-            self._retire(out, tracks, idx, live=None)
-            live = np.flatnonzero(keep)
-            x, k1 = x[:, keep], k1[:, keep]
-            self._take(keep)
-            tracks.take(keep)
-        sample_index = 0
-        if sample_steps.size and sample_steps[0] == 0:
-            self._store(out, 0, live, x, dphr if live is None else dphr[live], dth if live is None else dth[live],
-                        nz if live is None else nz[live])
-            sample_index = 1
-
-        bar = None
-        if progress:
-            from tqdm import tqdm
-
-            bar = tqdm(total=n_steps, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
-                       desc=f"RK4, {n} runs")
-        chunk = max(1, n_steps // 200)
-        k2, k3, k4, xs = np.empty_like(x), np.empty_like(x), np.empty_like(x), np.empty_like(x)
-        with np.errstate(all="ignore"):
-            for step in range(n_steps):
-                if x.shape[1] == 0:
-                    break
-                t = step * h
-                u_half = self.inputs(t + 0.5 * h, live)
-                u_end = self.inputs(t + h, live)
-                np.multiply(k1, 0.5 * h, out=xs)
-                xs += x
-                _derivative(self.coeffs, xs, *self.controls(u_half, xs), k2)
-                np.multiply(k2, 0.5 * h, out=xs)
-                xs += x
-                _derivative(self.coeffs, xs, *self.controls(u_half, xs), k3)
-                np.multiply(k3, h, out=xs)
-                xs += x
-                _derivative(self.coeffs, xs, *self.controls(u_end, xs), k4)
-                k2 += k3
-                k2 *= 2.0
-                k2 += k1
-                k2 += k4
-                x_new = x + (h / 6.0) * k2
-                dphr, dth = self.controls(u_end, x_new)
-                k1_new = np.empty_like(x)
-                nz = _derivative(self.coeffs, x_new, dphr, dth, k1_new)
-
-                reason = _violated(x_new)
-                if reason.any():
-                    keep = reason == 0
-                    idx = np.flatnonzero(~keep)
-                    self._exit(out, tracks, idx, live, t, x[:, idx], k1[:, idx], x_new[:, idx], k1_new[:, idx])
-                    live = np.flatnonzero(keep) if live is None else live[keep]
-                    x_new, k1_new, dphr, dth, nz = x_new[:, keep], k1_new[:, keep], dphr[keep], dth[keep], nz[keep]
-                    self._take(keep)
-                    tracks.take(keep)
-                    k2, k3, k4, xs = np.empty_like(x_new), np.empty_like(x_new), np.empty_like(x_new), \
-                        np.empty_like(x_new)
-                tracks.update(self.signals(x_new, nz, dphr, track_dphr))
-                x, k1 = x_new, k1_new
-                if sample_index < sample_steps.size and sample_steps[sample_index] == step + 1:
-                    self._store(out, sample_index, live, x, dphr, dth, nz)
-                    sample_index += 1
-                if bar is not None and (step + 1) % chunk == 0:
-                    bar.update(chunk)
-        if bar is not None:
-            bar.close()
-        if x.shape[1]:
-            rest = np.arange(n) if live is None else live
-            tracks.finish()
-            m = tracks.high.shape[0]
-            out["high"][:m, rest], out["low"][:m, rest] = tracks.high, tracks.low
-        return out
-
-    def _store(self, out, s, live, x, dphr, dth, nz):
-        samples = out["samples"]
-        rows = slice(None) if live is None else live
-        for j in range(6):
-            samples[j, rows, s] = x[j]
-        samples[6, rows, s] = dphr
-        samples[7, rows, s] = dth
-        samples[8, rows, s] = nz
-        out["last_sample"][rows] = s
-
-    def signals(self, x, nz, dphr, track_dphr):
-        """The tracked signals (m, n_live): Δα, n_z and, with feedback or input, Δδ_PHR."""
-        rows = [x[3] - self.alpha_e, nz]
-        if track_dphr:
-            rows.append(dphr - self.dphr_e)
-        return np.stack(rows)
-
-    def _retire(self, out, tracks, idx, live):
-        """Move the extremes of the runs ``idx`` (positions among the live runs) to ``out``."""
-        runs = idx if live is None else live[idx]
-        m = tracks.high.shape[0]
-        out["high"][:m, runs], out["low"][:m, runs] = tracks.high[:, idx], tracks.low[:, idx]
-
-    def _exit(self, out, tracks, idx, live, t, xa, fa, xb, fb):
-        """Locate, freeze and record the runs ``idx`` (positions among the live runs) that left during [t, t + h]."""
-        h = self.h
-        finite = np.isfinite(xb).all(axis=0)
-        smooth = finite & np.isfinite(fa).all(axis=0) & np.isfinite(fb).all(axis=0)
-        tau, why = _crossing(xa, fa * h, xb, fb * h, finite, smooth)
-        why = np.where(finite, why, _NON_FINITE)
-        tau = np.where(finite, tau, 0.0)
-        with np.errstate(all="ignore"):
-            frozen = np.where(finite, _hermite(xa, fa * h, xb, fb * h, tau, smooth), xa)
-        runs = idx if live is None else live[idx]
-        # Controls and load factor at the frozen states (inputs at the exit instants).
-        sub = self.coeffs.take(idx)
-        if self.signal is None:
-            u_in = self.u_e[:, idx]
-        else:
-            u_in = np.empty((2, idx.size))
-            for k, (tk, r) in enumerate(zip(t + tau * h, runs)):
-                u_in[:, k] = _input_values(self.signal, float(tk), self.n)[r]
-        if self.gains is None:
-            dphr, dth = u_in[0], u_in[1]
-        else:
-            dphr = u_in[0] - np.einsum("ij,ij->j", self.gains[:, idx], frozen[2:6] - self.x4e[:, idx])
-            dth = u_in[1]
-        nz = _derivative(sub, frozen, dphr, dth, np.empty_like(frozen))
-        out["exit_time"][runs] = t + tau * h
-        out["exit_reason"][runs] = why
-        out["frozen"][runs] = np.column_stack([frozen.T, dphr, dth, nz])
-        values = np.stack([frozen[3] - self.alpha_e[idx], nz, dphr - self.dphr_e[idx]])[:tracks.high.shape[0]]
-        tracks.include(idx, values)
-        self._retire(out, tracks, idx, live)
+@_jit
+def _rhs(p, x, dphr, dth, out):
+    """ẋ = f(x, u) of eq. (3) into ``out`` (6,)."""
+    f = eq.derivative(x[1], x[2], x[3], x[4], x[5], dphr, dth, p, 0.0)
+    for j in range(6):
+        out[j] = f[j]
 
 
-def _violated(x: np.ndarray) -> np.ndarray:
-    """The first limit (reason code 1–4 of EXIT_REASONS) violated by each run of x (6, n); 0 if none."""
-    h, va, alpha = x[1], x[2], x[3]
-    reason = np.zeros(x.shape[1], dtype=np.int8)
-    bad_alt = (h < ALTITUDE_MIN - ALTITUDE_MARGIN) | (h > ALTITUDE_MAX + ALTITUDE_MARGIN)
-    bad_alpha = (alpha < ALPHA_MIN - ALPHA_MARGIN) | (alpha > ALPHA_MAX + ALPHA_MARGIN)
-    bad_va = va <= AIRSPEED_MIN
-    finite = np.isfinite(x[1:].sum(axis=0))
-    if bad_alt.any() or bad_alpha.any() or bad_va.any() or not finite.all():
-        reason[bad_alt] = 3
-        reason[bad_alpha] = 2
-        reason[bad_va] = 1
-        reason[~finite] = _NON_FINITE
-    return reason
+@_jit
+def _rhs_nz(p, x, dphr, dth, out):
+    """:func:`_rhs`, and returns n_z = (L + F sin α)/(m g) from α̇ of the same call."""
+    _rhs(p, x, dphr, dth, out)
+    # α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a, eq. (3)
+    return (x[5] - out[3] + G0 * np.cos(x[4] - x[3]) / x[2]) * x[2] / G0
 
 
+@_jit
+def _dphr(u0, gains, x, x4e, has_gain):
+    """δ_PHR = u_1 − K (x4 − x4e), x4 = [V_a, α, θ, q] (SPEC decision 11)."""
+    if not has_gain:
+        return u0
+    s = 0.0
+    for j in range(4):
+        s += gains[j] * (x[2 + j] - x4e[j])
+    return u0 - s
+
+
+@_jit
+def _violated(x):
+    """The first limit (reason code 1–4 of EXIT_REASONS) violated at x (6,); 0 if none."""
+    if not np.isfinite(x[1] + x[2] + x[3] + x[4] + x[5]):
+        return _NON_FINITE
+    if x[2] <= AIRSPEED_MIN:
+        return 1
+    if x[3] < _ALPHA_LOW or x[3] > _ALPHA_HIGH:
+        return 2
+    if x[1] < _ALT_LOW or x[1] > _ALT_HIGH:
+        return 3
+    return 0
+
+
+@_jit
 def _hermite(xa, da, xb, db, tau, smooth):
-    """Cubic Hermite interpolant on a step at fraction ``tau`` (linear where not ``smooth``)."""
-    t2, t3 = tau * tau, tau * tau * tau
-    h00, h10, h01, h11 = 2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + tau, -2 * t3 + 3 * t2, t3 - t2
-    cubic = h00 * xa + h10 * da + h01 * xb + h11 * db
-    linear = (1 - tau) * xa + tau * xb
-    return np.where(smooth, cubic, linear)
+    """Cubic Hermite interpolant of one component on a step at fraction ``tau`` (linear if not ``smooth``)."""
+    if not smooth:
+        return (1 - tau) * xa + tau * xb
+    t2 = tau * tau
+    t3 = t2 * tau
+    return (2 * t3 - 3 * t2 + 1) * xa + (t3 - 2 * t2 + tau) * da + (-2 * t3 + 3 * t2) * xb + (t3 - t2) * db
 
 
-def _crossing(xa, da, xb, db, finite, smooth):
+@_jit
+def _crossing(xa, da, xb, db, smooth):
     """First fraction τ in (0, 1] of the step where an event function reaches 0, and its reason.
 
     ``da``, ``db`` are h times the derivatives at the ends. Bisection on the cubic Hermite
     interpolant of each event function (linear in x; the chord where ``smooth`` is False),
     after a scan for the first sign change.
     """
-    n = xa.shape[1]
-    best = np.full(n, np.inf)
-    why = np.zeros(n, dtype=np.int8)
-    grid = np.linspace(0.0, 1.0, 33)
-    for j, sign, offset, code in _EVENTS:
-        def g(tau, j=j, sign=sign, offset=offset):
-            return sign * _hermite(xa[j], da[j], xb[j], db[j], tau, smooth) + offset
-
+    best, why = np.inf, 0
+    for e in range(_EVENT_CODE.size):
+        j, sign, offset, code = _EVENT_STATE[e], _EVENT_SIGN[e], _EVENT_OFFSET[e], _EVENT_CODE[e]
         end = sign * xb[j] + offset
-        hit = (end <= 0) if code == 1 else (end < 0)
-        hit &= finite
-        if not hit.any():
+        if not ((end <= 0) if code == 1 else (end < 0)):
             continue
-        values = g(grid[:, None] * np.ones(n))  # (33, n)
-        below = values <= 0
-        below[0] = False
-        first = np.where(below.any(axis=0), below.argmax(axis=0), grid.size - 1)
-        lo, hi = grid[np.maximum(first - 1, 0)], grid[first]
-        for _ in range(60):
+        first = _SCAN - 1
+        for k in range(1, _SCAN):
+            if sign * _hermite(xa[j], da[j], xb[j], db[j], k / (_SCAN - 1.0), smooth) + offset <= 0:
+                first = k
+                break
+        lo, hi = (first - 1) / (_SCAN - 1.0), first / (_SCAN - 1.0)
+        for _ in range(_BISECTIONS):
             mid = 0.5 * (lo + hi)
-            neg = g(mid) <= 0
-            hi = np.where(neg, mid, hi)
-            lo = np.where(neg, lo, mid)
-        tau = np.where(hit, hi, np.inf)
-        better = tau < best
-        best = np.where(better, tau, best)
-        why = np.where(better, code, why)
-    return np.where(np.isfinite(best), best, 1.0), why
+            if sign * _hermite(xa[j], da[j], xb[j], db[j], mid, smooth) + offset <= 0:
+                hi = mid
+            else:
+                lo = mid
+        if hi < best:
+            best, why = hi, code
+    return (best if np.isfinite(best) else 1.0), why
 
 
+@_jit
+def _refine(hist, lo, hi, check, high, low):
+    """Fold in the extremes, for τ in [lo, hi], of the cubic p(τ) through (−1, fm), (0, f0), (1, f1), (2, f2)."""
+    fm, f0, f1, f2 = hist[0], hist[1], hist[2], hist[3]
+    if check and not np.isfinite(fm + f0 + f1 + f2):
+        return high, low
+    b = -fm / 3.0 - f0 / 2.0 + f1 - f2 / 6.0
+    c = 0.5 * (fm + f1) - f0
+    d = (f2 - fm) / 6.0 + 0.5 * (f0 - f1)
+    disc = c * c - 3.0 * b * d  # roots of p'(τ) = b + 2 c τ + 3 d τ²
+    if not disc >= 0:
+        return high, low
+    root = np.sqrt(disc)
+    qq = -(c + (root if c >= 0 else -root))
+    for k in range(2):
+        tau = qq / (3.0 * d) if k == 0 else b / qq
+        if np.isfinite(tau) and lo <= tau <= hi:
+            value = f0 + tau * (b + tau * (c + tau * d))
+            high = max(high, value)
+            low = min(low, value)
+    return high, low
+
+
+@_jit
+def _update(hist, count, values, high, low, m):
+    """Add the samples ``values`` (m,) to the running extremes; ``hist`` (m, 4) the last four; returns the count."""
+    count += 1
+    for j in range(m):
+        v = values[j]
+        if v > high[j]:
+            high[j] = v
+        if v < low[j]:
+            low[j] = v
+        h = hist[j]
+        if count <= 4:
+            h[count - 1] = v
+        else:
+            h[0], h[1], h[2], h[3] = h[1], h[2], h[3], v
+        if count >= 4:
+            if count == 4:
+                high[j], low[j] = _refine(h, -1.0, 0.0, True, high[j], low[j])
+            d1, d2, d3 = h[1] - h[0], h[2] - h[1], h[3] - h[2]
+            turning = d1 * d2 <= 0 or d2 * d3 <= 0
+            margin = abs(d1) + abs(d2) + abs(d3)
+            near = max(h[1], h[2]) + margin >= high[j] or min(h[1], h[2]) - margin <= low[j]
+            if turning and near:
+                high[j], low[j] = _refine(h, 0.0, 1.0, False, high[j], low[j])
+    return count
+
+
+@_jit
+def _signals(x, nz, dphr, alpha_e, dphr_e, out):
+    out[0] = x[3] - alpha_e
+    out[1] = nz
+    out[2] = dphr - dphr_e
+
+
+@_jit
+def _store(samples, i, s, x, dphr, dth, nz):
+    for j in range(6):
+        samples[j, i, s] = x[j]
+    samples[6, i, s] = dphr
+    samples[7, i, s] = dth
+    samples[8, i, s] = nz
+
+
+@_jit
+def _fly_run(i, s0, s1, h, final, p, x, k1, x4e, alpha_e, dphr_e, ue, gains, has_gain, uh, uend, has_signal, m,
+             hist, count, high, low, live, exit_time, exit_reason, frozen, samples, sample_steps, sample_pos,
+             last_sample):
+    """Steps s0 … s1 − 1 of run ``i`` (its state x, k1 = f(x) updated in place)."""
+    work = np.empty((7, 6))
+    k2, k3, k4, xs, x_new, k1_new, values = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
+    sp = sample_pos
+    ns = sample_steps.size
+    n_done = count[i]
+    for step in range(s0, s1):
+        t = step * h
+        if has_signal:
+            uh0, uh1, ue0, ue1 = uh[step - s0, i, 0], uh[step - s0, i, 1], uend[step - s0, i, 0], uend[step - s0, i, 1]
+        else:
+            uh0, uh1, ue0, ue1 = ue[0], ue[1], ue[0], ue[1]
+        for j in range(6):
+            xs[j] = x[j] + 0.5 * h * k1[j]
+        _rhs(p, xs, _dphr(uh0, gains, xs, x4e, has_gain), uh1, k2)
+        for j in range(6):
+            xs[j] = x[j] + 0.5 * h * k2[j]
+        _rhs(p, xs, _dphr(uh0, gains, xs, x4e, has_gain), uh1, k3)
+        for j in range(6):
+            xs[j] = x[j] + h * k3[j]
+        _rhs(p, xs, _dphr(ue0, gains, xs, x4e, has_gain), ue1, k4)
+        for j in range(6):
+            x_new[j] = x[j] + (h / 6.0) * (((k2[j] + k3[j]) * 2.0 + k1[j]) + k4[j])
+        dphr = _dphr(ue0, gains, x_new, x4e, has_gain)
+        nz = _rhs_nz(p, x_new, dphr, ue1, k1_new)
+        reason = _violated(x_new)
+        if reason:
+            finite = np.isfinite(x_new[0]) and reason != _NON_FINITE
+            smooth = finite
+            for j in range(6):
+                smooth = smooth and np.isfinite(k1[j]) and np.isfinite(k1_new[j])
+            for j in range(6):  # h times the derivatives at the ends
+                k2[j], k3[j] = h * k1[j], h * k1_new[j]
+            if finite:
+                tau, why = _crossing(x, k2, x_new, k3, smooth)
+                for j in range(6):
+                    frozen[i, j] = _hermite(x[j], k2[j], x_new[j], k3[j], tau, smooth)
+            else:
+                tau, why = 0.0, _NON_FINITE
+                for j in range(6):
+                    frozen[i, j] = x[j]
+            exit_time[i] = t + tau * h
+            exit_reason[i] = why
+            live[i] = False
+            count[i] = n_done
+            return
+        _signals(x_new, nz, dphr, alpha_e, dphr_e, values)
+        n_done = _update(hist, n_done, values, high, low, m)
+        for j in range(6):
+            x[j], k1[j] = x_new[j], k1_new[j]
+        if sp < ns and sample_steps[sp] == step + 1:
+            _store(samples, i, sp, x, dphr, ue1, nz)
+            last_sample[i] = sp
+            sp += 1
+    count[i] = n_done
+    if final and n_done >= 4:
+        for j in range(m):
+            high[j], low[j] = _refine(hist[j], 1.0, 2.0, True, high[j], low[j])
+
+
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def fly(s0, s1, h, final, P, X, K1, X4E, ALPHA_E, DPHR_E, UE, GAINS, has_gain, UH, UEND, has_signal, m,
+        HIST, COUNT, HIGH, LOW, LIVE, EXIT_TIME, EXIT_REASON, FROZEN, SAMPLES, SAMPLE_STEPS, sample_pos, LAST_SAMPLE):
+    """Steps s0 … s1 − 1 of every live run, the runs shared between the threads (``prange``).
+
+    Per run i: P[i] the coefficients (:data:`flightdyn.model.equations.PARAMS`), X[i], K1[i] the
+    state and f(X[i]), X4E[i] the trim's [V_a, α, θ, q], UE[i] the held controls, GAINS[i] the PHR
+    feedback gains; UH, UEND (s1 − s0, n, 2) the inputs at t_k + h/2 and t_k + h when
+    ``has_signal``. The extremes (HIST, COUNT, HIGH, LOW), the exits (LIVE, EXIT_TIME,
+    EXIT_REASON, FROZEN[:, :6]) and the samples (SAMPLES at the steps SAMPLE_STEPS from index
+    ``sample_pos`` on, LAST_SAMPLE) are updated in place; ``final``: refine the last interval.
+    """
+    for i in numba.prange(X.shape[0]):
+        if LIVE[i]:
+            _fly_run(i, s0, s1, h, final, P[i], X[i], K1[i], X4E[i], ALPHA_E[i], DPHR_E[i], UE[i], GAINS[i], has_gain,
+                     UH, UEND, has_signal, m, HIST[i], COUNT, HIGH[i], LOW[i], LIVE, EXIT_TIME, EXIT_REASON, FROZEN,
+                     SAMPLES, SAMPLE_STEPS, sample_pos, LAST_SAMPLE)
+
+
+@_jit
+def start(P, X, K1, X4E, ALPHA_E, DPHR_E, U0, GAINS, has_gain, m, HIST, COUNT, HIGH, LOW, LIVE, EXIT_TIME,
+          EXIT_REASON, FROZEN, SAMPLES, store, LAST_SAMPLE):
+    """t = 0: f(x0), the first extremes, the runs that start outside the domain, the first sample."""
+    values = np.empty(3)
+    for i in range(X.shape[0]):
+        x = X[i]
+        dphr = _dphr(U0[i, 0], GAINS[i], x, X4E[i], has_gain)
+        nz = _rhs_nz(P[i], x, dphr, U0[i, 1], K1[i])
+        _signals(x, nz, dphr, ALPHA_E[i], DPHR_E[i], values)
+        for j in range(m):
+            HIST[i, j, 0] = values[j]
+            HIGH[i, j] = values[j]
+            LOW[i, j] = values[j]
+        COUNT[i] = 1
+        reason = _violated(x)
+        if reason:
+            LIVE[i] = False
+            EXIT_TIME[i] = 0.0
+            EXIT_REASON[i] = reason
+            for j in range(6):
+                FROZEN[i, j] = x[j]
+        elif store:
+            _store(SAMPLES, i, 0, x, dphr, U0[i, 1], nz)
+            LAST_SAMPLE[i] = 0
+
+
+@_jit
+def exit_values(P, FROZEN, rows, DPHR, DTH):
+    """n_z at the frozen states FROZEN[rows, :6] with the controls (DPHR, DTH) there, into FROZEN[rows, 6:9]."""
+    out = np.empty(6)
+    for k in range(rows.size):
+        i = rows[k]
+        x = FROZEN[i]
+        FROZEN[i, 6], FROZEN[i, 7] = DPHR[k], DTH[k]
+        FROZEN[i, 8] = _rhs_nz(P[i], x[:6], DPHR[k], DTH[k], out)
+
+
+# --- the batch --------------------------------------------------------------------------------------
+
+class _Integrator:
+    """State of one batched RK4 integration (private: :func:`simulate_batch` is the interface)."""
+
+    def __init__(self, cfg, state_e, control_e, gains, signal, h, n):
+        self.ptab = np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (n,))
+                                                   for v in eq.params(cfg)], axis=-1))
+        self.x4e = np.ascontiguousarray(state_e[:, list(IDX4)], dtype=float)  # (n, 4)
+        self.alpha_e = np.ascontiguousarray(state_e[:, 3], dtype=float)
+        self.dphr_e = np.ascontiguousarray(control_e[:, 0], dtype=float)
+        self.u_e = np.ascontiguousarray(control_e, dtype=float)  # (n, 2)
+        self.has_gain = gains is not None
+        self.gains = np.ascontiguousarray(np.zeros((n, 4)) if gains is None else gains, dtype=float)
+        self.signal = signal
+        self.h = h
+        self.n = n
+
+    def _inputs(self, s0, s1):
+        """The inputs at t_k + h/2 and t_k + h for the steps s0 … s1 − 1, (s1 − s0, n, 2) each."""
+        half = np.empty((s1 - s0, self.n, 2))
+        end = np.empty((s1 - s0, self.n, 2))
+        for k, step in enumerate(range(s0, s1)):
+            t = step * self.h
+            half[k] = _input_values(self.signal, t + 0.5 * self.h, self.n)
+            end[k] = _input_values(self.signal, t + self.h, self.n)
+        return half, end
+
+    def fly(self, x0, u_in0, n_steps, sample_steps, progress):
+        n, h = self.n, self.h
+        track_dphr = self.has_gain or self.signal is not None
+        m = 3 if track_dphr else 2
+        x = np.ascontiguousarray(x0, dtype=float).copy()
+        k1 = np.empty((n, 6))
+        hist = np.full((n, 3, 4), np.nan)
+        count = np.zeros(n, dtype=np.int64)
+        high, low = np.full((n, 3), np.nan), np.full((n, 3), np.nan)
+        live = np.ones(n, dtype=np.bool_)
+        exit_time = np.full(n, np.nan)
+        exit_reason = np.zeros(n, dtype=np.int8)
+        frozen = np.full((n, 9), np.nan)
+        last_sample = np.full(n, -1, dtype=np.int64)
+        sample_steps = np.ascontiguousarray(sample_steps, dtype=np.int64)
+        samples = np.full((9, n, sample_steps.size), np.nan)
+        common = (self.ptab, x, k1, self.x4e, self.alpha_e, self.dphr_e)
+        start(*common, np.ascontiguousarray(u_in0, dtype=float), self.gains, self.has_gain, m, hist, count, high, low,
+              live, exit_time, exit_reason, frozen, samples, bool(sample_steps.size and sample_steps[0] == 0),
+              last_sample)
+
+        if self.signal is None:
+            block = n_steps
+            no_input = np.empty((1, 1, 2))
+        else:
+            block = max(1, min(n_steps, BLOCK_VALUES // max(n, 1)))
+        bar = None
+        if progress:
+            from tqdm import tqdm  # lazy: only with a progress bar
+
+            bar = tqdm(total=n_steps, unit="step", file=sys.stderr, leave=False, mininterval=0.5,
+                       desc=f"RK4, {n} runs")
+            block = max(1, min(block, n_steps // 200))
+        with np.errstate(all="ignore"):
+            for s0 in range(0, n_steps, block):
+                if not live.any():
+                    break
+                s1 = min(n_steps, s0 + block)
+                uh, uend = (no_input, no_input) if self.signal is None else self._inputs(s0, s1)
+                pos = int(np.searchsorted(sample_steps, s0, side="right"))
+                fly(s0, s1, h, s1 == n_steps, *common, self.u_e, self.gains, self.has_gain, uh, uend,
+                    self.signal is not None, m, hist, count, high, low, live, exit_time, exit_reason, frozen, samples,
+                    sample_steps, pos, last_sample)
+                if bar is not None:
+                    bar.update(s1 - s0)
+        if bar is not None:
+            bar.close()
+        self._exits(frozen, exit_time, exit_reason, high, low, m)
+        return {
+            "exit_time": exit_time, "exit_reason": exit_reason, "frozen": frozen, "last_sample": last_sample,
+            "high": np.ascontiguousarray(high.T), "low": np.ascontiguousarray(low.T),
+            "samples": samples if sample_steps.size else None, "times": sample_steps * h,
+        }
+
+    def _exits(self, frozen, exit_time, exit_reason, high, low, m):
+        """Controls and load factor at the frozen states (inputs at the exit instants), folded into the extremes."""
+        rows = np.flatnonzero(exit_reason > 0)
+        if rows.size == 0:
+            return
+        if self.signal is None:
+            u_in = self.u_e[rows]
+        else:
+            u_in = np.array([_input_values(self.signal, float(exit_time[r]), self.n)[r] for r in rows])
+        dphr = u_in[:, 0].copy()
+        if self.has_gain:
+            dphr -= np.einsum("ij,ij->i", self.gains[rows], frozen[rows][:, list(IDX4)] - self.x4e[rows])
+        with np.errstate(all="ignore"):
+            exit_values(self.ptab, frozen, rows, np.ascontiguousarray(dphr), np.ascontiguousarray(u_in[:, 1]))
+        values = np.column_stack([frozen[rows, 3] - self.alpha_e[rows], frozen[rows, 8], dphr - self.dphr_e[rows]])
+        high[rows, :m] = np.fmax(high[rows, :m], values[:, :m])
+        low[rows, :m] = np.fmin(low[rows, :m], values[:, :m])

@@ -4,9 +4,14 @@ The runs are the Monte-Carlo defaults at the session-3 point: A320, 8000 m, Mach
 from uniform(0.1, 1), m_s from uniform(0.1, 0.5), W_h from normal(2, 0.5) m/s, open loop,
 α(0) = α_e + atan(W_h / V_ae) (SPEC decision 7). In the same run:
 
-- the batched integrator (:func:`flightdyn.simulation.batch.simulate_batch`) flies all N runs,
-  summaries only (peaks every step; peak memory traced by ``tracemalloc`` on a 10-s run, the
-  arrays do not grow with the duration), then again storing 1-s samples (peak RSS);
+- the batched integrator (:func:`flightdyn.simulation.batch.simulate_batch`, RK4 compiled by
+  numba on both cores) flies all N runs, summaries only (peaks every step; peak memory traced by
+  ``tracemalloc`` on a 10-s run, the arrays do not grow with the duration), then again storing
+  1-s samples (peak RSS);
+- interleaved with it, best of ``--repeat``: the numpy integrator of ``simulate_batch`` before
+  issue 12 (``baselines/numpy_batch.py``, one core, kept here only as the baseline) and a bare
+  compiled two-thread RK4 of the same equations and step (:func:`bare_rk4`: no peaks, no domain
+  checks, no assembly — the machine's limit for this computation); both ratios are printed;
 - the baseline loops ``scipy.integrate.solve_ivp`` over a sample of the runs (the first S, 20
   by default) — the rhs and the domain events of :func:`flightdyn.simulation.trajectory.simulate` — and the
   time per run is scaled to N (the runs are alike, so the time per run does not depend on N);
@@ -23,16 +28,19 @@ Usage: ``python benchmarks/batch_simulation.py [--smoke] [--repeat N] [--runs N]
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import resource
 import time
 import tracemalloc
 
+import numba
 import numpy as np
+from baselines.numpy_batch import _Integrator as NumpyIntegrator
 from scipy.integrate import solve_ivp
 
 import flightdyn as fd
-from flightdyn.simulation.batch import select_trims, simulate_batch
+from flightdyn.simulation.batch import choose_step, select_trims, simulate_batch
 from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
 from flightdyn.model.dynamics import STATE_NAMES, forces, state_derivative
 from flightdyn.simulation.trajectory import (
@@ -43,6 +51,8 @@ from flightdyn.simulation.trajectory import (
     ALTITUDE_MARGIN,
 )
 from flightdyn.simulation.inputs import ATOL_SCALE
+from flightdyn.model import compiled  # noqa: F401  (registers the model equations with numba)
+from flightdyn.model import equations as eq
 
 DURATION = 240.0
 #: solve_ivp settings tried as baselines (the first one is the reference).
@@ -60,6 +70,63 @@ def draw(n: int, seed: int):
     dx = np.zeros((n, 6))
     dx[:, 3] = np.arctan(w_h / np.asarray(tr.va))
     return tr, dx
+
+
+@numba.njit(parallel=True, error_model="numpy")
+def bare_rk4(ptab, x0, u, h, n_steps, out):
+    """Classical RK4 of eq. (3) (:func:`flightdyn.model.equations.derivative`), held controls, runs on the threads."""
+    for i in numba.prange(x0.shape[0]):
+        p, dphr, dth = ptab[i], u[i, 0], u[i, 1]
+        x0_, x1, x2, x3, x4, x5 = x0[i, 0], x0[i, 1], x0[i, 2], x0[i, 3], x0[i, 4], x0[i, 5]
+        hh, h6 = 0.5 * h, h / 6.0
+        for _ in range(n_steps):
+            a = eq.derivative(x1, x2, x3, x4, x5, dphr, dth, p, 0.0)
+            b = eq.derivative(x1 + hh * a[1], x2 + hh * a[2], x3 + hh * a[3], x4 + hh * a[4], x5 + hh * a[5],
+                              dphr, dth, p, 0.0)
+            c = eq.derivative(x1 + hh * b[1], x2 + hh * b[2], x3 + hh * b[3], x4 + hh * b[4], x5 + hh * b[5],
+                              dphr, dth, p, 0.0)
+            d = eq.derivative(x1 + h * c[1], x2 + h * c[2], x3 + h * c[3], x4 + h * c[4], x5 + h * c[5],
+                              dphr, dth, p, 0.0)
+            x0_ += h6 * (a[0] + 2.0 * (b[0] + c[0]) + d[0])
+            x1 += h6 * (a[1] + 2.0 * (b[1] + c[1]) + d[1])
+            x2 += h6 * (a[2] + 2.0 * (b[2] + c[2]) + d[2])
+            x3 += h6 * (a[3] + 2.0 * (b[3] + c[3]) + d[3])
+            x4 += h6 * (a[4] + 2.0 * (b[4] + c[4]) + d[4])
+            x5 += h6 * (a[5] + 2.0 * (b[5] + c[5]) + d[5])
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3], out[i, 4], out[i, 5] = x0_, x1, x2, x3, x4, x5
+
+
+def interleaved(tr, dx, dt: float, repeat: int):
+    """Best of ``repeat`` wall times (s) of simulate_batch, the numpy baseline and the bare kernel, timed in turn."""
+    n = dx.shape[0]
+    state_e, control_e = np.asarray(tr.state), np.asarray(tr.control)
+    n_steps = int(round(DURATION / dt))
+    ptab = np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (n,))
+                                          for v in eq.params(tr.configuration)], axis=-1))
+    x0 = np.ascontiguousarray(state_e + dx)
+    final = np.empty_like(x0)
+    bare_rk4(ptab, x0, control_e, dt, 2, final)  # compile outside the timing
+    simulate_batch(tr, duration=10 * dt, dt=dt, initial_deviation=dx, trajectories=False)  # load the cache
+
+    def batch():
+        return simulate_batch(tr, duration=DURATION, dt=dt, initial_deviation=dx, trajectories=False)
+
+    def numpy_baseline():
+        run = NumpyIntegrator(tr.configuration, state_e, control_e, None, None, dt, n)
+        return run.fly(x0, control_e, n_steps, np.empty(0, dtype=int), False)
+
+    def bare():
+        bare_rk4(ptab, x0, control_e, dt, n_steps, final)
+        return final
+
+    best = {"batch": np.inf, "numpy": np.inf, "bare": np.inf}
+    results = {}
+    for _ in range(max(1, repeat)):
+        for name, fn in (("numpy", numpy_baseline), ("batch", batch), ("bare", bare)):
+            t0 = time.perf_counter()
+            results[name] = fn()
+            best[name] = min(best[name], time.perf_counter() - t0)
+    return best, results
 
 
 def _events():
@@ -105,7 +172,8 @@ def response_error(states: np.ndarray, ref: np.ndarray, x_e: np.ndarray, times: 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--smoke", action="store_true", help="tiny N and sample (CI: keeps it from rotting)")
-    parser.add_argument("--repeat", type=int, default=1, help="repetitions of the batched run (best is kept)")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="interleaved repetitions of the batched, numpy and bare runs (best is kept)")
     parser.add_argument("--runs", type=int, default=None, help="number of runs N (default 10000; smoke 60)")
     parser.add_argument("--sample", type=int, default=None, help="runs of the solve_ivp sample (default 20; smoke 3)")
     parser.add_argument("--seed", type=int, default=1)
@@ -119,13 +187,17 @@ def main() -> None:
     if not np.all(tr.success):
         raise SystemExit("some draws have no equilibrium; this benchmark expects all of them trimmed")
 
-    # Batched: summaries only (the Monte-Carlo case).
+    # Batched: summaries only (the Monte-Carlo case), interleaved with the numpy baseline and the bare kernel.
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    best = np.inf
-    for _ in range(max(1, args.repeat)):
-        t0 = time.perf_counter()
-        res = simulate_batch(tr, duration=DURATION, initial_deviation=dx, trajectories=False)
-        best = min(best, time.perf_counter() - t0)
+    load_before = os.getloadavg()
+    times_best, results = interleaved(tr, dx, choose_step(tr), args.repeat)
+    load_after = os.getloadavg()
+    res = results["batch"]
+    best = times_best["batch"]
+    # the same trajectories: the peak load factors of the numpy baseline against the compiled ones
+    old = results["numpy"]
+    same = float((np.abs(old["high"][1] - res.data["peak_load_factor"].values)
+                  / (old["high"][1] - old["low"][1])).max())
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     dt = res.dt
     tracemalloc.start()
@@ -195,6 +267,13 @@ def main() -> None:
           f"W_h N(2, 0.5) m/s, open loop); {n} trims in {t_trim * 1e3:.0f} ms")
     print(f"batched RK4, dt = {dt:g} s ({res.n_steps} steps), summaries only (best of {args.repeat}): "
           f"{best:8.2f} s  ({best / n * 1e3:.3f} ms/run); left the domain: {int(res.left_domain.sum())}")
+    print(f"  numba threads {numba.get_num_threads()}; load average {load_before[0]:.2f} before, "
+          f"{load_after[0]:.2f} after (1 min)")
+    print(f"  numpy simulate_batch before issue 12 (one core, baseline): {times_best['numpy']:8.2f} s; "
+          f"bare compiled two-thread RK4 (same equations, same step): {times_best['bare']:8.2f} s")
+    print(f"  peak load factor, numpy baseline vs compiled: max difference / n_z range {same:.1e}")
+    print(f"ratio numpy baseline / simulate_batch: {times_best['numpy'] / best:.2f}x")
+    print(f"ratio simulate_batch / bare compiled two-thread RK4: {best / times_best['bare']:.2f}x (goal <= 1.5x)")
     print(f"  memory: {mem_summary / 1e6:.1f} MB peak traced (summaries only); peak RSS of the process "
           f"{rss1 / 1024:.0f} MB (+{(rss1 - rss0) / 1024:.0f} MB during the run)")
     print(f"batched RK4 storing 1-s samples ({full_samples(dt)} per run): {t_full:8.2f} s, dataset "

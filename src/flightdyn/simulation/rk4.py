@@ -64,6 +64,8 @@ BLOCK_VALUES = 1 << 21
 InputSignal = Callable[[float], np.ndarray]
 
 _jit = numba.njit(cache=True, error_model="numpy")
+#: The helpers of the step loop, inlined into it (no call, no reference counting per step).
+_inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 
 def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
@@ -77,7 +79,7 @@ def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
 
 # --- one run --------------------------------------------------------------------------------------
 
-@_jit
+@_inline
 def _rhs(p, x, dphr, dth, out):
     """ẋ = f(x, u) of eq. (3) into ``out`` (6,)."""
     f = eq.derivative(x[1], x[2], x[3], x[4], x[5], dphr, dth, p, 0.0)
@@ -85,15 +87,15 @@ def _rhs(p, x, dphr, dth, out):
         out[j] = f[j]
 
 
-@_jit
+@_inline
 def _rhs_nz(p, x, dphr, dth, out):
     """:func:`_rhs`, and returns n_z = (L + F sin α)/(m g) from α̇ of the same call."""
     _rhs(p, x, dphr, dth, out)
-    # α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a, eq. (3)
-    return (x[5] - out[3] + G0 * np.cos(x[4] - x[3]) / x[2]) * x[2] / G0
+    # α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a and ẋ_G = V_a cos γ, eq. (3)
+    return (x[5] - out[3]) * x[2] / G0 + out[0] / x[2]
 
 
-@_jit
+@_inline
 def _dphr(u0, gains, x, x4e, has_gain):
     """δ_PHR = u_1 − K (x4 − x4e), x4 = [V_a, α, θ, q] (SPEC decision 11)."""
     if not has_gain:
@@ -104,7 +106,7 @@ def _dphr(u0, gains, x, x4e, has_gain):
     return u0 - s
 
 
-@_jit
+@_inline
 def _violated(x):
     """The first limit (reason code 1–4 of EXIT_REASONS) violated at x (6,); 0 if none."""
     if not np.isfinite(x[1] + x[2] + x[3] + x[4] + x[5]):
@@ -118,7 +120,7 @@ def _violated(x):
     return 0
 
 
-@_jit
+@_inline
 def _hermite(xa, da, xb, db, tau, smooth):
     """Cubic Hermite interpolant of one component on a step at fraction ``tau`` (linear if not ``smooth``)."""
     if not smooth:
@@ -159,10 +161,9 @@ def _crossing(xa, da, xb, db, smooth):
     return (best if np.isfinite(best) else 1.0), why
 
 
-@_jit
-def _refine(hist, lo, hi, check, high, low):
+@_inline
+def _refine(fm, f0, f1, f2, lo, hi, check, high, low):
     """Fold in the extremes, for τ in [lo, hi], of the cubic p(τ) through (−1, fm), (0, f0), (1, f1), (2, f2)."""
-    fm, f0, f1, f2 = hist[0], hist[1], hist[2], hist[3]
     if check and not np.isfinite(fm + f0 + f1 + f2):
         return high, low
     b = -fm / 3.0 - f0 / 2.0 + f1 - f2 / 6.0
@@ -182,7 +183,7 @@ def _refine(hist, lo, hi, check, high, low):
     return high, low
 
 
-@_jit
+@_inline
 def _update(hist, count, values, high, low, m):
     """Add the samples ``values`` (m,) to the running extremes; ``hist`` (m, 4) the last four; returns the count."""
     count += 1
@@ -192,31 +193,31 @@ def _update(hist, count, values, high, low, m):
             high[j] = v
         if v < low[j]:
             low[j] = v
-        h = hist[j]
         if count <= 4:
-            h[count - 1] = v
+            hist[j, count - 1] = v
         else:
-            h[0], h[1], h[2], h[3] = h[1], h[2], h[3], v
+            hist[j, 0], hist[j, 1], hist[j, 2], hist[j, 3] = hist[j, 1], hist[j, 2], hist[j, 3], v
         if count >= 4:
+            fm, f0, f1, f2 = hist[j, 0], hist[j, 1], hist[j, 2], hist[j, 3]
             if count == 4:
-                high[j], low[j] = _refine(h, -1.0, 0.0, True, high[j], low[j])
-            d1, d2, d3 = h[1] - h[0], h[2] - h[1], h[3] - h[2]
+                high[j], low[j] = _refine(fm, f0, f1, f2, -1.0, 0.0, True, high[j], low[j])
+            d1, d2, d3 = f0 - fm, f1 - f0, f2 - f1
             turning = d1 * d2 <= 0 or d2 * d3 <= 0
             margin = abs(d1) + abs(d2) + abs(d3)
-            near = max(h[1], h[2]) + margin >= high[j] or min(h[1], h[2]) - margin <= low[j]
+            near = max(f0, f1) + margin >= high[j] or min(f0, f1) - margin <= low[j]
             if turning and near:
-                high[j], low[j] = _refine(h, 0.0, 1.0, False, high[j], low[j])
+                high[j], low[j] = _refine(fm, f0, f1, f2, 0.0, 1.0, False, high[j], low[j])
     return count
 
 
-@_jit
+@_inline
 def _signals(x, nz, dphr, alpha_e, dphr_e, out):
     out[0] = x[3] - alpha_e
     out[1] = nz
     out[2] = dphr - dphr_e
 
 
-@_jit
+@_inline
 def _store(samples, i, s, x, dphr, dth, nz):
     for j in range(6):
         samples[j, i, s] = x[j]
@@ -226,15 +227,31 @@ def _store(samples, i, s, x, dphr, dth, nz):
 
 
 @_jit
-def _fly_run(i, s0, s1, h, final, p, x, k1, x4e, alpha_e, dphr_e, ue, gains, has_gain, uh, uend, has_signal, m,
-             hist, count, high, low, live, exit_time, exit_reason, frozen, samples, sample_steps, sample_pos,
-             last_sample):
-    """Steps s0 … s1 − 1 of run ``i`` (its state x, k1 = f(x) updated in place)."""
-    work = np.empty((7, 6))
+def _fly_run(i, s0, s1, h, final, P, X, K1, X4E, alpha_e, dphr_e, UE, GAINS, has_gain, uh, uend, has_signal, m,
+             HIST, COUNT, HIGH, LOW, LIVE, EXIT_TIME, EXIT_REASON, FROZEN, SAMPLES, SAMPLE_STEPS, sample_pos,
+             LAST_SAMPLE):
+    """Steps s0 … s1 − 1 of run ``i`` (its rows of X, K1 = f(X), HIST, COUNT, HIGH, LOW updated in place).
+
+    The loop works on private copies of the run's rows (no reference counting of the shared arrays
+    per step: the threads would contend for it).
+    """
+    work = np.empty((11, 6))
     k2, k3, k4, xs, x_new, k1_new, values = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
+    x, k1, x4e, ue = work[7], work[8], work[9, :4], work[10, :2]
+    p = P[i].copy()
+    gains = GAINS[i].copy()
+    hist = HIST[i].copy()
+    high = HIGH[i].copy()
+    low = LOW[i].copy()
+    for j in range(6):
+        x[j], k1[j] = X[i, j], K1[i, j]
+    for j in range(4):
+        x4e[j] = X4E[i, j]
+    ue[0], ue[1] = UE[i, 0], UE[i, 1]
     sp = sample_pos
-    ns = sample_steps.size
-    n_done = count[i]
+    ns = SAMPLE_STEPS.size
+    n_done = COUNT[i]
+    alive = True
     for step in range(s0, s1):
         t = step * h
         if has_signal:
@@ -256,37 +273,49 @@ def _fly_run(i, s0, s1, h, final, p, x, k1, x4e, alpha_e, dphr_e, ue, gains, has
         nz = _rhs_nz(p, x_new, dphr, ue1, k1_new)
         reason = _violated(x_new)
         if reason:
-            finite = np.isfinite(x_new[0]) and reason != _NON_FINITE
-            smooth = finite
-            for j in range(6):
-                smooth = smooth and np.isfinite(k1[j]) and np.isfinite(k1_new[j])
-            for j in range(6):  # h times the derivatives at the ends
-                k2[j], k3[j] = h * k1[j], h * k1_new[j]
-            if finite:
-                tau, why = _crossing(x, k2, x_new, k3, smooth)
-                for j in range(6):
-                    frozen[i, j] = _hermite(x[j], k2[j], x_new[j], k3[j], tau, smooth)
-            else:
-                tau, why = 0.0, _NON_FINITE
-                for j in range(6):
-                    frozen[i, j] = x[j]
-            exit_time[i] = t + tau * h
-            exit_reason[i] = why
-            live[i] = False
-            count[i] = n_done
-            return
+            _exit(i, t, h, reason, x, k1, x_new, k1_new, k2, k3, FROZEN, EXIT_TIME, EXIT_REASON)
+            LIVE[i] = False
+            alive = False
+            break
         _signals(x_new, nz, dphr, alpha_e, dphr_e, values)
         n_done = _update(hist, n_done, values, high, low, m)
         for j in range(6):
             x[j], k1[j] = x_new[j], k1_new[j]
-        if sp < ns and sample_steps[sp] == step + 1:
-            _store(samples, i, sp, x, dphr, ue1, nz)
-            last_sample[i] = sp
+        if sp < ns and SAMPLE_STEPS[sp] == step + 1:
+            _store(SAMPLES, i, sp, x, dphr, ue1, nz)
+            LAST_SAMPLE[i] = sp
             sp += 1
-    count[i] = n_done
-    if final and n_done >= 4:
+    if alive and final and n_done >= 4:
         for j in range(m):
-            high[j], low[j] = _refine(hist[j], 1.0, 2.0, True, high[j], low[j])
+            high[j], low[j] = _refine(hist[j, 0], hist[j, 1], hist[j, 2], hist[j, 3], 1.0, 2.0, True, high[j], low[j])
+    COUNT[i] = n_done
+    for j in range(6):
+        X[i, j], K1[i, j] = x[j], k1[j]
+    for j in range(3):
+        HIGH[i, j], LOW[i, j] = high[j], low[j]
+        for k in range(4):
+            HIST[i, j, k] = hist[j, k]
+
+
+@_jit
+def _exit(i, t, h, reason, x, k1, x_new, k1_new, da, db, FROZEN, EXIT_TIME, EXIT_REASON):
+    """Run ``i`` left the domain during [t, t + h] (``reason`` at its end): locate, freeze and record it."""
+    finite = np.isfinite(x_new[0]) and reason != _NON_FINITE
+    smooth = finite
+    for j in range(6):
+        smooth = smooth and np.isfinite(k1[j]) and np.isfinite(k1_new[j])
+    for j in range(6):  # h times the derivatives at the ends
+        da[j], db[j] = h * k1[j], h * k1_new[j]
+    if finite:
+        tau, why = _crossing(x, da, x_new, db, smooth)
+        for j in range(6):
+            FROZEN[i, j] = _hermite(x[j], da[j], x_new[j], db[j], tau, smooth)
+    else:
+        tau, why = 0.0, _NON_FINITE
+        for j in range(6):
+            FROZEN[i, j] = x[j]
+    EXIT_TIME[i] = t + tau * h
+    EXIT_REASON[i] = why
 
 
 @numba.njit(cache=True, parallel=True, error_model="numpy")
@@ -303,9 +332,9 @@ def fly(s0, s1, h, final, P, X, K1, X4E, ALPHA_E, DPHR_E, UE, GAINS, has_gain, U
     """
     for i in numba.prange(X.shape[0]):
         if LIVE[i]:
-            _fly_run(i, s0, s1, h, final, P[i], X[i], K1[i], X4E[i], ALPHA_E[i], DPHR_E[i], UE[i], GAINS[i], has_gain,
-                     UH, UEND, has_signal, m, HIST[i], COUNT, HIGH[i], LOW[i], LIVE, EXIT_TIME, EXIT_REASON, FROZEN,
-                     SAMPLES, SAMPLE_STEPS, sample_pos, LAST_SAMPLE)
+            _fly_run(i, s0, s1, h, final, P, X, K1, X4E, ALPHA_E[i], DPHR_E[i], UE, GAINS, has_gain, UH, UEND,
+                     has_signal, m, HIST, COUNT, HIGH, LOW, LIVE, EXIT_TIME, EXIT_REASON, FROZEN, SAMPLES,
+                     SAMPLE_STEPS, sample_pos, LAST_SAMPLE)
 
 
 @_jit

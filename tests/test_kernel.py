@@ -222,7 +222,29 @@ SWAP = textwrap.dedent("""
     x, u = np.asarray(tr.state), np.asarray(tr.control)
     a, b = jacobians(x, u, cfg)
     ds = fd.trim_grid("A320", altitude=[9000.0], mach=[0.5, 0.7], static_margin=[0.2], mass_coeff=[0.5, 1.0])
+
+    # the simulations: this model's trim is a fixed point of its batched RK4 and of simulate (solve_ivp on
+    # state_derivative); the other model's trim (same state, δ_th scaled by the lapse ratio at M 0.7) is not
+    from flightdyn.simulation.batch import simulate_batch
+    other_dth = float(tr.dth) * (0.9 / (0.568 + 0.25 * 0.5 ** 3)) ** (1 if sys.argv[1] == "seed" else -1)
+
+    def drift(states):  # largest departure from the trim of V_a (relative), alpha, theta (rad) and q (rad/s)
+        d = np.abs(np.asarray(states)[:, 2:] - x[2:])
+        return float(max(d[:, 0].max() / x[2], d[:, 1:].max()))
+
+    def other(t):
+        return [float(tr.dphr), other_dth]
+
+    def flown(res):
+        return np.stack([res.data[v].values[0] for v in ("x_G", "h_G", "V_a", "alpha", "theta", "q")], axis=-1)
+
+    batch_own = flown(simulate_batch(tr, duration=30.0, dt=0.02, store_every=10))
+    batch_other = flown(simulate_batch(tr, duration=30.0, dt=0.02, store_every=10, input=other))
+    sim_own = fd.simulate(tr, duration=30.0, dt=0.2, rtol=1e-10).states
+    sim_other = fd.simulate(tr, duration=30.0, dt=0.2, rtol=1e-10, input=other).states
     print(json.dumps({
+        "batch_drift": drift(batch_own), "batch_drift_other": drift(batch_other),
+        "simulate_drift": drift(sim_own), "simulate_drift_other": drift(sim_other),
         "dth": float(tr.dth), "residual": float(np.abs(fd.state_derivative(x, u, cfg)[[2, 3, 5]]).max()),
         "dvdot_ddth": float(b[2, 1]), "dvdot_dv": float(a[2, 2]),
         "grid_dth": ds.dth.sel(mach=0.7, mass_coeff=0.5).values.ravel().tolist(),
@@ -233,9 +255,10 @@ SWAP = textwrap.dedent("""
 
 
 @pytest.mark.slow
-def test_swapping_the_thrust_law_in_one_place_moves_trim_jacobian_and_kernel(tmp_path):
+def test_swapping_the_thrust_law_in_one_place_moves_trim_jacobian_kernel_and_simulation(tmp_path):
     """A different thrust law written once in flightdyn.model.equations: the single-point trim, the
-    state derivative, the Jacobians and the compiled kernel (fresh cache) all follow."""
+    state derivative, the Jacobians, the compiled kernel (fresh cache) and both integrators
+    (the compiled batched RK4 and simulate's solve_ivp) all follow."""
     script = tmp_path / "swap.py"
     script.write_text(SWAP)
     out = {}
@@ -257,3 +280,8 @@ def test_swapping_the_thrust_law_in_one_place_moves_trim_jacobian_and_kernel(tmp
     assert seed["grid_dth"][0] == pytest.approx(seed["dth"], rel=1e-12)
     assert swap["grid_a4"] != pytest.approx(seed["grid_a4"], rel=1e-6)
     assert swap["dvdot_dv"] != pytest.approx(seed["dvdot_dv"], rel=1e-9)
+    # the simulations follow: each model's trim stays a fixed point of that model's batched RK4 and of
+    # simulate (to 1e-9), while the other model's trim (δ_th off by the lapse ratio) drifts away
+    for run in (seed, swap):
+        assert run["batch_drift"] < 1e-9 and run["simulate_drift"] < 1e-9
+        assert run["batch_drift_other"] > 1e-4 and run["simulate_drift_other"] > 1e-4

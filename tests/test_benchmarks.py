@@ -48,6 +48,16 @@ def _batch_simulation(out: str) -> None:
     error = float(re.search(rf"max error / response amplitude = {NUMBER} \(goal 1e-6\)", out).group(1))
     assert error < 1e-6
     assert re.search(r"left the domain: 0\b", out)
+    # the numpy baseline (before issue 12) and the compiled integrator: the same RK4 at the same step
+    assert float(re.search(rf"numpy baseline vs compiled: max difference / n_z range {NUMBER}", out).group(1)) < 1e-9
+    batch = float(re.search(rf"summaries only \(best of \d+\):\s+{NUMBER} s", out).group(1))
+    numpy_s, bare = map(float, re.search(rf"one core, baseline\):\s+{NUMBER} s; .*same step\):\s+{NUMBER} s",
+                                         out).groups())
+    for name, (num, den) in {"numpy baseline / simulate_batch": (numpy_s, batch),
+                             "simulate_batch / bare compiled two-thread RK4": (batch, bare)}.items():
+        ratio = float(re.search(rf"ratio {re.escape(name)}: {NUMBER}x", out).group(1))
+        # each time is printed to 0.005 s, the ratio to 0.005
+        assert (num - 0.005) / (den + 0.005) - 0.005 <= ratio <= (num + 0.005) / max(den - 0.005, 1e-9) + 0.005, name
 
 
 def _report_time(out: str) -> None:

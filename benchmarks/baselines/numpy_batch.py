@@ -9,7 +9,6 @@ is compiled on :func:`flightdyn.model.equations.derivative`). Not part of the pr
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -18,10 +17,10 @@ from flightdyn.core.constants import (
     ALPHA0, ALTITUDE_MAX, ALTITUDE_MIN, C_D0, C_LTQ, C_M0, C_STALL, DEPSILON_DALPHA, G0, KAPPA, N_STALL, R_S, RHO0,
     T0, T_H, THRUST_DENSITY_EXPONENT,
 )
-from flightdyn.core.errors import InputError
 from flightdyn.model.aircraft import Configuration
 from flightdyn.model.atmosphere import DENSITY_EXPONENT
 from flightdyn.model.dynamics import IDX4
+from flightdyn.simulation.rk4 import _input_values  # the input checks are the library's
 from flightdyn.simulation.trajectory import AIRSPEED_MIN, ALPHA_MARGIN, ALPHA_MAX, ALPHA_MIN, ALTITUDE_MARGIN
 
 
@@ -223,17 +222,6 @@ _EVENTS = (
     (1, -1.0, ALTITUDE_MAX + ALTITUDE_MARGIN, 3),
 )
 _NON_FINITE = 4
-
-InputSignal = Callable[[float], np.ndarray]
-
-
-def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
-    try:
-        value = np.asarray(signal(t), dtype=float)
-        return np.broadcast_to(value, (n_runs, 2))
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"input(t = {t:g} s) must return [dphr (rad), dth (1)] of shape (2,) or ({n_runs}, 2): "
-                         f"{exc}") from None
 
 
 class _Integrator:

@@ -91,8 +91,33 @@ def _rhs(p, x, dphr, dth, out):
 def _rhs_nz(p, x, dphr, dth, out):
     """:func:`_rhs`, and returns n_z = (L + F sin α)/(m g) from α̇ of the same call."""
     _rhs(p, x, dphr, dth, out)
-    # α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a and ẋ_G = V_a cos γ, eq. (3)
-    return (x[5] - out[3]) * x[2] / G0 + out[0] / x[2]
+    return _nz(x, out)
+
+
+@_inline
+def _nz(x, f):
+    """n_z = (L + F sin α)/(m g) at x from f(x): α̇ = q − (L + F sin α)/(m V_a) + g cos γ / V_a, ẋ_G = V_a cos γ (3)."""
+    return (x[5] - f[3]) * x[2] / G0 + f[0] / x[2]
+
+
+@_inline
+def _f(p, x, dphr, dth):
+    """f(x, u) of eq. (3) on a 6-tuple state, as a 6-tuple."""
+    return eq.derivative(x[1], x[2], x[3], x[4], x[5], dphr, dth, p, 0.0)
+
+
+@_inline
+def _axpy(x, a, k):
+    """x + a k on 6-tuples."""
+    return (x[0] + a * k[0], x[1] + a * k[1], x[2] + a * k[2], x[3] + a * k[3], x[4] + a * k[4], x[5] + a * k[5])
+
+
+@_inline
+def _dphr_t(u0, g, x, e, has_gain):
+    """:func:`_dphr` on 6-tuple states (g, e the 4-tuples of gains and trim)."""
+    if not has_gain:
+        return u0
+    return u0 - (((g[0] * (x[2] - e[0]) + g[1] * (x[3] - e[1])) + g[2] * (x[4] - e[2])) + g[3] * (x[5] - e[3]))
 
 
 @_inline
@@ -232,22 +257,21 @@ def _fly_run(i, s0, s1, h, final, P, X, K1, X4E, alpha_e, dphr_e, UE, GAINS, has
              LAST_SAMPLE):
     """Steps s0 … s1 − 1 of run ``i`` (its rows of X, K1 = f(X), HIST, COUNT, HIGH, LOW updated in place).
 
-    The loop works on private copies of the run's rows (no reference counting of the shared arrays
-    per step: the threads would contend for it).
+    The loop keeps the state and the stages in tuples (registers) and works on private copies of the
+    run's rows (no reference counting of the shared arrays per step: the threads would contend for it).
     """
-    work = np.empty((11, 6))
-    k2, k3, k4, xs, x_new, k1_new, values = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
-    x, k1, x4e, ue = work[7], work[8], work[9, :4], work[10, :2]
+    work = np.empty((7, 6))
+    xa, fa, xb, fb, da, db, values = work[0], work[1], work[2], work[3], work[4], work[5], work[6]
     p = P[i].copy()
-    gains = GAINS[i].copy()
     hist = HIST[i].copy()
     high = HIGH[i].copy()
     low = LOW[i].copy()
-    for j in range(6):
-        x[j], k1[j] = X[i, j], K1[i, j]
-    for j in range(4):
-        x4e[j] = X4E[i, j]
-    ue[0], ue[1] = UE[i, 0], UE[i, 1]
+    x = (X[i, 0], X[i, 1], X[i, 2], X[i, 3], X[i, 4], X[i, 5])
+    k1 = (K1[i, 0], K1[i, 1], K1[i, 2], K1[i, 3], K1[i, 4], K1[i, 5])
+    g = (GAINS[i, 0], GAINS[i, 1], GAINS[i, 2], GAINS[i, 3])
+    e = (X4E[i, 0], X4E[i, 1], X4E[i, 2], X4E[i, 3])
+    u_0, u_1 = UE[i, 0], UE[i, 1]
+    hh, h6 = 0.5 * h, h / 6.0
     sp = sample_pos
     ns = SAMPLE_STEPS.size
     n_done = COUNT[i]
@@ -257,32 +281,37 @@ def _fly_run(i, s0, s1, h, final, P, X, K1, X4E, alpha_e, dphr_e, UE, GAINS, has
         if has_signal:
             uh0, uh1, ue0, ue1 = uh[step - s0, i, 0], uh[step - s0, i, 1], uend[step - s0, i, 0], uend[step - s0, i, 1]
         else:
-            uh0, uh1, ue0, ue1 = ue[0], ue[1], ue[0], ue[1]
-        for j in range(6):
-            xs[j] = x[j] + 0.5 * h * k1[j]
-        _rhs(p, xs, _dphr(uh0, gains, xs, x4e, has_gain), uh1, k2)
-        for j in range(6):
-            xs[j] = x[j] + 0.5 * h * k2[j]
-        _rhs(p, xs, _dphr(uh0, gains, xs, x4e, has_gain), uh1, k3)
-        for j in range(6):
-            xs[j] = x[j] + h * k3[j]
-        _rhs(p, xs, _dphr(ue0, gains, xs, x4e, has_gain), ue1, k4)
-        for j in range(6):
-            x_new[j] = x[j] + (h / 6.0) * (((k2[j] + k3[j]) * 2.0 + k1[j]) + k4[j])
-        dphr = _dphr(ue0, gains, x_new, x4e, has_gain)
-        nz = _rhs_nz(p, x_new, dphr, ue1, k1_new)
+            uh0, uh1, ue0, ue1 = u_0, u_1, u_0, u_1
+        xs = _axpy(x, hh, k1)
+        k2 = _f(p, xs, _dphr_t(uh0, g, xs, e, has_gain), uh1)
+        xs = _axpy(x, hh, k2)
+        k3 = _f(p, xs, _dphr_t(uh0, g, xs, e, has_gain), uh1)
+        xs = _axpy(x, h, k3)
+        k4 = _f(p, xs, _dphr_t(ue0, g, xs, e, has_gain), ue1)
+        x_new = (x[0] + h6 * (((k2[0] + k3[0]) * 2.0 + k1[0]) + k4[0]),
+                 x[1] + h6 * (((k2[1] + k3[1]) * 2.0 + k1[1]) + k4[1]),
+                 x[2] + h6 * (((k2[2] + k3[2]) * 2.0 + k1[2]) + k4[2]),
+                 x[3] + h6 * (((k2[3] + k3[3]) * 2.0 + k1[3]) + k4[3]),
+                 x[4] + h6 * (((k2[4] + k3[4]) * 2.0 + k1[4]) + k4[4]),
+                 x[5] + h6 * (((k2[5] + k3[5]) * 2.0 + k1[5]) + k4[5]))
+        dphr = _dphr_t(ue0, g, x_new, e, has_gain)
+        k1_new = _f(p, x_new, dphr, ue1)
         reason = _violated(x_new)
         if reason:
-            _exit(i, t, h, reason, x, k1, x_new, k1_new, k2, k3, FROZEN, EXIT_TIME, EXIT_REASON)
+            for j in range(6):
+                xa[j], fa[j], xb[j], fb[j] = x[j], k1[j], x_new[j], k1_new[j]
+            _exit(i, t, h, reason, xa, fa, xb, fb, da, db, FROZEN, EXIT_TIME, EXIT_REASON)
             LIVE[i] = False
             alive = False
             break
-        _signals(x_new, nz, dphr, alpha_e, dphr_e, values)
+        nz = _nz(x_new, k1_new)
+        values[0], values[1], values[2] = x_new[3] - alpha_e, nz, dphr - dphr_e
         n_done = _update(hist, n_done, values, high, low, m)
-        for j in range(6):
-            x[j], k1[j] = x_new[j], k1_new[j]
+        x, k1 = x_new, k1_new
         if sp < ns and SAMPLE_STEPS[sp] == step + 1:
-            _store(SAMPLES, i, sp, x, dphr, ue1, nz)
+            for j in range(6):
+                SAMPLES[j, i, sp] = x[j]
+            SAMPLES[6, i, sp], SAMPLES[7, i, sp], SAMPLES[8, i, sp] = dphr, ue1, nz
             LAST_SAMPLE[i] = sp
             sp += 1
     if alive and final and n_done >= 4:

@@ -15,7 +15,8 @@ import numpy as np
 from flightdyn.analysis.linear import LinearModel
 from flightdyn.analysis.modes import ModeTable
 from flightdyn.core.jsonable import finite_or_none
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 
 if TYPE_CHECKING:
     import xarray

@@ -44,7 +44,7 @@ from flightdyn.core.errors import InputError
 
 # ``idle-limited`` (δ_th < 0 needed, only possible in a descent) and ``not-converged`` (never seen
 # on the seed's envelope) extend SPEC decision 4's statuses.
-from flightdyn.core.status import EQUILIBRIUM_STATUSES, STATUSES, Status  # noqa: E402, F401  (re-exported)
+from flightdyn.core.status import EQUILIBRIUM_STATUSES, Status  # noqa: E402
 
 #: Search interval for α on the front side, rad.
 ALPHA_SEARCH_LOW = ALPHA0 - np.deg2rad(10.0)

@@ -9,7 +9,8 @@ import math
 import numpy as np
 
 from flightdyn.core.errors import InputError
-from flightdyn.qualities.handling import DEFAULT_CATEGORY, MIL_F_8785C_CLASS_III, NOT_ASSESSED, HandlingLevels, check_category
+from flightdyn.core.status import DEFAULT_CATEGORY
+from flightdyn.qualities.handling import MIL_F_8785C_CLASS_III, NOT_ASSESSED, HandlingLevels, check_category
 from flightdyn.i18n import pick
 from flightdyn.core.palette import LEVEL_COLOURS
 from flightdyn.plotting.style import RC, axes, new_figure

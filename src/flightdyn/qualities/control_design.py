@@ -54,7 +54,8 @@ from flightdyn.qualities.handling import (
 )
 from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import modes_from_eigenvalues
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.qualities.pole_targets import (
     CAP_MARGIN,
     MAX_FREQUENCY_RATIO,

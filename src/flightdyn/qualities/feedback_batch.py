@@ -18,7 +18,8 @@ import numpy as np
 
 from flightdyn.analysis.linear import jacobians
 from flightdyn.analysis.modes import modes_from_eigenvalues
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.model.aircraft import Configuration

@@ -55,7 +55,7 @@ from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues
 from flightdyn.analysis.modes import modes_from_eigenvalues
 from flightdyn.analysis.trim import TrimResult
-from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES, Category  # noqa: F401  (re-exported)
+from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES
 from flightdyn.qualities.criteria import (  # noqa: F401  (re-exported: the criteria table lives in qualities.criteria)
     CRITERIA,
     MIL_F_8785C_CLASS_III,

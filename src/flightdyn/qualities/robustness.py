@@ -40,7 +40,7 @@ from flightdyn.qualities.handling import (
     grid_n_per_alpha,
 )
 from flightdyn.analysis.modes import drop_altitude_root
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 
 MODELS = ("a4", "a5")
 

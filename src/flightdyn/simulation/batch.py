@@ -60,7 +60,8 @@ import xarray as xr
 
 from flightdyn.analysis.linear import jacobians
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues_4x4
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.core.checks import check_range
 from flightdyn.core.errors import InputError
 from flightdyn.model.aircraft import Configuration

@@ -16,7 +16,8 @@ from collections.abc import Callable
 import numpy as np
 
 from flightdyn.analysis.linear import LinearModel
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, TrimResult
+from flightdyn.analysis.trim import TrimResult
+from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.core.checks import check_range
 from flightdyn.core.errors import InputError
 from flightdyn.model.dynamics import IDX4, IDX5

@@ -60,8 +60,9 @@ from flightdyn.simulation.trims import select_trims
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import to_jsonable_tree
-from flightdyn.qualities.handling import DEFAULT_CATEGORY, check_category
-from flightdyn.analysis.trim import EQUILIBRIUM_STATUSES, STATUSES, check_flight_condition, trim
+from flightdyn.qualities.handling import check_category
+from flightdyn.analysis.trim import check_flight_condition, trim
+from flightdyn.core.status import DEFAULT_CATEGORY, EQUILIBRIUM_STATUSES, STATUSES
 
 #: Quantiles reported by default.
 QUANTILES = (0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99, 1.0)
@@ -263,7 +264,7 @@ class MonteCarloResult:
 
     @property
     def status_counts(self) -> dict[str, int]:
-        """Number of runs per trim status (every status of :data:`flightdyn.analysis.trim.STATUSES`)."""
+        """Number of runs per trim status (every status of :data:`flightdyn.core.status.STATUSES`)."""
         status = self.data["trim_status"].values
         return {s: int(np.sum(status == s)) for s in STATUSES}
 

@@ -308,15 +308,59 @@ def _quadratic(b, c, lam, j, shift):
         lam[j + 1] = complex(-0.5 * b - shift, -im)
 
 
+#: Newton iterations of :func:`_two_quadratics` before it gives up (it takes 3 to 5 on the grids).
+FACTOR_ITERATIONS = 12
+EPS = float(np.finfo(float).eps)
+
+
+@_jit
+def _two_quadratics(c3, c2, c1, c0, lam):
+    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 as two quadratic factors (λ² + b λ + c)(λ² + d λ + e).
+
+    Newton on (b, c) (Bairstow's method) with d = c3 − b and e = c2 − c − b d, so that the λ³ and λ²
+    coefficients hold exactly, driving r1 = b e + c d − c1 and r0 = c e − c0 to round-off. The
+    start is the classical factorization of the longitudinal quartic (a small phugoid pair next
+    to a large short-period pair): c = c0/c2, b = (c1 − c3 c)/c2. Returns False (``lam``
+    untouched) where the iteration does not reach round-off: :func:`quartic` then uses Ferrari.
+    """
+    if c2 == 0.0:
+        return False
+    c = c0 / c2
+    b = (c1 - c3 * c) / c2
+    for _ in range(FACTOR_ITERATIONS):
+        d = c3 - b
+        e = c2 - c - b * d
+        r1 = b * e + c * d - c1
+        r0 = c * e - c0
+        if (abs(r1) <= 4.0 * EPS * (abs(b * e) + abs(c * d) + abs(c1))
+                and abs(r0) <= 4.0 * EPS * (abs(c * e) + abs(c0))):
+            if not (np.isfinite(b) and np.isfinite(c) and np.isfinite(d) and np.isfinite(e)):
+                return False
+            _quadratic(b, c, lam, 0, 0.0)
+            _quadratic(d, e, lam, 2, 0.0)
+            return True
+        j11, j12 = e + b * (b - d) - c, d - b  # ∂(r1, r0)/∂(b, c)
+        j21, j22 = c * (b - d), e - c
+        det = j11 * j22 - j12 * j21
+        if det == 0.0 or not np.isfinite(det):
+            return False
+        b -= (r1 * j22 - j12 * r0) / det
+        c -= (j11 * r0 - j21 * r1) / det
+    return False
+
+
 @_jit
 def quartic(c3, c2, c1, c0, lam):
     """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
 
+    Two quadratic factors by :func:`_two_quadratics` where it converges (the grids' points), else
     Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
     of its resolvent cubic, two real quadratics y² ∓ √(2m) y + p/2 + m ± q/(2√(2m)); then one
     Newton polish per root on the original polynomial (the method of
     :func:`flightdyn.analysis.modes.quartic_roots`).
     """
+    if _two_quadratics(c3, c2, c1, c0, lam):
+        return
     p = c2 - 3.0 * c3 * c3 / 8.0
     q = c1 - c3 * c2 / 2.0 + c3**3 / 8.0
     r = c0 - c3 * c1 / 4.0 + c3 * c3 * c2 / 16.0 - 3.0 * c3**4 / 256.0
@@ -435,18 +479,12 @@ def modes_point(lam, fo, co, bo, keys, order):
 
 
 @_jit
-def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order):
-    # altitudes: (nh, 2) density and speed of sound of each altitude (:func:`altitude_table`)
-    """Everything of grid point ``i`` (C order over aircraft x altitude x Mach x m_s x k_m); returns V_a."""
-    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
-    ik = i % nk
-    r = i // nk
-    js = r % ns
-    r //= ns
-    im = r % nm
-    r //= nm
-    ih = r % nh
-    ia = r // nh
+def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys,
+                order):
+    """Everything of grid point ``i``, at index (aircraft, altitude, Mach, m_s, k_m) = (ia, ih, im, js, ik); returns V_a.
+
+    ``altitudes``: (nh, 2) density and speed of sound of each altitude (:func:`altitude_table`).
+    """
     p = ptab[ia, js, ik]
     rho, sound = altitudes[ih, 0], altitudes[ih, 1]
     va = machs[im] * sound
@@ -465,12 +503,34 @@ def _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, wo
 
 @_jit
 def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    """Points of block ``b``: the C-order index (aircraft x altitude x Mach x m_s x k_m) of the first point by
+    division, then counted up point by point (an integer division costs more than a trim's arithmetic)."""
     work = np.empty((3, 4, 4))
     lam = np.empty(4, dtype=np.complex128)
     keys = np.empty((4, 3))
     order = np.empty(4, dtype=np.int64)
-    for i in range(start + b * BLOCK, min(stop, start + (b + 1) * BLOCK)):
-        va[i] = _grid_point(i, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys, order)
+    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
+    first = start + b * BLOCK
+    r, ik = divmod(first, nk)
+    r, js = divmod(r, ns)
+    r, im = divmod(r, nm)
+    ia, ih = divmod(r, nh)
+    for i in range(first, min(stop, first + BLOCK)):
+        va[i] = _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work,
+                            lam, keys, order)
+        ik += 1
+        if ik == nk:
+            ik = 0
+            js += 1
+            if js == ns:
+                js = 0
+                im += 1
+                if im == nm:
+                    im = 0
+                    ih += 1
+                    if ih == nh:
+                        ih = 0
+                        ia += 1
 
 
 @_jit

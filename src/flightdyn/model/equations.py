@@ -91,7 +91,7 @@ def thrust_lapse_jet(rho, mach):
     e = THRUST_DENSITY_EXPONENT
     dens = (rho / RHO0) ** e
     machs = 0.568 + 0.25 * (1.2 - mach) ** 3
-    return (dens * machs, e / RHO0 * (rho / RHO0) ** (e - 1.0) * machs, dens * (-0.75 * (1.2 - mach) ** 2))
+    return dens * machs, e * dens / rho * machs, dens * (-0.75 * (1.2 - mach) ** 2)  # one power: d/dρ ρ^e = e ρ^e / ρ
 
 
 def thrust_lapse(rho, mach):
@@ -117,7 +117,8 @@ def stall_term_jet(alpha):
     """(stall, d stall/dα): C_stall (180/π)^N |α − α0|^N of eq. (59), with (68)."""
     x = alpha - ALPHA0
     x2 = x * x
-    return STALL_FACTOR * x2 ** (N_STALL / 2.0), STALL_FACTOR * N_STALL * x2 ** (N_STALL / 2.0 - 1.0) * x
+    slope = x2 ** (N_STALL / 2.0 - 1.0)  # |x|^(N − 2): one power gives the term, x² |x|^(N − 2), and its slope
+    return STALL_FACTOR * x2 * slope, STALL_FACTOR * N_STALL * slope * x
 
 
 def stall_term(alpha):

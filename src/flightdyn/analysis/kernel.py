@@ -414,12 +414,23 @@ def charpoly(a):
     return -(a00 + a11 + a22 + a33), minors2, -(m3 + m2 + m1 + m0), det
 
 
+#: REAL_TOL squared: |Im λ| > REAL_TOL |λ| is tested as Im² > REAL_TOL² |λ|² (no hypot).
+REAL_TOL2 = REAL_TOL * REAL_TOL
+
+
+@_jit
+def _modulus2(z):
+    """|z|², +inf where z is not finite (the key of the array path's sort)."""
+    m2 = z.real * z.real + z.imag * z.imag
+    return m2 if np.isfinite(z.real) and np.isfinite(z.imag) else np.inf
+
+
 @_jit
 def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
     """ω_n, ζ, period, t_half, t_double, eigenvalue, oscillatory of a pair (as :func:`~flightdyn.analysis.modes.describe_pair`)."""
-    scale = max(abs(l1), abs(l2))
-    finite = np.isfinite(scale)
-    oscillatory = abs(l1.imag) > REAL_TOL * scale and finite
+    scale2 = max(_modulus2(l1), _modulus2(l2))
+    finite = np.isfinite(scale2)
+    oscillatory = l1.imag * l1.imag > REAL_TOL2 * scale2 and finite
     upper = l1 if l1.imag >= 0 else l2
     dominant = l1.real if l1.real >= l2.real else l2.real
     product = (l1 * l2).real
@@ -439,35 +450,77 @@ def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
 @_jit
 def _ordered_pair(x, y):
     """A complex pair ordered by Im; a real pair as it is (:func:`flightdyn.analysis.modes._by_imaginary_part`)."""
-    if x.imag > y.imag and abs(x.imag) > REAL_TOL * abs(x):
+    if x.imag > y.imag and x.imag * x.imag > REAL_TOL2 * _modulus2(x):
         return y, x
     return x, y
+
+
+@_jit
+def _two_conjugate_pairs(lam):
+    """Whether ``lam`` (4,) holds two exactly conjugate oscillatory pairs, (λ0, λ1) and (λ2, λ3), of distinct
+    moduli: the common output of :func:`_two_quadratics`, whose order the sort of :func:`modes_point`
+    then knows without sorting."""
+    for j in (0, 2):
+        x, y = lam[j], lam[j + 1]
+        if not (x.real == y.real and x.imag == -y.imag and x.imag * x.imag > REAL_TOL2 * _modulus2(x)):
+            return False
+    m0, m2 = _modulus2(lam[0]), _modulus2(lam[2])
+    return np.isfinite(m0) and np.isfinite(m2) and abs(m0 - m2) > 1e-12 * max(m0, m2)
+
+
+@_jit
+def _key_less(keys, b, a):
+    """Row ``b`` of ``keys`` before row ``a`` (lexicographic, as tuples compare)."""
+    for k in range(3):
+        if keys[b, k] != keys[a, k]:
+            return keys[b, k] < keys[a, k]
+    return False
+
+
+@_jit
+def no_modes(fo, co, bo):
+    """The outputs of :func:`modes_point` for a point with no eigenvalues (no trim): NaN, not oscillatory."""
+    for j in range(7, 17):
+        fo[j] = np.nan
+    for j in range(6):
+        co[j] = complex(np.nan)
+    bo[0] = False
+    bo[1] = False
 
 
 @_jit
 def modes_point(lam, fo, co, bo, keys, order):
     """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`).
 
-    ``keys`` (4, 3) and ``order`` (4,) are work arrays.
+    The eigenvalues sorted by (real?, |λ|, Im), the first two a pair, the last two the other, the
+    pair of larger |λ1 λ2| the short period (moduli compared squared). Two conjugate pairs of
+    distinct moduli (:func:`_two_conjugate_pairs`) are put in that order directly; otherwise an
+    insertion sort (stable, as the array path's lexsort). ``keys`` (4, 3) and ``order`` (4,) are
+    work arrays.
     """
-    for i in range(4):
-        mag = abs(lam[i]) if np.isfinite(lam[i].real) and np.isfinite(lam[i].imag) else np.inf
-        keys[i, 0] = 1.0 if abs(lam[i].imag) <= REAL_TOL * mag else 0.0
-        keys[i, 1] = mag
-        keys[i, 2] = lam[i].imag
-    for i in range(4):
-        order[i] = i
-    for i in range(1, 4):  # insertion sort on (real?, |λ|, Im), the lexsort of the array path
-        j = i
-        while j > 0:
-            a, b = order[j - 1], order[j]
-            if (keys[b, 0], keys[b, 1], keys[b, 2]) < (keys[a, 0], keys[a, 1], keys[a, 2]):
-                order[j - 1], order[j] = b, a
-                j -= 1
-            else:
-                break
-    f0, f1, s0, s1 = lam[order[0]], lam[order[1]], lam[order[2]], lam[order[3]]
-    if abs(f0 * f1) > abs(s0 * s1):
+    if _two_conjugate_pairs(lam):
+        small, large = (0, 2) if _modulus2(lam[0]) < _modulus2(lam[2]) else (2, 0)
+        f0, f1 = (lam[small + 1], lam[small]) if lam[small].imag > 0 else (lam[small], lam[small + 1])
+        s0, s1 = (lam[large + 1], lam[large]) if lam[large].imag > 0 else (lam[large], lam[large + 1])
+    else:
+        for i in range(4):
+            mag2 = _modulus2(lam[i])
+            keys[i, 0] = 1.0 if lam[i].imag * lam[i].imag <= REAL_TOL2 * mag2 else 0.0
+            keys[i, 1] = mag2
+            keys[i, 2] = lam[i].imag
+        for i in range(4):
+            order[i] = i
+        for i in range(1, 4):  # insertion sort on (real?, |λ|², Im), the lexsort of the array path
+            j = i
+            while j > 0:
+                a, b = order[j - 1], order[j]
+                if _key_less(keys, b, a):
+                    order[j - 1], order[j] = b, a
+                    j -= 1
+                else:
+                    break
+        f0, f1, s0, s1 = lam[order[0]], lam[order[1]], lam[order[2]], lam[order[3]]
+    if _modulus2(f0 * f1) > _modulus2(s0 * s1):
         sp0, sp1, ph0, ph1 = f0, f1, s0, s1
     else:
         sp0, sp1, ph0, ph1 = s0, s1, f0, f1
@@ -494,10 +547,9 @@ def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
         c3, c2, c1, c0 = charpoly(work[0])
         quartic(c3, c2, c1, c0, lam)
+        modes_point(lam, f, co[:, i], bo[:, i], keys, order)
     else:
-        for j in range(4):
-            lam[j] = complex(np.nan)
-    modes_point(lam, f, co[:, i], bo[:, i], keys, order)
+        no_modes(f, co[:, i], bo[:, i])
     return va
 
 

@@ -187,14 +187,19 @@ def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
     return last, True, min(SEARCH_HIGH, alpha_cl)
 
 
+#: The rows of A4 of a point with no trim.
+NAN_ROWS = ((np.nan,) * 4,) * 3
+
+
 @_jit
-def trim_point(p, t, rho, sound, va, gamma, n, out, a):
-    """Trim one point (q = 0) into ``out`` [α, δ_PHR, δ_th, C_L, residual, α_max, H_max/required].
+def trim_point(p, t, rho, sound, va, gamma, n):
+    """Trim one point (q = 0): (status code, α_max, H_max/required, α, δ_PHR, δ_th, C_L, residual, rows).
 
     ``t``: :func:`configuration_table` of the configuration ``p``; ``rho``, ``sound``: density and speed
-    of sound at the altitude (:func:`altitude_table`). Returns the status code; where
-    the trim converged, A4 at the trim point is in ``a`` (4, 4) (:func:`a4_from_jet`): the one
-    evaluation of :func:`~flightdyn.model.equations.derivative_jet` gives the residual and A4.
+    of sound at the altitude (:func:`altitude_table`). ``rows``: the rows (V̇_a, α̇, q̇) of A4 at the
+    trim (:func:`a4_from_jet`; θ̇ = q is the fourth): the one evaluation of
+    :func:`~flightdyn.model.equations.derivative_jet_at` gives the residual and A4. α … rows are NaN
+    where the trim did not converge. Values, not arrays: no work array and no reference counting per point.
     """
     q = 0.0
     mach = va / sound
@@ -206,13 +211,11 @@ def trim_point(p, t, rho, sound, va, gamma, n, out, a):
         e_limit = qs * t[T_CL] + sin_g * t[T_CL + 1] - required
     else:
         e_limit = _excess(limit, rho, va, gamma, n, q, p)
-    out[5] = limit
-    out[6] = (e_limit + required) / required
-    for j in range(5):
-        out[j] = np.nan
+    ratio = (e_limit + required) / required
+    nan = np.nan
     e_low = qs * t[T_LOW] + sin_g * t[T_LOW + 1] - required
     if not (e_limit >= 0 and e_low < 0):
-        return NO_EQUILIBRIUM
+        return NO_EQUILIBRIUM, limit, ratio, nan, nan, nan, nan, nan, NAN_ROWS
     # Regula falsi on the tabulated values (ALPHA_LOW, the scan angles below the end, the end): the start.
     lo, fa, hi, fb = ALPHA_LOW, e_low, limit, e_limit
     for k in range(last + 1):
@@ -235,16 +238,11 @@ def trim_point(p, t, rho, sound, va, gamma, n, out, a):
     dth = eq.trim_throttle(force, rho, mach, p)
     f, rows = eq.derivative_jet_at(rho, sound, va, alpha, alpha + gamma, q, dphr, dth, p, 0.0)
     r = eq.trim_balance(f, va, alpha, alpha + gamma, q, n)
-    a4_from_jet(rows, a)
     residual = max(abs(r[0]), abs(r[1]), abs(r[2]))
     if not (ok and peak_ok and residual < RESIDUAL_TOL):
-        return NOT_CONVERGED
-    out[0], out[1], out[2], out[3], out[4] = alpha, dphr, dth, cl, residual
-    if dth > 1.0:
-        return THRUST_LIMITED
-    if dth < 0.0:
-        return IDLE_LIMITED
-    return OK
+        return NOT_CONVERGED, limit, ratio, nan, nan, nan, nan, nan, NAN_ROWS
+    code = THRUST_LIMITED if dth > 1.0 else (IDLE_LIMITED if dth < 0.0 else OK)
+    return code, limit, ratio, alpha, dphr, dth, cl, residual, rows
 
 
 # --- A4, eigenvalues, modes -----------------------------------------------------------------------
@@ -292,39 +290,36 @@ def _largest_resolvent_root(p, r, q):
 
 
 @_jit
-def _quadratic(b, c, lam, j, shift):
-    """Roots of y² + b y + c (real b, c) minus ``shift`` into lam[j], lam[j + 1]."""
+def _quadratic(b, c, shift):
+    """The roots of y² + b y + c (real b, c) minus ``shift``, as two complex numbers."""
     disc = b * b - 4.0 * c
     if disc >= 0:
         root = np.sqrt(disc)
         big = -0.5 * (b + root if b >= 0 else b - root)  # no cancellation
-        y1 = big
         y2 = c / big if big != 0 else -b - big
-        lam[j] = complex(y1 - shift)
-        lam[j + 1] = complex(y2 - shift)
-    else:
-        im = 0.5 * np.sqrt(-disc)
-        lam[j] = complex(-0.5 * b - shift, im)
-        lam[j + 1] = complex(-0.5 * b - shift, -im)
+        return complex(big - shift), complex(y2 - shift)
+    im = 0.5 * np.sqrt(-disc)
+    return complex(-0.5 * b - shift, im), complex(-0.5 * b - shift, -im)
 
 
 #: Newton iterations of :func:`_two_quadratics` before it gives up (it takes 3 to 5 on the grids).
 FACTOR_ITERATIONS = 12
 EPS = float(np.finfo(float).eps)
+NAN_ROOTS = (complex(np.nan),) * 4
 
 
 @_jit
-def _two_quadratics(c3, c2, c1, c0, lam):
+def _two_quadratics(c3, c2, c1, c0):
     """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 as two quadratic factors (λ² + b λ + c)(λ² + d λ + e).
 
     Newton on (b, c) (Bairstow's method) with d = c3 − b and e = c2 − c − b d, so that the λ³ and λ²
     coefficients hold exactly, driving r1 = b e + c d − c1 and r0 = c e − c0 to round-off. The
     start is the classical factorization of the longitudinal quartic (a small phugoid pair next
-    to a large short-period pair): c = c0/c2, b = (c1 − c3 c)/c2. Returns False (``lam``
-    untouched) where the iteration does not reach round-off: :func:`quartic` then uses Ferrari.
+    to a large short-period pair): c = c0/c2, b = (c1 − c3 c)/c2. Returns (converged, the four
+    roots); where the iteration does not reach round-off, :func:`quartic` uses Ferrari.
     """
     if c2 == 0.0:
-        return False
+        return (False,) + NAN_ROOTS
     c = c0 / c2
     b = (c1 - c3 * c) / c2
     for _ in range(FACTOR_ITERATIONS):
@@ -335,23 +330,33 @@ def _two_quadratics(c3, c2, c1, c0, lam):
         if (abs(r1) <= 4.0 * EPS * (abs(b * e) + abs(c * d) + abs(c1))
                 and abs(r0) <= 4.0 * EPS * (abs(c * e) + abs(c0))):
             if not (np.isfinite(b) and np.isfinite(c) and np.isfinite(d) and np.isfinite(e)):
-                return False
-            _quadratic(b, c, lam, 0, 0.0)
-            _quadratic(d, e, lam, 2, 0.0)
-            return True
+                return (False,) + NAN_ROOTS
+            return (True,) + _quadratic(b, c, 0.0) + _quadratic(d, e, 0.0)
         j11, j12 = e + b * (b - d) - c, d - b  # ∂(r1, r0)/∂(b, c)
         j21, j22 = c * (b - d), e - c
         det = j11 * j22 - j12 * j21
         if det == 0.0 or not np.isfinite(det):
-            return False
+            return (False,) + NAN_ROOTS
         b -= (r1 * j22 - j12 * r0) / det
         c -= (j11 * r0 - j21 * r1) / det
-    return False
+    return (False,) + NAN_ROOTS
 
 
 @_jit
-def quartic(c3, c2, c1, c0, lam):
-    """Roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients) into ``lam`` (4,).
+def _polish(x, c3, c2, c1, c0):
+    """One Newton step on λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 from ``x`` (the complex division written out)."""
+    value = (((x + c3) * x + c2) * x + c1) * x + c0
+    slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+    norm = slope.real * slope.real + slope.imag * slope.imag
+    if norm > 0:
+        return complex(x.real - (value.real * slope.real + value.imag * slope.imag) / norm,
+                       x.imag - (value.imag * slope.real - value.real * slope.imag) / norm)
+    return x
+
+
+@_jit
+def quartic(c3, c2, c1, c0):
+    """The four roots of λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 (real coefficients), as complex numbers.
 
     Two quadratic factors by :func:`_two_quadratics` where it converges (the grids' points), else
     Ferrari in real arithmetic: the depressed quartic y⁴ + p y² + q y + r, the largest real root m
@@ -359,8 +364,9 @@ def quartic(c3, c2, c1, c0, lam):
     Newton polish per root on the original polynomial (the method of
     :func:`flightdyn.analysis.modes.quartic_roots`).
     """
-    if _two_quadratics(c3, c2, c1, c0, lam):
-        return
+    ok, l0, l1, l2, l3 = _two_quadratics(c3, c2, c1, c0)
+    if ok:
+        return l0, l1, l2, l3
     p = c2 - 3.0 * c3 * c3 / 8.0
     q = c1 - c3 * c2 / 2.0 + c3**3 / 8.0
     r = c0 - c3 * c1 / 4.0 + c3 * c3 * c2 / 16.0 - 3.0 * c3**4 / 256.0
@@ -369,35 +375,33 @@ def quartic(c3, c2, c1, c0, lam):
     if m > 0:
         s = np.sqrt(2.0 * m)
         t = q / (2.0 * s)
-        _quadratic(-s, p / 2.0 + m + t, lam, 0, shift)
-        _quadratic(s, p / 2.0 + m - t, lam, 2, shift)
+        l0, l1 = _quadratic(-s, p / 2.0 + m + t, shift)
+        l2, l3 = _quadratic(s, p / 2.0 + m - t, shift)
     else:  # q = 0: biquadratic, y² = z with z² + p z + r = 0
-        disc = complex(p * p - 4.0 * r)
-        for j, z in ((0, (-p + np.sqrt(disc)) / 2.0), (2, (-p - np.sqrt(disc)) / 2.0)):
-            y = np.sqrt(z)
-            lam[j] = y - shift
-            lam[j + 1] = -y - shift
-    for i in range(4):  # one Newton polish per root, the complex division written out (no branches)
-        x = lam[i]
-        value = (((x + c3) * x + c2) * x + c1) * x + c0
-        slope = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
-        norm = slope.real * slope.real + slope.imag * slope.imag
-        if norm > 0:
-            lam[i] = complex(x.real - (value.real * slope.real + value.imag * slope.imag) / norm,
-                             x.imag - (value.imag * slope.real - value.real * slope.imag) / norm)
+        disc = np.sqrt(complex(p * p - 4.0 * r))
+        y0, y2 = np.sqrt((-p + disc) / 2.0), np.sqrt((-p - disc) / 2.0)
+        l0, l1, l2, l3 = y0 - shift, -y0 - shift, y2 - shift, -y2 - shift
+    return (_polish(l0, c3, c2, c1, c0), _polish(l1, c3, c2, c1, c0), _polish(l2, c3, c2, c1, c0),
+            _polish(l3, c3, c2, c1, c0))
 
 
 @_jit
 def charpoly(a):
-    """(c3, c2, c1, c0) of det(λI − A) = λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 of a 4 x 4 ``a``, in closed form.
+    """(c3, c2, c1, c0) of det(λI − A) = λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 of a 4 x 4 array ``a`` (:func:`charpoly_rows`)."""
+    return charpoly_rows((a[0, 0], a[0, 1], a[0, 2], a[0, 3]), (a[1, 0], a[1, 1], a[1, 2], a[1, 3]),
+                         (a[2, 0], a[2, 1], a[2, 2], a[2, 3]), (a[3, 0], a[3, 1], a[3, 2], a[3, 3]))
 
+
+@_jit
+def charpoly_rows(r0, r1, r2, r3):
+    """(c3, c2, c1, c0) of det(λI − A) = λ⁴ + c3 λ³ + c2 λ² + c1 λ + c0 of the 4 x 4 matrix of rows ``r0`` … ``r3``, in closed form.
     c3 = −tr A, c2 = Σ of the 2 x 2 principal minors, c1 = −Σ of the 3 x 3 ones, c0 = det A
     (Laplace expansion on 2 x 2 minors of the first two rows and of the last two).
     """
-    a00, a01, a02, a03 = a[0, 0], a[0, 1], a[0, 2], a[0, 3]
-    a10, a11, a12, a13 = a[1, 0], a[1, 1], a[1, 2], a[1, 3]
-    a20, a21, a22, a23 = a[2, 0], a[2, 1], a[2, 2], a[2, 3]
-    a30, a31, a32, a33 = a[3, 0], a[3, 1], a[3, 2], a[3, 3]
+    a00, a01, a02, a03 = r0
+    a10, a11, a12, a13 = r1
+    a20, a21, a22, a23 = r2
+    a30, a31, a32, a33 = r3
     # 2 x 2 minors of rows (0, 1) and of rows (2, 3), columns (i, j)
     s01, s02, s03 = a00 * a11 - a01 * a10, a00 * a12 - a02 * a10, a00 * a13 - a03 * a10
     s12, s13, s23 = a01 * a12 - a02 * a11, a01 * a13 - a03 * a11, a02 * a13 - a03 * a12
@@ -426,8 +430,14 @@ def _modulus2(z):
 
 
 @_jit
-def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
-    """ω_n, ζ, period, t_half, t_double, eigenvalue, oscillatory of a pair (as :func:`~flightdyn.analysis.modes.describe_pair`)."""
+def _is_real(z):
+    """|Im z| <= REAL_TOL |z| (:data:`flightdyn.analysis.modes.REAL_TOL`), squared."""
+    return z.imag * z.imag <= REAL_TOL2 * _modulus2(z)
+
+
+@_jit
+def _describe(l1, l2):
+    """(ω_n, ζ, period, t_half, t_double, eigenvalue, oscillatory) of a pair (as :func:`~flightdyn.analysis.modes.describe_pair`)."""
     scale2 = max(_modulus2(l1), _modulus2(l2))
     finite = np.isfinite(scale2)
     oscillatory = l1.imag * l1.imag > REAL_TOL2 * scale2 and finite
@@ -437,119 +447,126 @@ def _describe(l1, l2, fo, fbase, co, cbase, bo, bbase):
     wn = np.sqrt(abs(product)) if product > 0 else np.nan
     zeta = -(l1 + l2).real / (2.0 * wn)
     sigma = upper.real if oscillatory else dominant
-    fo[fbase] = wn
-    fo[fbase + 1] = zeta
-    fo[fbase + 2] = 2.0 * np.pi / abs(upper.imag) if oscillatory else np.nan
-    fo[fbase + 3] = LN2 / -sigma if sigma < 0 else np.nan
-    fo[fbase + 4] = LN2 / sigma if sigma > 0 else np.nan
-    eig = upper if oscillatory else complex(dominant)
-    co[cbase] = eig if finite else complex(np.nan)
-    bo[bbase] = oscillatory
+    period = 2.0 * np.pi / abs(upper.imag) if oscillatory else np.nan
+    t_half = LN2 / -sigma if sigma < 0 else np.nan
+    t_double = LN2 / sigma if sigma > 0 else np.nan
+    eig = (upper if oscillatory else complex(dominant)) if finite else complex(np.nan)
+    return wn, zeta, period, t_half, t_double, eig, oscillatory
 
 
 @_jit
 def _ordered_pair(x, y):
     """A complex pair ordered by Im; a real pair as it is (:func:`flightdyn.analysis.modes._by_imaginary_part`)."""
-    if x.imag > y.imag and x.imag * x.imag > REAL_TOL2 * _modulus2(x):
+    if x.imag > y.imag and not _is_real(x):
         return y, x
     return x, y
 
 
 @_jit
-def _two_conjugate_pairs(lam):
-    """Whether ``lam`` (4,) holds two exactly conjugate oscillatory pairs, (λ0, λ1) and (λ2, λ3), of distinct
-    moduli: the common output of :func:`_two_quadratics`, whose order the sort of :func:`modes_point`
-    then knows without sorting."""
-    for j in (0, 2):
-        x, y = lam[j], lam[j + 1]
-        if not (x.real == y.real and x.imag == -y.imag and x.imag * x.imag > REAL_TOL2 * _modulus2(x)):
-            return False
-    m0, m2 = _modulus2(lam[0]), _modulus2(lam[2])
-    return np.isfinite(m0) and np.isfinite(m2) and abs(m0 - m2) > 1e-12 * max(m0, m2)
+def _conjugates(x, y):
+    """Whether (x, y) is an exactly conjugate oscillatory pair (the output of :func:`_quadratic` for a negative discriminant)."""
+    return x.real == y.real and x.imag == -y.imag and not _is_real(x)
 
 
 @_jit
-def _key_less(keys, b, a):
-    """Row ``b`` of ``keys`` before row ``a`` (lexicographic, as tuples compare)."""
+def _key_less(kb, ka):
+    """Key ``kb`` before key ``ka`` (lexicographic, as tuples compare, NaN never before)."""
     for k in range(3):
-        if keys[b, k] != keys[a, k]:
-            return keys[b, k] < keys[a, k]
+        if kb[k] != ka[k]:
+            return kb[k] < ka[k]
     return False
 
 
 @_jit
-def no_modes(fo, co, bo):
-    """The outputs of :func:`modes_point` for a point with no eigenvalues (no trim): NaN, not oscillatory."""
-    for j in range(7, 17):
-        fo[j] = np.nan
-    for j in range(6):
-        co[j] = complex(np.nan)
-    bo[0] = False
-    bo[1] = False
+def _sorted4(l0, l1, l2, l3):
+    """The four eigenvalues in the order of the array path's stable lexsort on (real?, |λ|, Im).
+
+    Each one's place is its stable rank: the number of others before it by key, plus the equal
+    ones that come first. NaN where the ranks are not a permutation (keys not comparable).
+    """
+    ls = (l0, l1, l2, l3)
+    ks = ((1.0 if _is_real(l0) else 0.0, _modulus2(l0), l0.imag), (1.0 if _is_real(l1) else 0.0, _modulus2(l1), l1.imag),
+          (1.0 if _is_real(l2) else 0.0, _modulus2(l2), l2.imag), (1.0 if _is_real(l3) else 0.0, _modulus2(l3), l3.imag))
+    out0 = out1 = out2 = out3 = complex(np.nan)
+    seen = 0
+    for i in range(4):
+        rank = 0
+        for j in range(4):
+            if j != i and (_key_less(ks[j], ks[i]) or (j < i and not _key_less(ks[i], ks[j]))):
+                rank += 1
+        seen |= 1 << rank
+        if rank == 0:
+            out0 = ls[i]
+        elif rank == 1:
+            out1 = ls[i]
+        elif rank == 2:
+            out2 = ls[i]
+        else:
+            out3 = ls[i]
+    if seen != 15:
+        return NAN_ROOTS
+    return out0, out1, out2, out3
 
 
 @_jit
-def modes_point(lam, fo, co, bo, keys, order):
-    """Split the eigenvalues ``lam`` (4,) into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`).
+def modes_point(l0, l1, l2, l3):
+    """Split four eigenvalues into phugoid and short period (:func:`~flightdyn.analysis.modes.modes_from_eigenvalues`).
 
     The eigenvalues sorted by (real?, |λ|, Im), the first two a pair, the last two the other, the
-    pair of larger |λ1 λ2| the short period (moduli compared squared). Two conjugate pairs of
-    distinct moduli (:func:`_two_conjugate_pairs`) are put in that order directly; otherwise an
-    insertion sort (stable, as the array path's lexsort). ``keys`` (4, 3) and ``order`` (4,) are
-    work arrays.
+    pair of larger |λ1 λ2| the short period (moduli compared squared). Two conjugate pairs (λ0, λ1),
+    (λ2, λ3) of distinct moduli are put in that order directly, otherwise :func:`_sorted4`.
+    Returns (the :func:`_describe` of the short period, that of the phugoid, (ph0, ph1, sp0, sp1)).
     """
-    if _two_conjugate_pairs(lam):
-        small, large = (0, 2) if _modulus2(lam[0]) < _modulus2(lam[2]) else (2, 0)
-        f0, f1 = (lam[small + 1], lam[small]) if lam[small].imag > 0 else (lam[small], lam[small + 1])
-        s0, s1 = (lam[large + 1], lam[large]) if lam[large].imag > 0 else (lam[large], lam[large + 1])
+    m0, m2 = _modulus2(l0), _modulus2(l2)
+    if (_conjugates(l0, l1) and _conjugates(l2, l3) and np.isfinite(m0) and np.isfinite(m2)
+            and abs(m0 - m2) > 1e-12 * max(m0, m2)):
+        if m2 < m0:
+            l0, l1, l2, l3 = l2, l3, l0, l1
+        f0, f1 = (l1, l0) if l0.imag > 0 else (l0, l1)
+        s0, s1 = (l3, l2) if l2.imag > 0 else (l2, l3)
     else:
-        for i in range(4):
-            mag2 = _modulus2(lam[i])
-            keys[i, 0] = 1.0 if lam[i].imag * lam[i].imag <= REAL_TOL2 * mag2 else 0.0
-            keys[i, 1] = mag2
-            keys[i, 2] = lam[i].imag
-        for i in range(4):
-            order[i] = i
-        for i in range(1, 4):  # insertion sort on (real?, |λ|², Im), the lexsort of the array path
-            j = i
-            while j > 0:
-                a, b = order[j - 1], order[j]
-                if _key_less(keys, b, a):
-                    order[j - 1], order[j] = b, a
-                    j -= 1
-                else:
-                    break
-        f0, f1, s0, s1 = lam[order[0]], lam[order[1]], lam[order[2]], lam[order[3]]
+        f0, f1, s0, s1 = _sorted4(l0, l1, l2, l3)
     if _modulus2(f0 * f1) > _modulus2(s0 * s1):
         sp0, sp1, ph0, ph1 = f0, f1, s0, s1
     else:
         sp0, sp1, ph0, ph1 = s0, s1, f0, f1
     sp0, sp1 = _ordered_pair(sp0, sp1)
     ph0, ph1 = _ordered_pair(ph0, ph1)
-    co[0], co[1], co[2], co[3] = ph0, ph1, sp0, sp1
-    _describe(sp0, sp1, fo, 7, co, 4, bo, 0)
-    _describe(ph0, ph1, fo, 12, co, 5, bo, 1)
+    return _describe(sp0, sp1), _describe(ph0, ph1), (ph0, ph1, sp0, sp1)
 
 
 @_jit
-def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work, lam, keys,
-                order):
+def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status):
     """Everything of grid point ``i``, at index (aircraft, altitude, Mach, m_s, k_m) = (ia, ih, im, js, ik); returns V_a.
 
     ``altitudes``: (nh, 2) density and speed of sound of each altitude (:func:`altitude_table`).
+    The per-point work passes values, not arrays; the outputs are written here, by index.
     """
-    p = ptab[ia, js, ik]
     rho, sound = altitudes[ih, 0], altitudes[ih, 1]
     va = machs[im] * sound
-    f = fo[:, i]
-    code = trim_point(p, tables[ia, js, ik], rho, sound, va, gamma, 1.0, f, work[0])
+    code, alpha_max, ratio, alpha, dphr, dth, cl, residual, rows = trim_point(
+        ptab[ia, js, ik], tables[ia, js, ik], rho, sound, va, gamma, 1.0)
     status[i] = code
+    fo[0, i], fo[1, i], fo[2, i], fo[3, i], fo[4, i], fo[5, i], fo[6, i] = (alpha, dphr, dth, cl, residual, alpha_max,
+                                                                         ratio)
     if code == OK or code == THRUST_LIMITED or code == IDLE_LIMITED:
-        c3, c2, c1, c0 = charpoly(work[0])
-        quartic(c3, c2, c1, c0, lam)
-        modes_point(lam, f, co[:, i], bo[:, i], keys, order)
+        v_dot, alpha_dot, q_dot = rows
+        c3, c2, c1, c0 = charpoly_rows(v_dot, alpha_dot, (0.0, 0.0, 0.0, 1.0), q_dot)
+        l0, l1, l2, l3 = quartic(c3, c2, c1, c0)
+        sp, ph, pairs = modes_point(l0, l1, l2, l3)
+        fo[7, i], fo[8, i], fo[9, i], fo[10, i], fo[11, i] = sp[0], sp[1], sp[2], sp[3], sp[4]
+        fo[12, i], fo[13, i], fo[14, i], fo[15, i], fo[16, i] = ph[0], ph[1], ph[2], ph[3], ph[4]
+        for j in range(4):
+            co[j, i] = pairs[j]
+        co[4, i], co[5, i] = sp[5], ph[5]
+        bo[0, i], bo[1, i] = sp[6], ph[6]
     else:
-        no_modes(f, co[:, i], bo[:, i])
+        for j in range(7, 17):
+            fo[j, i] = np.nan
+        for j in range(6):
+            co[j, i] = complex(np.nan)
+        bo[0, i] = False
+        bo[1, i] = False
     return va
 
 
@@ -557,10 +574,6 @@ def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo
 def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """Points of block ``b``: the C-order index (aircraft x altitude x Mach x m_s x k_m) of the first point by
     division, then counted up point by point (an integer division costs more than a trim's arithmetic)."""
-    work = np.empty((3, 4, 4))
-    lam = np.empty(4, dtype=np.complex128)
-    keys = np.empty((4, 3))
-    order = np.empty(4, dtype=np.int64)
     nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
     first = start + b * BLOCK
     r, ik = divmod(first, nk)
@@ -568,8 +581,7 @@ def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, b
     r, im = divmod(r, nm)
     ia, ih = divmod(r, nh)
     for i in range(first, min(stop, first + BLOCK)):
-        va[i] = _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, work,
-                            lam, keys, order)
+        va[i] = _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status)
         ik += 1
         if ik == nk:
             ik = 0

@@ -166,13 +166,55 @@ def test_real_ferrari_quartic_finds_the_roots(roots):
     from flightdyn.analysis import kernel
 
     c = np.poly(roots).real
-    lam = np.empty(4, dtype=complex)
-    kernel.quartic(c[1], c[2], c[3], c[4], lam)
+    lam = np.array(kernel.quartic(c[1], c[2], c[3], c[4]))
     want = np.roots(c)
     nearest = np.abs(lam[:, None] - want[None, :]).min(axis=1)
     assert nearest.max() <= 1e-7 * max(1, np.abs(want).max())
     assert np.abs(lam.sum() - want.sum()) <= 1e-12 * max(1, np.abs(want).max())  # no root found twice
     assert np.abs(np.polyval(c, lam)).max() <= 1e-12 * max(1.0, np.abs(c).max() * np.abs(want).max() ** 4)
+
+
+def test_quartic_takes_the_factor_path_on_airliner_quartics_and_ferrari_elsewhere():
+    """Both paths of the kernel's quartic against numpy's companion-matrix roots."""
+    from flightdyn.analysis import kernel
+
+    airliner = np.poly([-0.006 + 0.07j, -0.006 - 0.07j, -0.9 + 1.6j, -0.9 - 1.6j]).real
+    assert kernel._two_quadratics(*airliner[1:])[0]
+    no_c2 = np.array([1.0, 1.0, 0.0, -2.0, 0.5])  # c2 = 0: the factor start is undefined, Ferrari answers
+    assert not kernel._two_quadratics(*no_c2[1:])[0]
+    for c in (airliner, no_c2):
+        lam = np.array(kernel.quartic(*c[1:]))
+        want = np.roots(c)
+        assert np.abs(lam[:, None] - want[None, :]).min(axis=1).max() <= 1e-12 * np.abs(want).max()
+        assert np.abs(lam.sum() - want.sum()) <= 1e-12 * np.abs(want).max()
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_compiled_modes_equal_the_array_path_on_shuffled_eigenvalues(seed):
+    """The kernel's split into short period and phugoid (direct for two conjugate pairs, by stable rank
+    otherwise) against :func:`flightdyn.analysis.modes.modes_from_eigenvalues`, in every input order."""
+    from flightdyn.analysis import kernel
+    from flightdyn.analysis.modes import modes_from_eigenvalues
+
+    rng = np.random.default_rng(seed)
+    ph = complex(-rng.uniform(0, 0.02), rng.uniform(0.02, 0.1))
+    sp = complex(-rng.uniform(0.3, 2.0), rng.uniform(0.5, 3.0))
+    a, b, c = rng.uniform(-0.1, 0.1, 3)
+    cases = [[ph, ph.conjugate(), sp, sp.conjugate()],            # the common case: two conjugate pairs
+             [sp, sp.conjugate(), ph, ph.conjugate()],
+             [complex(a), complex(b), sp, sp.conjugate()],        # a real phugoid pair
+             [ph, ph.conjugate(), complex(-1.5), complex(0.4)],   # a real short-period pair
+             [complex(a), complex(b), complex(c), complex(-2.0)]]  # four real roots
+    for case in cases:
+        for order in (rng.permutation(4) for _ in range(4)):
+            lam = [case[k] for k in order]
+            sp_values, ph_values, pairs = kernel.modes_point(*lam)
+            want = modes_from_eigenvalues(np.array(lam))
+            np.testing.assert_allclose(np.array(pairs), want.eigenvalues, rtol=1e-15, atol=0)
+            for got, mode in ((sp_values, want.short_period), (ph_values, want.phugoid)):
+                expected = (mode.wn, mode.zeta, mode.period, mode.t_half, mode.t_double)
+                np.testing.assert_allclose(np.array(got[:5]), np.array(expected, dtype=float), rtol=1e-14)
+                assert got[5] == mode.eigenvalue and got[6] == bool(mode.oscillatory)
 
 
 def test_the_model_functions_broadcast_and_take_complex():

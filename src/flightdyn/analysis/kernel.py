@@ -71,16 +71,20 @@ COMPLEX = ("eig0", "eig1", "eig2", "eig3", "sp_eigenvalue", "ph_eigenvalue")
 BOOLS = ("sp_oscillatory", "ph_oscillatory")
 
 _jit = numba.njit(cache=True, fastmath=False, error_model="numpy")
+#: The per-point functions that take arrays, compiled without numba's reference-counted runtime
+#: (they allocate nothing): an array argument then costs no atomic reference count per call,
+#: about a fifth of the time of a point with it.
+_jit_point = numba.njit(cache=True, fastmath=False, error_model="numpy", _nrt=False)
 
 
 # --- trim --------------------------------------------------------------------------------------
 
-@_jit
+@_jit_point
 def _excess(alpha, rho, va, gamma, n, q, p):
     return eq.trimmed_excess(alpha, rho, va, gamma, n, q, p)[0]
 
 
-@_jit
+@_jit_point
 def _slope_curvature(alpha, rho, va, gamma, n, q, p):
     """(E', E'', 0, 0, 0, 0): the layout of :func:`~flightdyn.model.equations.trimmed_excess_jet` (E, E', …)."""
     slope = eq.trimmed_excess_jet(alpha, rho, va, gamma, n, q, p)[1]
@@ -89,7 +93,7 @@ def _slope_curvature(alpha, rho, va, gamma, n, q, p):
     return slope, (up - down) / (2.0 * CURVATURE_STEP), 0.0, 0.0, 0.0, 0.0
 
 
-@_jit
+@_jit_point
 def _bracketed(lo, hi, x, f_lo, which, ftol, rho, va, gamma, n, q, p):
     """Root in [lo, hi] of E (which = 0) or of E' (which = 1) from ``x``, ``f_lo`` the value at ``lo``:
     Newton kept in the bracket, the rules of :func:`flightdyn.analysis.trim._bracketed_newton`, for one point.
@@ -156,7 +160,7 @@ def configuration_table(p, out):
         out[j], out[j + 1], out[j + 2], out[j + 3] = _affine_terms(SCAN[k], p)
 
 
-@_jit
+@_jit_point
 def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
     """(end of the front side k or −1, converged, α): min(peak of C_Le, first peak of the trimmed lift).
 
@@ -191,7 +195,7 @@ def _front_side_end(t, qs, sin_g, rho, va, gamma, n, p):
 NAN_ROWS = ((np.nan,) * 4,) * 3
 
 
-@_jit
+@_jit_point
 def trim_point(p, t, rho, sound, va, gamma, n):
     """Trim one point (q = 0): (status code, α_max, H_max/required, α, δ_PHR, δ_th, C_L, residual, rows).
 
@@ -535,7 +539,7 @@ def modes_point(l0, l1, l2, l3):
     return _describe(sp0, sp1), _describe(ph0, ph1), (ph0, ph1, sp0, sp1)
 
 
-@_jit
+@_jit_point
 def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status):
     """Everything of grid point ``i``, at index (aircraft, altitude, Mach, m_s, k_m) = (ia, ih, im, js, ik); returns V_a.
 
@@ -570,7 +574,7 @@ def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo
     return va
 
 
-@_jit
+@_jit_point
 def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """Points of block ``b``: the C-order index (aircraft x altitude x Mach x m_s x k_m) of the first point by
     division, then counted up point by point (an integer division costs more than a trim's arithmetic)."""
@@ -618,14 +622,14 @@ def configuration_tables(ptab):
     return out
 
 
-@numba.njit(cache=True, parallel=True, error_model="numpy")
+@numba.njit(cache=True, parallel=True, error_model="numpy", _nrt=False)
 def grid_kernel(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """Points ``start`` to ``stop`` of a grid, blocks of :data:`BLOCK` points in parallel; writes every output."""
     for b in numba.prange((stop - start + BLOCK - 1) // BLOCK):
         _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def grid_kernel_serial(start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
     """:func:`grid_kernel` on one thread (the reference of the benchmarks)."""
     for b in range((stop - start + BLOCK - 1) // BLOCK):

@@ -84,7 +84,7 @@ def _axis(values, default, name: str) -> np.ndarray:
     arr = np.atleast_1d(np.asarray(default if values is None else values, dtype=float))
     if arr.ndim != 1 or arr.size == 0:
         raise InputError(f"{name} must be a non-empty list of numbers")
-    if len(np.unique(arr)) != arr.size:
+    if len(set(arr.tolist())) != arr.size:  # (NaN is refused by the range checks that follow)
         raise InputError(f"{name} has repeated values {arr.tolist()}: each value once")
     return arr
 

@@ -638,8 +638,10 @@ def grid_kernel_serial(start, stop, ptab, tables, altitudes, machs, gamma, fo, c
 
 def parameter_table(cfg, shape) -> np.ndarray:
     """The coefficients ``p`` of every configuration, float64 of shape ``(*shape, len(PARAMS))``, C-contiguous."""
-    return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape)
-                                          for v in eq.params(cfg)], axis=-1))
+    out = np.empty(tuple(shape) + (len(eq.PARAMS),))
+    for j, v in enumerate(eq.params(cfg)):
+        out[..., j] = v
+    return out
 
 
 #: Below this many points the grid runs on one thread: starting the threads costs more than it saves.

@@ -32,6 +32,8 @@ def check_range(
     if arr.dtype.kind not in "fciub":
         raise InputError(f"{name} must be a number, got {value!r}")
     real = np.real(arr).astype(float)
+    if real.size and _inside(real.min(), real.max(), low, high, low_open, high_open):
+        return arr  # the common case in two reductions (NaN fails every comparison: the checks below name it)
     bad = ~np.isfinite(real)
     if np.any(bad):
         raise InputError(f"{name} must be a finite number, got {_fmt(real[bad].flat[0])}")
@@ -44,6 +46,15 @@ def check_range(
         if np.any(out):
             raise InputError(_message(name, real[out].flat[0], low, high, low_open, high_open, hint))
     return arr
+
+
+def _inside(smallest, largest, low, high, low_open, high_open) -> bool:
+    """Whether [smallest, largest] is finite and inside the range (False for NaN)."""
+    if not (np.isfinite(smallest) and np.isfinite(largest)):
+        return False
+    above_low = low is None or (smallest > low if low_open else smallest >= low)
+    below_high = high is None or (largest < high if high_open else largest <= high)
+    return bool(above_low and below_high)
 
 
 def _message(name, value, low, high, low_open, high_open, hint) -> str:

@@ -8,7 +8,9 @@ scipy root, central-difference A4 step 0.05, eigvals) is timed on a random sampl
 Then the compile cost: the first grid in a process with an empty numba cache (compilation), the
 same with the cache warm, and the wall time of ``flightdyn trim …`` from a cold start.
 
-Usage: ``python benchmarks/kernel_scale.py [--smoke] [--max-points N] [--repeat N]``
+Before the children, 4 GB of fresh memory is touched once (``--warm-memory-mb``, see :func:`warm_memory`).
+
+Usage: ``python benchmarks/kernel_scale.py [--smoke] [--max-points N] [--repeat N] [--warm-memory-mb MB]``
 """
 
 from __future__ import annotations
@@ -57,9 +59,10 @@ for _ in range(repeat):
         else:
             out = kernel.run_grid(ptab, axes["altitude"], axes["mach"], 0.0, parallel=key == "parallel")
         best[key] = min(best[key], time.perf_counter() - t0)
-        out = None
-n = int(ds.status.size)
-print(json.dumps({"points": n, **best, "counts": fd.status_counts(ds),
+        if key == "trim_grid":
+            n, counts = int(ds.status.size), fd.status_counts(ds)
+        out = ds = None  # each run allocates its outputs anew, as a user's call does
+print(json.dumps({"points": n, **best, "counts": counts,
                   "max_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """
 
@@ -111,12 +114,32 @@ def cold_trim(repeat: int) -> float:
     return best
 
 
+def warm_memory(megabytes: int) -> float:
+    """Touch ``megabytes`` of fresh memory once, free it, and return the cost in seconds per GB.
+
+    On a freshly started virtual machine (this sandbox is one), the first touch of memory the VM
+    has never used is slow (the host backs the page then: about 3 s/GB seen here, against 0.1-0.2
+    s/GB for memory the VM has used before); a physical machine has no such cost. Touching it once
+    before the timed children run keeps that start-up artefact out of the per-point figures; the
+    cost is printed.
+    """
+    if megabytes <= 0:
+        return 0.0
+    t0 = time.perf_counter()
+    block = np.ones(megabytes * 2**20 // 8)
+    seconds = time.perf_counter() - t0
+    del block
+    return seconds / (megabytes / 1024)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--smoke", action="store_true", help="10^2 and 10^3 points only, no compile run (CI)")
     parser.add_argument("--repeat", type=int, default=3, help="interleaved repetitions per size (best kept)")
     parser.add_argument("--max-points", type=int, default=10**7)
     parser.add_argument("--sample", type=int, default=200, help="points timed for the course's way")
+    parser.add_argument("--warm-memory-mb", type=int, default=None,
+                        help="fresh memory touched once before the children run (default: 4096, 0 with --smoke)")
     args = parser.parse_args()
     sizes = [n for n in SHAPES if n <= (10**3 if args.smoke else args.max_points)]
     sample = 20 if args.smoke else args.sample
@@ -124,6 +147,10 @@ def main() -> None:
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores (shared), python {platform.python_version()}, "
           f"numpy {np.__version__}")
     print(f"course's way: {base * 1e6:.0f} us/point (sample of {sample})")
+    warm_mb = (0 if args.smoke else 4096) if args.warm_memory_mb is None else args.warm_memory_mb
+    if warm_mb:
+        print(f"first touch of {warm_mb} MB of fresh memory (done once, before the timed runs): "
+              f"{warm_memory(warm_mb):.2f} s/GB")
     print(f"{'points':>9} {'kernel 1 thread':>16} {'kernel 2 threads':>17} {'trim_grid':>10} {'grid/kernel':>12} "
           f"{'course/grid':>12} {'peak RSS (MB)':>14}   (us/point)")
     for n in sizes:

@@ -574,31 +574,29 @@ def _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo
     return va
 
 
-@_jit_point
-def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
-    """Points of block ``b``: the C-order index (aircraft x altitude x Mach x m_s x k_m) of the first point by
-    division, then counted up point by point (an integer division costs more than a trim's arithmetic)."""
-    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
-    first = start + b * BLOCK
-    r, ik = divmod(first, nk)
+@_jit
+def _grid_index(i, nh, nm, ns, nk):
+    """(aircraft, altitude, Mach, m_s, k_m) index of point ``i`` of a C-order grid of those sizes."""
+    r, ik = divmod(i, nk)
     r, js = divmod(r, ns)
     r, im = divmod(r, nm)
     ia, ih = divmod(r, nh)
+    return ia, ih, im, js, ik
+
+
+@_jit_point
+def _grid_block(b, start, stop, ptab, tables, altitudes, machs, gamma, fo, co, bo, status, va):
+    """Points of block ``b``. The index of a point is divided out (:func:`_grid_index`) only where the
+    innermost one (k_m) starts again, and counted up in between: an integer division costs more
+    than a trim's arithmetic."""
+    nh, nm, ns, nk = altitudes.shape[0], machs.shape[0], ptab.shape[1], ptab.shape[2]
+    first = start + b * BLOCK
+    ia, ih, im, js, ik = _grid_index(first, nh, nm, ns, nk)
     for i in range(first, min(stop, first + BLOCK)):
+        if ik == nk:
+            ia, ih, im, js, ik = _grid_index(i, nh, nm, ns, nk)
         va[i] = _grid_point(i, ia, ih, im, js, ik, ptab, tables, altitudes, machs, gamma, fo, co, bo, status)
         ik += 1
-        if ik == nk:
-            ik = 0
-            js += 1
-            if js == ns:
-                js = 0
-                im += 1
-                if im == nm:
-                    im = 0
-                    ih += 1
-                    if ih == nh:
-                        ih = 0
-                        ia += 1
 
 
 @_jit

@@ -15,8 +15,15 @@ compiled into this kernel. Per point, with no allocation (``parallel=True``, one
 5. A4 from the real-arithmetic partials of :func:`~flightdyn.model.equations.derivative_jet`
    (forward-mode derivatives written with each model function; the same evaluation gives the
    residual of step 4), the characteristic polynomial in closed form (principal minors), its roots
-   by Ferrari in real arithmetic + one Newton polish per root, and the modes
+   as two quadratic factors by Newton on the factorization (Bairstow; Ferrari in real arithmetic
+   + one Newton polish per root where that does not converge), and the modes
    (:func:`flightdyn.analysis.modes.modes_from_eigenvalues`, scalar).
+
+The per-point functions pass values (tuples), not arrays, and those that take arrays are compiled
+without numba's reference-counted runtime (``_nrt=False``: they allocate nothing), so that a call
+costs no atomic reference count; the outputs are written once, by index. Measured on a 10^5-point
+A320 grid (perf), reference counting was a third of the time of a point, the quartic by Ferrari 0.13 µs,
+``hypot`` in the sort of the modes 0.08 µs (squared moduli now).
 
 Importing this module imports numba (about 0.3 s) and loads or compiles the kernel; it is imported
 lazily by :mod:`flightdyn.analysis.grid` so that single-point commands never pay for it. The

@@ -35,7 +35,7 @@ def _seed_grid(out: str) -> None:
 
 
 def _envelope(out: str) -> None:
-    rows = re.findall(r"^\s*(\d+)\s+\S+\s+\S+\s+\S+\s+\S+x\s+(\{.*\})$", out, flags=re.M)
+    rows = re.findall(r"^\s*(\d+)\s+\S+\s+\S+\s+\S+\s+\S+x\s+\S+x\s+(\{.*\})$", out, flags=re.M)
     assert [int(n) for n, _ in rows] == [100, 1000]
     for (n, counts), n_ms in zip(rows, (1, 10)):  # SHAPES of benchmarks/envelope.py: 10 x 10 x n_ms x 1
         axes = dict(altitude=np.linspace(0, 11000, 10), mach=np.linspace(0.3, 0.85, 10),

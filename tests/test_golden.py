@@ -44,6 +44,9 @@ REL_TOL = 1e-12
 ABS_TOL = 1e-15
 #: The residual of a trim is round-off (1e-17 … 1e-14 m/s², far below RESIDUAL_TOL = 1e-9): absolute.
 RESIDUAL_ABS_TOL = 1e-12
+#: A quantity measured on a non-linear simulation (``*_sim_s``: solve_ivp, adaptive steps, rtol 1e-9):
+#: a round-off change of f(x, u) moves the steps, and the measure by about 1e-12; relative.
+SIMULATED_REL_TOL = 1e-9
 
 
 def _pairs_by_imaginary_part(eigs):
@@ -77,13 +80,16 @@ def differences(got, want, where="$"):
         return [d for i, (g, w) in enumerate(zip(got, want)) for d in differences(g, w, f"{where}[{i}]")]
     if isinstance(want, float) and isinstance(got, (int, float)) and not isinstance(got, bool):
         abs_tol = RESIDUAL_ABS_TOL if where.endswith(".residual") else ABS_TOL
-        return [] if math.isclose(got, want, rel_tol=REL_TOL, abs_tol=abs_tol) else [f"{where}: {got!r} != {want!r}"]
+        rel_tol = SIMULATED_REL_TOL if where.endswith("_sim_s") else REL_TOL
+        return [] if math.isclose(got, want, rel_tol=rel_tol, abs_tol=abs_tol) else [f"{where}: {got!r} != {want!r}"]
     return [] if (type(got) is type(want) and got == want) else [f"{where}: {got!r} != {want!r}"]
 
 
 def test_differences_catches_a_moved_digit_and_a_status():
     assert differences({"a": [1.0, "ok"]}, {"a": [1.0 + 1e-14, "ok"]}) == []
     assert differences({"a": [1.0 + 1e-9, "ok"]}, {"a": [1.0, "ok"]})
+    assert differences({"period_sim_s": 98.2 * (1 + 1e-11)}, {"period_sim_s": 98.2}) == []
+    assert differences({"period_sim_s": 98.2 * (1 + 1e-8)}, {"period_sim_s": 98.2})
     assert differences({"a": [1.0, "thrust-limited"]}, {"a": [1.0, "ok"]})
     assert differences({"a": None}, {"a": 0.0})
     pair = [[-1.0, -2.0], [-1.0, 2.0], [-3.0, -4.0], [-3.0, 4.0]]

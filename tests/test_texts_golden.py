@@ -1,0 +1,95 @@
+"""The prose the product renders does not move when its texts move out of the code (issue 11).
+
+A regression test, not a verification: ``tests/golden/slides_texts.json.gz`` was recorded before
+the slides' and studies' paragraphs became templates (``slides/texts.toml``,
+``studies/texts.toml``), by running this file as a script::
+
+    .venv/bin/python tests/test_texts_golden.py
+
+It holds, for every storyline in both languages (the A320, and the B737-800 for the storylines of
+one aircraft, whose French articles differ: "le B737-800"), every slide's position, kind, title,
+bullets, table and notes; and the raw English and French findings of every study of sessions 1
+and 2 and of the level turn for the A320. The comparison is exact, to the character (non-breaking
+spaces and decimal commas included).
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+GOLDEN = Path(__file__).parent / "golden" / "slides_texts.json.gz"
+#: (aircraft, storylines) whose decks are recorded; the fleet and reality decks need the A320 only.
+DECKS = (("A320", ("overview", "static-margin", "linear-vs-nonlinear", "fleet", "reality")),
+         ("B737-800", ("overview", "static-margin", "linear-vs-nonlinear")))
+STUDY_AIRCRAFT = "A320"
+
+
+def _slide(index: int, slide) -> dict:
+    table = None if slide.table is None else {"header": list(slide.table.header), "rows": [list(r) for r in slide.table.rows]}
+    return {"id": f"{index:02d}-{slide.kind}", "title": slide.title, "bullets": list(slide.bullets),
+            "table": table, "notes": slide.notes}
+
+
+def deck_texts() -> dict:
+    """``{"AIRCRAFT/story/lang": [slide texts]}`` for :data:`DECKS`, in both languages."""
+    pytest.importorskip("pptx")
+    from flightdyn.slides import build_deck
+
+    out = {}
+    for aircraft, stories in DECKS:
+        for story in stories:
+            for lang in ("en", "fr"):
+                deck = build_deck(aircraft, story=story, lang=lang)
+                out[f"{aircraft}/{story}/{lang}"] = [_slide(i, s) for i, s in enumerate(deck.slides)]
+    return out
+
+
+def study_texts() -> dict:
+    """``{study key: {"en": finding, "fr": finding}}`` (raw, before typography) of sessions 1, 2 and the turn."""
+    from flightdyn.studies.session1 import session1
+    from flightdyn.studies.session2 import session2
+    from flightdyn.studies.turns import turn_studies
+
+    studies = session1(STUDY_AIRCRAFT) + session2(STUDY_AIRCRAFT) + turn_studies(STUDY_AIRCRAFT)
+    return {s.key: dict(s.findings) for s in studies}
+
+
+def render() -> dict:
+    return {"decks": deck_texts(), "studies": study_texts()}
+
+
+@pytest.fixture(scope="module")
+def recorded():
+    return json.loads(gzip.decompress(GOLDEN.read_bytes()).decode())
+
+
+@pytest.fixture(scope="module")
+def rendered():
+    return render()
+
+
+def test_decks_render_the_recorded_texts_exactly(recorded, rendered):
+    assert rendered["decks"].keys() == recorded["decks"].keys()
+    for name, slides in recorded["decks"].items():
+        assert len(rendered["decks"][name]) == len(slides), name
+        for got, want in zip(rendered["decks"][name], slides):
+            assert got == want, f"{name} slide {want['id']}"
+
+
+def test_studies_write_the_recorded_findings_exactly(recorded, rendered):
+    assert rendered["studies"].keys() == recorded["studies"].keys()
+    for key, want in recorded["studies"].items():
+        assert rendered["studies"][key] == want, key
+
+
+if __name__ == "__main__":
+    if len(sys.argv) > 1 and sys.argv[1] == "--check":
+        print("unchanged" if render() == json.loads(gzip.decompress(GOLDEN.read_bytes()).decode()) else "CHANGED")
+    else:
+        GOLDEN.write_bytes(gzip.compress(json.dumps(render(), ensure_ascii=False, indent=1, sort_keys=True).encode(), mtime=0))
+        print("recorded", GOLDEN)

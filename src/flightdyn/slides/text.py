@@ -6,6 +6,10 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.i18n import check_lang
+from flightdyn.slides.deck import Slide
+from flightdyn.studies.prose import du, fill, le, templates
+
+__all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "text_slide", "tr", "unit"]
 
 NBSP = "\u00a0"
 
@@ -70,19 +74,23 @@ def g(value: float, lang: str = "en") -> str:
     return f"{float(value):g}".replace(".", "," if lang == "fr" else ".").replace("-", "−")
 
 
-def le(name: str, capital: bool = False) -> str:
-    """A French definite article before an aircraft name: ``l'A321``, ``le B737-300``, ``l'Airbus A-320``.
-
-    Examples
-    --------
-    >>> le("A321"), le("Boeing 737-800", capital=True)
-    ("l'A321", 'Le Boeing 737-800')
-    """
-    article = "l'" if name[:1].upper() in "AEIOUY" else "le "
-    return (article[0].upper() + article[1:] if capital else article) + name
+def say(text_id: str, lang: str, /, **values) -> str:
+    """Text ``text_id`` of the oral (``slides/texts.toml``) in ``lang``, filled from ``values``
+    (see :func:`flightdyn.studies.prose.fill`)."""
+    return fill(__package__, text_id, lang, **values)
 
 
-def du(name: str) -> str:
-    """``de`` + article before an aircraft name: ``de l'A320``, ``du B737-800``."""
-    article = le(name)
-    return "du " + name if article.startswith("le ") else "de " + article
+def bullet_ids(text_id: str) -> list[str]:
+    """The ids ``text_id.bullets.0``, ``.1``, … that ``slides/texts.toml`` holds, in order."""
+    head = text_id + ".bullets."
+    found = [key for key in templates(__package__) if key.startswith(head) and key[len(head):].isdigit()]
+    return sorted(found, key=lambda key: int(key[len(head):]))
+
+
+def text_slide(kind: str, text_id: str, lang: str, values: dict | None = None, /, **options):
+    """The :class:`~flightdyn.slides.deck.Slide` whose title, bullets and notes are the texts
+    ``text_id.title``, ``text_id.bullets.N`` and ``text_id.notes``, filled from ``values``;
+    ``options`` (``figure``, ``table``) go to the slide."""
+    values = values or {}
+    bullets = tuple(say(key, lang, **values) for key in bullet_ids(text_id))
+    return Slide(kind, say(f"{text_id}.title", lang, **values), say(f"{text_id}.notes", lang, **values), bullets, **options)

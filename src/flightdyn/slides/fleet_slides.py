@@ -10,7 +10,7 @@ import numpy as np
 
 from flightdyn.slides import figures
 from flightdyn.slides.deck import Slide, Table
-from flightdyn.slides.text import g, le, num, pct, say, text_slide, tr, unit
+from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 from flightdyn.core.status import Status
 
 
@@ -26,11 +26,9 @@ def _extremes(fleet, value):
 
 
 def _span(values, lang):
-    """A range of fractions as text, ``(en, fr)``: "12% to 14%", or "13.1% (all)" when they agree."""
+    """A range of fractions as text in ``lang``: "12% to 14%" ("de 12 % à 14 %"), or "13.1% each" when they agree."""
     lo, hi = pct(min(values), 1, lang), pct(max(values), 1, lang)
-    if lo == hi:
-        return f"{lo} each", f"de {lo} chacun"
-    return f"{lo} to {hi}", f"de {lo} à {hi}"
+    return say("fleet_slides.span.each" if lo == hi else "fleet_slides.span.range", lang, lo=lo, hi=hi)
 
 
 def thrust(fleet, lang):
@@ -102,38 +100,14 @@ def short_period(fleet, lang):
 
 def phugoid(fleet, lang):
     """Session 3 Q1 across the fleet: phugoid periods from A4, A5 and the simulation (summary.json)."""
-    t = tr(lang)
     per = lambda f, k: f.summary["phugoid"][k]  # noqa: E731
     over = [per(f, "period_a4_s") / per(f, "period_sim_s") - 1 for f in fleet]
-    span_en, span_fr = _span(over, lang)
-    title = t(f"For every aircraft A4 overestimates the phugoid period, by {span_en}; A5 does not",
-              f"Pour tous les avions A4 surestime la période de la phugoïde {span_fr} ; pas A5")
     rows = tuple((f.aircraft.name, num(per(f, "period_a4_s"), 1, lang), num(per(f, "period_a5_s"), 1, lang),
                   num(per(f, "period_sim_s"), 1, lang)) for f in fleet)
     a5 = [abs(per(f, "period_a5_s") / per(f, "period_sim_s") - 1) for f in fleet]
-    v = dict(a5=pct(max(a5), 1, lang))
+    v = dict(a5=pct(max(a5), 1, lang), span=_span(over, lang))
     table = Table((say("fleet_slides.phugoid.text", lang), "A4 (s)", "A5 (s)", say("fleet_slides.phugoid.text_2", lang)), rows)
-    bullets = (say("fleet_slides.phugoid.bullets.0", lang, **v),
-               say("fleet_slides.phugoid.bullets.1", lang),
-               say("fleet_slides.phugoid.bullets.2", lang))
-    notes = t(
-        f"The phugoid tells the same story for every aircraft, which is the strongest result of this comparison. The "
-        f"period from the four-state model A4, the one the course asks for, is always too long: by "
-        f"{span_en} compared with the period measured on the non-linear "
-        f"wind-shear response. The five-state model A5, which keeps the altitude and therefore the change of air density "
-        f"as the aircraft climbs and dives, is within {pct(max(a5), 1, lang)} of the simulation for all six. So the error is "
-        f"not a property of one aircraft, it is a property of the model reduction. The periods themselves are close "
-        f"across the fleet because, as Lanchester showed, the phugoid period is about pi root two times the speed over g, "
-        f"and the chosen points fly at similar speeds. For the jury's question on the phugoid, this table is our answer.",
-        f"La phugoïde raconte la même histoire pour tous les avions, et c'est le résultat le plus solide de cette "
-        f"comparaison. La période tirée du modèle à quatre états A4, celle que demande le cours, est toujours trop longue : "
-        f"{span_fr} par rapport à la période mesurée sur la réponse non "
-        f"linéaire au cisaillement. Le modèle à cinq états A5, qui garde l'altitude et donc la variation de densité de "
-        f"l'air quand l'avion monte et descend, reste à {pct(max(a5), 1, lang)} près de la simulation pour les six. L'erreur "
-        f"n'est donc pas propre à un avion, elle vient de la réduction du modèle. Les périodes elles-mêmes sont proches "
-        f"d'un avion à l'autre car, comme l'a montré Lanchester, la période de la phugoïde vaut environ pi racine de deux "
-        f"fois la vitesse sur g, et les points choisis volent à des vitesses voisines.")
-    return Slide("content", title, notes, bullets, table=table)
+    return text_slide("content", "fleet_slides.phugoid", lang, v, table=table)
 
 
 def handling(fleet, lang):
@@ -152,65 +126,30 @@ def handling(fleet, lang):
 
 def feedback(fleet, lang):
     """Session 3 Q5 across the fleet: the PHR feedback on the failing points."""
-    t = tr(lang)
     fails = [f.numbers("s3q5a")["fail_level1"] for f in fleet]
     fixed = [min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet]
-    share_en = f"all {sum(fails)}" if sum(fixed) == sum(fails) else f"{sum(fixed)} of the {sum(fails)}"
-    share_fr = f"les {sum(fails)}" if sum(fixed) == sum(fails) else f"{sum(fixed)} des {sum(fails)}"
-    title = t(f"A state feedback on the PHR alone brings {share_en} failing points of the fleet to Level 1",
-              f"Un retour d'état sur le seul PHR ramène {share_fr} points défaillants de la flotte au niveau 1")
     rows = tuple((f.aircraft.name, str(a), str(b), num(f.summary["feedback"]["K"][3], 3, lang)) for f, a, b in zip(fleet, fails, fixed))
-    v = dict(fixed=sum(fixed), fails=sum(fails))
+    v = dict(fixed=sum(fixed), fails=sum(fails), share=share_of(sum(fixed), sum(fails), lang))
     table = Table((say("fleet_slides.feedback.text", lang), say("fleet_slides.feedback.text_2", lang), say("fleet_slides.feedback.text_3", lang),
                    say("fleet_slides.feedback.text_4", lang)), rows)
-    bullets = (say("fleet_slides.feedback.bullets.0", lang),
-               say("fleet_slides.feedback.bullets.1", lang),
-               say("fleet_slides.feedback.bullets.2", lang))
-    notes = say("fleet_slides.feedback.notes", lang, **v)
-    return Slide("content", title, notes, bullets, table=table)
+    return text_slide("content", "fleet_slides.feedback", lang, v, table=table)
 
 
 def turns(fleet, lang):
     """The turn limits of each aircraft at 10000 m, M 0.7 (turn study)."""
-    t = tr(lang)
     bank = lambda f: np.rad2deg(f.numbers("t3")["max_bank_rad"])  # noqa: E731
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, bank)
     p = fleet[0].numbers("t3")["point"]
-    v = dict(p_altitude=num(p['altitude'], 0, lang), p_mach=g(p['mach'], lang), lo_v=num(lo_v, 0, lang), lo_n=lo_n,
-             hi_v=num(hi_v, 0, lang), hi_n=hi_n, p_mass_coeff=g(p['mass_coeff'], lang),
-             p_static_margin=g(p['static_margin'], lang))
-    title = say("fleet_slides.turns.title", lang, **v)
     word = {"thrust": say("fleet_slides.turns.text", lang), "stall": say("fleet_slides.turns.text_2", lang), "load-factor": say("fleet_slides.turns.text_3", lang),
             "search-limit": say("fleet_slides.turns.text_4", lang), Status.NOT_CONVERGED: say("fleet_slides.turns.text_5", lang)}
     rows = tuple((f.aircraft.name, num(bank(f), 1, lang) + "°", num(f.numbers("t3")["max_load_factor"], 2, lang),
                   num(f.numbers("t3")["min_radius_m"] / 1852.0, 2, lang), word.get(f.numbers("t3")["limited_by"], f.numbers("t3")["limited_by"]))
                  for f in fleet)
     table = Table((say("fleet_slides.turns.text_6", lang), say("fleet_slides.turns.text_7", lang), "n", say("fleet_slides.turns.text_8", lang), say("fleet_slides.turns.text_9", lang)), rows)
-    limits = sorted({r[-1] for r in rows})
-    bullets = (say("fleet_slides.turns.bullets.0", lang, **v),
-               t("Limited by: " + ", ".join(limits), "Limité par : " + ", ".join(limits)),
-               say("fleet_slides.turns.bullets.2", lang))
     nmax = max(f.numbers("t3")["max_load_factor"] for f in fleet)
-    n_thrust = sum(f.numbers("t3")["limited_by"] == "thrust" for f in fleet)
-    who_en = f"Here the engines set the limit for {n_thrust} of the six aircraft."
-    who_fr = f"Ici les moteurs fixent la limite pour {n_thrust} des six avions."
-    below_en = (f"All these turns stay below the structural limit of 2.5 g (at most {num(nmax, 2, lang)} g)." if nmax < 2.5
-                else f"Some exceed the structural limit of 2.5 g (up to {num(nmax, 2, lang)} g), which the model ignores.")
-    below_fr = (f"Tous ces virages restent sous la limite structurale de 2,5 g (au plus {num(nmax, 2, lang)} g)." if nmax < 2.5
-                else f"Certains dépassent la limite structurale de 2,5 g (jusqu'à {num(nmax, 2, lang)} g), que le modèle ignore.")
-    notes = t(
-        f"Finally the turn document, applied to each aircraft. In a coordinated level turn at constant speed, the load "
-        f"factor is one over the cosine of the bank angle, so the wing must carry more lift, at a higher angle of attack "
-        f"and with more drag. At {num(p['altitude'], 0, lang)} metres and Mach {g(p['mach'], lang)}, half loaded, the steepest "
-        f"turn each aircraft can hold ranges from {num(lo_v, 0, lang)} degrees of bank for the {lo_n} to "
-        f"{num(hi_v, 0, lang)} for the {hi_n}. The table gives the load factor, the minimum radius in nautical miles and what "
-        f"stops the turn, radii in nautical miles: either the thrust, when full throttle no longer balances the drag, or the stall, when the trimmed "
-        f"lift reaches its maximum. {who_en} {below_en}",
-        f"Enfin le document sur les virages, appliqué à chaque avion. En virage en palier coordonné à vitesse constante, le "
-        f"facteur de charge vaut un sur le cosinus de l'inclinaison : l'aile doit porter davantage, à plus forte incidence "
-        f"et avec plus de traînée. À {num(p['altitude'], 0, lang)} mètres et Mach {g(p['mach'], lang)}, à mi-charge, le "
-        f"virage le plus serré que chaque avion peut tenir va de {num(lo_v, 0, lang)} degrés d'inclinaison pour {le(lo_n)} à "
-        f"{num(hi_v, 0, lang)} pour {le(hi_n)}. Le tableau donne le facteur de charge, le rayon minimal en milles nautiques et "
-        f"ce qui arrête le virage : soit la poussée, quand le plein gaz n'équilibre plus la traînée, soit le décrochage, "
-        f"quand la portance équilibrée atteint son maximum. {who_fr} {below_fr}")
-    return Slide("content", title, notes, bullets, table=table)
+    structure = say("fleet_slides.turns.below" if nmax < 2.5 else "fleet_slides.turns.above", lang, nmax=num(nmax, 2, lang))
+    v = dict(p_altitude=num(p['altitude'], 0, lang), p_mach=g(p['mach'], lang), lo_v=num(lo_v, 0, lang), lo_n=lo_n,
+             hi_v=num(hi_v, 0, lang), hi_n=hi_n, p_mass_coeff=g(p['mass_coeff'], lang),
+             p_static_margin=g(p['static_margin'], lang), limits=", ".join(sorted({r[-1] for r in rows})),
+             n_thrust=sum(f.numbers("t3")["limited_by"] == "thrust" for f in fleet), structure=structure)
+    return text_slide("content", "fleet_slides.turns", lang, v, table=table)

@@ -6,7 +6,7 @@ import numpy as np
 
 from flightdyn.slides import figures
 from flightdyn.slides.deck import Slide, Table
-from flightdyn.slides.text import g, num, pct, say, text_slide, tr, unit
+from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 
 
 def _labels(lang, *names):
@@ -17,11 +17,11 @@ def _labels(lang, *names):
 
 def modes_table(F, lang):
     """The two modes of A4 at the chosen point (session 2 Q5 dataset)."""
-    t = tr(lang)
     sp_wn, sp_z, sp_T = F.at_point("sp_wn"), F.at_point("sp_zeta"), F.at_point("sp_period")
     ph_wn, ph_z, ph_T = F.at_point("ph_wn"), F.at_point("ph_zeta"), F.at_point("ph_period")
     p = F.point
     h = num(p["altitude"], 0, lang)
+    unstable = F.numbers("s2q5")["unstable_points"]
     v = dict(sp_T=unit(sp_T, 1, 's', lang), ph_T=unit(ph_T, 0, 's', lang), h=h, p_mach=g(p['mach'], lang),
              p_static_margin=g(p['static_margin'], lang), sp_wn=num(sp_wn, 2, lang), sp_z=num(sp_z, 2, lang),
              sp_T_2=num(sp_T, 1, lang), ph_T_2=num(ph_T, 0, lang), ph_z=num(ph_z, 3, lang),
@@ -32,9 +32,7 @@ def modes_table(F, lang):
                    (say("response_slides.modes_table.text_4", lang), num(ph_wn, 4, lang), num(ph_z, 3, lang), num(ph_T, 1, lang))))
     bullets = (say("response_slides.modes_table.bullets.0", lang, **v),
                say("response_slides.modes_table.bullets.1", lang, **v),
-               t(f"{F.numbers('s2q5')['unstable_points']} unstable points on the grid",
-                 f"{F.numbers('s2q5')['unstable_points']} point instable sur la grille" if F.numbers("s2q5")["unstable_points"] < 2
-                 else f"{F.numbers('s2q5')['unstable_points']} points instables sur la grille"))
+               say("response_slides.modes_table.unstable." + ("one" if unstable < 2 else "many"), lang, unstable=unstable))
     notes = say("response_slides.modes_table.notes", lang, **v)
     return Slide("content", title, notes, bullets, table=table)
 
@@ -88,26 +86,17 @@ def handling(F, lang):
 
 def feedback(F, lang):
     """Session 3 Q5: the PHR state feedback at the chosen trim, proven on the non-linear model."""
-    t, s = tr(lang), F.studies["s3q5b"]
+    s = F.studies["s3q5b"]
     n, n5a = s.numbers, F.numbers("s3q5a")
     k = F.summary["feedback"]["K"]
     fixed = min(n5a["brought_to_level1"].values())  # Level 1 on both models
-    every = fixed == n5a["fail_level1"]
-    share_en = f"all {n5a['fail_level1']}" if every else f"{fixed} of the {n5a['fail_level1']}"
-    share_fr = f"les {n5a['fail_level1']}" if every else f"{fixed} des {n5a['fail_level1']}"
-    title = t(f"A state feedback on the PHR alone brings {share_en} failing points to Level 1",
-              f"Un retour d'état sur le seul PHR ramène {share_fr} points défaillants au niveau 1")
-    v = dict(theta_n_decay_closed=pct(n['decay_closed']['theta'], 2, lang),
+    gains = (" ; " if lang == "fr" else ", ").join(num(x, 3, lang) if abs(x) > 1e-3 else f"{x:.2e}".replace(".", "," if lang == "fr" else ".") for x in k)
+    v = dict(share=share_of(fixed, n5a["fail_level1"], lang), gains=gains, theta_n_decay_closed=pct(n['decay_closed']['theta'], 2, lang),
              theta_n_decay_open=pct(n['decay_open']['theta'], 0, lang),
              n_dphr_peak_rad=num(np.rad2deg(n['dphr_peak_rad']), 2, lang), fixed=fixed,
              n5a_fail_level1=n5a['fail_level1'],
              real_n_altitude_mode_eigenvalue=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang))
-    bullets = (t(f"K = [{', '.join(num(v, 3, lang) if abs(v) > 1e-3 else f'{v:.2e}' for v in k)}]",
-                 f"K = [{' ; '.join(num(v, 3, lang) if abs(v) > 1e-3 else f'{v:.2e}'.replace('.', ',') for v in k)}]"),
-               say("response_slides.feedback.bullets.1", lang, **v),
-               say("response_slides.feedback.bullets.2", lang, **v))
-    notes = say("response_slides.feedback.notes", lang, **v)
     runs = [s.data.sel(model=m) for m in ("open loop", "closed loop")]
     labels = (say("response_slides.feedback.labels.0", lang), say("response_slides.feedback.labels.1", lang))
-    return Slide("content", title, notes, bullets,
-                 figure=lambda lang: figures.response(runs, lang, variable="theta", labels=labels))
+    return text_slide("content", "response_slides.feedback", lang, v,
+                      figure=lambda lang: figures.response(runs, lang, variable="theta", labels=labels))

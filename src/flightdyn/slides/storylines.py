@@ -14,7 +14,7 @@ import numpy as np
 
 from flightdyn.slides import backup_slides, fleet_slides as fl, margin_slides as ms, model_slides as m, reality_slides as rs, response_slides as r
 from flightdyn.slides.deck import Slide
-from flightdyn.slides.text import g, le, num, pct, say, text_slide, tr, unit
+from flightdyn.slides.text import g, num, pct, say, text_slide, tr, unit
 
 
 @dataclass(frozen=True)
@@ -113,66 +113,28 @@ OVERVIEW = Story(
 # --- fleet -----------------------------------------------------------------------------------
 
 def _fleet_thesis(fleet, lang):
-    t = tr(lang)
     names = ", ".join(f.aircraft.name for f in fleet)
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
     from flightdyn.slides.fleet_slides import _span
 
-    span_en, span_fr = _span(over, lang)
+    span = _span(over, lang)
     title = say("storylines.fleet_thesis.title", lang)
-    notes = t(
-        f"Our team flew the {fleet[0].aircraft.full_name}, but the other teams flew five other airliners with the same "
-        f"equations. We chose to present the three sessions across the whole table: {names}. Each one is run through "
-        f"exactly the same code, on the same grid of flight conditions, with the same rules for choosing the trim point, "
-        f"for judging the handling qualities and for designing the feedback. Our thesis is that the differences between "
-        f"these aircraft are differences of degree, set by a few numbers of tables 1 to 3, thrust, aspect ratio, tail "
-        f"volume and wing loading, while every lesson of the course holds for all six. One example: for every aircraft "
-        f"the four-state model overestimates the phugoid period, by {span_en}. "
-        f"We go from performance to dynamics, then to the pilot. Every number on these slides comes from our own code.",
-        f"Notre équipe a travaillé sur {le(fleet[0].aircraft.full_name)}, mais les autres équipes ont fait voler cinq autres "
-        f"avions de ligne avec les mêmes équations. Nous avons choisi de présenter les trois séances sur tout le tableau : "
-        f"{names}. Chacun passe exactement par le même code, sur la même grille de points de vol, avec les mêmes règles "
-        f"pour choisir le point de trim, juger les qualités de vol et calculer le retour d'état. Notre thèse : les écarts "
-        f"entre ces avions sont des écarts de degré, fixés par quelques nombres des tableaux 1 à 3, poussée, allongement, "
-        f"volume d'empennage et charge alaire, alors que chaque leçon du cours vaut pour les six. Un exemple : pour tous les "
-        f"avions, le modèle à quatre états surestime la période de la phugoïde {span_fr}. Nous irons des performances à la dynamique, puis au pilote.")
+    v = dict(full_name_fleet=fleet[0].aircraft.full_name, names=names, span=span)
+    notes = say("storylines.fleet_thesis.notes", lang, **v)
     return title, notes
 
 
 def _fleet_conclusion(fleet, lang):
-    t = tr(lang)
     ld = [f.summary["max_lift_to_drag"][0]["value"] for f in fleet]
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
     fails = sum(f.numbers("s3q5a")["fail_level1"] for f in fleet)
     fixed = sum(min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet)
     from flightdyn.slides.fleet_slides import _span
 
-    span_en, span_fr = _span(over, lang)
+    span = _span(over, lang)
     best = fleet[int(max(range(len(ld)), key=ld.__getitem__))].aircraft.name
-    v = dict(fixed=fixed, fails=fails, best=best, ld=num(max(ld), 1, lang))
-    title = say("storylines.fleet_conclusion.title", lang, **v)
-    bullets = (say("storylines.fleet_conclusion.bullets.0", lang, **v),
-               say("storylines.fleet_conclusion.bullets.1", lang),
-               say("storylines.fleet_conclusion.bullets.2", lang),
-               say("storylines.fleet_conclusion.bullets.3", lang, **v))
-    notes = t(
-        f"To conclude. The six airliners differ in degree: the {best} has the best maximum lift-to-drag ratio, "
-        f"{num(max(ld), 1, lang)}, the engines set who flies fastest and turns tightest, and the wing loading sets where "
-        f"the grid runs out of equilibria. But the lessons are the same for all six. Stability costs efficiency: a larger "
-        f"static margin lowers every aircraft's lift-to-drag ratio. The linear model is excellent near the trim, yet the "
-        f"four-state model misses the phugoid period by {span_en}, for every "
-        f"aircraft, because it drops the density gradient; the five-state model gets it right. And the weak point is "
-        f"damping, not stability: a state feedback on the stabiliser alone brings {fixed} of the {fails} failing points of "
-        f"the fleet to Level 1, checked on the non-linear model. Thank you; the backup slides hold the details for your questions.",
-        f"Pour conclure. Les six avions diffèrent en degré : {le(best)} a la meilleure finesse maximale, "
-        f"{num(max(ld), 1, lang)}, et la charge alaire "
-        f"décide où la grille manque d'équilibres. Mais les leçons sont les mêmes pour les six. La stabilité coûte de la "
-        f"finesse : une marge statique plus grande abaisse la finesse de chaque avion. Le modèle linéaire est excellent près "
-        f"du trim, mais le modèle à quatre états manque la période de la phugoïde "
-        f"{span_fr}, pour tous les avions, car il ignore le gradient de densité ; le modèle à cinq états la "
-        f"trouve. Et le point faible est l'amortissement, pas la stabilité : un retour d'état sur le seul PHR ramène {fixed} "
-        f"des {fails} points défaillants de la flotte au niveau 1, vérifié sur le modèle non linéaire. Merci ; les annexes gardent le détail pour vos questions.")
-    return Slide("conclusion", title, notes, bullets)
+    v = dict(fixed=fixed, fails=fails, best=best, ld=num(max(ld), 1, lang), span=span)
+    return text_slide("conclusion", "storylines.fleet_conclusion", lang, v)
 
 
 FLEET = Story(

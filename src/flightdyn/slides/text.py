@@ -9,7 +9,7 @@ from flightdyn.i18n import check_lang
 from flightdyn.slides.deck import Slide
 from flightdyn.studies.prose import du, fill, le, templates
 
-__all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "text_slide", "tr", "unit"]
+__all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
 
 NBSP = "\u00a0"
 
@@ -94,3 +94,8 @@ def text_slide(kind: str, text_id: str, lang: str, values: dict | None = None, /
     values = values or {}
     bullets = tuple(say(key, lang, **values) for key in bullet_ids(text_id))
     return Slide(kind, say(f"{text_id}.title", lang, **values), say(f"{text_id}.notes", lang, **values), bullets, **options)
+
+
+def share_of(part: int, whole: int, lang: str) -> str:
+    """``part`` of ``whole`` as the slides say it: "all 12" ("les 12") or "9 of the 12" ("9 des 12")."""
+    return say("text.share.all" if part == whole else "text.share.some", lang, part=part, whole=whole)

@@ -14,12 +14,12 @@ import numpy as np
 
 from flightdyn.slides import backup_slides, fleet_slides as fl, margin_slides as ms, model_slides as m, reality_slides as rs, response_slides as r
 from flightdyn.slides.deck import Slide
-from flightdyn.slides.text import g, num, pct, say, text_slide, tr, unit
+from flightdyn.slides.text import g, num, pct, say, text_slide, unit
 
 
 @dataclass(frozen=True)
 class Story:
-    """A storyline: ``thesis(F, lang)``, plan ``parts`` ((en, fr), slide count), argument slides."""
+    """A storyline: ``thesis(F, lang)``, plan ``parts`` ((text id, slide count), …), argument slides."""
 
     name: str
     thesis: Callable
@@ -42,8 +42,7 @@ def _title(F, story: Story, lang: str) -> Slide:
 
 def _plan(story: Story, argument: list[Slide], lang: str, budget_words: int = 150) -> Slide:
     """The plan: the parts as bullets; the notes read the argument's titles, as many as fit ~65 s."""
-    t = tr(lang)
-    bullets = [t(en, fr) for (en, fr), _ in story.parts]
+    bullets = [say(text_id, lang) for text_id, _ in story.parts]
     groups, start = [], 0
     for _, count in story.parts:
         groups.append([s.title for s in argument[start:start + count]])
@@ -102,11 +101,10 @@ def _overview_conclusion(F, lang):
 
 OVERVIEW = Story(
     "overview", _overview_thesis,
-    ((("Session 1: the model", "Séance 1 : le modèle"), 3), (("Session 2: the trim and its modes", "Séance 2 : le trim et ses modes"), 2),
-     (("Session 3: responses", "Séance 3 : les réponses"), 2), (("Session 3: the pilot", "Séance 3 : le pilote"), 2)),
+    (("storylines.overview.parts.0", 3), ("storylines.overview.parts.1", 2), ("storylines.overview.parts.2", 2), ("storylines.overview.parts.3", 2)),
     (m.stall, m.pitch, m.polar, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.handling, r.feedback),
     _overview_conclusion,
-    lambda lang: say("storylines.overview.text", lang))
+    lambda lang: say("storylines.overview.plan_title", lang))
 
 
 
@@ -139,11 +137,10 @@ def _fleet_conclusion(fleet, lang):
 
 FLEET = Story(
     "fleet", _fleet_thesis,
-    ((("Performance", "Performances"), 3), (("Trim and modes", "Trim et modes"), 3),
-     (("The pilot", "Le pilote"), 2), (("Turns", "Virages"), 1)),
+    (("storylines.fleet.parts.0", 3), ("storylines.fleet.parts.1", 3), ("storylines.fleet.parts.2", 2), ("storylines.fleet.parts.3", 1)),
     (fl.thrust, fl.stall, fl.lift_to_drag, fl.trim_counts, fl.short_period, fl.phugoid, fl.handling, fl.feedback, fl.turns),
     _fleet_conclusion,
-    lambda lang: say("storylines.fleet.text", lang),
+    lambda lang: say("storylines.fleet.plan_title", lang),
     fleet=True)
 
 
@@ -175,11 +172,10 @@ def _linear_conclusion(F, lang):
 
 LINEAR = Story(
     "linear-vs-nonlinear", _linear_thesis,
-    ((("At the trim", "Au trim"), 2), (("Where it breaks: the stall", "Là où il casse : le décrochage"), 3),
-     (("Around the trim: the modes", "Autour du trim : les modes"), 3), (("The closed loop", "La boucle fermée"), 1)),
+    (("storylines.linear.parts.0", 2), ("storylines.linear.parts.1", 3), ("storylines.linear.parts.2", 3), ("storylines.linear.parts.3", 1)),
     (m.small_alpha, m.trim_drift, m.stall, m.trimmed_lift, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.feedback),
     _linear_conclusion,
-    lambda lang: say("storylines.linear.text", lang))
+    lambda lang: say("storylines.linear.plan_title", lang))
 
 
 
@@ -208,11 +204,10 @@ def _margin_conclusion(F, lang):
 
 MARGIN = Story(
     "static-margin", _margin_thesis,
-    ((("Statics: what the margin costs", "Statique : ce que coûte la marge"), 5), (("Dynamics: the modes", "Dynamique : les modes"), 2),
-     (("The pilot: handling and feedback", "Le pilote : qualités de vol et retour d'état"), 2)),
+    (("storylines.margin.parts.0", 5), ("storylines.margin.parts.1", 2), ("storylines.margin.parts.2", 2)),
     (m.pitch, m.dphr, m.trimmed_lift, m.polar, ms.trim, ms.short_period, ms.modes, ms.handling, ms.feedback),
     _margin_conclusion,
-    lambda lang: say("storylines.margin.text", lang))
+    lambda lang: say("storylines.margin.plan_title", lang))
 
 
 
@@ -241,11 +236,10 @@ def _reality_conclusion(F, lang):
 
 REALITY = Story(
     "reality", _reality_thesis,
-    ((("Limits and performance", "Limites et performances"), 3), (("The course's trim and modes", "Trim et modes du cours"), 2),
-     (("Modes against JSBSim", "Modes face à JSBSim"), 3), (("Textbook formulas", "Formules de manuel"), 1)),
+    (("storylines.reality.parts.0", 3), ("storylines.reality.parts.1", 2), ("storylines.reality.parts.2", 3), ("storylines.reality.parts.3", 1)),
     (rs.limits, rs.drag, rs.polar, m.trim_grid, r.modes_table, rs.short_period, r.phugoid, rs.phugoid, rs.lanchester),
     _reality_conclusion,
-    lambda lang: say("storylines.reality.text", lang))
+    lambda lang: say("storylines.reality.plan_title", lang))
 
 STORIES: dict[str, Story] = {"overview": OVERVIEW, "static-margin": MARGIN, "linear-vs-nonlinear": LINEAR, "fleet": FLEET,
                              "reality": REALITY}

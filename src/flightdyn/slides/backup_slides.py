@@ -30,12 +30,12 @@ def session2(F, lang):
              ct_max_trimmed_lift_ratio=num(1 / ct['max_trimmed_lift_ratio'], 2, lang),
              h_G_drift_s2q4=num(F.numbers('s2q4')['drift']['h_G'] * 1e9, 1, lang),
              err_alpha=num(np.rad2deg(err['alpha']), 2, lang), err_dth_rel=pct(err['dth_rel'], 1, lang))
-    title = say("backup_slides.session2.text_5", lang, **v).replace("e-", "e−")
-    words = {Status.THRUST_LIMITED: say("backup_slides.session2.text", lang), Status.NO_EQUILIBRIUM: say("backup_slides.session2.text_2", lang),
-             Status.IDLE_LIMITED: say("backup_slides.session2.text_3", lang), Status.NOT_CONVERGED: say("backup_slides.session2.text_4", lang)}
-    table = Table((say("backup_slides.session2.text_6", lang), say("backup_slides.session2.text_7", lang)),
+    title = say("backup_slides.session2.title", lang, **v).replace("e-", "e−")
+    words = {Status.THRUST_LIMITED: say("words.thrust_limited", lang), Status.NO_EQUILIBRIUM: say("words.no_equilibrium", lang),
+             Status.IDLE_LIMITED: say("backup_slides.session2.idle_limited", lang), Status.NOT_CONVERGED: say("words.not_converged", lang)}
+    table = Table((say("backup_slides.session2.trim_status", lang), say("backup_slides.session2.points", lang)),
                   tuple((words.get(k, k), str(v)) for k, v in c.items()))
-    notes = say("backup_slides.session2.text_8", lang, **v).replace("e-", "e−")
+    notes = say("backup_slides.session2.notes", lang, **v).replace("e-", "e−")
     return Slide("backup", title, notes, table=table)
 
 
@@ -47,10 +47,10 @@ def session3(F, lang):
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
     v = dict(p_period_a4_s=unit(p['period_a4_s'], 0, 's', lang), p_period_a5_s=num(p['period_a5_s'], 1, lang),
              p_period_sim_s=num(p['period_sim_s'], 1, lang), w=num(w, 2, lang), z=num(z, 2, lang))
-    table = Table((say("backup_slides.session3.text", lang), say("backup_slides.session3.text_2", lang)),
-                  ((say("backup_slides.session3.text_3", lang), num(p["period_a4_s"], 1, lang)),
-                   (say("backup_slides.session3.text_4", lang), num(p["period_a5_s"], 1, lang)),
-                   (say("backup_slides.session3.text_5", lang), num(p["period_sim_s"], 1, lang)),
+    table = Table((say("backup_slides.session3.phugoid_period_from", lang), say("words.period_s", lang)),
+                  ((say("backup_slides.session3.a4_eigenvalues", lang), num(p["period_a4_s"], 1, lang)),
+                   (say("backup_slides.session3.a5_eigenvalues_with_h", lang), num(p["period_a5_s"], 1, lang)),
+                   (say("backup_slides.session3.non_linear_simulation", lang), num(p["period_sim_s"], 1, lang)),
                    ("Lanchester π√2 V/g", num(lan, 1, lang))))
     return text_slide("backup", "backup_slides.session3", lang, v, table=table)
 

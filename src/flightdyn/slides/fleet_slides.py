@@ -39,7 +39,7 @@ def thrust(fleet, lang):
     v = dict(hi_n=hi_n, hi_v=unit(hi_v, 0, 'kN', lang), lo_n=lo_n, lo_v=unit(lo_v, 0, 'kN', lang),
              hi_v_2=num(hi_v, 0, lang), lo_v_2=num(lo_v, 0, lang), ratio=num(ratio, 2, lang))
     series = {"3000 m": [at(f, "3000m") for f in fleet], "10000 m": [at(f, "10000m") for f in fleet]}
-    return text_slide("content", "fleet_slides.thrust", lang, v, figure=lambda lang: figures.bars(_names(fleet), series, lang, ylabel=say("fleet_slides.thrust.text", lang)))
+    return text_slide("content", "fleet_slides.thrust", lang, v, figure=lambda lang: figures.bars(_names(fleet), series, lang, ylabel=say("fleet_slides.thrust.f_max_kn_m_0_4", lang)))
 
 
 def stall(fleet, lang):
@@ -50,7 +50,7 @@ def stall(fleet, lang):
              shi_n=shi_n, lo_v=num(lo_v, 1, lang), lo_n=lo_n, hi_v=num(hi_v, 1, lang), hi_n=hi_n)
     rows = tuple((f.aircraft.name, num(f.numbers("s1q2")["cl_alpha_per_rad"], 2, lang),
                   num(f.numbers("s1q2")["stall_alpha_deg"], 1, lang) + "°") for f in fleet)
-    table = Table((say("fleet_slides.stall.text", lang), "C_Lα (1/rad)", "α_stall"), rows)
+    table = Table((say("words.aircraft", lang), "C_Lα (1/rad)", "α_stall"), rows)
     return text_slide("content", "fleet_slides.stall", lang, v, table=table)
 
 
@@ -64,7 +64,7 @@ def lift_to_drag(fleet, lang):
              losses_2=pct(-min(losses), 0, lang), m1=g(m1, lang), m0=g(m0, lang), hi_v_2=num(hi_v, 2, lang),
              lo_n=lo_n, lo_v=num(lo_v, 2, lang), lo_v_2=num(lo_v, 1, lang))
     series = {f"m_s = {g(m0, lang)}": [ld(f, 0) for f in fleet], f"m_s = {g(m1, lang)}": [ld(f, 1) for f in fleet]}
-    return text_slide("content", "fleet_slides.lift_to_drag", lang, v, figure=lambda lang: figures.bars(_names(fleet), series, lang, ylabel=say("fleet_slides.lift_to_drag.text", lang)))
+    return text_slide("content", "fleet_slides.lift_to_drag", lang, v, figure=lambda lang: figures.bars(_names(fleet), series, lang, ylabel=say("fleet_slides.lift_to_drag.maximum_l_d", lang)))
 
 
 def trim_counts(fleet, lang):
@@ -74,7 +74,7 @@ def trim_counts(fleet, lang):
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: c(f, Status.OK))
     title = say("fleet_slides.trim_counts.title", lang, total=total, lo_v=lo_v, lo_n=lo_n, hi_v=hi_v, hi_n=hi_n)
     rows = tuple((f.aircraft.name, str(c(f, Status.OK)), str(c(f, Status.THRUST_LIMITED)), str(c(f, Status.NO_EQUILIBRIUM))) for f in fleet)
-    table = Table((say("fleet_slides.trim_counts.text", lang), "ok", say("fleet_slides.trim_counts.text_2", lang), say("fleet_slides.trim_counts.text_3", lang)), rows)
+    table = Table((say("words.aircraft", lang), "ok", say("words.thrust_limited", lang), say("words.no_equilibrium", lang)), rows)
     (nlo_n, nlo_v), (nhi_n, nhi_v) = _extremes(fleet, lambda f: c(f, Status.NO_EQUILIBRIUM))
     (tlo_n, tlo_v), (thi_n, thi_v) = _extremes(fleet, lambda f: c(f, Status.THRUST_LIMITED))
     bullets = (say("fleet_slides.trim_counts.bullets.0", lang, nlo_v=nlo_v, nhi_v=nhi_v),
@@ -94,7 +94,7 @@ def short_period(fleet, lang):
              p_mach=g(p['mach'], lang))
     rows = tuple((f.aircraft.name, num(f.at_point("sp_wn"), 2, lang), num(f.at_point("sp_zeta"), 2, lang),
                   num(f.at_point("sp_period"), 1, lang)) for f in fleet)
-    table = Table((say("fleet_slides.short_period.text", lang), "ω_sp (rad/s)", "ζ_sp", say("fleet_slides.short_period.text_2", lang)), rows)
+    table = Table((say("words.aircraft", lang), "ω_sp (rad/s)", "ζ_sp", say("words.period_s", lang)), rows)
     return text_slide("content", "fleet_slides.short_period", lang, v, table=table)
 
 
@@ -106,7 +106,7 @@ def phugoid(fleet, lang):
                   num(per(f, "period_sim_s"), 1, lang)) for f in fleet)
     a5 = [abs(per(f, "period_a5_s") / per(f, "period_sim_s") - 1) for f in fleet]
     v = dict(a5=pct(max(a5), 1, lang), span=_span(over, lang))
-    table = Table((say("fleet_slides.phugoid.text", lang), "A4 (s)", "A5 (s)", say("fleet_slides.phugoid.text_2", lang)), rows)
+    table = Table((say("words.aircraft", lang), "A4 (s)", "A5 (s)", say("fleet_slides.phugoid.simulation_s", lang)), rows)
     return text_slide("content", "fleet_slides.phugoid", lang, v, table=table)
 
 
@@ -120,7 +120,7 @@ def handling(fleet, lang):
     v = dict(lo_v=pct(lo_v, 0, lang), lo_n=lo_n, hi_v=pct(hi_v, 0, lang), hi_n=hi_n, cat=cat)
     rows = tuple((f.aircraft.name, str(f.numbers("s3q5a")["ok_points"]), str(lv(f, 1)), str(lv(f, 2)), str(lv(f, 3) + lv(f, 4)))
                  for f in fleet)
-    table = Table((say("fleet_slides.handling.text", lang), "ok", say("fleet_slides.handling.text_2", lang), say("fleet_slides.handling.text_3", lang), say("fleet_slides.handling.text_4", lang)), rows)
+    table = Table((say("words.aircraft", lang), "ok", say("words.level_1", lang), say("words.level_2", lang), say("words.level_3", lang)), rows)
     return text_slide("content", "fleet_slides.handling", lang, v, table=table)
 
 
@@ -130,8 +130,8 @@ def feedback(fleet, lang):
     fixed = [min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet]
     rows = tuple((f.aircraft.name, str(a), str(b), num(f.summary["feedback"]["K"][3], 3, lang)) for f, a, b in zip(fleet, fails, fixed))
     v = dict(fixed=sum(fixed), fails=sum(fails), share=share_of(sum(fixed), sum(fails), lang))
-    table = Table((say("fleet_slides.feedback.text", lang), say("fleet_slides.feedback.text_2", lang), say("fleet_slides.feedback.text_3", lang),
-                   say("fleet_slides.feedback.text_4", lang)), rows)
+    table = Table((say("words.aircraft", lang), say("fleet_slides.feedback.not_level_1", lang), say("fleet_slides.feedback.fixed", lang),
+                   say("fleet_slides.feedback.k_q_at_the_chosen_point_s", lang)), rows)
     return text_slide("content", "fleet_slides.feedback", lang, v, table=table)
 
 
@@ -140,12 +140,12 @@ def turns(fleet, lang):
     bank = lambda f: np.rad2deg(f.numbers("t3")["max_bank_rad"])  # noqa: E731
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, bank)
     p = fleet[0].numbers("t3")["point"]
-    word = {"thrust": say("fleet_slides.turns.text", lang), "stall": say("fleet_slides.turns.text_2", lang), "load-factor": say("fleet_slides.turns.text_3", lang),
-            "search-limit": say("fleet_slides.turns.text_4", lang), Status.NOT_CONVERGED: say("fleet_slides.turns.text_5", lang)}
+    word = {"thrust": say("fleet_slides.turns.thrust", lang), "stall": say("fleet_slides.turns.stall", lang), "load-factor": say("fleet_slides.turns.load_factor_2_5_g", lang),
+            "search-limit": say("fleet_slides.turns.search_range", lang), Status.NOT_CONVERGED: say("words.not_converged", lang)}
     rows = tuple((f.aircraft.name, num(bank(f), 1, lang) + "°", num(f.numbers("t3")["max_load_factor"], 2, lang),
                   num(f.numbers("t3")["min_radius_m"] / 1852.0, 2, lang), word.get(f.numbers("t3")["limited_by"], f.numbers("t3")["limited_by"]))
                  for f in fleet)
-    table = Table((say("fleet_slides.turns.text_6", lang), say("fleet_slides.turns.text_7", lang), "n", say("fleet_slides.turns.text_8", lang), say("fleet_slides.turns.text_9", lang)), rows)
+    table = Table((say("words.aircraft", lang), say("fleet_slides.turns.bank", lang), "n", say("fleet_slides.turns.radius_nm", lang), say("words.limit", lang)), rows)
     nmax = max(f.numbers("t3")["max_load_factor"] for f in fleet)
     structure = say("fleet_slides.turns.below" if nmax < 2.5 else "fleet_slides.turns.above", lang, nmax=num(nmax, 2, lang))
     v = dict(p_altitude=num(p['altitude'], 0, lang), p_mach=g(p['mach'], lang), lo_v=num(lo_v, 0, lang), lo_n=lo_n,

@@ -37,7 +37,7 @@ def trim(F, lang):
              at_point_alpha_hi=deg(F.at_point('alpha', static_margin=hi), 2, lang),
              no_equilibrium_counts_lo=counts[lo]['no-equilibrium'],
              no_equilibrium_counts_hi=counts[hi]['no-equilibrium'], p_mass_coeff=g(p['mass_coeff'], lang))
-    table = Table(("m_s", "α_e", "δ_PHRe", "δ_th", say("margin_slides.trim.text", lang)), rows)
+    table = Table(("m_s", "α_e", "δ_PHRe", "δ_th", say("words.no_equilibrium", lang)), rows)
     return text_slide("content", "margin_slides.trim", lang, v, table=table)
 
 
@@ -48,8 +48,8 @@ def short_period(F, lang):
     v = dict(lo=g(lo, lang), hi=g(hi, lang), w=num(w, 1, lang), w_2=num(w, 2, lang), z=num(z, 2, lang))
     title = say("margin_slides.short_period.title", lang, **v)
     if abs(z - 0.5) > 0.1:
-        title = title.replace(say("margin_slides.short_period.text", lang),
-                              say("margin_slides.short_period.text_2", lang, **v))
+        title = title.replace(say("margin_slides.short_period.and_half_as_damped", lang),
+                              say("margin_slides.short_period.damping", lang, **v))
     bullets = (say("margin_slides.short_period.bullets.0", lang, **v),
                say("margin_slides.short_period.bullets.1", lang, **v),
                say("margin_slides.short_period.bullets.2", lang))
@@ -73,7 +73,7 @@ def modes(F, lang):
              at_point_ph_zeta_lo=num(F.at_point('ph_zeta', static_margin=lo), 3, lang),
              at_point_ph_zeta_hi=num(F.at_point('ph_zeta', static_margin=hi), 3, lang), sig_lo=num(sig[lo], 2, lang),
              sig_hi=num(sig[hi], 2, lang))
-    table = Table(("m_s", "ω_sp (rad/s)", "ζ_sp", say("margin_slides.modes.text", lang), "ζ_ph"), rows)
+    table = Table(("m_s", "ω_sp (rad/s)", "ζ_sp", say("margin_slides.modes.phugoid_s", lang), "ζ_ph"), rows)
     return text_slide("content", "margin_slides.modes", lang, v, table=table)
 
 
@@ -100,7 +100,7 @@ def handling(F, lang):
              cat=cat, miss_sp_damping_lo=miss[('sp_damping', lo)], miss_sp_damping_hi=miss[('sp_damping', hi)],
              miss_phugoid_lo=miss[('phugoid', lo)], miss_phugoid_hi=miss[('phugoid', hi)],
              miss_sp_frequency_lo=miss[('sp_frequency', lo)], miss_sp_frequency_hi=miss[('sp_frequency', hi)])
-    table = Table(("m_s", "ok", say("margin_slides.handling.text", lang), say("margin_slides.handling.text_2", lang), say("margin_slides.handling.text_3", lang)), rows)
+    table = Table(("m_s", "ok", say("words.level_1", lang), say("words.level_2", lang), say("words.level_3", lang)), rows)
     return text_slide("content", "margin_slides.handling", lang, v, table=table)
 
 
@@ -116,5 +116,5 @@ def feedback(F, lang):
              K_n_lo=num(n[lo]['K'][3], 3, lang), levels_before_n_hi=n[hi]['levels_before'],
              sp_zeta_s3q2_mf=num(mf[hi]['s3q2'].numbers['sp_zeta'], 2, lang), K_n_hi=num(n[hi]['K'][3], 3, lang),
              levels_after_n_hi=n[hi]['levels_after'])
-    table = Table(("m_s", say("margin_slides.feedback.text", lang), say("margin_slides.feedback.text_2", lang), "k_α", "k_q (s)"), rows)
+    table = Table(("m_s", say("margin_slides.feedback.level_before", lang), say("margin_slides.feedback.after", lang), "k_α", "k_q (s)"), rows)
     return text_slide("content", "margin_slides.feedback", lang, v, table=table)

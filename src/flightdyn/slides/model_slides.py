@@ -93,7 +93,7 @@ def small_alpha(F, lang):
             ("α_e", deg(c["alpha_small"], 2, lang), deg(c["alpha_trim"], 2, lang)),
             ("δ_PHRe", deg(c["dphr_small"], 2, lang), deg(c["dphr_trim"], 2, lang)),
             ("δ_th", num(c["dth_small"], 3, lang), num(c["dth_trim"], 3, lang)))
-    table = Table((say("model_slides.small_alpha.text", lang), say("model_slides.small_alpha.text_2", lang), say("model_slides.small_alpha.text_3", lang)), rows)
+    table = Table((say("model_slides.small_alpha.quantity", lang), say("model_slides.small_alpha.small_alpha", lang), say("model_slides.small_alpha.exact_trim", lang)), rows)
     return text_slide("content", "model_slides.small_alpha", lang, v, table=table)
 
 
@@ -105,5 +105,5 @@ def trim_drift(F, lang):
              d_V_a=sci(d['V_a'], 1, lang))
     rows = (("h_G (m)", sci(d["h_G"], 1, lang)), ("V_a (m/s)", sci(d["V_a"], 1, lang)), ("α (rad)", sci(d["alpha"], 1, lang)),
             ("θ (rad)", sci(d["theta"], 1, lang)), ("q (rad/s)", sci(d["q"], 1, lang)))
-    table = Table((say("model_slides.trim_drift.text", lang), say("model_slides.trim_drift.text_2", lang)), rows)
+    table = Table((say("model_slides.trim_drift.state", lang), say("model_slides.trim_drift.max_deviation_in_100_s", lang)), rows)
     return text_slide("content", "model_slides.trim_drift", lang, v, table=table)

@@ -31,13 +31,13 @@ def limits(F, lang):
     """v1: the real limits, and the grid points beyond them."""
     n = _v(F, "v1")
     lim, grid = n["limits"], n["grid"]
-    reasons = ", ".join(f"{v} {k}" for k, v in grid["by_reason"].items()) or say("reality_slides.limits.text", lang)
+    reasons = ", ".join(f"{v} {k}" for k, v in grid["by_reason"].items()) or say("reality_slides.limits.none", lang)
     title = say("reality_slides.limits.title", lang, grid_outside=grid['outside'], grid_points=grid['points'], name=F.aircraft.name)
     rows = (("M_MO", num(lim["mmo"], 2, lang)), ("V_MO (CAS)", f"{num(lim['vmo_kt'], 0, lang)} kt"),
-            (say("reality_slides.limits.text_2", lang), f"{num(lim['ceiling_m'], 0, lang)} m"),
+            (say("reality_slides.limits.ceiling", lang), f"{num(lim['ceiling_m'], 0, lang)} m"),
             ("MTOW / OEW", f"{num(lim['mtow_kg'] / 1000, 1, lang)} / {num(lim['oew_kg'] / 1000, 1, lang)} t"),
-            (say("reality_slides.limits.text_3", lang), f"+{num(lim['load_factor_limit'], 1, lang)} g"))
-    table = Table((say("reality_slides.limits.text_4", lang), say("reality_slides.limits.text_5", lang)), rows)
+            (say("reality_slides.limits.load_factor_cs_25_337", lang), f"+{num(lim['load_factor_limit'], 1, lang)} g"))
+    table = Table((say("words.limit", lang), say("words.value", lang)), rows)
     bullets = (say("reality_slides.limits.bullets.0", lang, reasons=reasons),
                say("reality_slides.limits.bullets.1", lang),
                say("reality_slides.limits.bullets.2", lang))
@@ -51,10 +51,10 @@ def drag(F, lang):
     d, th, thc = n["ratios"]["drag_ratio"], n["ratios"]["thrust_ratio_cruise"], n["ratios"]["thrust_ratio_climb"]
     v = dict(d_median=num(d['median'], 2, lang), th_median=num(th['median'], 2, lang), d=num(d['min'], 2, lang),
              d_2=num(d['max'], 2, lang), thc_median=num(thc['median'], 2, lang))
-    rows = ((say("reality_slides.drag.text", lang), num(d["median"], 2, lang), f"{num(d['min'], 2, lang)}–{num(d['max'], 2, lang)}"),
-            (say("reality_slides.drag.text_2", lang), num(th["median"], 2, lang), f"{num(th['min'], 2, lang)}–{num(th['max'], 2, lang)}"),
-            (say("reality_slides.drag.text_3", lang), num(thc["median"], 2, lang), f"{num(thc['min'], 2, lang)}–{num(thc['max'], 2, lang)}"))
-    table = Table((say("reality_slides.drag.text_4", lang), say("reality_slides.drag.text_5", lang), say("reality_slides.drag.text_6", lang)), rows)
+    rows = ((say("reality_slides.drag.drag", lang), num(d["median"], 2, lang), f"{num(d['min'], 2, lang)}–{num(d['max'], 2, lang)}"),
+            (say("reality_slides.drag.max_thrust_cruise", lang), num(th["median"], 2, lang), f"{num(th['min'], 2, lang)}–{num(th['max'], 2, lang)}"),
+            (say("reality_slides.drag.max_thrust_climb", lang), num(thc["median"], 2, lang), f"{num(thc['min'], 2, lang)}–{num(thc['max'], 2, lang)}"))
+    table = Table((say("reality_slides.drag.model_openap", lang), say("reality_slides.drag.median", lang), say("reality_slides.drag.range", lang)), rows)
     return text_slide("content", "reality_slides.drag", lang, v, table=table)
 
 
@@ -70,9 +70,9 @@ def polar(F, lang):
              p_openap_k_2=num(p['openap_k'], 3, lang))
     rows = (("C_D0", num(p["seed_cd0"], 4, lang), num(p["openap_cd0"], 4, lang)),
             ("k", num(p["seed_k"], 4, lang), num(p["openap_k"], 4, lang)),
-            (say("reality_slides.polar.text", lang), num(ld["seed"], 1, lang), num(ld["openap"], 1, lang)),
-            (say("reality_slides.polar.text_2", lang), num(ld["cl_seed"], 2, lang), num(ld["cl_openap"], 2, lang)))
-    table = Table(("", say("reality_slides.polar.text_3", lang), "OpenAP"), rows)
+            (say("reality_slides.polar.max_l_d", lang), num(ld["seed"], 1, lang), num(ld["openap"], 1, lang)),
+            (say("reality_slides.polar.c_l_at_max_l_d", lang), num(ld["cl_seed"], 2, lang), num(ld["cl_openap"], 2, lang)))
+    table = Table(("", say("words.course_model", lang), "OpenAP"), rows)
     return text_slide("content", "reality_slides.polar", lang, v, table=table)
 
 
@@ -94,7 +94,7 @@ def short_period(F, lang):
              p1_sp_zeta_JSBSim=num(p1['sp_zeta JSBSim'], 2, lang), p0_mass_kg=num(p0['mass_kg'] / 1000, 1, lang))
     rows = tuple((g(round(p["m_s"], 2), lang), num(p["sp_wn seed"], 2, lang), num(p["sp_wn JSBSim"], 2, lang),
                   num(p["sp_zeta seed"], 2, lang), num(p["sp_zeta JSBSim"], 2, lang)) for p in (p0, p1))
-    table = Table(("m_s", say("reality_slides.short_period.text", lang), "ω_sp JSBSim", say("reality_slides.short_period.text_2", lang), "ζ_sp JSBSim"), rows)
+    table = Table(("m_s", say("reality_slides.short_period.omega_sp_model", lang), "ω_sp JSBSim", say("reality_slides.short_period.zeta_sp_model", lang), "ζ_sp JSBSim"), rows)
     return text_slide("content", "reality_slides.short_period", lang, v, table=table)
 
 
@@ -106,9 +106,9 @@ def phugoid(F, lang):
              j4_2=num(j4, 1, lang), j5_2=num(j5, 1, lang), fit=num(fit, 1, lang), j5_j4=pct(j5 / j4 - 1, 0, lang),
              a5_a4=pct(a5 / a4 - 1, 0, lang), a5_j5=pct(a5 / j5 - 1, 0, lang), a5_2=num(a5, 1, lang),
              j5_fit=pct(abs(j5 / fit - 1), 1, lang))
-    rows = ((say("reality_slides.phugoid.text", lang), num(a4, 1, lang), num(j4, 1, lang)), (say("reality_slides.phugoid.text_2", lang), num(a5, 1, lang), num(j5, 1, lang)),
-            (say("reality_slides.phugoid.text_3", lang), "–", num(fit, 1, lang)))
-    table = Table((say("reality_slides.phugoid.text_4", lang), say("reality_slides.phugoid.text_5", lang), "JSBSim"), rows)
+    rows = ((say("reality_slides.phugoid.4_states", lang), num(a4, 1, lang), num(j4, 1, lang)), (say("reality_slides.phugoid.5_states_with_h", lang), num(a5, 1, lang), num(j5, 1, lang)),
+            (say("reality_slides.phugoid.non_linear_pulse_fit", lang), "–", num(fit, 1, lang)))
+    table = Table((say("reality_slides.phugoid.phugoid_period_s", lang), say("words.course_model", lang), "JSBSim"), rows)
     return text_slide("content", "reality_slides.phugoid", lang, v, table=table)
 
 
@@ -121,9 +121,9 @@ def lanchester(F, lang):
     err_z = max(abs(sz["min"] - 1), abs(sz["max"] - 1))
     v = dict(l5_median=num(l5['median'], 2, lang), err_w=pct(err_w, 2, lang), l4_median=num(l4['median'], 2, lang),
              lz_median=num(lz['median'], 2, lang), err_z=pct(err_z, 2, lang))
-    rows = ((say("reality_slides.lanchester.text", lang), num(l4["median"], 2, lang)),
-            (say("reality_slides.lanchester.text_2", lang), num(l5["median"], 2, lang)),
-            (say("reality_slides.lanchester.text_3", lang), num(lz["median"], 2, lang)),
-            (say("reality_slides.lanchester.text_4", lang), num(sw["median"], 4, lang)))
-    table = Table((say("reality_slides.lanchester.text_5", lang), say("reality_slides.lanchester.text_6", lang)), rows)
+    rows = ((say("reality_slides.lanchester.lanchester_a4_period", lang), num(l4["median"], 2, lang)),
+            (say("reality_slides.lanchester.lanchester_a5_period", lang), num(l5["median"], 2, lang)),
+            (say("reality_slides.lanchester.lanchester_a4_damping", lang), num(lz["median"], 2, lang)),
+            (say("reality_slides.lanchester.2_states_4_states_omega_sp", lang), num(sw["median"], 4, lang)))
+    table = Table((say("reality_slides.lanchester.ratio_median", lang), say("words.value", lang)), rows)
     return text_slide("content", "reality_slides.lanchester", lang, v, table=table)

@@ -10,8 +10,8 @@ from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 
 
 def _labels(lang, *names):
-    words = {"non-linear": say("response_slides.labels.text", lang), "linear A4": say("response_slides.labels.text_2", lang),
-             "linear A5": say("response_slides.labels.text_3", lang)}
+    words = {"non-linear": say("response_slides.labels.non_linear", lang), "linear A4": say("response_slides.labels.linear_a4", lang),
+             "linear A5": say("response_slides.labels.linear_a5_h", lang)}
     return tuple(words.get(n, n) for n in names)
 
 
@@ -27,9 +27,9 @@ def modes_table(F, lang):
              sp_T_2=num(sp_T, 1, lang), ph_T_2=num(ph_T, 0, lang), ph_z=num(ph_z, 3, lang),
              ph_T_sp_T=num(ph_T / sp_T, 0, lang), p_mass_coeff=g(p['mass_coeff'], lang))
     title = say("response_slides.modes_table.title", lang, **v)
-    table = Table((say("response_slides.modes_table.text", lang), "ω_n (rad/s)", "ζ", say("response_slides.modes_table.text_2", lang)),
-                  ((say("response_slides.modes_table.text_3", lang), num(sp_wn, 3, lang), num(sp_z, 3, lang), num(sp_T, 1, lang)),
-                   (say("response_slides.modes_table.text_4", lang), num(ph_wn, 4, lang), num(ph_z, 3, lang), num(ph_T, 1, lang))))
+    table = Table((say("response_slides.modes_table.mode", lang), "ω_n (rad/s)", "ζ", say("words.period_s", lang)),
+                  ((say("response_slides.modes_table.short_period", lang), num(sp_wn, 3, lang), num(sp_z, 3, lang), num(sp_T, 1, lang)),
+                   (say("response_slides.modes_table.phugoid", lang), num(ph_wn, 4, lang), num(ph_z, 3, lang), num(ph_T, 1, lang))))
     bullets = (say("response_slides.modes_table.bullets.0", lang, **v),
                say("response_slides.modes_table.bullets.1", lang, **v),
                say("response_slides.modes_table.unstable." + ("one" if unstable < 2 else "many"), lang, unstable=unstable))
@@ -71,10 +71,10 @@ def handling(F, lang):
     a4, a5 = crit["a4"]["overall"], crit["a5"]["overall"]
     title = say("response_slides.handling.title", lang, a5_level_1=a5['level_1'], ok=ok)
     rows = tuple((label, str(c["level_1"]), str(c["level_2"]), str(c["level_3"]), str(c["worse"])) for label, c in (
-        (say("response_slides.handling.text_6", lang, cat=cat), a5), (f"{cat}, A4", a4),
+        (say("response_slides.handling.five_states", lang, cat=cat), a5), (f"{cat}, A4", a4),
         *((f"{c}, A4", v) for c, v in n["level_counts"].items() if c != cat)))
-    table = Table((say("response_slides.handling.text", lang), say("response_slides.handling.text_2", lang), say("response_slides.handling.text_3", lang),
-                   say("response_slides.handling.text_4", lang), say("response_slides.handling.text_5", lang)), rows)
+    table = Table((say("response_slides.handling.category_model", lang), say("words.level_1", lang), say("words.level_2", lang),
+                   say("response_slides.handling.level_3", lang), say("response_slides.handling.worse", lang)), rows)
     miss = lambda k: ok - crit["a5"][k]["level_1"]  # noqa: E731
     bullets = (say("response_slides.handling.bullets.0", lang, cat=cat),
                say("response_slides.handling.bullets.1", lang, miss_phugoid=miss('phugoid')),

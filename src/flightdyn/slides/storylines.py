@@ -35,7 +35,7 @@ def _title(F, story: Story, lang: str) -> Slide:
     team = getattr(ac, "team", None)
     title, opening = story.thesis(F, lang)
     v = dict(team=team)
-    sub = (ac.full_name + (say("storylines.title.text", lang, **v) if team else ""),
+    sub = (ac.full_name + (say("storylines.title.team", lang, **v) if team else ""),
            say("storylines.title.sub.1", lang))
     return Slide("title", title, opening, sub)
 

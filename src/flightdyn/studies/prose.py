@@ -131,6 +131,32 @@ def say(text_id: str, lang: str, /, **values) -> str:
     return fill(__package__, text_id, lang, **values)
 
 
-def both(text_id: str, /, **values) -> dict[str, str]:
-    """``{"en": ..., "fr": ...}``: text ``text_id`` of the studies in the two languages, from the same values."""
-    return {lang: say(text_id, lang, **values) for lang in LANGS}
+def _in(value, lang):
+    """``value`` in ``lang``: a ``{"en": ..., "fr": ...}`` dict gives its entry, anything else itself."""
+    return value[lang] if isinstance(value, dict) and set(value) == set(LANGS) else value
+
+
+def _fill_in(text_id: str, lang: str, values: dict) -> str:
+    return say(text_id, lang, **{key: _in(value, lang) for key, value in values.items()})
+
+
+def texts(text_id: str, /, **values) -> dict[str, str]:
+    """``{"en": ..., "fr": ...}``: text ``text_id`` of the studies in each language, filled from the
+    same values; a value given as ``{"en": ..., "fr": ...}`` (already written in each language) is
+    taken in each language."""
+    return {lang: _fill_in(text_id, lang, values) for lang in LANGS}
+
+
+def both(text_id: str, /, **values) -> tuple[str, str]:
+    """The English and the French text ``text_id`` of the studies: :func:`texts` as a pair."""
+    found = texts(text_id, **values)
+    return found["en"], found["fr"]
+
+
+def listed(text_id: str, rows, /, sep: str = ", ", empty: str | None = None) -> dict[str, str]:
+    """``{"en": ..., "fr": ...}``: text ``text_id`` filled from each dict of ``rows`` and joined by
+    ``sep``; text ``empty`` when there is no row."""
+    rows = list(rows)
+    if not rows and empty is not None:
+        return texts(empty)
+    return {lang: sep.join(_fill_in(text_id, lang, row) for row in rows) for lang in LANGS}

@@ -17,6 +17,7 @@ from flightdyn.model.registry import get_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
 from flightdyn.i18n import text
+from flightdyn.studies.prose import both
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.plotting.style import axes, label_axes
@@ -66,16 +67,9 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
         "mach_ratio": float(hi[0] / lo[0]),
         "f0_n": ac.max_thrust,
     }
-    en = (f"F_max falls with altitude and with Mach. From {h[0]:.0f} m to {h[-1]:.0f} m it is multiplied by "
-          f"{numbers['altitude_ratio']:.3f} at every Mach, exactly (ρ2/ρ1)^0.6 = {numbers['density_ratio_power']:.3f} "
-          f"(eq. 24 separates density and Mach). From M {mach[0]:.1f} to {mach[-1]:.1f} it is multiplied by "
-          f"{numbers['mach_ratio']:.3f} (the factor 0.568 + 0.25 (1.2 − M)³). At {h[0]:.0f} m, M {mach[0]:.1f}: "
-          f"{lo[0] / 1e3:.1f} kN of the {ac.max_thrust / 1e3:.1f} kN static sea-level thrust.")
-    fr = (f"F_max diminue avec l'altitude et avec le Mach. De {h[0]:.0f} m à {h[-1]:.0f} m elle est multipliée par "
-          f"{numbers['altitude_ratio']:.3f} quel que soit le Mach, soit exactement (ρ2/ρ1)^0,6 = "
-          f"{numbers['density_ratio_power']:.3f} (l'éq. 24 sépare densité et Mach). De M {mach[0]:.1f} à {mach[-1]:.1f} "
-          f"elle est multipliée par {numbers['mach_ratio']:.3f} (facteur 0,568 + 0,25 (1,2 − M)³). À {h[0]:.0f} m, "
-          f"M {mach[0]:.1f} : {lo[0] / 1e3:.1f} kN sur les {ac.max_thrust / 1e3:.1f} kN de poussée statique au sol.")
+    en, fr = both("session1.q1_max_thrust.finding", h=h[0], h_2=h[-1], altitude_ratio=numbers['altitude_ratio'],
+                  density_ratio_power=numbers['density_ratio_power'], mach=mach[0], mach_2=mach[-1],
+                  mach_ratio=numbers['mach_ratio'], lo=lo[0] / 1e3, max_thrust_ac=ac.max_thrust / 1e3)
     table = pd.DataFrame(fmax / 1e3, index=[f"{a:.0f} m" for a in h], columns=[f"{m:.2f}" for m in mach]).iloc[:, ::10]
 
     def plot(study, fig, lang, ax=None):
@@ -104,14 +98,8 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
                "cl_alpha_per_rad": float(cfg.cl_alpha), "cl_dphr_per_rad": float(cfg.cl_dphr)}
     in_range = ALPHA_RANGE_DEG[0] <= numbers["stall_alpha_deg"] <= ALPHA_RANGE_DEG[1]
     cls = ", ".join(f"{c:.3f} (δ_PHR = {x:g}°)" for x, c in zip(dphr_deg, cl_max))
-    en = (f"Yes, the model stalls: the term −C_stall (180/π)^4.2 |α − α0|^4.2 of eq. (59) bends C_L down. "
-          f"C_L is maximum at α = {numbers['stall_alpha_deg']:.2f}° for every δ_PHR (the stall term does not depend on "
-          f"δ_PHR), C_Lmax = {cls}. Below stall C_L is nearly linear, slope C_Lα = {float(cfg.cl_alpha):.3f} /rad; δ_PHR "
-          f"shifts the curve by C_Lδ δ_PHR ({float(cfg.cl_dphr):.3f} /rad).")
-    fr = (f"Oui, le modèle décroche : le terme −C_stall (180/π)^4,2 |α − α0|^4,2 de l'éq. (59) fait chuter C_L. "
-          f"C_L est maximal pour α = {numbers['stall_alpha_deg']:.2f}° quel que soit δ_PHR (le terme de décrochage ne "
-          f"dépend pas de δ_PHR), C_Lmax = {cls}. Avant le décrochage C_L est presque linéaire, de pente "
-          f"C_Lα = {float(cfg.cl_alpha):.3f} /rad ; δ_PHR translate la courbe de C_Lδ δ_PHR ({float(cfg.cl_dphr):.3f} /rad).")
+    en, fr = both("session1.q2_lift.finding", stall_alpha_deg=numbers['stall_alpha_deg'], cls=cls,
+                  cl_alpha_cfg=float(cfg.cl_alpha), cl_dphr_cfg=float(cfg.cl_dphr))
     if not in_range:
         en += " (The maximum lies outside the plotted range.)"
         fr += " (Le maximum est hors de la plage tracée.)"
@@ -142,14 +130,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
                       coords={"static_margin": ms, "alpha": ("alpha", alpha, {"units": "rad"})})
     numbers = {"cm_alpha_per_rad": {f"{m:g}": float(s) for m, s in zip(ms, slope)}, "cm0": C_M0}
     slopes = ", ".join(f"{s:+.3f} (m_s = {m:g})" for m, s in zip(ms, slope))
-    en = (f"dC_m/dα = C_mα = −m_s C_Lwα: {slopes} /rad. With m_s > 0 an unwanted increase of α creates a nose-down "
-          f"moment that brings α back: the aircraft is statically stable, more so as m_s grows. m_s = 0 is neutral "
-          f"(C_m does not change with α), m_s < 0 unstable (the moment drives α further away). At δ_PHR = 0, "
-          f"C_m(α0) = C_m0 = −0.59: the PHR must be deflected to trim.")
-    fr = (f"dC_m/dα = C_mα = −m_s C_Lwα : {slopes} /rad. Avec m_s > 0 une augmentation intempestive de α crée un moment "
-          f"piqueur qui ramène α : l'avion est statiquement stable, d'autant plus que m_s est grand. m_s = 0 est neutre "
-          f"(C_m ne varie pas avec α), m_s < 0 instable (le moment éloigne encore α). À δ_PHR = 0, C_m(α0) = C_m0 = −0,59 : "
-          f"il faut braquer le PHR pour équilibrer.")
+    en, fr = both("session1.q3_pitch_moment.finding", slopes=slopes)
     table = pd.DataFrame({"m_s": ms, "C_mα (1/rad)": slope,
                           "stability": ["stable" if s < 0 else "neutral" if s == 0 else "unstable" for s in slope]})
 
@@ -182,18 +163,9 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
                "dphr_at_alpha0_deg": {f"Vt x{v:g}": float(np.rad2deg(d[i, 0, np.argmin(abs(alpha - ALPHA0))])) for i, v in enumerate(vt)}}
     i1 = int(np.argmin(abs(vt - 1.0)))
     sl = ", ".join(f"{s:+.3f} (m_s = {m:g})" for m, s in zip(ms, slope[i1, :, 0]))
-    en = (f"δ_PHRe = −(C_m0 + C_mα (α − α0)) / C_mδ is linear in α_e with slope dδ_PHRe/dα = −C_mα/C_mδ = "
-          f"−m_s C_Lwα / (V_t C_Ltα): {sl}. The more stable the aircraft (larger m_s), the more nose-up (negative) PHR a "
-          f"higher α_e requires; at m_s = 0 δ_PHRe does not depend on α_e; with m_s < 0 the slope reverses. Every "
-          f"deflection scales as 1/V_t (V_t = {float(base.tail_volume):.3f}): halving the tail volume doubles them "
-          f"(at α0: {numbers['dphr_at_alpha0_deg']['Vt x1']:.2f}° with V_t, "
-          f"{numbers['dphr_at_alpha0_deg'][f'Vt x{vt[0]:g}']:.2f}° with {vt[0]:g} V_t).")
-    fr = (f"δ_PHRe = −(C_m0 + C_mα (α − α0)) / C_mδ est linéaire en α_e, de pente dδ_PHRe/dα = −C_mα/C_mδ = "
-          f"−m_s C_Lwα / (V_t C_Ltα) : {sl}. Plus l'avion est stable (m_s grand), plus une incidence d'équilibre élevée "
-          f"demande un PHR cabreur (négatif) ; à m_s = 0 δ_PHRe ne dépend pas de α_e ; avec m_s < 0 la pente s'inverse. "
-          f"Tous les braquages varient comme 1/V_t (V_t = {float(base.tail_volume):.3f}) : diviser le volume d'empennage "
-          f"par deux les double (en α0 : {numbers['dphr_at_alpha0_deg']['Vt x1']:.2f}° avec V_t, "
-          f"{numbers['dphr_at_alpha0_deg'][f'Vt x{vt[0]:g}']:.2f}° avec {vt[0]:g} V_t).")
+    en, fr = both("session1.q4_trim_dphr.finding", sl=sl, tail_volume_base=float(base.tail_volume),
+                  Vt_x1_dphr_at_alpha0_deg=numbers['dphr_at_alpha0_deg']['Vt x1'],
+                  dphr_at_alpha0_deg_Vt_x_vt=numbers['dphr_at_alpha0_deg'][f'Vt x{vt[0]:g}'], vt=vt[0])
     table = pd.DataFrame(slope[:, :, 0], index=[f"dδ_PHRe/dα_e, V_t x {v:g}" for v in vt],
                          columns=[f"m_s = {m:g}" for m in ms])
 
@@ -239,13 +211,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     desc_en = "; ".join(f"m_s = {m:g}: slope {s:.3f} /rad, C_Lemax {c:.3f} at α_e = {np.rad2deg(a):.2f}°"
                         for m, s, c, a in zip(ms, slope, cle_max, a_max))
     desc_fr = desc_en.replace("slope", "pente").replace(" at ", " à ")
-    en = (f"Trimming costs lift: the PHR deflection needed for C_m = 0 carries a tail lift C_Lδ δ_PHRe that grows more "
-          f"negative with α_e, the more so as m_s is large. {desc_en}. A larger static margin lowers the trimmed lift slope "
-          f"C_Lα − C_Lδ C_mα/C_mδ and the maximum trimmed lift.")
-    fr = (f"L'équilibrage coûte de la portance : le braquage du PHR nécessaire à C_m = 0 apporte une portance d'empennage "
-          f"C_Lδ δ_PHRe de plus en plus négative quand α_e croît, d'autant plus que m_s est grand. {desc_fr}. Une marge "
-          f"statique plus grande diminue la pente de portance équilibrée C_Lα − C_Lδ C_mα/C_mδ et la portance équilibrée "
-          f"maximale.")
+    en, fr = both("session1.q5_trimmed_lift.finding", desc={"en": desc_en, "fr": desc_fr})
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
     def plot(study, fig, lang, ax=None):
@@ -351,23 +317,10 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "q_peak_radps": q_peak, "t_peak_s": t_peak, "cl_trim": cl0, "dcl_q": dcl_q,
                "dcm_q": dcm_q, "dcm_alpha": dcm_alpha, "q_after_30s_radps": q_late}
     p = point
-    en = (f"Session 1 takes q = 0 (the seed asks to justify it once the session is done). Every question of session 1 is an "
-          f"equilibrium: in steady level flight θ is constant, so q = θ̇ = 0 exactly and the C_Lq q, C_mq q terms vanish — "
-          f"the trim, the trimmed lift and the polar do not depend on them. They only act while the aircraft pitches: at "
-          f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g}, the session-3 wind "
-          f"shear gives at most q = {np.rad2deg(q_peak):.3f}°/s (at t = {t_peak:.1f} s); there C_Lq q = {dcl_q:+.2e}, i.e. "
-          f"{100 * abs(dcl_q) / cl0:.2f}% of the trimmed C_L = {cl0:.3f}, and C_mq q = {dcm_q:+.2e} against C_mα Δα = "
-          f"{dcm_alpha:.2e}: the pitch-damping term matters for the short period (it is much of its damping, over a few "
-          f"seconds), not for the static curves; after 30 s (the phugoid) |q| stays below {np.rad2deg(q_late):.3f}°/s.")
-    fr = (f"La séance 1 prend q = 0 (le document demande de le justifier a posteriori). Toutes les questions de la séance 1 "
-          f"portent sur un équilibre : en palier stabilisé θ est constant, donc q = θ̇ = 0 exactement et les termes C_Lq q, "
-          f"C_mq q sont nuls — le trim, la portance équilibrée et la polaire n'en dépendent pas. Ils n'agissent que pendant "
-          f"que l'avion tangue : à {p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g}, "
-          f"le cisaillement de vent de la séance 3 donne au plus q = {np.rad2deg(q_peak):.3f}°/s (à t = {t_peak:.1f} s) ; "
-          f"alors C_Lq q = {dcl_q:+.2e}, soit {100 * abs(dcl_q) / cl0:.2f} % du C_L équilibré = {cl0:.3f}, et C_mq q = "
-          f"{dcm_q:+.2e} contre C_mα Δα = {dcm_alpha:.2e} : l'amortissement en tangage compte pour l'oscillation "
-          f"d'incidence (une grande part de son amortissement, sur quelques secondes), pas pour les courbes statiques ; après "
-          f"30 s (la phugoïde) |q| reste sous {np.rad2deg(q_late):.3f}°/s.")
+    en, fr = both("session1.q7_why_q_zero.finding", p_altitude=p['altitude'], p_mach=p['mach'],
+                  p_static_margin=p['static_margin'], p_mass_coeff=p['mass_coeff'], q_peak=np.rad2deg(q_peak),
+                  t_peak=t_peak, dcl_q=dcl_q, cl0_dcl_q=100 * abs(dcl_q) / cl0, cl0=cl0, dcm_q=dcm_q,
+                  dcm_alpha=dcm_alpha, q_late=np.rad2deg(q_late))
     table = pd.DataFrame({"term": ["C_L trim", "C_Lq q (peak q)", "C_mq q (peak q)", "C_mα Δα (peak Δα)"],
                           "value": [cl0, dcl_q, dcm_q, dcm_alpha]})
 

@@ -11,6 +11,7 @@ from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
 from flightdyn.i18n import pick, text
+from flightdyn.studies.prose import both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
@@ -143,32 +144,17 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
             trend[(m, name)] = float(np.mean(np.sign(changes))) if changes else 0.0
     numbers = {"rows": rows, "trend_sign": {f"M{m:g} {n}": v for (m, n), v in trend.items()}}
 
-    def word(value, lang):
-        if value > 0.5:
-            return pick("grows", "augmente", lang)
-        if value < -0.5:
-            return pick("falls", "diminue", lang)
-        return pick("changes little or both ways", "varie peu ou dans les deux sens", lang)
+    def word(value):
+        return texts("session2.q2_trim_vs_altitude." + ("grows" if value > 0.5 else "falls" if value < -0.5 else "varies"))
 
-    dth_en = ", ".join(f"{word(trend[(m, 'dth')], 'en')} at M {m:g}" for m in machs)
-    dth_fr = ", ".join(f"{word(trend[(m, 'dth')], 'fr')} à M {m:g}" for m in machs)
-    alpha_en = ", ".join(f"{word(trend[(m, 'alpha')], 'en')} at M {m:g}" for m in machs)
-    alpha_fr = ", ".join(f"{word(trend[(m, 'alpha')], 'fr')} à M {m:g}" for m in machs)
-    none_rows = [r for r in rows if r["no equilibrium above (m)"] != "-"]
-    limit_en = "; ".join(f"m_s {r['m_s']:g}, k_m {r['k_m']:g}, M {r['Mach']:g}: none above {r['no equilibrium above (m)']} m"
-                         for r in none_rows) or "every point has an equilibrium"
-    limit_fr = "; ".join(f"m_s {r['m_s']:g}, k_m {r['k_m']:g}, M {r['Mach']:g} : aucun au-dessus de {r['no equilibrium above (m)']} m"
-                         for r in none_rows) or "tous les points ont un équilibre"
-    en = (f"With altitude, at constant Mach, the density and the true airspeed fall, so the lift coefficient needed rises: "
-          f"α_e {alpha_en}. δ_PHRe follows α_e with the slope −C_mα/C_mδ of session 1 Q4 (steeper for the larger static "
-          f"margin). δ_th {dth_en}: as on the thrust-needed curves of Q1, low speed sits on the induced-drag side, high speed "
-          f"on the profile-drag side, and the thrust available falls with density. Where α_e would pass the stall there is no "
-          f"equilibrium (×): {limit_en}.")
-    fr = (f"Avec l'altitude, à Mach constant, la densité et la vitesse vraie diminuent, donc le coefficient de portance "
-          f"nécessaire augmente : α_e {alpha_fr}. δ_PHRe suit α_e avec la pente −C_mα/C_mδ de la séance 1 Q4 (plus forte pour "
-          f"la plus grande marge statique). δ_th {dth_fr} : comme sur les courbes de poussée nécessaire de Q1, la basse vitesse "
-          f"est du côté de la traînée induite, la haute vitesse du côté de la traînée de profil, et la poussée disponible "
-          f"diminue avec la densité. Là où α_e dépasserait le décrochage il n'y a pas d'équilibre (×) : {limit_fr}.")
+    def trends(name):
+        return listed("session2.q2_trim_vs_altitude.trend", [{"word": word(trend[(m, name)]), "mach": m} for m in machs])
+
+    limits = listed("session2.q2_trim_vs_altitude.limit",
+                    [{"m_s": r["m_s"], "k_m": r["k_m"], "mach": r["Mach"], "above": r["no equilibrium above (m)"]}
+                     for r in rows if r["no equilibrium above (m)"] != "-"],
+                    sep="; ", empty="session2.q2_trim_vs_altitude.no_limit")
+    en, fr = both("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 3, 4, ax=ax, sharex=True, sharey="row") if ax is None else axes(fig, 3, 4, ax=ax)
@@ -273,22 +259,13 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
               f"le maximum de sa courbe de portance équilibrée C_Le(α), alors que le trim complet trouve encore un équilibre "
               f"(le terme de poussée F sin α porte une partie du poids)." if len(unsolved) else "")
     c = chosen
-    en = (f"Point {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, k_m {point['mass_coeff']:g}: "
-          f"the lift equation (α̇ = 0 with α small) gives C_L = m g / (½ ρ V² S) = {c.cl_small:.4f} (trim: {c.cl_trim:.4f}). "
-          f"At a given altitude and mass C_L ∝ 1/V²: the speed is set by the angle of attack, i.e. by the PHR, and the "
-          f"thrust then sets the flight path. Read on the session-1 curves: α_e = {np.rad2deg(c.alpha_small):.3f}° "
-          f"(trim {np.rad2deg(c.alpha_trim):.3f}°), δ_PHRe = {np.rad2deg(c.dphr_small):.3f}° (trim {np.rad2deg(c.dphr_trim):.3f}°); "
-          f"the trimmed polar gives C_De, hence δ_th = ½ρV²S C_De / F_max = {c.dth_small:.4f} (trim {c.dth_trim:.4f}).{why_en} Over "
-          f"the {solved} points where it has a solution the method is off by at most {np.rad2deg(err['alpha']):.3f}° in α_e, "
-          f"{np.rad2deg(err['dphr']):.3f}° in δ_PHRe and {100 * err['dth_rel']:.2f}% in δ_th (it neglects F sin α).")
-    fr = (f"Point {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, k_m {point['mass_coeff']:g} : "
-          f"l'équation de sustentation (α̇ = 0, α petit) donne C_L = m g / (½ ρ V² S) = {c.cl_small:.4f} (trim : {c.cl_trim:.4f}). "
-          f"À altitude et masse données C_L ∝ 1/V² : la vitesse se règle par l'incidence, donc par le PHR, et la poussée "
-          f"règle alors la pente. Lu sur les courbes de la séance 1 : α_e = {np.rad2deg(c.alpha_small):.3f}° "
-          f"(trim {np.rad2deg(c.alpha_trim):.3f}°), δ_PHRe = {np.rad2deg(c.dphr_small):.3f}° (trim {np.rad2deg(c.dphr_trim):.3f}°) ; "
-          f"la polaire équilibrée donne C_De, d'où δ_th = ½ρV²S C_De / F_max = {c.dth_small:.4f} (trim {c.dth_trim:.4f}).{why_fr} Sur "
-          f"les {solved} points où elle a une solution l'écart maximal est de {np.rad2deg(err['alpha']):.3f}° sur α_e, "
-          f"{np.rad2deg(err['dphr']):.3f}° sur δ_PHRe et {100 * err['dth_rel']:.2f} % sur δ_th (la méthode néglige F sin α).")
+    en, fr = both("session2.q3_small_alpha.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                  cl_small_c=c.cl_small, cl_trim_c=c.cl_trim, alpha_small_c=np.rad2deg(c.alpha_small),
+                  alpha_trim_c=np.rad2deg(c.alpha_trim), dphr_small_c=np.rad2deg(c.dphr_small),
+                  dphr_trim_c=np.rad2deg(c.dphr_trim), dth_small_c=c.dth_small, dth_trim_c=c.dth_trim,
+                  why={"en": why_en, "fr": why_fr}, solved=solved, err_alpha=np.rad2deg(err['alpha']),
+                  err_dphr=np.rad2deg(err['dphr']), err_dth_rel=100 * err['dth_rel'])
     table = pd.DataFrame({
         "quantity": ["C_L", "α_e (deg)", "δ_PHRe (deg)", "δ_th"],
         "small-α method": [c.cl_small, np.rad2deg(c.alpha_small), np.rad2deg(c.dphr_small), c.dth_small],
@@ -461,16 +438,10 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
     relative = {"V_a": drift["V_a"] / tr.va, "alpha": drift["alpha"] / abs(tr.alpha)}
     numbers = {"point": point, "drift": drift, "relative_drift": relative, "distance_m": float(res["x_G"].values[-1]),
                "success": res.success}
-    en = (f"Started exactly at the trim ({point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g}; controls held), the non-linear model flies straight and level: after {duration:.0f} s "
-          f"and {res['x_G'].values[-1] / 1000:.2f} km, the altitude has moved by {drift['h_G']:.2e} m, V_a by "
-          f"{drift['V_a']:.2e} m/s ({relative['V_a']:.1e} relative) and α by {np.rad2deg(drift['alpha']):.2e}°. The numerical trim "
-          f"is an equilibrium of eq. (3) to the integrator's accuracy, and agrees with the graphical method of Q3.")
-    fr = (f"Partant exactement du trim ({point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g} ; commandes fixes), le modèle non linéaire vole en palier rectiligne : après "
-          f"{duration:.0f} s et {res['x_G'].values[-1] / 1000:.2f} km, l'altitude a varié de {drift['h_G']:.2e} m, V_a de "
-          f"{drift['V_a']:.2e} m/s ({relative['V_a']:.1e} en relatif) et α de {np.rad2deg(drift['alpha']):.2e}°. Le trim numérique "
-          f"est un équilibre de l'éq. (3) à la précision de l'intégrateur, et concorde avec la méthode graphique de Q3.")
+    en, fr = both("session2.q4_trajectory.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                  duration=duration, res_x_G=res['x_G'].values[-1] / 1000, drift_h_G=drift['h_G'],
+                  drift_V_a=drift['V_a'], relative_V_a=relative['V_a'], drift_alpha=np.rad2deg(drift['alpha']))
     table = pd.DataFrame({"state": list(drift), "max |deviation| over 100 s": list(drift.values()),
                           "unit": ["m", "m/s", "rad", "rad", "rad/s"]})
 

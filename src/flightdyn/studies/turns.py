@@ -9,6 +9,7 @@ import pandas as pd
 
 from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.i18n import pick, translate_fr
+from flightdyn.studies.prose import both
 from flightdyn.model.registry import get_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -175,16 +176,9 @@ def rate_one_table() -> Study:
     eb, er = np.abs(bank.relative_error), np.abs(radius.relative_error)
     numbers = {"bank_max_error": float(eb.max()), "radius_max_error": float(er.max()),
                "exact_bank_deg": dict(zip(v.tolist(), np.asarray(bank.exact, dtype=float).tolist()))}
-    en = (f"The seed's table for ω = 180°/min (rate one), 100–240 kt, against the exact tan φ = ω V / g and R = V / ω "
-          f"(g = 9.81 m/s²): the bank rule 0.15 V is off by at most {100 * eb.max():.1f}% (at "
-          f"{v[int(np.argmax(eb))]:.0f} kt), the radius rule 0.005 V by at most {100 * er.max():.1f}%. At 180 kt the exact "
-          f"rate-one bank is {float(np.asarray(bank.exact)[v == 180][0]):.1f}° and the radius "
-          f"{float(np.asarray(radius.exact)[v == 180][0]):.3f} NM.")
-    fr = (f"La table du document pour ω = 180°/min (taux 1), 100–240 kt, comparée aux relations exactes tan φ = ω V / g et "
-          f"R = V / ω (g = 9,81 m/s²) : la règle d'inclinaison 0,15 V s'écarte au plus de {100 * eb.max():.1f} % (à "
-          f"{v[int(np.argmax(eb))]:.0f} kt), celle du rayon 0,005 V au plus de {100 * er.max():.1f} %. À 180 kt "
-          f"l'inclinaison exacte au taux 1 est de {float(np.asarray(bank.exact)[v == 180][0]):.1f}° et le rayon de "
-          f"{float(np.asarray(radius.exact)[v == 180][0]):.3f} NM.")
+    en, fr = both("turns.rate_one_table.finding", eb=100 * eb.max(), v_argmax_eb=v[int(np.argmax(eb))],
+                  er=100 * er.max(), asarray_exact_v=float(np.asarray(bank.exact)[v == 180][0]),
+                  asarray_exact_v_2=float(np.asarray(radius.exact)[v == 180][0]))
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2, ax=ax)

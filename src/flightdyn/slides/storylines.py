@@ -19,15 +19,28 @@ from flightdyn.slides.text import g, num, pct, say, text_slide, unit
 
 @dataclass(frozen=True)
 class Story:
-    """A storyline: ``thesis(F, lang)``, plan ``parts`` ((text id, slide count), …), argument slides."""
+    """A storyline: ``thesis(F, lang)`` → (title, notes), the slide count of each part of the plan,
+    the argument's slide functions and ``conclusion(F, lang)``.
+
+    The plan's title and parts are the texts ``storylines.<name>.plan_title`` and
+    ``storylines.<name>.parts.<i>`` of ``slides/texts.toml``.
+    """
 
     name: str
     thesis: Callable
-    parts: tuple
+    counts: tuple[int, ...]
     argument: tuple
     conclusion: Callable
-    plan_title: Callable
     fleet: bool = False
+
+    @property
+    def parts(self) -> tuple[tuple[str, int], ...]:
+        """((text id of the part's name, slide count), …)."""
+        return tuple((f"storylines.{self.name}.parts.{i}", count) for i, count in enumerate(self.counts))
+
+    def plan_title(self, lang: str) -> str:
+        """The plan slide's title in ``lang``."""
+        return say(f"storylines.{self.name}.plan_title", lang)
 
 
 def _title(F, story: Story, lang: str) -> Slide:
@@ -72,14 +85,21 @@ def build(F, story: Story, lang: str) -> list[Slide]:
             + [story.conclusion(F, lang)] + backup_slides.backups(base, lang))
 
 
+def _phugoid(F, lang) -> dict:
+    """The phugoid periods of ``summary.json`` as the storylines quote them (A4, A5, simulation)."""
+    p = F.summary["phugoid"]
+    a4, a5, sim = p["period_a4_s"], p["period_a5_s"], p["period_sim_s"]
+    return dict(ph_a4_0=num(a4, 0, lang), ph_sim_0=num(sim, 0, lang), ph_a5_1=num(a5, 1, lang), ph_sim_1=num(sim, 1, lang),
+                ph_a5_1s=unit(a5, 1, "s", lang), ph_sim_1s=unit(sim, 1, "s", lang), ph_sim_0s=unit(sim, 0, "s", lang),
+                ph_a4_error=pct(a4 / sim - 1, 0, lang))
+
+
 # --- overview --------------------------------------------------------------------------------
 
 def _overview_thesis(F, lang):
     ac = F.aircraft.name
-    p = F.summary["phugoid"]
     c = F.summary["trim_counts"]
-    v = dict(ac=ac, full_name=F.aircraft.full_name, c=sum(c.values()), p_period_a4_s=num(p['period_a4_s'], 0, lang),
-             p_period_sim_s=num(p['period_sim_s'], 0, lang))
+    v = dict(**_phugoid(F, lang), ac=ac, full_name=F.aircraft.full_name, c=sum(c.values()))
     title = say("storylines.overview_thesis.title", lang, **v)
     notes = say("storylines.overview_thesis.notes", lang, **v)
     return title, notes
@@ -88,24 +108,11 @@ def _overview_thesis(F, lang):
 def _overview_conclusion(F, lang):
     ld = F.summary["max_lift_to_drag"][0]
     c = F.summary["trim_counts"]
-    p = F.summary["phugoid"]
     n5 = F.numbers("s3q5a")
     fixed, l1 = min(n5["brought_to_level1"].values()), n5["criteria_counts"]["a5"]["overall"]["level_1"]
-    v = dict(fixed=fixed, n5_fail_level1=n5['fail_level1'], ld=num(ld['value'], 1, lang),
-             c_no_equilibrium=c['no-equilibrium'], p_period_a5_s=num(p['period_a5_s'], 1, lang),
-             p_period_sim_s=num(p['period_sim_s'], 1, lang),
-             p_period_a4_s_period_sim_s=pct(p['period_a4_s'] / p['period_sim_s'] - 1, 0, lang), l1=l1,
-             n5_ok_points=n5['ok_points'], p_period_sim_s_2=unit(p['period_sim_s'], 0, 's', lang))
+    v = dict(**_phugoid(F, lang), fixed=fixed, n5_fail_level1=n5['fail_level1'], ld=num(ld['value'], 1, lang),
+             c_no_equilibrium=c['no-equilibrium'], l1=l1, n5_ok_points=n5['ok_points'])
     return text_slide("conclusion", "storylines.overview_conclusion", lang, v)
-
-
-OVERVIEW = Story(
-    "overview", _overview_thesis,
-    (("storylines.overview.parts.0", 3), ("storylines.overview.parts.1", 2), ("storylines.overview.parts.2", 2), ("storylines.overview.parts.3", 2)),
-    (m.stall, m.pitch, m.polar, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.handling, r.feedback),
-    _overview_conclusion,
-    lambda lang: say("storylines.overview.plan_title", lang))
-
 
 
 # --- fleet -----------------------------------------------------------------------------------
@@ -135,48 +142,23 @@ def _fleet_conclusion(fleet, lang):
     return text_slide("conclusion", "storylines.fleet_conclusion", lang, v)
 
 
-FLEET = Story(
-    "fleet", _fleet_thesis,
-    (("storylines.fleet.parts.0", 3), ("storylines.fleet.parts.1", 3), ("storylines.fleet.parts.2", 2), ("storylines.fleet.parts.3", 1)),
-    (fl.thrust, fl.stall, fl.lift_to_drag, fl.trim_counts, fl.short_period, fl.phugoid, fl.handling, fl.feedback, fl.turns),
-    _fleet_conclusion,
-    lambda lang: say("storylines.fleet.plan_title", lang),
-    fleet=True)
-
-
-
 # --- linear-vs-nonlinear ---------------------------------------------------------------------
 
 def _linear_thesis(F, lang):
-    p = F.summary["phugoid"]
     e = F.numbers("s3q2")["error_a4"]["alpha"]
-    v = dict(p_period_sim_s=unit(p['period_sim_s'], 0, 's', lang), full_name=F.aircraft.full_name, e=pct(e, 1, lang),
-             p_period_a4_s=num(p['period_a4_s'], 0, lang), p_period_sim_s_2=num(p['period_sim_s'], 0, lang))
+    v = dict(**_phugoid(F, lang), full_name=F.aircraft.full_name, e=pct(e, 1, lang))
     title = say("storylines.linear_thesis.title", lang, **v)
     notes = say("storylines.linear_thesis.notes", lang, **v)
     return title, notes
 
 
 def _linear_conclusion(F, lang):
-    p = F.summary["phugoid"]
     c = F.summary["trim_counts"]
     err = F.numbers("s2q3")["max_errors"]
     e = F.numbers("s3q2")["error_a4"]["alpha"]
-    v = dict(p_period_a5_s=unit(p['period_a5_s'], 1, 's', lang),
-             p_period_sim_s=unit(p['period_sim_s'], 1, 's', lang), err_alpha=num(np.rad2deg(err['alpha']), 2, lang),
-             e=pct(e, 1, lang), c_no_equilibrium=c['no-equilibrium'],
-             p_period_a4_s_period_sim_s=pct(p['period_a4_s'] / p['period_sim_s'] - 1, 0, lang),
-             p_period_a5_s_2=num(p['period_a5_s'], 1, lang), p_period_sim_s_2=num(p['period_sim_s'], 1, lang))
+    v = dict(**_phugoid(F, lang), err_alpha=num(np.rad2deg(err['alpha']), 2, lang), e=pct(e, 1, lang),
+             c_no_equilibrium=c['no-equilibrium'])
     return text_slide("conclusion", "storylines.linear_conclusion", lang, v)
-
-
-LINEAR = Story(
-    "linear-vs-nonlinear", _linear_thesis,
-    (("storylines.linear.parts.0", 2), ("storylines.linear.parts.1", 3), ("storylines.linear.parts.2", 3), ("storylines.linear.parts.3", 1)),
-    (m.small_alpha, m.trim_drift, m.stall, m.trimmed_lift, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.feedback),
-    _linear_conclusion,
-    lambda lang: say("storylines.linear.plan_title", lang))
-
 
 
 # --- static-margin ---------------------------------------------------------------------------
@@ -202,15 +184,6 @@ def _margin_conclusion(F, lang):
     return text_slide("conclusion", "storylines.margin_conclusion", lang, v)
 
 
-MARGIN = Story(
-    "static-margin", _margin_thesis,
-    (("storylines.margin.parts.0", 5), ("storylines.margin.parts.1", 2), ("storylines.margin.parts.2", 2)),
-    (m.pitch, m.dphr, m.trimmed_lift, m.polar, ms.trim, ms.short_period, ms.modes, ms.handling, ms.feedback),
-    _margin_conclusion,
-    lambda lang: say("storylines.margin.plan_title", lang))
-
-
-
 # --- reality ---------------------------------------------------------------------------------
 
 def _reality_thesis(F, lang):
@@ -234,12 +207,22 @@ def _reality_conclusion(F, lang):
     return text_slide("conclusion", "storylines.reality_conclusion", lang, v)
 
 
-REALITY = Story(
-    "reality", _reality_thesis,
-    (("storylines.reality.parts.0", 3), ("storylines.reality.parts.1", 2), ("storylines.reality.parts.2", 3), ("storylines.reality.parts.3", 1)),
-    (rs.limits, rs.drag, rs.polar, m.trim_grid, r.modes_table, rs.short_period, r.phugoid, rs.phugoid, rs.lanchester),
-    _reality_conclusion,
-    lambda lang: say("storylines.reality.plan_title", lang))
-
-STORIES: dict[str, Story] = {"overview": OVERVIEW, "static-margin": MARGIN, "linear-vs-nonlinear": LINEAR, "fleet": FLEET,
-                             "reality": REALITY}
+#: The storylines by name, in the order of :data:`flightdyn.slides.STORY_NAMES`.
+STORIES: dict[str, Story] = {story.name: story for story in (
+    Story("overview", _overview_thesis, (3, 2, 2, 2),
+          (m.stall, m.pitch, m.polar, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.handling, r.feedback),
+          _overview_conclusion),
+    Story("static-margin", _margin_thesis, (5, 2, 2),
+          (m.pitch, m.dphr, m.trimmed_lift, m.polar, ms.trim, ms.short_period, ms.modes, ms.handling, ms.feedback),
+          _margin_conclusion),
+    Story("linear-vs-nonlinear", _linear_thesis, (2, 3, 3, 1),
+          (m.small_alpha, m.trim_drift, m.stall, m.trimmed_lift, m.trim_grid, r.modes_table, r.short_period, r.phugoid, r.feedback),
+          _linear_conclusion),
+    Story("fleet", _fleet_thesis, (3, 3, 2, 1),
+          (fl.thrust, fl.stall, fl.lift_to_drag, fl.trim_counts, fl.short_period, fl.phugoid, fl.handling, fl.feedback, fl.turns),
+          _fleet_conclusion,
+          fleet=True),
+    Story("reality", _reality_thesis, (3, 2, 3, 1),
+          (rs.limits, rs.drag, rs.polar, m.trim_grid, r.modes_table, rs.short_period, r.phugoid, rs.phugoid, rs.lanchester),
+          _reality_conclusion),
+)}

@@ -68,9 +68,34 @@ def recorded():
     return json.loads(gzip.decompress(GOLDEN.read_bytes()).decode())
 
 
+class _Recording(dict):
+    """A texts table that notes which ids were read."""
+
+    def __init__(self, table, used):
+        super().__init__(table)
+        self.used = used
+
+    def __getitem__(self, key):
+        self.used.add(key)
+        return super().__getitem__(key)
+
+
 @pytest.fixture(scope="module")
-def rendered():
-    return render()
+def used_ids():
+    return {"flightdyn.slides": set(), "flightdyn.studies": set()}
+
+
+@pytest.fixture(scope="module")
+def rendered(used_ids):
+    """The texts rendered now, noting every text id that was filled."""
+    from flightdyn.studies import prose
+
+    real = prose.templates
+    prose.templates = lambda package, name="texts.toml": _Recording(real(package, name), used_ids[package])
+    try:
+        return render()
+    finally:
+        prose.templates = real
 
 
 def test_decks_render_the_recorded_texts_exactly(recorded, rendered):
@@ -85,6 +110,20 @@ def test_studies_write_the_recorded_findings_exactly(recorded, rendered):
     assert rendered["studies"].keys() == recorded["studies"].keys()
     for key, want in recorded["studies"].items():
         assert rendered["studies"][key] == want, key
+
+
+def test_no_dead_text(rendered, used_ids):
+    """Every text is rendered by the decks and studies above, or is the other branch of a choice the
+    code names literally (a singular, a limit that these aircraft do not reach)."""
+    from test_prose import _ids_in_sources
+
+    from flightdyn.studies.prose import templates
+
+    named = _ids_in_sources()
+    for package, used in used_ids.items():
+        assert len(used) > 10, package
+        unused = set(templates(package)) - used - named[package]
+        assert not unused, (package, sorted(unused))
 
 
 if __name__ == "__main__":

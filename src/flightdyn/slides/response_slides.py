@@ -32,7 +32,8 @@ def modes_table(F, lang):
                    (say("response_slides.modes_table.phugoid", lang), num(ph_wn, 4, lang), num(ph_z, 3, lang), num(ph_T, 1, lang))))
     bullets = (say("response_slides.modes_table.bullets.0", lang, **v),
                say("response_slides.modes_table.bullets.1", lang, **v),
-               say("response_slides.modes_table.unstable." + ("one" if unstable < 2 else "many"), lang, unstable=unstable))
+               say("response_slides.modes_table.unstable_one" if unstable < 2 else "response_slides.modes_table.unstable_many", lang,
+                   unstable=unstable))
     notes = say("response_slides.modes_table.notes", lang, **v)
     return Slide("content", title, notes, bullets, table=table)
 

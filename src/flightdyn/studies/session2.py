@@ -145,7 +145,8 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
     numbers = {"rows": rows, "trend_sign": {f"M{m:g} {n}": v for (m, n), v in trend.items()}}
 
     def word(value):
-        return texts("session2.q2_trim_vs_altitude." + ("grows" if value > 0.5 else "falls" if value < -0.5 else "varies"))
+        return texts("session2.q2_trim_vs_altitude.grows" if value > 0.5 else
+                     "session2.q2_trim_vs_altitude.falls" if value < -0.5 else "session2.q2_trim_vs_altitude.varies")
 
     def trends(name):
         return listed("session2.q2_trim_vs_altitude.trend", [{"word": word(trend[(m, name)]), "mach": m} for m in machs])

@@ -17,7 +17,7 @@ from flightdyn.model.registry import get_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
 from flightdyn.i18n import text
-from flightdyn.studies.prose import both
+from flightdyn.studies.prose import both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.plotting.style import axes, label_axes
@@ -98,11 +98,9 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
                "cl_alpha_per_rad": float(cfg.cl_alpha), "cl_dphr_per_rad": float(cfg.cl_dphr)}
     in_range = ALPHA_RANGE_DEG[0] <= numbers["stall_alpha_deg"] <= ALPHA_RANGE_DEG[1]
     cls = ", ".join(f"{c:.3f} (δ_PHR = {x:g}°)" for x, c in zip(dphr_deg, cl_max))
+    outside = "" if in_range else texts("session1.q2_lift.outside")
     en, fr = both("session1.q2_lift.finding", stall_alpha_deg=numbers['stall_alpha_deg'], cls=cls,
-                  cl_alpha_cfg=float(cfg.cl_alpha), cl_dphr_cfg=float(cfg.cl_dphr))
-    if not in_range:
-        en += " (The maximum lies outside the plotted range.)"
-        fr += " (Le maximum est hors de la plage tracée.)"
+                  cl_alpha_cfg=float(cfg.cl_alpha), cl_dphr_cfg=float(cfg.cl_dphr), outside=outside)
     table = pd.DataFrame({"δ_PHR (deg)": list(dphr_deg), "α_stall (deg)": numbers["stall_alpha_deg"],
                           "C_Lmax": [float(c) for c in cl_max]})
 
@@ -208,10 +206,9 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     numbers = {"slope_per_rad": {f"{m:g}": float(s) for m, s in zip(ms, slope)},
                "cle_max": {f"{m:g}": float(c) for m, c in zip(ms, cle_max)},
                "alpha_cle_max_deg": {f"{m:g}": float(np.rad2deg(a)) for m, a in zip(ms, a_max)}}
-    desc_en = "; ".join(f"m_s = {m:g}: slope {s:.3f} /rad, C_Lemax {c:.3f} at α_e = {np.rad2deg(a):.2f}°"
-                        for m, s, c, a in zip(ms, slope, cle_max, a_max))
-    desc_fr = desc_en.replace("slope", "pente").replace(" at ", " à ")
-    en, fr = both("session1.q5_trimmed_lift.finding", desc={"en": desc_en, "fr": desc_fr})
+    desc = listed("session1.q5_trimmed_lift.margin", [{"m": m, "s": s, "c": c, "a": np.rad2deg(a)}
+                                                      for m, s, c, a in zip(ms, slope, cle_max, a_max)], sep="; ")
+    en, fr = both("session1.q5_trimmed_lift.finding", desc=desc)
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
     def plot(study, fig, lang, ax=None):
@@ -260,19 +257,12 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
                       coords={"static_margin": ms, "alpha": ("alpha", alpha, {"units": "rad"})})
     numbers = {"max_lift_to_drag": [{"static_margin": float(m), "value": v, "alpha_rad": a} for m, (v, a) in zip(ms, best)],
                "cl_at_max_ld": {f"{m:g}": c for m, c in zip(ms, cl_best)}, "drag_spread_at_equal_lift": rel_spread}
-    desc = "; ".join(f"m_s = {m:g}: (L/D)max = {v:.2f} at α_e = {np.rad2deg(a):.2f}°, C_Le = {c:.3f}"
-                     for m, (v, a), c in zip(ms, best, cl_best))
+    desc = listed("session1.q6_trimmed_polar.margin", [{"m": m, "v": v, "a": np.rad2deg(a), "c": c}
+                                                       for m, (v, a), c in zip(ms, best, cl_best)], sep="; ")
     ld = [v for v, _ in best]
-    strongly = rel_spread > 0.10
-    en = (f"The trimmed polar depends on the static margin{' strongly' if strongly else ', but little'}: at equal "
-          f"trimmed lift the drag differs by up to {100 * rel_spread:.0f}% between m_s = {ms[0]:g} and {ms[-1]:g}, because "
-          f"δ_PHRe changes the tail lift, hence the tail's induced drag and the wing-tail term of eq. (73). {desc}. "
-          f"The maximum lift-to-drag ratio changes by {100 * (ld[-1] / ld[0] - 1):+.0f}%.")
-    desc_fr = desc.replace(" at ", " à ")
-    fr = (f"La polaire équilibrée dépend {'fortement' if strongly else 'peu'} de la marge statique : à portance équilibrée "
-          f"égale la traînée diffère jusqu'à {100 * rel_spread:.0f} % entre m_s = {ms[0]:g} et {ms[-1]:g}, car δ_PHRe "
-          f"modifie la portance de l'empennage, donc sa traînée induite et le terme aile-empennage de l'éq. (73). "
-          f"{desc_fr}. La finesse maximale varie de {100 * (ld[-1] / ld[0] - 1):+.0f} %.")
+    how = texts("session1.q6_trimmed_polar.strongly" if rel_spread > 0.10 else "session1.q6_trimmed_polar.little")
+    en, fr = both("session1.q6_trimmed_polar.finding", how=how, rel_spread=100 * rel_spread, ms=ms[0], ms_2=ms[-1],
+                  desc=desc, ld=100 * (ld[-1] / ld[0] - 1))
     table = pd.DataFrame({"m_s": ms, "(L/D)max": [v for v, _ in best], "α_e (deg)": [np.rad2deg(a) for _, a in best],
                           "C_Le": cl_best})
 

@@ -61,27 +61,14 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
     numbers = {"rows": rows}
     worst = table.sort_values("min thrust needed (kN)").iloc[-1]
     pair = table[(table.m_s == worst["m_s"]) & (table.k_m == worst["k_m"])]
-    mins = ", ".join(f"{r['min thrust needed (kN)']:.2f} kN at {r['altitude (m)']:.0f} m" for _, r in pair.iterrows())
-    mins_fr = ", ".join(f"{r['min thrust needed (kN)']:.2f} kN à {r['altitude (m)']:.0f} m" for _, r in pair.iterrows())
+    mins = listed("session2.q1_thrust_needed.minimum", [{"thrust": r["min thrust needed (kN)"], "altitude": r["altitude (m)"]}
+                                                         for _, r in pair.iterrows()])
     w_ld = float(pair.iloc[0]["thrust needed at (L/D)max, W/(L/D)max (kN)"])
-    en_min = (f" The minimum is W/(L/D)max, set by the trimmed polar alone, hence the same at both altitudes (only its "
-              f"Mach changes): for m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}, {mins}, against W/(L/D)max = {w_ld:.2f} kN "
-              f"(the grid's Mach step of 0.01 and F sin α make the small differences).")
-    fr_min = (f" Le minimum vaut W/(L/D)max, fixé par la seule polaire équilibrée, donc le même aux deux altitudes (seul son "
-              f"Mach change) : pour m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}, {mins_fr}, contre W/(L/D)max = "
-              f"{w_ld:.2f} kN (le pas de Mach de 0,01 et F sin α font les petits écarts).")
-    en = ("The thrust needed for level flight has a minimum at the Mach of maximum lift-to-drag ratio "
-          "(drag = weight / (L/D)); slower, the induced drag grows (and, at high altitude and mass, the lift needed "
-          "exceeds the maximum trimmed lift: no equilibrium, hatched); faster, the profile drag grows until it exceeds "
-          f"the maximum thrust (δ_th > 1, shaded). The heaviest, most stable case (m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}) "
-          f"needs the most: {worst['min thrust needed (kN)']:.1f} kN at best at {worst['altitude (m)']:.0f} m." + en_min
-          + " Flyable Mach bands are in the table.")
-    fr = ("La poussée nécessaire au vol en palier passe par un minimum au Mach de finesse maximale (traînée = poids / "
-          "finesse) ; plus lentement, la traînée induite augmente (et, en altitude et à forte masse, la portance nécessaire "
-          "dépasse la portance équilibrée maximale : pas d'équilibre, hachuré) ; plus vite, la traînée de profil augmente "
-          f"jusqu'à dépasser la poussée maximale (δ_th > 1, grisé). Le cas le plus lourd et le plus stable (m_s = {worst['m_s']:g}, "
-          f"k_m = {worst['k_m']:g}) demande le plus : au mieux {worst['min thrust needed (kN)']:.1f} kN à {worst['altitude (m)']:.0f} m."
-          + fr_min + " Les plages de Mach possibles sont dans le tableau.")
+    min_en, min_fr = both("session2.q1_thrust_needed.min", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'], mins=mins,
+                          w_ld=w_ld)
+    en, fr = both("session2.q1_thrust_needed.finding", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'],
+                  worst_min_thrust_needed_kN=worst['min thrust needed (kN)'], worst_altitude_m=worst['altitude (m)'],
+                  min={"en": min_en, "fr": min_fr})
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 2, ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, 2, ax=ax)
@@ -253,19 +240,14 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     solved = len(frame) - len(unsolved)
     numbers = {"point": point, "chosen": chosen.to_dict(), "max_errors": err, "ok_points": len(frame),
                "solved_points": solved, "unsolved": unsolved[["altitude", "mach", "static_margin", "mass_coeff"]].to_dict("records")}
-    why_en = (f" At {len(unsolved)} of the {len(frame)} ok points the method has no solution: the C_L it asks for exceeds the "
-              f"maximum of its trimmed-lift curve C_Le(α), whereas the full trim still finds an equilibrium (the thrust term "
-              f"F sin α carries part of the weight)." if len(unsolved) else "")
-    why_fr = (f" En {len(unsolved)} des {len(frame)} points ok la méthode n'a pas de solution : le C_L qu'elle demande dépasse "
-              f"le maximum de sa courbe de portance équilibrée C_Le(α), alors que le trim complet trouve encore un équilibre "
-              f"(le terme de poussée F sin α porte une partie du poids)." if len(unsolved) else "")
+    why = texts("session2.q3_small_alpha.why", unsolved=len(unsolved), ok=len(frame)) if len(unsolved) else ""
     c = chosen
     en, fr = both("session2.q3_small_alpha.finding", point_altitude=point['altitude'], point_mach=point['mach'],
                   point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
                   cl_small_c=c.cl_small, cl_trim_c=c.cl_trim, alpha_small_c=np.rad2deg(c.alpha_small),
                   alpha_trim_c=np.rad2deg(c.alpha_trim), dphr_small_c=np.rad2deg(c.dphr_small),
                   dphr_trim_c=np.rad2deg(c.dphr_trim), dth_small_c=c.dth_small, dth_trim_c=c.dth_trim,
-                  why={"en": why_en, "fr": why_fr}, solved=solved, err_alpha=np.rad2deg(err['alpha']),
+                  why=why, solved=solved, err_alpha=np.rad2deg(err['alpha']),
                   err_dphr=np.rad2deg(err['dphr']), err_dth_rel=100 * err['dth_rel'])
     table = pd.DataFrame({
         "quantity": ["C_L", "α_e (deg)", "δ_PHRe (deg)", "δ_th"],

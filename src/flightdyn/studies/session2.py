@@ -11,7 +11,7 @@ from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
 from flightdyn.i18n import pick, text
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.prose import LANGS, both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
@@ -321,26 +321,22 @@ def q5_eigenvalues(aircraft) -> Study:
     has = ds.status != Status.NO_EQUILIBRIUM
     unstable = int((has & (np.real(ds.eigenvalues) > 0).any("eig")).sum())
     all_complex = bool((ds.sp_oscillatory.where(has, True) & ds.ph_oscillatory.where(has, True)).all())
-    pairs_en = ("Two complex pairs at every point: the short period (fast) and the phugoid (slow, lightly damped)."
-                if all_complex else "Some points have a real pair instead of an oscillation (see the table of modes).")
-    pairs_fr = ("Deux paires complexes en chaque point : l'oscillation d'incidence (rapide) et la phugoïde (lente, peu amortie)."
-                if all_complex else "Certains points ont une paire réelle au lieu d'une oscillation (voir le tableau des modes).")
+    pairs = texts("session2.q5_eigenvalues.all_complex" if all_complex else "session2.q5_eigenvalues.some_real")
 
-    def phrase(lang):
-        out = []
-        for p in _PARAMS:
-            sub = trends[trends.parameter == p]
-            parts = []
-            for _, r in sub.iterrows():
-                if not np.isfinite(r["mean ratio"]):
-                    continue
-                verb = (pick("increases", "augmente", lang) if r["share increasing"] >= 0.75 else
-                        pick("decreases", "diminue", lang) if r["share increasing"] <= 0.25 else pick("varies", "varie", lang))
-                parts.append(f"{r['quantity']} {verb} (×{r['mean ratio']:.2f})")
-            name = text(p, lang) if p in ("altitude", "static_margin", "mass_coeff") else text("mach", lang)
-            lo, hi = sub.iloc[0]["from"], sub.iloc[0]["to"]
-            out.append(f"{name} {lo:g} → {hi:g}: " + ", ".join(parts))
-        return "; ".join(out)
+    def verb(share):
+        return texts("session2.q5_eigenvalues.increases" if share >= 0.75 else
+                     "session2.q5_eigenvalues.decreases" if share <= 0.25 else "session2.q5_eigenvalues.varies")
+
+    def parameter(p):
+        sub = trends[trends.parameter == p]
+        changes = listed("session2.q5_eigenvalues.change",
+                         [{"quantity": r["quantity"], "verb": verb(r["share increasing"]), "ratio": r["mean ratio"]}
+                          for _, r in sub.iterrows() if np.isfinite(r["mean ratio"])])
+        key = p if p in ("altitude", "static_margin", "mass_coeff") else "mach"
+        return {"name": {lang: text(key, lang) for lang in LANGS}, "lo": sub.iloc[0]["from"], "hi": sub.iloc[0]["to"],
+                "changes": changes}
+
+    phrase = listed("session2.q5_eigenvalues.parameter", [parameter(p) for p in _PARAMS], sep="; ")
 
     from flightdyn.model.atmosphere import speed_of_sound
     from flightdyn.analysis.linear import linearize
@@ -361,24 +357,10 @@ def q5_eigenvalues(aircraft) -> Study:
                "point": point, "A4": lin.A4, "B4": lin.B4, "lanchester_altitude_ratio": lanchester_ratio,
                "phugoid_altitude_ratio": measured_ratio}
 
-    en = (f"{counts.get('ok', 0) + counts.get('thrust-limited', 0)} of the 160 points have an equilibrium "
-          f"({counts.get('no-equilibrium', 0)} none); {unstable} of them have an eigenvalue with a positive real part. "
-          f"{pairs_en} Trends "
-          f"(mean ratio, highest over lowest value, at equal other parameters): {phrase('en')}. Reading: the short-period "
-          f"frequency follows √(q̄ S c̄ (−C_mα) / I_yy), hence the static margin and the dynamic pressure; the phugoid "
-          f"frequency falls with the airspeed as Lanchester's √2 g / V says, but only roughly: from {h_lo:.0f} to {h_hi:.0f} m "
-          f"at constant Mach it predicts ×{lanchester_ratio:.2f}, the grid gives ×{measured_ratio:.2f} — the density "
-          f"gradient, left out of Lanchester's constant-density model, adds the rest. A4 and B4 at the chosen trim are "
-          f"shown below the trends.")
-    fr = (f"{counts.get('ok', 0) + counts.get('thrust-limited', 0)} des 160 points ont un équilibre "
-          f"({counts.get('no-equilibrium', 0)} aucun) ; {unstable} d'entre eux ont une valeur propre à partie réelle positive. "
-          f"{pairs_fr} "
-          f"Tendances (rapport moyen, valeur haute sur valeur basse, autres paramètres égaux) : {phrase('fr')}. Lecture : la "
-          f"pulsation d'incidence suit √(q̄ S c̄ (−C_mα) / I_yy), donc la marge statique et la pression dynamique ; celle de "
-          f"la phugoïde diminue avec la vitesse comme le dit Lanchester (√2 g / V), mais seulement en gros : de {h_lo:.0f} à "
-          f"{h_hi:.0f} m à Mach constant elle prévoit ×{lanchester_ratio:.2f}, la grille donne ×{measured_ratio:.2f} — le "
-          f"gradient de densité, absent du modèle à densité constante de Lanchester, fait le reste. A4 et B4 au trim choisi "
-          f"sont donnés sous les tendances.")
+    en, fr = both("session2.q5_eigenvalues.finding", get_ok_thrust_limited=counts.get('ok', 0) + counts.get('thrust-limited', 0),
+                  get_no_equilibrium_counts=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
+                  phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
+                  measured_ratio=measured_ratio)
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 4, ax=ax)
         d = study.data

@@ -153,10 +153,10 @@ def both(text_id: str, /, **values) -> tuple[str, str]:
     return found["en"], found["fr"]
 
 
-def listed(text_id: str, rows, /, sep: str = ", ", empty: str | None = None) -> dict[str, str]:
+def listed(text_id: str, rows, /, sep: str | dict = ", ", empty: str | None = None) -> dict[str, str]:
     """``{"en": ..., "fr": ...}``: text ``text_id`` filled from each dict of ``rows`` and joined by
-    ``sep``; text ``empty`` when there is no row."""
+    ``sep`` (one string, or one per language); text ``empty`` when there is no row."""
     rows = list(rows)
     if not rows and empty is not None:
         return texts(empty)
-    return {lang: sep.join(_fill_in(text_id, lang, row) for row in rows) for lang in LANGS}
+    return {lang: _in(sep, lang).join(_fill_in(text_id, lang, row) for row in rows) for lang in LANGS}

@@ -9,7 +9,7 @@ import pandas as pd
 
 from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.i18n import pick, translate_fr
-from flightdyn.studies.prose import both
+from flightdyn.studies.prose import both, listed, texts
 from flightdyn.model.registry import get_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -35,16 +35,11 @@ def seed_tables() -> Study:
         frame.insert(0, "table", f"{kind} ({t.unit})")
         frames.append(frame.reset_index())
     data = pd.concat(frames, ignore_index=True)
-    listed = "; ".join(f"{c.table} {c.speed_kt:g} kt {c.bank_deg:g}°: {c.reference_value:g} → {c.value:g}" for c in changes)
-    kinds_fr = {"radius": "rayon", "rate": "taux", "half-turn": "demi-tour"}
-    listed_fr = " ; ".join(f"{kinds_fr.get(c.table, c.table)} {c.speed_kt:g} kt {c.bank_deg:g}° : {c.reference_value:g} → "
-                           f"{c.value:g}" for c in changes)
-    en = (f"The three tables of seed 001 (radius, rate, half-turn time for 120–280 kt and 10–30° of bank) recomputed "
-          f"from tan φ = V²/(R g) = ω V/g with the seed's g = 9.81 m/s², rounded at its precision. With standard "
-          f"gravity 9.80665 m/s², {len(changes)} printed cell(s) change: {listed or 'none'}.")
-    fr = (f"Les trois tables du document 001 (rayon, taux, temps de demi-tour pour 120–280 kt et 10–30° d'inclinaison) "
-          f"recalculées par tan φ = V²/(R g) = ω V/g avec le g = 9,81 m/s² du document, arrondies à sa précision. Avec "
-          f"la pesanteur standard 9,80665 m/s², {len(changes)} case(s) changent : {listed_fr or 'aucune'}.")
+    kinds = {"radius": texts("turns.kind.radius"), "rate": texts("turns.kind.rate"), "half-turn": texts("turns.kind.half_turn")}
+    cells = listed("turns.seed_tables.cell", [{"kind": kinds.get(c.table, c.table), "speed": c.speed_kt, "bank": c.bank_deg,
+                                              "printed": c.reference_value, "value": c.value} for c in changes],
+                   sep={"en": "; ", "fr": " ; "}, empty="turns.seed_tables.no_cell")
+    en, fr = both("turns.seed_tables.finding", changes=len(changes), cells=cells)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 3, ax=ax)
@@ -85,13 +80,10 @@ def rules_of_thumb() -> Study:
                            "max |error|": s.max_abs_error} for s in summary])
     best = frame.sort_values("within 5 %", ascending=False).iloc[0]
     worst = frame.sort_values("max |error|", ascending=False).iloc[0]
-    en = (f"{len(frame)} rules of thumb of seed 001 against the exact relations over 100–300 kt and 5–45° of bank. Best: "
-          f"“{best['rule']}”, within 5 % on {100 * best['within 5 %']:.0f}% of its domain; worst: “{worst['rule']}”, up to "
-          f"{100 * worst['max |error|']:.0f}% off. The small-angle rules lose accuracy with bank (tan φ ≈ φ), not with speed.")
-    fr = (f"{len(frame)} règles pratiques du document 001 comparées aux relations exactes sur 100–300 kt et 5–45° "
-          f"d'inclinaison. La meilleure : « {best['rule']} », à 5 % près sur {100 * best['within 5 %']:.0f} % de son domaine ; "
-          f"la pire : « {translate_fr(worst['rule'])} », jusqu'à {100 * worst['max |error|']:.0f} % d'écart. Les règles des petits angles se "
-          f"dégradent avec l'inclinaison (tan φ ≈ φ), pas avec la vitesse.")
+    worst_rule = {"en": worst["rule"], "fr": translate_fr(worst["rule"])}
+    en, fr = both("turns.rules_of_thumb.finding", frame=len(frame), best_rule=best['rule'],
+                  best_within_5=100 * best['within 5 %'], worst_rule=worst_rule,
+                  worst_max_error=100 * worst['max |error|'])
 
     def plot(study, fig, lang, ax=None):
         chart = plot_rule_error_map(study.data)
@@ -121,27 +113,17 @@ def turn_limits_study(aircraft) -> Study:
                "stall_bank_rad": float(lim.stall_bank), "min_radius_m": float(lim.min_radius),
                "max_rate_radps": float(lim.max_rate), "max_load_factor": float(lim.max_load_factor)}
     p = LIMIT_POINT
-    what = {"thrust": pick("thrust (δ_th reaches 1)", "la poussée (δ_th atteint 1)", "en"),
-            "stall": "the stall (no equilibrium beyond)",
-            "load-factor": f"the limit load factor {lim.load_factor_limit:g} g of CS-25.337 (the model alone allows "
-                           f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(limited_by, limited_by)
+    what = {"thrust": texts("turns.turn_limits_study.thrust"), "stall": texts("turns.turn_limits_study.stall"),
+            "load-factor": texts("turns.turn_limits_study.load_factor", limit=lim.load_factor_limit,
+                                 model_bank=np.rad2deg(lim.model_max_bank))}.get(limited_by, limited_by)
     capped = int(np.sum(grid.limited_by.values == "load-factor"))
     numbers["load_factor_limited_points"] = capped
-    en = (f"At {p['altitude']:.0f} m, M {p['mach']:g}, k_m {p['mass_coeff']:g}, m_s {p['static_margin']:g} the {ac.name} can hold "
-          f"a coordinated level turn up to φ = {np.rad2deg(lim.max_bank):.1f}° (n = {lim.max_load_factor:.2f}), limited by {what}; "
-          f"minimum radius {lim.min_radius / NAUTICAL_MILE:.2f} NM, maximum rate {np.rad2deg(lim.max_rate):.2f}°/s. "
-          f"The stall alone would allow {np.rad2deg(lim.stall_bank):.1f}°. On the chart, {capped} of {grid.limited_by.size} "
-          f"points would let the model bank beyond the aircraft's 2.5 g (66.4°, CS-25.337): there the limit load factor "
-          f"bounds the turn (squares; dashed: what the model alone allows).")
-    what_fr = {"thrust": "la poussée (δ_th atteint 1)", "stall": "le décrochage (pas d'équilibre au-delà)",
-               "load-factor": f"le facteur de charge limite de CS-25.337, {lim.load_factor_limit:g} g (le modèle seul permet "
-                              f"{np.rad2deg(lim.model_max_bank):.1f}°)"}.get(limited_by, limited_by)
-    fr = (f"À {p['altitude']:.0f} m, M {p['mach']:g}, k_m {p['mass_coeff']:g}, m_s {p['static_margin']:g} l'{ac.name} tient un "
-          f"virage coordonné en palier jusqu'à φ = {np.rad2deg(lim.max_bank):.1f}° (n = {lim.max_load_factor:.2f}), limité par "
-          f"{what_fr} ; rayon minimal {lim.min_radius / NAUTICAL_MILE:.2f} NM, taux maximal {np.rad2deg(lim.max_rate):.2f}°/s. "
-          f"Le décrochage seul permettrait {np.rad2deg(lim.stall_bank):.1f}°. Sur le graphique, {capped} des "
-          f"{grid.limited_by.size} points laisseraient le modèle s'incliner au-delà des 2,5 g de l'avion (66,4°, CS-25.337) : là, "
-          f"le facteur de charge limite borne le virage (carrés ; tirets : ce que permet le modèle seul).")
+    en, fr = both("turns.turn_limits_study.finding", p_altitude=p['altitude'], p_mach=p['mach'],
+                  p_mass_coeff=p['mass_coeff'], p_static_margin=p['static_margin'], name_ac=ac.name,
+                  max_bank_lim=np.rad2deg(lim.max_bank), max_load_factor_lim=lim.max_load_factor, what=what,
+                  min_radius_NAUTICAL_MILE_lim=lim.min_radius / NAUTICAL_MILE, max_rate_lim=np.rad2deg(lim.max_rate),
+                  stall_bank_lim=np.rad2deg(lim.stall_bank), capped=capped,
+                  size_limited_by_grid=grid.limited_by.size)
     table = pd.DataFrame({
         "altitude (m)": np.repeat(grid.altitude.values, grid.mach.size),
         "Mach": np.tile(grid.mach.values, grid.altitude.size),
@@ -215,14 +197,9 @@ def worked_examples() -> Study:
     frame["seed − exact"] = frame["seed"] - frame["exact"]
     worst = frame.iloc[int(np.argmax(np.abs(frame["seed − exact"] / frame["exact"])))]
     numbers = {"examples": frame.to_dict("records")}
-    en = (f"The seed's worked examples recomputed with the exact relations (g = 9.81 m/s²): every printed value is within "
-          f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f}% of the exact one; the farthest is "
-          f"“{worst['example']}”: {worst['seed']:g} printed, {worst['exact']:.3g} exact. The table lists the seed's value, "
-          f"the rule's and the exact one for each.")
-    fr = (f"Les exemples du document recalculés par les relations exactes (g = 9,81 m/s²) : chaque valeur imprimée est à "
-          f"{100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))):.0f} % près de la valeur exacte ; la plus "
-          f"éloignée est « {translate_fr(worst['example'])} » : {worst['seed']:g} imprimé, {worst['exact']:.3g} exact. Le tableau donne "
-          f"pour chacun la valeur du document, celle de la règle et la valeur exacte.")
+    worst_example = {"en": worst["example"], "fr": translate_fr(worst["example"])}
+    en, fr = both("turns.worked_examples.finding", frame_seed_exact_exact=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
+                  worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
     table = frame.copy()
 
     def plot(study, fig, lang, ax=None):

@@ -63,8 +63,8 @@ def dphr(F, lang):
     s = F.studies["s1q4"]
     sl = s.numbers["slope"]["Vt x1"]
     v = dict(sl_ms_0_2=num(sl['ms 0.2'], 2, lang), sl_ms_1=num(sl['ms 1'], 2, lang),
-             deg2rad_Vt_x0_5_dphr_at_alpha0_d=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x0.5']), 1, lang),
-             deg2rad_Vt_x1_dphr_at_alpha0_deg=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x1']), 1, lang))
+             dphr0_vt05=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x0.5']), 1, lang),
+             dphr0_vt1=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x1']), 1, lang))
     return text_slide("content", "model_slides.dphr", lang, v, figure=lambda lang: figures.trim_dphr(s, lang))
 
 
@@ -73,10 +73,10 @@ def trimmed_lift(F, lang):
     s = F.studies["s1q5"]
     n = s.numbers
     lo, hi = n["cle_max"]["0.2"], n["cle_max"]["1"]
-    v = dict(lo=num(lo, 2, lang), hi=num(hi, 2, lang), v_0_2_n_slope_per_rad=num(n['slope_per_rad']['0.2'], 2, lang),
-             v_1_n_slope_per_rad=num(n['slope_per_rad']['1'], 2, lang), hi_lo=pct(hi / lo - 1, 0, lang),
-             v_0_2_n_alpha_cle_max_deg=num(n['alpha_cle_max_deg']['0.2'], 1, lang),
-             v_1_n_alpha_cle_max_deg=num(n['alpha_cle_max_deg']['1'], 1, lang))
+    v = dict(lo=num(lo, 2, lang), hi=num(hi, 2, lang), slope_02=num(n['slope_per_rad']['0.2'], 2, lang),
+             slope_1=num(n['slope_per_rad']['1'], 2, lang), hi_lo=pct(hi / lo - 1, 0, lang),
+             alpha_max_02=num(n['alpha_cle_max_deg']['0.2'], 1, lang),
+             alpha_max_1=num(n['alpha_cle_max_deg']['1'], 1, lang))
     return text_slide("content", "model_slides.trimmed_lift", lang, v, figure=lambda lang: figures.trimmed_lift(s, lang))
 
 

@@ -92,11 +92,11 @@ def feedback(F, lang):
     k = F.summary["feedback"]["K"]
     fixed = min(n5a["brought_to_level1"].values())  # Level 1 on both models
     gains = (" ; " if lang == "fr" else ", ").join(num(x, 3, lang) if abs(x) > 1e-3 else f"{x:.2e}".replace(".", "," if lang == "fr" else ".") for x in k)
-    v = dict(share=share_of(fixed, n5a["fail_level1"], lang), gains=gains, theta_n_decay_closed=pct(n['decay_closed']['theta'], 2, lang),
-             theta_n_decay_open=pct(n['decay_open']['theta'], 0, lang),
-             n_dphr_peak_rad=num(np.rad2deg(n['dphr_peak_rad']), 2, lang), fixed=fixed,
+    v = dict(share=share_of(fixed, n5a["fail_level1"], lang), gains=gains, decay_closed=pct(n['decay_closed']['theta'], 2, lang),
+             decay_open=pct(n['decay_open']['theta'], 0, lang),
+             dphr_peak_deg=num(np.rad2deg(n['dphr_peak_rad']), 2, lang), fixed=fixed,
              n5a_fail_level1=n5a['fail_level1'],
-             real_n_altitude_mode_eigenvalue=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang))
+             altitude_mode_minutes=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang))
     runs = [s.data.sel(model=m) for m in ("open loop", "closed loop")]
     labels = (say("response_slides.feedback.labels.0", lang), say("response_slides.feedback.labels.1", lang))
     return text_slide("content", "response_slides.feedback", lang, v,

@@ -357,8 +357,8 @@ def q5_eigenvalues(aircraft) -> Study:
                "point": point, "A4": lin.A4, "B4": lin.B4, "lanchester_altitude_ratio": lanchester_ratio,
                "phugoid_altitude_ratio": measured_ratio}
 
-    en, fr = both("session2.q5_eigenvalues.finding", get_ok_thrust_limited=counts.get('ok', 0) + counts.get('thrust-limited', 0),
-                  get_no_equilibrium_counts=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
+    en, fr = both("session2.q5_eigenvalues.finding", with_equilibrium=counts.get('ok', 0) + counts.get('thrust-limited', 0),
+                  without_equilibrium=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
                   phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
                   measured_ratio=measured_ratio)
     def plot(study, fig, lang, ax=None):

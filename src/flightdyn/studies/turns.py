@@ -120,8 +120,8 @@ def turn_limits_study(aircraft) -> Study:
     numbers["load_factor_limited_points"] = capped
     en, fr = both("turns.turn_limits_study.finding", p_altitude=p['altitude'], p_mach=p['mach'],
                   p_mass_coeff=p['mass_coeff'], p_static_margin=p['static_margin'], name_ac=ac.name,
-                  max_bank_lim=np.rad2deg(lim.max_bank), max_load_factor_lim=lim.max_load_factor, what=what,
-                  min_radius_NAUTICAL_MILE_lim=lim.min_radius / NAUTICAL_MILE, max_rate_lim=np.rad2deg(lim.max_rate),
+                  max_bank_lim=np.rad2deg(lim.max_bank), max_load_factor=lim.max_load_factor, what=what,
+                  min_radius_nm=lim.min_radius / NAUTICAL_MILE, max_rate_lim=np.rad2deg(lim.max_rate),
                   stall_bank_lim=np.rad2deg(lim.stall_bank), capped=capped,
                   size_limited_by_grid=grid.limited_by.size)
     table = pd.DataFrame({
@@ -198,7 +198,7 @@ def worked_examples() -> Study:
     worst = frame.iloc[int(np.argmax(np.abs(frame["seed − exact"] / frame["exact"])))]
     numbers = {"examples": frame.to_dict("records")}
     worst_example = {"en": worst["example"], "fr": translate_fr(worst["example"])}
-    en, fr = both("turns.worked_examples.finding", frame_seed_exact_exact=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
+    en, fr = both("turns.worked_examples.finding", max_error_pct=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
                   worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
     table = frame.copy()
 

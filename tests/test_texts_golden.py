@@ -9,14 +9,19 @@ the slides' and studies' paragraphs became templates (``slides/texts.toml``,
 It holds, for every storyline in both languages (the A320, and the B737-800 for the storylines of
 one aircraft, whose French articles differ: "le B737-800"), every slide's position, kind, title,
 bullets, table and notes; and the raw English and French findings of every study of sessions 1
-and 2 and of the level turn for the A320. The comparison is exact, to the character (non-breaking
-spaces and decimal commas included).
+to 3, of the level turn, of the validity against the real aircraft and of the envelope, for the A320
+(sessions 3, validity and envelope added later, recorded with the code of ``main`` before their
+texts moved). The comparison is exact, to the character (non-breaking
+spaces and decimal commas included), but for round-off: a number below 1e-6 written in powers of
+ten (``1.17e-10``, ``1,2 × 10⁻¹⁰``: the drift of a trimmed flight, the residual of a trim) depends on
+the compiled kernel of the machine, so its digits are compared as "round-off" only.
 """
 
 from __future__ import annotations
 
 import gzip
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -27,6 +32,19 @@ GOLDEN = Path(__file__).parent / "golden" / "slides_texts.json.gz"
 DECKS = (("A320", ("overview", "static-margin", "linear-vs-nonlinear", "fleet", "reality")),
          ("B737-800", ("overview", "static-margin", "linear-vs-nonlinear")))
 STUDY_AIRCRAFT = "A320"
+#: A number below 1e-6 in powers of ten, as the studies (``1.2e-10``) and the slides (``1,2 × 10⁻¹⁰``) write it.
+ROUND_OFF = re.compile(r"[−-]?\d+(?:[.,]\d+)?(?:e[−-](?:0*[6-9]|0*[1-9]\d)| × 10⁻(?:[⁶⁷⁸⁹]|[¹²³⁴⁵⁶⁷⁸⁹][⁰¹²³⁴⁵⁶⁷⁸⁹]))")
+
+
+def _same(value):
+    """``value`` with its round-off numbers replaced by one word (strings inside lists and dicts too)."""
+    if isinstance(value, str):
+        return ROUND_OFF.sub("<round-off>", value)
+    if isinstance(value, dict):
+        return {k: _same(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_same(v) for v in value]
+    return value
 
 
 def _slide(index: int, slide) -> dict:
@@ -50,12 +68,17 @@ def deck_texts() -> dict:
 
 
 def study_texts() -> dict:
-    """``{study key: {"en": finding, "fr": finding}}`` (raw, before typography) of sessions 1, 2 and the turn."""
+    """``{study key: {"en": finding, "fr": finding}}`` (raw, before typography) of sessions 1–3, the
+    turn, the validity against the real aircraft and the envelope."""
+    from flightdyn.studies.envelope import envelope_studies
     from flightdyn.studies.session1 import session1
     from flightdyn.studies.session2 import session2
+    from flightdyn.studies.session3 import session3
     from flightdyn.studies.turns import turn_studies
+    from flightdyn.studies.validity import validity_studies
 
-    studies = session1(STUDY_AIRCRAFT) + session2(STUDY_AIRCRAFT) + turn_studies(STUDY_AIRCRAFT)
+    studies = (session1(STUDY_AIRCRAFT) + session2(STUDY_AIRCRAFT) + session3(STUDY_AIRCRAFT) + turn_studies(STUDY_AIRCRAFT)
+               + validity_studies(STUDY_AIRCRAFT) + envelope_studies(STUDY_AIRCRAFT))
     return {s.key: dict(s.findings) for s in studies}
 
 
@@ -103,13 +126,18 @@ def test_decks_render_the_recorded_texts_exactly(recorded, rendered):
     for name, slides in recorded["decks"].items():
         assert len(rendered["decks"][name]) == len(slides), name
         for got, want in zip(rendered["decks"][name], slides):
-            assert got == want, f"{name} slide {want['id']}"
+            assert _same(got) == _same(want), f"{name} slide {want['id']}"
+
+
+def test_round_off_numbers_are_masked_and_nothing_else():
+    text = "drift 1.17e-10 m, 4,4 × 10⁻¹² m/s, residual 3e-07; kept: 1.5e-03, 2 × 10⁻³, 12.5, 1e-5"
+    assert _same(text) == "drift <round-off> m, <round-off> m/s, residual <round-off>; kept: 1.5e-03, 2 × 10⁻³, 12.5, 1e-5"
 
 
 def test_studies_write_the_recorded_findings_exactly(recorded, rendered):
     assert rendered["studies"].keys() == recorded["studies"].keys()
     for key, want in recorded["studies"].items():
-        assert rendered["studies"][key] == want, key
+        assert _same(rendered["studies"][key]) == _same(want), key
 
 
 def test_no_dead_text(rendered, used_ids):
@@ -128,7 +156,8 @@ def test_no_dead_text(rendered, used_ids):
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--check":
-        print("unchanged" if render() == json.loads(gzip.decompress(GOLDEN.read_bytes()).decode()) else "CHANGED")
+        same = _same(render()) == _same(json.loads(gzip.decompress(GOLDEN.read_bytes()).decode()))
+        print("unchanged" if same else "CHANGED")
     else:
         GOLDEN.write_bytes(gzip.compress(json.dumps(render(), ensure_ascii=False, indent=1, sort_keys=True).encode(), mtime=0))
         print("recorded", GOLDEN)

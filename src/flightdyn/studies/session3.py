@@ -24,6 +24,7 @@ from flightdyn.records import trim_record
 from flightdyn.simulation.period import oscillation_period
 from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
+from flightdyn.studies.prose import both
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes, label_axes
@@ -88,28 +89,12 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "period_a4_s": p4, "period_a5_s": p5, "period_sim_s": period_sim,
                "lanchester_s": lanchester, "error_a4": err4, "error_a5": err5, "summary": summary,
                "phugoid_eigenvalue": lam}
-    en = (f"Wind shear W_h = {W_H:g} m/s at the trim {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g}: the slow oscillation of V_a and θ is the phugoid. Its period is T = 2π/|Im λ| with "
-          f"λ = {lam.real:.5f} ± {abs(lam.imag):.5f}j the phugoid pair of A4: {p4:.1f} s. Measured on the non-linear "
-          f"response: {period_sim:.1f} s, i.e. {100 * (period_sim / p4 - 1):+.1f}% relative to A4 (the simulated phugoid is "
-          f"shorter) and {100 * (period_sim / p5 - 1):+.2f}% relative to the 5-state model with h_G ({p5:.1f} s). A4 drops the "
-          f"altitude, hence the density gradient: in the phugoid the aircraft climbs and dives, the density and so the lift "
-          f"change with h, which stiffens the oscillation and shortens it. Lanchester's π√2 V/g = {lanchester:.1f} s is no "
-          f"confirmation of this: it assumes a constant density, and its closeness to the measured period "
-          f"({100 * (period_sim / lanchester - 1):+.1f}% relative to Lanchester) is a coincidence of this trim. The linear A4 "
-          f"model has the right shape but drifts in phase (max error on V_a {100 * err4['V_a']:.0f}% of the response); with "
-          f"h_G kept it follows the non-linear model to {100 * err5['V_a']:.1f}%.")
-    fr = (f"Cisaillement de vent W_h = {W_H:g} m/s au trim {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g} : l'oscillation lente de V_a et θ est la phugoïde. Sa période est T = 2π/|Im λ| avec "
-          f"λ = {lam.real:.5f} ± {abs(lam.imag):.5f}j, la paire phugoïde de A4 : {p4:.1f} s. Mesurée sur la réponse non "
-          f"linéaire : {period_sim:.1f} s, soit {100 * (period_sim / p4 - 1):+.1f} % par rapport à A4 (la phugoïde simulée est "
-          f"plus courte) et {100 * (period_sim / p5 - 1):+.2f} % par rapport au modèle à 5 états qui garde h_G ({p5:.1f} s). "
-          f"A4 néglige l'altitude, donc le gradient de densité : dans la phugoïde l'avion monte et descend, la densité et donc "
-          f"la portance varient avec h, ce qui raidit l'oscillation et la raccourcit. La formule de Lanchester π√2 V/g = "
-          f"{lanchester:.1f} s ne le confirme pas : elle suppose une densité constante, et sa proximité avec la période "
-          f"mesurée ({100 * (period_sim / lanchester - 1):+.1f} % par rapport à Lanchester) est une coïncidence de ce trim. Le "
-          f"modèle linéaire A4 a la bonne forme mais se déphase (erreur max sur V_a {100 * err4['V_a']:.0f} % de la réponse) ; "
-          f"avec h_G il suit le modèle non linéaire à {100 * err5['V_a']:.1f} % près.")
+    en, fr = both("session3.q1_phugoid.finding", W_H=W_H, point_altitude=point['altitude'], point_mach=point['mach'],
+                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                  real_lam=lam.real, imag_lam=abs(lam.imag), p4=p4, period_sim=period_sim,
+                  period_sim_p4=100 * (period_sim / p4 - 1), period_sim_p5=100 * (period_sim / p5 - 1), p5=p5,
+                  lanchester=lanchester, period_sim_lanchester=100 * (period_sim / lanchester - 1),
+                  err4_V_a=100 * err4['V_a'], err5_V_a=100 * err5['V_a'])
     table = pd.DataFrame({"source": ["A4 eigenvalues", "A5 eigenvalues (with h_G)", "non-linear simulation (measured)",
                                      "Lanchester π√2 V/g"],
                           "phugoid period (s)": [p4, p5, period_sim, lanchester]})
@@ -140,16 +125,9 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
                "sp_t_half": sp.t_half}
     damped_en = "well-damped" if sp.zeta >= 0.3 else "lightly damped"
     damped_fr = "bien amortie" if sp.zeta >= 0.3 else "peu amortie"
-    en = (f"Over 10 s the fast, {damped_en} oscillation of α and q is the short period: ω_n = "
-          f"{sp.wn:.3f} rad/s, ζ = {sp.zeta:.3f}, damped period {sp.period:.2f} s, half amplitude in {sp.t_half:.2f} s. The "
-          f"linear model reproduces it: the largest difference is {100 * err['alpha']:.2f}% of the α response and "
-          f"{100 * err['q']:.2f}% of the q response; V_a and θ barely start to move (the phugoid is {md.phugoid.period / sp.period:.0f} "
-          f"times slower).")
-    fr = (f"Sur 10 s l'oscillation rapide et {damped_fr} de α et q est l'oscillation d'incidence : ω_n = "
-          f"{sp.wn:.3f} rad/s, ζ = {sp.zeta:.3f}, pseudo-période {sp.period:.2f} s, demi-amplitude en {sp.t_half:.2f} s. Le "
-          f"modèle linéaire la reproduit : l'écart maximal est de {100 * err['alpha']:.2f} % de la réponse en α et "
-          f"{100 * err['q']:.2f} % de celle en q ; V_a et θ commencent à peine à bouger (la phugoïde est "
-          f"{md.phugoid.period / sp.period:.0f} fois plus lente).")
+    en, fr = both("session3.q2_short_period.finding", damped={"en": damped_en, "fr": damped_fr}, wn_sp=sp.wn,
+                  zeta_sp=sp.zeta, period_sp=sp.period, t_half_sp=sp.t_half, err_alpha=100 * err['alpha'],
+                  err_q=100 * err['q'], period_phugoid_sp=md.phugoid.period / sp.period)
     table = pd.DataFrame({"variable": list(err), "max |linear − non-linear| / max |non-linear|": list(err.values())})
     data = xr.concat([nl.data, l4.data], dim=xr.DataArray(["non-linear", "linear A4"], dims="model"))
 
@@ -187,18 +165,10 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
     poor = wrong["V_a"] > 1.5 * right["V_a"] or wrong["alpha"] > 1.5 * right["alpha"]
     verdict_en = "poor" if poor else "not much worse than at its own trim"
     verdict_fr = "mauvaise" if poor else "à peine moins bonne qu'à son propre trim"
-    en = (f"The linear model of the trim {p['altitude']:.0f} m, M {p['mach']:g} is used to predict the non-linear response "
-          f"at the trim {o['altitude']:.0f} m, M {o['mach']:g} (same m_s, k_m), both hit by the same wind shear. The "
-          f"prediction is {verdict_en}: its error on V_a reaches {100 * wrong['V_a']:.0f}% and on α {100 * wrong['alpha']:.0f}% of the "
-          f"true response, whereas the linear model of the right trim stays within {100 * right['V_a']:.0f}% and "
-          f"{100 * right['alpha']:.0f}% (the A4 phase drift of Q1). A linearization is only valid near its own trim: the "
-          f"frequencies and dampings change with the flight condition (session 2, Q5).")
-    fr = (f"Le modèle linéaire du trim {p['altitude']:.0f} m, M {p['mach']:g} sert à prédire la réponse non linéaire au trim "
-          f"{o['altitude']:.0f} m, M {o['mach']:g} (mêmes m_s, k_m), au même cisaillement de vent. La prédiction est {verdict_fr} : "
-          f"son erreur atteint {100 * wrong['V_a']:.0f} % de la réponse vraie sur V_a et {100 * wrong['alpha']:.0f} % sur α, alors "
-          f"que le modèle linéaire du bon trim reste à {100 * right['V_a']:.0f} % et {100 * right['alpha']:.0f} % (le déphasage de "
-          f"A4 vu en Q1). Une linéarisation ne vaut qu'autour de son propre point de trim : fréquences et amortissements "
-          f"changent avec le point de vol (séance 2, Q5).")
+    en, fr = both("session3.q3_other_trim.finding", p_altitude=p['altitude'], p_mach=p['mach'],
+                  o_altitude=o['altitude'], o_mach=o['mach'], verdict={"en": verdict_en, "fr": verdict_fr},
+                  wrong_V_a=100 * wrong['V_a'], wrong_alpha=100 * wrong['alpha'], right_V_a=100 * right['V_a'],
+                  right_alpha=100 * right['alpha'])
     table = pd.DataFrame({"variable": list(wrong), "linear model of the other trim": list(wrong.values()),
                           "linear model of the same trim": list(right.values())})
     data = xr.concat([dn2, d1, d2], dim=xr.DataArray(["non-linear (trim 2)", "linear (trim 1)", "linear (trim 2)"], dims="model"))
@@ -246,24 +216,10 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     stable_fr = "stable : toutes les valeurs propres de A4 sont à partie réelle négative" if st.stable else "instable"
     ctrl_en = "controllable" if an.phr.controllable else "not controllable"
     ctrl_fr = "commandable" if an.phr.controllable else "non commandable"
-    en = (f"With x4 = T z, the modal form ż = T⁻¹A4T z + T⁻¹B4 u is block diagonal, one 2x2 block [[σ, ω], [−ω, σ]] per "
-          f"oscillatory mode (T A_m T⁻¹ = A4 to {mf.residual:.1e}). The trim is {stable_en} (slowest decay: time to half "
-          f"{float(st.slowest_t_half):.0f} s). The Kalman matrix [B, AB, A²B, A³B] has rank {an.phr.rank} from δ_PHR alone "
-          f"and {an.both.rank} from both inputs: the linear model is {ctrl_en} from the PHR alone, and the PBH test "
-          f"rank [λI − A, b] = {', '.join(str(int(r)) for r in an.phr.pbh_rank)} says every mode can be moved by it. The "
-          f"columns of T are the real and imaginary parts of the eigenvectors scaled to unit Euclidean norm in the SI units of "
-          f"x4 (m/s and rad together), largest component real: the |T⁻¹B| of the table are input gains per unit of that "
-          f"vector and change with the units (deg, kt) or the scaling; only the ranks and which entries vanish are "
-          f"scale-free.")
-    fr = (f"Avec x4 = T z, la forme modale ż = T⁻¹A4T z + T⁻¹B4 u est diagonale par blocs, un bloc 2x2 [[σ, ω], [−ω, σ]] par "
-          f"mode oscillant (T A_m T⁻¹ = A4 à {mf.residual:.1e} près). Le trim est {stable_fr} (décroissance la plus lente : "
-          f"demi-amplitude en {float(st.slowest_t_half):.0f} s). La matrice de Kalman [B, AB, A²B, A³B] est de rang "
-          f"{an.phr.rank} avec δ_PHR seul et {an.both.rank} avec les deux commandes : le modèle linéaire est {ctrl_fr} par le "
-          f"PHR seul, et le test PBH rang [λI − A, b] = {', '.join(str(int(r)) for r in an.phr.pbh_rank)} montre que chaque "
-          f"mode peut être déplacé. Les colonnes de T sont les parties réelle et imaginaire des vecteurs propres normés à 1 "
-          f"(norme euclidienne, unités SI de x4 : m/s et rad mêlés), plus grande composante réelle : les |T⁻¹B| du tableau "
-          f"sont des gains d'entrée par unité de ce vecteur et changent avec les unités (deg, kt) ou la normalisation ; seuls "
-          f"les rangs et les termes nuls en sont indépendants.")
+    en, fr = both("session3.q4_modal_form.finding", residual_mf=mf.residual,
+                  stable={"en": stable_en, "fr": stable_fr}, slowest_t_half_st=float(st.slowest_t_half),
+                  rank_phr_an=an.phr.rank, rank_both_an=an.both.rank, ctrl={"en": ctrl_en, "fr": ctrl_fr},
+                  r_pbh_rank_phr=', '.join(str(int(r)) for r in an.phr.pbh_rank))
     data = xr.Dataset({"A4": (("row", "col"), lin.A4), "B4": (("row", "input"), lin.B4), "T": (("row", "col"), mf.T),
                        "A_modal": (("row", "col"), mf.A_modal), "B_modal": (("row", "input"), mf.B_modal)},
                       coords={"row": ["V_a", "alpha", "theta", "q"], "col": ["V_a", "alpha", "theta", "q"],

@@ -1,5 +1,6 @@
-"""Numbers written the way each language writes them: decimal comma and a non-breaking space
-before units, ``%`` and thousands in French; a decimal point in English."""
+"""The oral's words: numbers written the way each language writes them (decimal comma and a
+non-breaking space before units, ``%`` and thousands in French; a decimal point in English), and
+the texts of ``slides/texts.toml`` filled with them (:func:`say`, :func:`text_slide`)."""
 
 from __future__ import annotations
 

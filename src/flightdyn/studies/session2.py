@@ -11,6 +11,7 @@ from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
 from flightdyn.i18n import pick, text
+from flightdyn.studies.prose import LANGS, both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
@@ -60,27 +61,14 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
     numbers = {"rows": rows}
     worst = table.sort_values("min thrust needed (kN)").iloc[-1]
     pair = table[(table.m_s == worst["m_s"]) & (table.k_m == worst["k_m"])]
-    mins = ", ".join(f"{r['min thrust needed (kN)']:.2f} kN at {r['altitude (m)']:.0f} m" for _, r in pair.iterrows())
-    mins_fr = ", ".join(f"{r['min thrust needed (kN)']:.2f} kN à {r['altitude (m)']:.0f} m" for _, r in pair.iterrows())
+    mins = listed("session2.q1_thrust_needed.minimum", [{"thrust": r["min thrust needed (kN)"], "altitude": r["altitude (m)"]}
+                                                         for _, r in pair.iterrows()])
     w_ld = float(pair.iloc[0]["thrust needed at (L/D)max, W/(L/D)max (kN)"])
-    en_min = (f" The minimum is W/(L/D)max, set by the trimmed polar alone, hence the same at both altitudes (only its "
-              f"Mach changes): for m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}, {mins}, against W/(L/D)max = {w_ld:.2f} kN "
-              f"(the grid's Mach step of 0.01 and F sin α make the small differences).")
-    fr_min = (f" Le minimum vaut W/(L/D)max, fixé par la seule polaire équilibrée, donc le même aux deux altitudes (seul son "
-              f"Mach change) : pour m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}, {mins_fr}, contre W/(L/D)max = "
-              f"{w_ld:.2f} kN (le pas de Mach de 0,01 et F sin α font les petits écarts).")
-    en = ("The thrust needed for level flight has a minimum at the Mach of maximum lift-to-drag ratio "
-          "(drag = weight / (L/D)); slower, the induced drag grows (and, at high altitude and mass, the lift needed "
-          "exceeds the maximum trimmed lift: no equilibrium, hatched); faster, the profile drag grows until it exceeds "
-          f"the maximum thrust (δ_th > 1, shaded). The heaviest, most stable case (m_s = {worst['m_s']:g}, k_m = {worst['k_m']:g}) "
-          f"needs the most: {worst['min thrust needed (kN)']:.1f} kN at best at {worst['altitude (m)']:.0f} m." + en_min
-          + " Flyable Mach bands are in the table.")
-    fr = ("La poussée nécessaire au vol en palier passe par un minimum au Mach de finesse maximale (traînée = poids / "
-          "finesse) ; plus lentement, la traînée induite augmente (et, en altitude et à forte masse, la portance nécessaire "
-          "dépasse la portance équilibrée maximale : pas d'équilibre, hachuré) ; plus vite, la traînée de profil augmente "
-          f"jusqu'à dépasser la poussée maximale (δ_th > 1, grisé). Le cas le plus lourd et le plus stable (m_s = {worst['m_s']:g}, "
-          f"k_m = {worst['k_m']:g}) demande le plus : au mieux {worst['min thrust needed (kN)']:.1f} kN à {worst['altitude (m)']:.0f} m."
-          + fr_min + " Les plages de Mach possibles sont dans le tableau.")
+    min_en, min_fr = both("session2.q1_thrust_needed.min", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'], mins=mins,
+                          w_ld=w_ld)
+    en, fr = both("session2.q1_thrust_needed.finding", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'],
+                  worst_min_thrust_needed_kN=worst['min thrust needed (kN)'], worst_altitude_m=worst['altitude (m)'],
+                  min={"en": min_en, "fr": min_fr})
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 2, ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, 2, ax=ax)
@@ -143,32 +131,18 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
             trend[(m, name)] = float(np.mean(np.sign(changes))) if changes else 0.0
     numbers = {"rows": rows, "trend_sign": {f"M{m:g} {n}": v for (m, n), v in trend.items()}}
 
-    def word(value, lang):
-        if value > 0.5:
-            return pick("grows", "augmente", lang)
-        if value < -0.5:
-            return pick("falls", "diminue", lang)
-        return pick("changes little or both ways", "varie peu ou dans les deux sens", lang)
+    def word(value):
+        return texts("session2.q2_trim_vs_altitude.grows" if value > 0.5 else
+                     "session2.q2_trim_vs_altitude.falls" if value < -0.5 else "session2.q2_trim_vs_altitude.varies")
 
-    dth_en = ", ".join(f"{word(trend[(m, 'dth')], 'en')} at M {m:g}" for m in machs)
-    dth_fr = ", ".join(f"{word(trend[(m, 'dth')], 'fr')} à M {m:g}" for m in machs)
-    alpha_en = ", ".join(f"{word(trend[(m, 'alpha')], 'en')} at M {m:g}" for m in machs)
-    alpha_fr = ", ".join(f"{word(trend[(m, 'alpha')], 'fr')} à M {m:g}" for m in machs)
-    none_rows = [r for r in rows if r["no equilibrium above (m)"] != "-"]
-    limit_en = "; ".join(f"m_s {r['m_s']:g}, k_m {r['k_m']:g}, M {r['Mach']:g}: none above {r['no equilibrium above (m)']} m"
-                         for r in none_rows) or "every point has an equilibrium"
-    limit_fr = "; ".join(f"m_s {r['m_s']:g}, k_m {r['k_m']:g}, M {r['Mach']:g} : aucun au-dessus de {r['no equilibrium above (m)']} m"
-                         for r in none_rows) or "tous les points ont un équilibre"
-    en = (f"With altitude, at constant Mach, the density and the true airspeed fall, so the lift coefficient needed rises: "
-          f"α_e {alpha_en}. δ_PHRe follows α_e with the slope −C_mα/C_mδ of session 1 Q4 (steeper for the larger static "
-          f"margin). δ_th {dth_en}: as on the thrust-needed curves of Q1, low speed sits on the induced-drag side, high speed "
-          f"on the profile-drag side, and the thrust available falls with density. Where α_e would pass the stall there is no "
-          f"equilibrium (×): {limit_en}.")
-    fr = (f"Avec l'altitude, à Mach constant, la densité et la vitesse vraie diminuent, donc le coefficient de portance "
-          f"nécessaire augmente : α_e {alpha_fr}. δ_PHRe suit α_e avec la pente −C_mα/C_mδ de la séance 1 Q4 (plus forte pour "
-          f"la plus grande marge statique). δ_th {dth_fr} : comme sur les courbes de poussée nécessaire de Q1, la basse vitesse "
-          f"est du côté de la traînée induite, la haute vitesse du côté de la traînée de profil, et la poussée disponible "
-          f"diminue avec la densité. Là où α_e dépasserait le décrochage il n'y a pas d'équilibre (×) : {limit_fr}.")
+    def trends(name):
+        return listed("session2.q2_trim_vs_altitude.trend", [{"word": word(trend[(m, name)]), "mach": m} for m in machs])
+
+    limits = listed("session2.q2_trim_vs_altitude.limit",
+                    [{"m_s": r["m_s"], "k_m": r["k_m"], "mach": r["Mach"], "above": r["no equilibrium above (m)"]}
+                     for r in rows if r["no equilibrium above (m)"] != "-"],
+                    sep="; ", empty="session2.q2_trim_vs_altitude.no_limit")
+    en, fr = both("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 3, 4, ax=ax, sharex=True, sharey="row") if ax is None else axes(fig, 3, 4, ax=ax)
@@ -266,29 +240,15 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     solved = len(frame) - len(unsolved)
     numbers = {"point": point, "chosen": chosen.to_dict(), "max_errors": err, "ok_points": len(frame),
                "solved_points": solved, "unsolved": unsolved[["altitude", "mach", "static_margin", "mass_coeff"]].to_dict("records")}
-    why_en = (f" At {len(unsolved)} of the {len(frame)} ok points the method has no solution: the C_L it asks for exceeds the "
-              f"maximum of its trimmed-lift curve C_Le(α), whereas the full trim still finds an equilibrium (the thrust term "
-              f"F sin α carries part of the weight)." if len(unsolved) else "")
-    why_fr = (f" En {len(unsolved)} des {len(frame)} points ok la méthode n'a pas de solution : le C_L qu'elle demande dépasse "
-              f"le maximum de sa courbe de portance équilibrée C_Le(α), alors que le trim complet trouve encore un équilibre "
-              f"(le terme de poussée F sin α porte une partie du poids)." if len(unsolved) else "")
+    why = texts("session2.q3_small_alpha.why", unsolved=len(unsolved), ok=len(frame)) if len(unsolved) else ""
     c = chosen
-    en = (f"Point {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, k_m {point['mass_coeff']:g}: "
-          f"the lift equation (α̇ = 0 with α small) gives C_L = m g / (½ ρ V² S) = {c.cl_small:.4f} (trim: {c.cl_trim:.4f}). "
-          f"At a given altitude and mass C_L ∝ 1/V²: the speed is set by the angle of attack, i.e. by the PHR, and the "
-          f"thrust then sets the flight path. Read on the session-1 curves: α_e = {np.rad2deg(c.alpha_small):.3f}° "
-          f"(trim {np.rad2deg(c.alpha_trim):.3f}°), δ_PHRe = {np.rad2deg(c.dphr_small):.3f}° (trim {np.rad2deg(c.dphr_trim):.3f}°); "
-          f"the trimmed polar gives C_De, hence δ_th = ½ρV²S C_De / F_max = {c.dth_small:.4f} (trim {c.dth_trim:.4f}).{why_en} Over "
-          f"the {solved} points where it has a solution the method is off by at most {np.rad2deg(err['alpha']):.3f}° in α_e, "
-          f"{np.rad2deg(err['dphr']):.3f}° in δ_PHRe and {100 * err['dth_rel']:.2f}% in δ_th (it neglects F sin α).")
-    fr = (f"Point {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, k_m {point['mass_coeff']:g} : "
-          f"l'équation de sustentation (α̇ = 0, α petit) donne C_L = m g / (½ ρ V² S) = {c.cl_small:.4f} (trim : {c.cl_trim:.4f}). "
-          f"À altitude et masse données C_L ∝ 1/V² : la vitesse se règle par l'incidence, donc par le PHR, et la poussée "
-          f"règle alors la pente. Lu sur les courbes de la séance 1 : α_e = {np.rad2deg(c.alpha_small):.3f}° "
-          f"(trim {np.rad2deg(c.alpha_trim):.3f}°), δ_PHRe = {np.rad2deg(c.dphr_small):.3f}° (trim {np.rad2deg(c.dphr_trim):.3f}°) ; "
-          f"la polaire équilibrée donne C_De, d'où δ_th = ½ρV²S C_De / F_max = {c.dth_small:.4f} (trim {c.dth_trim:.4f}).{why_fr} Sur "
-          f"les {solved} points où elle a une solution l'écart maximal est de {np.rad2deg(err['alpha']):.3f}° sur α_e, "
-          f"{np.rad2deg(err['dphr']):.3f}° sur δ_PHRe et {100 * err['dth_rel']:.2f} % sur δ_th (la méthode néglige F sin α).")
+    en, fr = both("session2.q3_small_alpha.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                  cl_small_c=c.cl_small, cl_trim_c=c.cl_trim, alpha_small_c=np.rad2deg(c.alpha_small),
+                  alpha_trim_c=np.rad2deg(c.alpha_trim), dphr_small_c=np.rad2deg(c.dphr_small),
+                  dphr_trim_c=np.rad2deg(c.dphr_trim), dth_small_c=c.dth_small, dth_trim_c=c.dth_trim,
+                  why=why, solved=solved, err_alpha=np.rad2deg(err['alpha']),
+                  err_dphr=np.rad2deg(err['dphr']), err_dth_rel=100 * err['dth_rel'])
     table = pd.DataFrame({
         "quantity": ["C_L", "α_e (deg)", "δ_PHRe (deg)", "δ_th"],
         "small-α method": [c.cl_small, np.rad2deg(c.alpha_small), np.rad2deg(c.dphr_small), c.dth_small],
@@ -361,26 +321,22 @@ def q5_eigenvalues(aircraft) -> Study:
     has = ds.status != Status.NO_EQUILIBRIUM
     unstable = int((has & (np.real(ds.eigenvalues) > 0).any("eig")).sum())
     all_complex = bool((ds.sp_oscillatory.where(has, True) & ds.ph_oscillatory.where(has, True)).all())
-    pairs_en = ("Two complex pairs at every point: the short period (fast) and the phugoid (slow, lightly damped)."
-                if all_complex else "Some points have a real pair instead of an oscillation (see the table of modes).")
-    pairs_fr = ("Deux paires complexes en chaque point : l'oscillation d'incidence (rapide) et la phugoïde (lente, peu amortie)."
-                if all_complex else "Certains points ont une paire réelle au lieu d'une oscillation (voir le tableau des modes).")
+    pairs = texts("session2.q5_eigenvalues.all_complex" if all_complex else "session2.q5_eigenvalues.some_real")
 
-    def phrase(lang):
-        out = []
-        for p in _PARAMS:
-            sub = trends[trends.parameter == p]
-            parts = []
-            for _, r in sub.iterrows():
-                if not np.isfinite(r["mean ratio"]):
-                    continue
-                verb = (pick("increases", "augmente", lang) if r["share increasing"] >= 0.75 else
-                        pick("decreases", "diminue", lang) if r["share increasing"] <= 0.25 else pick("varies", "varie", lang))
-                parts.append(f"{r['quantity']} {verb} (×{r['mean ratio']:.2f})")
-            name = text(p, lang) if p in ("altitude", "static_margin", "mass_coeff") else text("mach", lang)
-            lo, hi = sub.iloc[0]["from"], sub.iloc[0]["to"]
-            out.append(f"{name} {lo:g} → {hi:g}: " + ", ".join(parts))
-        return "; ".join(out)
+    def verb(share):
+        return texts("session2.q5_eigenvalues.increases" if share >= 0.75 else
+                     "session2.q5_eigenvalues.decreases" if share <= 0.25 else "session2.q5_eigenvalues.varies")
+
+    def parameter(p):
+        sub = trends[trends.parameter == p]
+        changes = listed("session2.q5_eigenvalues.change",
+                         [{"quantity": r["quantity"], "verb": verb(r["share increasing"]), "ratio": r["mean ratio"]}
+                          for _, r in sub.iterrows() if np.isfinite(r["mean ratio"])])
+        key = p if p in ("altitude", "static_margin", "mass_coeff") else "mach"
+        return {"name": {lang: text(key, lang) for lang in LANGS}, "lo": sub.iloc[0]["from"], "hi": sub.iloc[0]["to"],
+                "changes": changes}
+
+    phrase = listed("session2.q5_eigenvalues.parameter", [parameter(p) for p in _PARAMS], sep="; ")
 
     from flightdyn.model.atmosphere import speed_of_sound
     from flightdyn.analysis.linear import linearize
@@ -401,24 +357,10 @@ def q5_eigenvalues(aircraft) -> Study:
                "point": point, "A4": lin.A4, "B4": lin.B4, "lanchester_altitude_ratio": lanchester_ratio,
                "phugoid_altitude_ratio": measured_ratio}
 
-    en = (f"{counts.get('ok', 0) + counts.get('thrust-limited', 0)} of the 160 points have an equilibrium "
-          f"({counts.get('no-equilibrium', 0)} none); {unstable} of them have an eigenvalue with a positive real part. "
-          f"{pairs_en} Trends "
-          f"(mean ratio, highest over lowest value, at equal other parameters): {phrase('en')}. Reading: the short-period "
-          f"frequency follows √(q̄ S c̄ (−C_mα) / I_yy), hence the static margin and the dynamic pressure; the phugoid "
-          f"frequency falls with the airspeed as Lanchester's √2 g / V says, but only roughly: from {h_lo:.0f} to {h_hi:.0f} m "
-          f"at constant Mach it predicts ×{lanchester_ratio:.2f}, the grid gives ×{measured_ratio:.2f} — the density "
-          f"gradient, left out of Lanchester's constant-density model, adds the rest. A4 and B4 at the chosen trim are "
-          f"shown below the trends.")
-    fr = (f"{counts.get('ok', 0) + counts.get('thrust-limited', 0)} des 160 points ont un équilibre "
-          f"({counts.get('no-equilibrium', 0)} aucun) ; {unstable} d'entre eux ont une valeur propre à partie réelle positive. "
-          f"{pairs_fr} "
-          f"Tendances (rapport moyen, valeur haute sur valeur basse, autres paramètres égaux) : {phrase('fr')}. Lecture : la "
-          f"pulsation d'incidence suit √(q̄ S c̄ (−C_mα) / I_yy), donc la marge statique et la pression dynamique ; celle de "
-          f"la phugoïde diminue avec la vitesse comme le dit Lanchester (√2 g / V), mais seulement en gros : de {h_lo:.0f} à "
-          f"{h_hi:.0f} m à Mach constant elle prévoit ×{lanchester_ratio:.2f}, la grille donne ×{measured_ratio:.2f} — le "
-          f"gradient de densité, absent du modèle à densité constante de Lanchester, fait le reste. A4 et B4 au trim choisi "
-          f"sont donnés sous les tendances.")
+    en, fr = both("session2.q5_eigenvalues.finding", with_equilibrium=counts.get('ok', 0) + counts.get('thrust-limited', 0),
+                  without_equilibrium=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
+                  phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
+                  measured_ratio=measured_ratio)
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 4, ax=ax)
         d = study.data
@@ -461,16 +403,10 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
     relative = {"V_a": drift["V_a"] / tr.va, "alpha": drift["alpha"] / abs(tr.alpha)}
     numbers = {"point": point, "drift": drift, "relative_drift": relative, "distance_m": float(res["x_G"].values[-1]),
                "success": res.success}
-    en = (f"Started exactly at the trim ({point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g}; controls held), the non-linear model flies straight and level: after {duration:.0f} s "
-          f"and {res['x_G'].values[-1] / 1000:.2f} km, the altitude has moved by {drift['h_G']:.2e} m, V_a by "
-          f"{drift['V_a']:.2e} m/s ({relative['V_a']:.1e} relative) and α by {np.rad2deg(drift['alpha']):.2e}°. The numerical trim "
-          f"is an equilibrium of eq. (3) to the integrator's accuracy, and agrees with the graphical method of Q3.")
-    fr = (f"Partant exactement du trim ({point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g} ; commandes fixes), le modèle non linéaire vole en palier rectiligne : après "
-          f"{duration:.0f} s et {res['x_G'].values[-1] / 1000:.2f} km, l'altitude a varié de {drift['h_G']:.2e} m, V_a de "
-          f"{drift['V_a']:.2e} m/s ({relative['V_a']:.1e} en relatif) et α de {np.rad2deg(drift['alpha']):.2e}°. Le trim numérique "
-          f"est un équilibre de l'éq. (3) à la précision de l'intégrateur, et concorde avec la méthode graphique de Q3.")
+    en, fr = both("session2.q4_trajectory.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                  duration=duration, res_x_G=res['x_G'].values[-1] / 1000, drift_h_G=drift['h_G'],
+                  drift_V_a=drift['V_a'], relative_V_a=relative['V_a'], drift_alpha=np.rad2deg(drift['alpha']))
     table = pd.DataFrame({"state": list(drift), "max |deviation| over 100 s": list(drift.values()),
                           "unit": ["m", "m/s", "rad", "rad", "rad/s"]})
 

@@ -35,6 +35,22 @@ def add_command(subparsers, name: str, *, help: str, description: str, epilog: s
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
 
 
+def bounded_int(what: str, low: int, high: int):
+    """An argparse type: a whole number in [low, high], else a one-line error naming ``what`` and the range."""
+
+    def convert(text):
+        try:
+            value = int(str(text).strip())
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"malformed {what} {text!r}: expected an integer {low}-{high}") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"{what} = {value} is outside the allowed range [{low}, {high}]")
+        return value
+
+    convert.__name__ = what
+    return convert
+
+
 def typed(parse, what: str):
     """Wrap a parser from :mod:`flightdyn.core.units` for argparse: InputError stays one line."""
 

@@ -7,11 +7,11 @@ accepts only the loopback names, a guard against DNS rebinding).
 
 from __future__ import annotations
 
-import argparse
 import errno
 import socket
 import sys
 
+from flightdyn.cli._common import add_command, bounded_int
 from flightdyn.core.errors import FlightdynError, InputError
 
 DEFAULT_HOST = "127.0.0.1"
@@ -31,42 +31,22 @@ JSON API: /api/aircraft, /api/trim, /api/modes, /api/handling, /api/simulate, /a
 
 def register(subparsers) -> None:
     """Add the ``serve`` sub-command to ``subparsers``."""
-    p = subparsers.add_parser(
-        "serve", help="start the local web explorer (default http://127.0.0.1:8050)",
+    p = add_command(
+        subparsers, "serve", help="start the local web explorer (default http://127.0.0.1:8050)",
         description="Start the local web explorer: trim, poles, modes, responses, handling qualities, "
                     "feedback design, envelope maps and the turn calculator in the browser, over a JSON API "
                     "that mirrors this command line.",
-        epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=_EPILOG)
     p.add_argument("--host", default=DEFAULT_HOST,
                    help=f"address to bind (default {DEFAULT_HOST}, loopback only; 0.0.0.0 exposes it to the network)")
-    p.add_argument("--port", type=_port, default=DEFAULT_PORT, help=f"TCP port, 0-65535 (default {DEFAULT_PORT}; 0: any free)")
-    p.add_argument("--heavy-workers", type=_workers, default=None, metavar="N",
+    p.add_argument("--port", type=bounded_int("port", 0, 65535), default=DEFAULT_PORT, help=f"TCP port, 0-65535 (default {DEFAULT_PORT}; 0: any free)")
+    p.add_argument("--heavy-workers", type=bounded_int("heavy workers", 0, 16), default=None, metavar="N",
                    help="worker processes for simulations, designs and envelopes (default: CPUs - 1, 1 to 4; "
                         "0 computes them in the server process)")
     p.add_argument("--log-level", choices=("critical", "error", "warning", "info", "debug"), default="warning",
                    help="uvicorn's log level (default warning)")
     p.set_defaults(strict_numerics=False)
     p.set_defaults(func=cmd_serve)
-
-
-def _port(text: str) -> int:
-    try:
-        value = int(str(text).strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"malformed port {text!r}: expected an integer 0-65535") from None
-    if not 0 <= value <= 65535:
-        raise argparse.ArgumentTypeError(f"port = {value} is outside the allowed range [0, 65535]")
-    return value
-
-
-def _workers(text: str) -> int:
-    try:
-        value = int(str(text).strip())
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"malformed worker count {text!r}: expected an integer 0-16") from None
-    if not 0 <= value <= 16:
-        raise argparse.ArgumentTypeError(f"heavy workers = {value} is outside the allowed range [0, 16]")
-    return value
 
 
 def bind(host: str, port: int) -> socket.socket:

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 
 from flightdyn import slides as deck_builder
-from flightdyn.cli._common import typed
+from flightdyn.cli._common import add_command, typed
 from flightdyn.model.registry import get_aircraft
 from flightdyn.slides import STORY_NAMES
 from flightdyn.slides.deck import reading_seconds
@@ -15,13 +14,12 @@ from flightdyn.slides.deck import reading_seconds
 
 def register(sub) -> None:
     """Add the ``slides`` sub-command."""
-    p = sub.add_parser(
-        "slides", help="write the deck of the oral: DIR/NAME-STORY.pptx and .pdf, with speaker notes",
+    p = add_command(
+        sub, "slides", help="write the deck of the oral: DIR/NAME-STORY.pptx and .pdf, with speaker notes",
         description="Write the slides of the 15-minute oral for an aircraft along a storyline: an editable "
         "DIR/NAME-STORY.pptx (16:9, text boxes, tables, pictures, speaker notes) and the same slides as "
         "DIR/NAME-STORY.pdf (rendered by LibreOffice). Prints the files and the talk time of the notes.",
-        epilog="examples:\n  flightdyn slides --aircraft A320\n  flightdyn slides --aircraft A320 --story fleet --lang en",
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog="examples:\n  flightdyn slides --aircraft A320\n  flightdyn slides --aircraft A320 --story fleet --lang en")
     p.add_argument("--aircraft", default="A320", type=typed(get_aircraft, "aircraft"), help="an aircraft name (default A320)")
     p.add_argument("--story", default="overview", choices=STORY_NAMES, metavar="AXIS",
                    help="storyline: " + ", ".join(STORY_NAMES) + " (default overview)")

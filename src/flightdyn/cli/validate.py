@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
 
-from flightdyn.cli._common import fmt, print_json, table, to_jsonable, typed
+from flightdyn.cli._common import add_command, fmt, print_json, table, to_jsonable, typed
 from flightdyn.core.errors import InputError
 from flightdyn.model.registry import get_aircraft
 from flightdyn import validation
@@ -15,14 +14,13 @@ from flightdyn import validation
 
 def register(sub) -> None:
     """Add the ``validate`` sub-command."""
-    p = sub.add_parser(
-        "validate", help="compare the seed's model with the real aircraft: limits, OpenAP drag/thrust, JSBSim modes",
+    p = add_command(
+        sub, "validate", help="compare the seed's model with the real aircraft: limits, OpenAP drag/thrust, JSBSim modes",
         description="The real limits (OpenAP data, CS-25.337), the seed's drag, thrust and L/D against OpenAP at the "
         "seed-grid trims inside the real envelope, its modes against JSBSim's trimmed and linearized 737 or A320, "
         "and the textbook approximations.",
         epilog="examples:\n  flightdyn validate --aircraft B737-800\n  flightdyn validate --aircraft A320 --json\n"
-        "  flightdyn validate --aircraft A320 --out validation",
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        "  flightdyn validate --aircraft A320 --out validation")
     p.add_argument("--aircraft", default="A320", type=typed(get_aircraft, "aircraft"), help="an aircraft (default A320)")
     p.add_argument("--json", action="store_true", help="print one JSON document")
     p.add_argument("--out", metavar="DIR", help="also write figures (PNG, SVG) and data (JSON, CSV) into DIR")

@@ -12,6 +12,7 @@ from flightdyn.studies.prose import du, fill, le, templates
 
 __all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
 
+#: The non-breaking space French puts before units, ``%`` and ``:``, and between thousands.
 NBSP = "\u00a0"
 
 

@@ -114,22 +114,28 @@ def cold_trim(repeat: int) -> float:
     return best
 
 
+WARM = r"""
+import sys, time
+import numpy as np
+t0 = time.perf_counter()
+block = np.ones(int(sys.argv[1]) * 2**20 // 8)
+print(time.perf_counter() - t0)
+"""
+
+
 def warm_memory(megabytes: int) -> float:
-    """Touch ``megabytes`` of fresh memory once, free it, and return the cost in seconds per GB.
+    """Touch ``megabytes`` of fresh memory once, in a process of its own, and return the cost in seconds per GB.
 
     On a freshly started virtual machine (this sandbox is one), the first touch of memory the VM
-    has never used is slow (the host backs the page then: about 3 s/GB seen here, against 0.1-0.2
+    has never used is slow (the host backs the page then: about 3.5 s/GB seen here, against 0.1-0.2
     s/GB for memory the VM has used before); a physical machine has no such cost. Touching it once
     before the timed children run keeps that start-up artefact out of the per-point figures; the
-    cost is printed.
+    cost is printed. (In a process of its own: a child's peak RSS would otherwise start at this one's.)
     """
     if megabytes <= 0:
         return 0.0
-    t0 = time.perf_counter()
-    block = np.ones(megabytes * 2**20 // 8)
-    seconds = time.perf_counter() - t0
-    del block
-    return seconds / (megabytes / 1024)
+    out = subprocess.run([sys.executable, "-c", WARM, str(megabytes)], capture_output=True, text=True, check=True)
+    return float(out.stdout) / (megabytes / 1024)
 
 
 def main() -> None:

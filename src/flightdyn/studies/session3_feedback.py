@@ -19,6 +19,7 @@ from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedul
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
+from flightdyn.studies.prose import LANGS, both, texts
 from flightdyn.plotting.style import COLORS, axes
 
 W_H = 2.0  # m/s, SPEC decision 7
@@ -30,12 +31,6 @@ PH_ZETA_MIN = 0.5
 SCHEDULE_ALTITUDES = (3000.0, 6000.0, 8000.0, 10000.0)
 SCHEDULE_MACHS = (0.4, 0.6, 0.8)
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
-
-
-def _counts_line(c: dict, lang: str) -> str:
-    return pick(f"{c['level_1']} Level 1, {c['level_2']} Level 2, {c['level_3']} Level 3, {c['worse']} worse than Level 3",
-                f"{c['level_1']} niveau 1, {c['level_2']} niveau 2, {c['level_3']} niveau 3, {c['worse']} pire que le niveau 3",
-                lang)
 
 
 def both_models(ds, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
@@ -140,31 +135,15 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
     p = point
     poles4 = ", ".join(f"{e.real:.4f} {e.imag:+.4f}j" for e in e4 if e.imag >= 0)
     rate_deg = np.rad2deg(A320_THS_LIMITS.rate_max)
-    en = (f"At {p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} the open loop has "
-          f"ζ_sp = {float(sp_open.sp_zeta):.3f}: Level {lvl['a4']['open']} on A4 and {lvl['a5']['open']} on the 5-state model "
-          f"(worse than Level 1: ζ_sp < 0.30). The gain K = [{kstr}] (k_Va rad s/m, k_α, k_θ, k_q rad s) places the poles of "
-          f"A4 − b K at {poles4} (and conjugates): Level {lvl['a4']['closed']} on A4; the same law on the 5-state model "
-          f"(no gain on h_G) is Level {lvl['a5']['closed']}. On the non-linear model the wind-shear response of θ keeps "
-          f"{100 * decay['open']:.0f}% of its peak after 240 s open loop and {100 * decay['closed']:.2f}% closed loop, with at "
-          f"most {numbers['dphr_peak_deg']:.2f}° of PHR. The trim needs δ_PHRe = {numbers['trim_dphr_deg']:.1f}°, "
-          + (f"outside the A320 stabiliser's travel [−13.5°, +4°]: with the seed's model (no elevator) the PHR carries the "
-             f"whole trim. With the travel lifted and the rate limited to {rate_deg:.1f}°/s, "
-             if outside else f"inside the A320 stabiliser's travel; with its travel and a rate of {rate_deg:.1f}°/s, ")
-          + f"the servo is rate-limited for {limited.time_at_rate_limit[0]:.1f} s and θ keeps {100 * decay['limited']:.2f}% "
-          f"of its peak after 240 s.")
-    fr = (f"À {p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} la boucle ouverte a "
-          f"ζ_sp = {float(sp_open.sp_zeta):.3f} : niveau {lvl['a4']['open']} sur A4 et {lvl['a5']['open']} sur le modèle à "
-          f"5 états (moins bon que le niveau 1 : ζ_sp < 0,30). Le gain K = [{kstr}] (k_Va rad s/m, k_α, k_θ, k_q rad s) place "
-          f"les pôles de A4 − b K en {poles4} (et leurs conjugués) : niveau {lvl['a4']['closed']} sur A4 ; la même loi sur le "
-          f"modèle à 5 états (sans gain sur h_G) est de niveau {lvl['a5']['closed']}. Sur le modèle non linéaire, la réponse "
-          f"de θ au cisaillement garde {100 * decay['open']:.0f} % de son maximum après 240 s en boucle ouverte et "
-          f"{100 * decay['closed']:.2f} % en boucle fermée, avec au plus {numbers['dphr_peak_deg']:.2f}° de PHR. Le trim "
-          f"demande δ_PHRe = {numbers['trim_dphr_deg']:.1f}°, "
-          + (f"hors du débattement du plan horizontal de l'A320 [−13,5° ; +4°] : dans le modèle du document (sans gouverne "
-             f"de profondeur) le PHR porte tout l'équilibrage. Débattement levé et vitesse limitée à {rate_deg:.1f}°/s, "
-             if outside else f"dans le débattement du plan horizontal de l'A320 ; avec ce débattement et {rate_deg:.1f}°/s, ")
-          + f"le servo est en butée de vitesse pendant {limited.time_at_rate_limit[0]:.1f} s et θ garde "
-          f"{100 * decay['limited']:.2f} % de son maximum après 240 s.")
+    travel = texts("session3_feedback.q5_failing_point.outside_travel" if outside else
+                   "session3_feedback.q5_failing_point.inside_travel", rate_deg=rate_deg)
+    en, fr = both("session3_feedback.q5_failing_point.finding", altitude=p["altitude"], mach=p["mach"],
+                  static_margin=p["static_margin"], mass_coeff=p["mass_coeff"], sp_zeta=float(sp_open.sp_zeta),
+                  a4_open=lvl["a4"]["open"], a5_open=lvl["a5"]["open"], a4_closed=lvl["a4"]["closed"],
+                  a5_closed=lvl["a5"]["closed"], gains=kstr, poles=poles4, open_pct=100 * decay["open"],
+                  closed_pct=100 * decay["closed"], dphr_peak_deg=numbers["dphr_peak_deg"],
+                  trim_dphr_deg=numbers["trim_dphr_deg"], travel=travel,
+                  rate_limited_s=limited.time_at_rate_limit[0], limited_pct=100 * decay["limited"])
     table = pd.DataFrame({
         "model": ["A4", "A5 (h_G)"],
         "open-loop level": [lvl["a4"]["open"], lvl["a5"]["open"]],
@@ -213,9 +192,9 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
 
     flat = trim(ac, altitude=h[ok], mach=m[ok], static_margin=ds.static_margin.broadcast_like(ds.status)
                 .transpose(*dims).values[ok], mass_coeff=ds.mass_coeff.broadcast_like(ds.status).transpose(*dims).values[ok])
-    both = concat_trims(flat, flat)
+    paired = concat_trims(flat, flat)
     gains = np.concatenate([cases["single"][ok], cases["schedule"][ok]])
-    run = simulate_phr_limited(both, feedback=gains, initial_deviation=wind_shear_deviation(both, w_h=W_H),
+    run = simulate_phr_limited(paired, feedback=gains, initial_deviation=wind_shear_deviation(paired, w_h=W_H),
                                duration=120.0, limits=A320_THS_LIMITS, store_every=400)
     n_ok = int(ok.sum())
     sat = {}
@@ -243,43 +222,15 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     data["trim_outside_phr_travel"] = (dims, outside)
     s1, s2 = sat["single"], sat["schedule"]
     ks = ", ".join(f"{v:.4g}" for v in k_single)
-    lim_en, lim_fr = A320_THS_LIMITS.describe("en"), A320_THS_LIMITS.describe("fr")
-    en = (f"One gain, K = [{ks}], designed at {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g}, flown over the {n_ok} ok points: A4 {_counts_line(counts['single']['a4'], 'en')}; "
-          f"5-state model {_counts_line(counts['single']['a5'], 'en')}; Level 1 on both at {both_l1['single'].sum()} points. "
-          f"A gain schedule designed at the nominal loading on the nodes {', '.join(f'{a:.0f}' for a in SCHEDULE_ALTITUDES)} m "
-          f"× M {', '.join(f'{x:g}' for x in SCHEDULE_MACHS)} ({sched.filled.sum()} node(s) without an equilibrium take the "
-          f"gains of the nearest node) and interpolated bilinearly elsewhere: A4 {_counts_line(counts['schedule']['a4'], 'en')}; "
-          f"5-state model {_counts_line(counts['schedule']['a5'], 'en')}; Level 1 on both at {both_l1['schedule'].sum()} points. "
-          f"Non-linear check over 120 s with the stabiliser's limits ({lim_en}): {s1['trim_outside_travel']} of the {n_ok} "
-          f"trims already need more nose-up PHR than the travel allows (the seed's PHR carries the whole trim, without "
-          f"elevator); of the {s1['flown']} others, the single gain saturates the travel at {s1['travel_saturated']} and the "
-          f"rate at {s1['rate_saturated']} points, the schedule at {s2['travel_saturated']} and {s2['rate_saturated']}. The "
-          f"rate limit is reached at the first instant, because the gust's jump of α asks for an instant step of PHR; it "
-          f"lasts {s1['median_time_at_rate_limit_s']:.1f} s at the median point (at most {s1['max_time_at_rate_limit_s']:.1f} s) "
-          f"with the single gain. {s1['settled']} and {s2['settled']} of the {s1['flown']} runs are back within 20% of their "
-          f"peak deviation after 120 s; the largest remaining deviation is {100 * s1['largest_remaining']:.0f}% of its peak "
-          f"(single gain) and {100 * s2['largest_remaining']:.0f}% (schedule), and {s1['left_domain']} + {s2['left_domain']} "
-          f"runs left the model's domain.")
-    fr = (f"Un seul gain, K = [{ks}], calculé à {point['altitude']:.0f} m, M {point['mach']:g}, m_s {point['static_margin']:g}, "
-          f"k_m {point['mass_coeff']:g}, appliqué aux {n_ok} points ok : A4 {_counts_line(counts['single']['a4'], 'fr')} ; "
-          f"modèle à 5 états {_counts_line(counts['single']['a5'], 'fr')} ; niveau 1 sur les deux modèles en "
-          f"{both_l1['single'].sum()} points. Une table de gains calculée à la configuration nominale aux nœuds "
-          f"{', '.join(f'{a:.0f}' for a in SCHEDULE_ALTITUDES)} m × M {', '.join(f'{x:g}' for x in SCHEDULE_MACHS)} "
-          f"({sched.filled.sum()} nœud(s) sans équilibre prennent les gains du nœud le plus proche) et interpolée "
-          f"linéairement ailleurs : A4 {_counts_line(counts['schedule']['a4'], 'fr')} ; modèle à 5 états "
-          f"{_counts_line(counts['schedule']['a5'], 'fr')} ; niveau 1 sur les deux modèles en {both_l1['schedule'].sum()} "
-          f"points. Vérification non linéaire sur 120 s avec les limites du plan horizontal ({lim_fr}) : "
-          f"{s1['trim_outside_travel']} des {n_ok} trims demandent déjà plus de PHR à cabrer que le débattement (le PHR du "
-          f"document porte tout l'équilibrage, sans gouverne de profondeur) ; sur les {s1['flown']} autres, le gain unique "
-          f"atteint la butée de débattement en {s1['travel_saturated']} points et de vitesse en {s1['rate_saturated']}, la "
-          f"table de gains en {s2['travel_saturated']} et {s2['rate_saturated']}. La butée de vitesse est atteinte dès le "
-          f"premier instant, car le saut de α dû à la rafale demande un échelon instantané de PHR ; elle dure "
-          f"{s1['median_time_at_rate_limit_s']:.1f} s au point médian (au plus {s1['max_time_at_rate_limit_s']:.1f} s) avec le "
-          f"gain unique. {s1['settled']} et {s2['settled']} des {s1['flown']} vols sont revenus à moins de 20 % de leur écart "
-          f"maximal après 120 s ; le plus grand écart restant vaut {100 * s1['largest_remaining']:.0f} % de son maximum (gain "
-          f"unique) et {100 * s2['largest_remaining']:.0f} % (table de gains), et {s1['left_domain']} + {s2['left_domain']} vols "
-          f"sont sortis du domaine du modèle.")
+    lim = {lang: A320_THS_LIMITS.describe(lang) for lang in LANGS}
+    counted = {f"{c}_{mdl}": texts("session3_feedback.counts", **counts[c][mdl]) for c in cases for mdl in ("a4", "a5")}
+    shares = {"one_remaining_pct": 100 * s1["largest_remaining"], "sched_remaining_pct": 100 * s2["largest_remaining"]}
+    en, fr = both("session3_feedback.q6_robustness.finding", gains=ks, altitude=point["altitude"], mach=point["mach"],
+                  static_margin=point["static_margin"], mass_coeff=point["mass_coeff"], n_ok=n_ok, **counted,
+                  single_level_1=both_l1["single"].sum(), schedule_level_1=both_l1["schedule"].sum(),
+                  node_altitudes=", ".join(f"{a:.0f}" for a in SCHEDULE_ALTITUDES),
+                  node_machs=", ".join(f"{x:g}" for x in SCHEDULE_MACHS), filled=sched.filled.sum(), limits=lim,
+                  **{f"one_{k}": v for k, v in s1.items()}, **{f"sched_{k}": v for k, v in s2.items()}, **shares)
     rows = []
     for c in cases:
         for mdl in ("a4", "a5"):

@@ -24,7 +24,7 @@ from flightdyn.records import trim_record
 from flightdyn.simulation.period import oscillation_period
 from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
-from flightdyn.studies.prose import both
+from flightdyn.studies.prose import both, listed, texts
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes, label_axes
@@ -123,9 +123,8 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     sp = md.short_period
     numbers = {"point": point, "error_a4": err, "sp_wn": sp.wn, "sp_zeta": sp.zeta, "sp_period": sp.period,
                "sp_t_half": sp.t_half}
-    damped_en = "well-damped" if sp.zeta >= 0.3 else "lightly damped"
-    damped_fr = "bien amortie" if sp.zeta >= 0.3 else "peu amortie"
-    en, fr = both("session3.q2_short_period.finding", damped={"en": damped_en, "fr": damped_fr}, wn_sp=sp.wn,
+    damped = texts("session3.q2_short_period.well_damped" if sp.zeta >= 0.3 else "session3.q2_short_period.lightly_damped")
+    en, fr = both("session3.q2_short_period.finding", damped=damped, wn_sp=sp.wn,
                   zeta_sp=sp.zeta, period_sp=sp.period, t_half_sp=sp.t_half, err_alpha=100 * err['alpha'],
                   err_q=100 * err['q'], period_phugoid_sp=md.phugoid.period / sp.period)
     table = pd.DataFrame({"variable": list(err), "max |linear − non-linear| / max |non-linear|": list(err.values())})
@@ -163,10 +162,9 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
     numbers = {"point": point, "other": other, "error_wrong_trim": wrong, "error_own_trim": right}
     p, o = point, other
     poor = wrong["V_a"] > 1.5 * right["V_a"] or wrong["alpha"] > 1.5 * right["alpha"]
-    verdict_en = "poor" if poor else "not much worse than at its own trim"
-    verdict_fr = "mauvaise" if poor else "à peine moins bonne qu'à son propre trim"
+    verdict = texts("session3.q3_other_trim.poor" if poor else "session3.q3_other_trim.not_worse")
     en, fr = both("session3.q3_other_trim.finding", p_altitude=p['altitude'], p_mach=p['mach'],
-                  o_altitude=o['altitude'], o_mach=o['mach'], verdict={"en": verdict_en, "fr": verdict_fr},
+                  o_altitude=o['altitude'], o_mach=o['mach'], verdict=verdict,
                   wrong_V_a=100 * wrong['V_a'], wrong_alpha=100 * wrong['alpha'], right_V_a=100 * right['V_a'],
                   right_alpha=100 * right['alpha'])
     table = pd.DataFrame({"variable": list(wrong), "linear model of the other trim": list(wrong.values()),
@@ -212,13 +210,11 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "stable": bool(st.stable), "margin": float(st.margin), "kalman_rank_phr": an.phr.rank,
                "kalman_rank_both": an.both.rank, "modal_residual": float(mf.residual),
                "A_modal": mf.A_modal, "T": mf.T}
-    stable_en = "stable: every eigenvalue of A4 has a negative real part" if st.stable else "unstable"
-    stable_fr = "stable : toutes les valeurs propres de A4 sont à partie réelle négative" if st.stable else "instable"
-    ctrl_en = "controllable" if an.phr.controllable else "not controllable"
-    ctrl_fr = "commandable" if an.phr.controllable else "non commandable"
+    stable = texts("session3.q4_modal_form.stable" if st.stable else "session3.q4_modal_form.unstable")
+    ctrl = texts("session3.q4_modal_form.controllable" if an.phr.controllable else "session3.q4_modal_form.not_controllable")
     en, fr = both("session3.q4_modal_form.finding", residual_mf=mf.residual,
-                  stable={"en": stable_en, "fr": stable_fr}, slowest_t_half_st=float(st.slowest_t_half),
-                  rank_phr_an=an.phr.rank, rank_both_an=an.both.rank, ctrl={"en": ctrl_en, "fr": ctrl_fr},
+                  stable=stable, slowest_t_half_st=float(st.slowest_t_half),
+                  rank_phr_an=an.phr.rank, rank_both_an=an.both.rank, ctrl=ctrl,
                   r_pbh_rank_phr=', '.join(str(int(r)) for r in an.phr.pbh_rank))
     data = xr.Dataset({"A4": (("row", "col"), lin.A4), "B4": (("row", "input"), lin.B4), "T": (("row", "col"), mf.T),
                        "A_modal": (("row", "col"), mf.A_modal), "B_modal": (("row", "input"), mf.B_modal)},
@@ -262,66 +258,37 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     ac = get_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True)
     levels = handling_dataset(ds)
-    both = both_models(ds, category=category)
-    ok = both["ok"]
+    models = both_models(ds, category=category)
+    ok = models["ok"]
     n_ok, n_tl = int(ok.sum()), int((ds.status.values == Status.THRUST_LIMITED).sum())
     counts = {}
     for cat in levels.category.values:
         overall = levels["level_overall"].sel(category=cat).values[0][ok]
         counts[str(cat)] = {name: int((overall == k).sum()) for k, name in zip((1, 2, 3, 4), LEVEL_NAMES)}
-    crit = both["criteria"]
-    fails = int(both["fail"].sum())
-    closed = both["closed_counts"]
+    crit = models["criteria"]
+    fails = int(models["fail"].sum())
+    closed = models["closed_counts"]
     tl = (ds.status.values[0] == Status.THRUST_LIMITED)
-    tl_fail = int((tl & (np.asarray(both["levels_a5"].overall) > 1)).sum())
-    tl_fail4 = int((tl & (np.asarray(both["levels_a4"].overall) > 1)).sum())
+    tl_fail = int((tl & (np.asarray(models["levels_a5"].overall) > 1)).sum())
+    tl_fail4 = int((tl & (np.asarray(models["levels_a4"].overall) > 1)).sum())
     handling_counts = {m: crit[m]["overall"] for m in ("a4", "a5")}
     numbers = {"category": category, "level_counts": counts, "criteria_counts": crit, "fail_level1": fails,
                "brought_to_level1": {m: closed[m]["level_1"] for m in closed}, "ok_points": n_ok,
                "thrust_limited_points": n_tl, "thrust_limited_failing": {"a4": tl_fail4, "a5": tl_fail},
                "summary": {"handling_counts": handling_counts}}
 
-    def crit_line(lang):
-        names = {"phugoid": pick("phugoid", "phugoïde", lang), "sp_damping": pick("short-period damping", "amortissement d'incidence", lang),
-                 "sp_frequency": pick("short-period frequency (CAP)", "pulsation d'incidence (CAP)", lang)}
-        parts = []
-        for name, label in names.items():
-            a4, a5 = crit["a4"][name], crit["a5"][name]
-            parts.append(f"{label} A4 {a4['level_1']}/{a4['level_2']}/{a4['level_3']}/{a4['worse']}, "
-                         f"A5 {a5['level_1']}/{a5['level_2']}/{a5['level_3']}/{a5['worse']}")
-        return "; ".join(parts) if lang == "en" else " ; ".join(parts)
-
+    criteria = {"phugoid": "session3.q5_handling.phugoid", "sp_damping": "session3.q5_handling.sp_damping",
+                "sp_frequency": "session3.q5_handling.sp_frequency"}
+    semicolons = {"en": "; ", "fr": " ; "}  # French typography: a space before ";"
+    crit_lines = listed("session3.q5_handling.criterion",
+                        [{"criterion": texts(text_id), **_prefixed("a4", crit["a4"][name]), **_prefixed("a5", crit["a5"][name])}
+                         for name, text_id in criteria.items()], sep=semicolons)
     a4, a5 = handling_counts["a4"], handling_counts["a5"]
-    cats_en = "; ".join(f"{c}: {v['level_1']} L1, {v['level_2']} L2, {v['level_3']} L3, {v['worse']} worse than L3"
-                        for c, v in counts.items())
-    cats_fr = " ; ".join(f"{c} : {v['level_1']} N1, {v['level_2']} N2, {v['level_3']} N3, {v['worse']} pire que N3"
-                         for c, v in counts.items())
-    en = (f"The seed's Figure 3 (the handling specifications) is not in its text: MIL-F-8785C, Class III, stands in for it "
-          f"(SPEC decision 10). Category {category} (climb, cruise, descent), the {n_ok} ok points of the grid (the "
-          f"{n_tl} thrust-limited points have an equilibrium but need δ_th > 1: they cannot be flown level, so they are "
-          f"left out of the counts and get no feedback; {tl_fail} of them would fail Level 1 on the 5-state model, "
-          f"{tl_fail4} on A4). Overall, A4 gives {a4['level_1']} Level 1, {a4['level_2']} Level 2, "
-          f"{a4['level_3']} Level 3 and {a4['worse']} worse than Level 3; the 5-state model gives {a5['level_1']}, "
-          f"{a5['level_2']}, {a5['level_3']} and {a5['worse']}. Per criterion (Level 1/2/3/worse): {crit_line('en')}. The "
-          f"short period is the same in both models; the phugoid is less damped with h_G kept, so more points fail it. The "
-          f"product believes the 5-state model (SPEC decision 14): the non-linear phugoid follows it (S3Q1). By category, "
-          f"on A4: {cats_en}. A state feedback on δ_PHR alone, designed by pole placement at each of the {fails} points "
-          f"that fail Level 1 on either model, brings {closed['a4']['level_1']} of them to Level 1 on A4 and "
-          f"{closed['a5']['level_1']} on the 5-state model (filled markers: the {fails} closed loops).")
-    fr = (f"La figure 3 du document (les spécifications de qualités de vol) n'est pas dans son texte : la norme MIL-F-8785C, "
-          f"classe III, la remplace (décision 10 de la spécification). Catégorie {category} (montée, croisière, descente), "
-          f"les {n_ok} points ok de la grille (les {n_tl} points à poussée insuffisante ont un équilibre mais demandent "
-          f"δ_th > 1 : ils ne peuvent pas voler en palier, ils sont donc hors décompte et sans retour d'état ; {tl_fail} "
-          f"d'entre eux ne seraient pas de niveau 1 sur le modèle à 5 états, {tl_fail4} sur A4). Au global, A4 "
-          f"donne {a4['level_1']} points de niveau 1, {a4['level_2']} de niveau 2, {a4['level_3']} de niveau 3 et "
-          f"{a4['worse']} pires que le niveau 3 ; le modèle à 5 états donne {a5['level_1']}, {a5['level_2']}, "
-          f"{a5['level_3']} et {a5['worse']}. Par critère (niveaux 1/2/3/pire) : {crit_line('fr')}. L'oscillation "
-          f"d'incidence est la même dans les deux modèles ; la phugoïde est moins amortie quand h_G est gardé, donc plus de "
-          f"points l'échouent. Le produit croit le modèle à 5 états (décision 14) : la phugoïde non linéaire le suit (S3Q1). "
-          f"Par catégorie, sur A4 : {cats_fr}. Un retour d'état sur le seul δ_PHR, calculé par placement de pôles en chacun "
-          f"des {fails} points qui ne sont pas de niveau 1 sur l'un des modèles, en amène {closed['a4']['level_1']} au "
-          f"niveau 1 sur A4 et {closed['a5']['level_1']} sur le modèle à 5 états (marqueurs pleins : les {fails} boucles "
-          f"fermées).")
+    categories = listed("session3.q5_handling.category", [{"category": c, **v} for c, v in counts.items()], sep=semicolons)
+    en, fr = both("session3.q5_handling.finding", category=category, n_ok=n_ok, n_tl=n_tl, tl_fail=tl_fail,
+                  tl_fail4=tl_fail4, **_prefixed("a4", a4), **_prefixed("a5", a5), criteria=crit_lines,
+                  categories=categories, fails=fails, **_prefixed("a4_closed", closed["a4"]),
+                  **_prefixed("a5_closed", closed["a5"]))
     readable = {"overall": "overall", "phugoid": "phugoid", "sp_damping": "short-period damping",
                 "sp_frequency": "short-period frequency (CAP)"}
     table = pd.DataFrame([{"model": "A4" if m == "a4" else "A5 (h_G)", "criterion": readable[name],
@@ -331,8 +298,8 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2, ax=ax)
-        before = both["levels_a5"].masked(ok)
-        closed_l = both["closed_a5"].masked(both["fail"])
+        before = models["levels_a5"].masked(ok)
+        closed_l = models["closed_a5"].masked(models["fail"])
         labels = (pick("open loop", "boucle ouverte", lang), pick("closed loop (PHR feedback)", "boucle fermée (retour PHR)", lang))
         short_period_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 0], lang=lang,
                            title=pick("short-period damping and CAP", "amortissement d'incidence et CAP", lang))
@@ -346,12 +313,15 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
                  levels, numbers, {"en": en, "fr": fr}, plot, table)
 
 
-def reason_text(targets, lang: str) -> str:
-    """The target poles of a design in words: (ω_n, ζ) of the short period and of the phugoid."""
-    return pick(f"short period ω_n = {targets.sp_wn:.3f} rad/s, ζ = {targets.sp_zeta:.2f}; phugoid ω_n = "
-                f"{targets.ph_wn:.4f} rad/s, ζ = {targets.ph_zeta:.2f}",
-                f"oscillation d'incidence ω_n = {targets.sp_wn:.3f} rad/s, ζ = {targets.sp_zeta:.2f} ; phugoïde ω_n = "
-                f"{targets.ph_wn:.4f} rad/s, ζ = {targets.ph_zeta:.2f}", lang)
+def _prefixed(prefix: str, values: dict) -> dict:
+    """``values`` with their names prefixed: ``{"level_1": 3}`` → ``{"a4_level_1": 3}`` (placeholders of one text)."""
+    return {f"{prefix}_{name}": value for name, value in values.items()}
+
+
+def reason_text(targets) -> dict[str, str]:
+    """The target poles of a design in words, ``{"en": ..., "fr": ...}``: (ω_n, ζ) of the short period and of the phugoid."""
+    return texts("session3.q5_feedback.targets", sp_wn=targets.sp_wn, sp_zeta=targets.sp_zeta, ph_wn=targets.ph_wn,
+                 ph_zeta=targets.ph_zeta)
 
 
 #: Phugoid damping aimed at by the demonstration design at the chosen trim: well inside Level 1
@@ -403,26 +373,12 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
                "levels_before": int(np.asarray(design.levels_before.overall)), "levels_after": int(np.asarray(design.levels_after.overall)),
                "summary": summary, "reason": design.targets.reason, "levels_both": lvl}
     kstr = ", ".join(f"{v:.4g}" for v in k)
-    en = (f"At the chosen trim the law δ_PHR = δ_PHRe − K (x4 − x4e), K = [{kstr}] (k_Va rad s/m, k_α, k_θ, k_q rad s), places "
-          f"the poles of A4 − B4[:,1] K on the targets ({reason_text(design.targets, 'en')}) to {placement:.1e} s⁻¹: Level "
-          f"{lvl['a4']['open']} → {lvl['a4']['closed']} on A4 and {lvl['a5']['open']} → {lvl['a5']['closed']} on the 5-state "
-          f"model (the same law, no gain on h_G) in category {category}. "
-          f"On the non-linear model the wind-shear response is brought back: after 240 s the remaining deviation is "
-          f"{100 * decay['V_a']:.1f}% of its peak on V_a and {100 * decay['theta']:.2f}% on θ (open loop: "
-          f"{100 * open_final['V_a']:.0f}% and {100 * open_final['theta']:.0f}%), with at most {np.rad2deg(numbers['dphr_peak_rad']):.2f}° "
-          f"of PHR. What remains on V_a is the slow altitude (density) mode that A4 leaves out: with h_G kept, the closed loop "
-          f"has a real eigenvalue {slow.real:.2e} s⁻¹ (time constant {-1 / slow.real / 60:.0f} min), which the PHR law, "
-          f"having no altitude gain, cannot place.")
-    fr = (f"Au trim choisi la loi δ_PHR = δ_PHRe − K (x4 − x4e), K = [{kstr}] (k_Va rad s/m, k_α, k_θ, k_q rad s), place les "
-          f"pôles de A4 − B4[:,1] K sur les cibles ({reason_text(design.targets, 'fr')}) à {placement:.1e} s⁻¹ près : niveau "
-          f"{lvl['a4']['open']} → {lvl['a4']['closed']} sur A4 et {lvl['a5']['open']} → {lvl['a5']['closed']} sur le modèle "
-          f"à 5 états (même loi, sans gain sur h_G) en catégorie {category}. "
-          f"Sur le modèle non linéaire la réponse au cisaillement est ramenée : après 240 s l'écart restant est de "
-          f"{100 * decay['V_a']:.1f} % de son maximum sur V_a et {100 * decay['theta']:.2f} % sur θ (boucle ouverte : "
-          f"{100 * open_final['V_a']:.0f} % et {100 * open_final['theta']:.0f} %), avec au plus "
-          f"{np.rad2deg(numbers['dphr_peak_rad']):.2f}° de PHR. Ce qui reste sur V_a est le mode lent d'altitude (densité) que A4 "
-          f"ignore : avec h_G, la boucle fermée a une valeur propre réelle {slow.real:.2e} s⁻¹ (constante de temps "
-          f"{-1 / slow.real / 60:.0f} min), que la loi sur le PHR, sans gain d'altitude, ne peut pas placer.")
+    en, fr = both("session3.q5_feedback.finding", gains=kstr, targets=reason_text(design.targets), placement=placement,
+                  a4_open=lvl["a4"]["open"], a4_closed=lvl["a4"]["closed"], a5_open=lvl["a5"]["open"],
+                  a5_closed=lvl["a5"]["closed"], category=category, va_pct=100 * decay["V_a"],
+                  theta_pct=100 * decay["theta"], open_va_pct=100 * open_final["V_a"],
+                  open_theta_pct=100 * open_final["theta"], dphr_peak_deg=np.rad2deg(numbers["dphr_peak_rad"]),
+                  slow=slow.real, time_constant_min=-1 / slow.real / 60)
     table = pd.DataFrame({"target pole": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.target_poles],
                           "closed-loop eigenvalue": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.closed_loop_eigenvalues],
                           "open-loop eigenvalue": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.open_loop_eigenvalues]})

@@ -8,7 +8,35 @@ import pandas as pd
 
 from flightdyn.model.registry import get_aircraft
 from flightdyn.studies.base import Study
+from flightdyn.studies.prose import both, listed, texts
 from flightdyn.core.status import Status
+
+
+class TrimmedDecimalComma(float):
+    """A number written by its format spec without trailing decimal zeros, with a decimal comma.
+
+    Examples
+    --------
+    >>> f"{TrimmedDecimalComma(0.8):.4f} {TrimmedDecimalComma(66.04):.1f} {TrimmedDecimalComma(2.0):.2f}"
+    '0,8 66 2'
+    """
+
+    def __format__(self, spec: str) -> str:
+        text = format(float(self), spec)
+        return (text.rstrip("0").rstrip(".") if "." in text else text).replace(".", ",")
+
+
+def _trimmed_comma(**values: float) -> dict[str, dict]:
+    """Each value as ``{"en": value, "fr": TrimmedDecimalComma(value)}`` (the template holds the format)."""
+    return {name: {"en": value, "fr": TrimmedDecimalComma(value)} for name, value in values.items()}
+
+
+def _limited_by(reason: str):
+    """What limits the bank, in words of each language (an unknown reason as it is)."""
+    if reason not in ("load-factor", "thrust", "stall"):
+        return reason
+    return texts("envelope.limited_by.load_factor" if reason == "load-factor" else
+                 "envelope.limited_by.thrust" if reason == "thrust" else "envelope.limited_by.stall")
 
 
 def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5) -> Study:
@@ -36,32 +64,17 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     numbers = {"status_share": status_share, "level_share": level_share, "steepest_turn": best,
                "steepest_real_turn": real_best, "ok_outside_real_envelope_share": outside_feasible,
                "static_margin": static_margin, "mass_coeff": mass_coeff}
-    shares = ", ".join(f"{k} {100 * v:.0f}%" for k, v in status_share.items())
     from flightdyn.i18n import translate_fr
 
-    shares_fr = ", ".join(f"{translate_fr(k)} {100 * v:.0f} %" for k, v in status_share.items())
-    levels = ", ".join(f"Level {k} {100 * v:.0f}%" for k, v in level_share.items())
-    niveaux = ", ".join(f"niveau {k} {100 * v:.0f} %" for k, v in level_share.items())
-    en = (f"Over 0–11 000 m and M {ds.mach.values[0]:g}–{ds.mach.values[-1]:g} at k_m = {mass_coeff:g}, m_s = {static_margin:g}: "
-          f"{shares} of the map. The no-equilibrium region (stall) is the slow, high corner, the thrust-limited one the fast, "
-          f"low corner. Where an equilibrium exists the handling qualities (category {ds.attrs['category']}) are {levels}. "
-          f"The model trims (status ok) on {100 * outside_feasible:.0f}% of the map beyond the real aircraft's V_MO/M_MO (black "
-          f"line): the model allows it, the aircraft does not. The model alone would hold a level turn of {best['bank_deg']:.1f}° "
-          f"(n = {best['load_factor']:.2f}) at {best['altitude_m']:.0f} m, M {best['mach']:g}; the aircraft is limited to 2.5 g "
-          f"(CS-25.337), {real_best['bank_deg']:.1f}° of bank, reached inside the real envelope at {real_best['altitude_m']:.0f} m, "
-          f"M {real_best['mach']:g} (limited by {real_best['limited_by']}).")
-    def c(x, digits):
-        return f"{x:.{digits}f}".rstrip("0").rstrip(".").replace(".", ",")
-
-    fr = (f"Sur 0–11 000 m et M {ds.mach.values[0]:g}–{ds.mach.values[-1]:g} à k_m = {mass_coeff:g}, m_s = {static_margin:g} : "
-          f"{shares_fr} de la carte. La zone sans équilibre (décrochage) est le coin lent et haut, la zone à poussée insuffisante le "
-          f"coin rapide et bas. Là où l'équilibre existe les qualités de vol (catégorie {ds.attrs['category']}) sont : {niveaux}. "
-          f"Le modèle s'équilibre (statut ok) sur {100 * outside_feasible:.0f} % de la carte au-delà des V_MO/M_MO de l'avion réel "
-          f"(trait noir) : le modèle le permet, l'avion non. Le modèle seul tiendrait un virage en palier de "
-          f"{c(best['bank_deg'], 1)}° (n = {c(best['load_factor'], 2)}) à {best['altitude_m']:.0f} m, M {c(best['mach'], 4)} ; "
-          f"l'avion est limité à 2,5 g (CS-25.337), soit {c(real_best['bank_deg'], 1)}° d'inclinaison, atteints dans le domaine "
-          f"réel à {real_best['altitude_m']:.0f} m, M {c(real_best['mach'], 4)} (limité par : "
-          f"{ {'load-factor': 'le facteur de charge', 'thrust': 'la poussée', 'stall': 'le décrochage'}.get(real_best['limited_by'], real_best['limited_by'])}).")
+    shares = listed("envelope.share", [{"status": {"en": k, "fr": translate_fr(k)}, "pct": 100 * v}
+                                       for k, v in status_share.items()])
+    levels = listed("envelope.level", [{"level": k, "pct": 100 * v} for k, v in level_share.items()])
+    en, fr = both("envelope.finding", mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
+                  static_margin=static_margin, shares=shares, category=ds.attrs["category"], levels=levels,
+                  outside_pct=100 * outside_feasible, altitude_m=best["altitude_m"],
+                  real_altitude_m=real_best["altitude_m"], limited_by=_limited_by(real_best["limited_by"]),
+                  **_trimmed_comma(bank_deg=best["bank_deg"], load_factor=best["load_factor"], mach=best["mach"],
+                                   real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"]))
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
     def plot(study, fig, lang, ax=None):

@@ -9,26 +9,8 @@ import pandas as pd
 from flightdyn.model.registry import get_aircraft
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.validity import decimal
 from flightdyn.core.status import Status
-
-
-class TrimmedDecimalComma(float):
-    """A number written by its format spec without trailing decimal zeros, with a decimal comma.
-
-    Examples
-    --------
-    >>> f"{TrimmedDecimalComma(0.8):.4f} {TrimmedDecimalComma(66.04):.1f} {TrimmedDecimalComma(2.0):.2f}"
-    '0,8 66 2'
-    """
-
-    def __format__(self, spec: str) -> str:
-        text = format(float(self), spec)
-        return (text.rstrip("0").rstrip(".") if "." in text else text).replace(".", ",")
-
-
-def _trimmed_comma(**values: float) -> dict[str, dict]:
-    """Each value as ``{"en": value, "fr": TrimmedDecimalComma(value)}`` (the template holds the format)."""
-    return {name: {"en": value, "fr": TrimmedDecimalComma(value)} for name, value in values.items()}
 
 
 def _limited_by(reason: str):
@@ -73,8 +55,8 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
                   static_margin=static_margin, shares=shares, category=ds.attrs["category"], levels=levels,
                   outside_pct=100 * outside_feasible, altitude_m=best["altitude_m"],
                   real_altitude_m=real_best["altitude_m"], limited_by=_limited_by(real_best["limited_by"]),
-                  **_trimmed_comma(bank_deg=best["bank_deg"], load_factor=best["load_factor"], mach=best["mach"],
-                                   real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"]))
+                  **decimal(trim_zeros=True, bank_deg=best["bank_deg"], load_factor=best["load_factor"],
+                            mach=best["mach"], real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"]))
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
     def plot(study, fig, lang, ax=None):

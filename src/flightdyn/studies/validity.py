@@ -24,22 +24,33 @@ def _n(x, digits: int = 2, lang: str = "en") -> str:
 
 
 class DecimalComma(float):
-    """A number that a format spec writes with a decimal comma: ``f"{DecimalComma(0.82):.2f}"`` is ``0,82``.
+    """A number that a format spec writes with a decimal comma, its trailing decimal zeros dropped
+    if ``trim_zeros``: ``f"{DecimalComma(0.82):.2f}"`` is ``0,82``.
 
     Examples
     --------
-    >>> f"{DecimalComma(0.825):.3f} {DecimalComma(2.5):g}"
-    '0,825 2,5'
+    >>> f"{DecimalComma(0.825):.3f} {DecimalComma(2.5):g} {DecimalComma(0.8, trim_zeros=True):.4f}"
+    '0,825 2,5 0,8'
+    >>> f"{DecimalComma(66.04, trim_zeros=True):.1f} {DecimalComma(2.0, trim_zeros=True):.2f}"
+    '66 2'
     """
 
+    def __new__(cls, value: float, trim_zeros: bool = False):
+        number = super().__new__(cls, value)
+        number.trim_zeros = trim_zeros
+        return number
+
     def __format__(self, spec: str) -> str:
-        return format(float(self), spec).replace(".", ",")
+        text = format(float(self), spec)
+        if self.trim_zeros and "." in text:
+            text = text.rstrip("0").rstrip(".")
+        return text.replace(".", ",")
 
 
-def decimal(**values: float) -> dict[str, dict]:
-    """Each value as ``{"en": value, "fr": DecimalComma(value)}``: one number, written with a decimal
-    point in the English text and a decimal comma in the French one (the template holds the format)."""
-    return {name: {"en": value, "fr": DecimalComma(value)} for name, value in values.items()}
+def decimal(*, trim_zeros: bool = False, **values: float) -> dict[str, dict]:
+    """Each value as ``{"en": value, "fr": DecimalComma(value, trim_zeros)}``: one number, written with a
+    decimal point in the English text and a decimal comma in the French one (the template holds the format)."""
+    return {name: {"en": value, "fr": DecimalComma(value, trim_zeros)} for name, value in values.items()}
 
 
 def _envelope_figure(ac, fig, lang):

@@ -12,7 +12,7 @@ import numpy as np
 import xarray as xr
 
 from flightdyn.qualities.handling import check_category
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 
@@ -60,7 +60,7 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
     from flightdyn.analysis.grid import trim_grid
     from flightdyn.qualities.handling import handling_from_grid
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     alt = np.asarray(DEFAULT_ALTITUDES if altitude is None else altitude, dtype=float)
     m = np.asarray(DEFAULT_MACHS if mach is None else mach, dtype=float)
     if alt.ndim != 1 or m.ndim != 1 or alt.size * m.size > MAX_POINTS:

@@ -17,7 +17,7 @@ from flightdyn.cli._common import ArgumentParser
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.processes import Terminated, terminate_like_interrupt
 
-COMMAND_MODULES = ("core", "turn", "report", "montecarlo", "serve", "validate", "slides")
+COMMAND_MODULES = ("aircraft", "core", "turn", "report", "montecarlo", "serve", "validate", "slides")
 
 
 def build_parser() -> ArgumentParser:

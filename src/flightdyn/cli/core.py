@@ -1,4 +1,4 @@
-"""Core commands: ``aircraft``, ``trim``, ``modes``, ``sweep``."""
+"""Core commands: ``trim``, ``modes``, ``sweep``."""
 
 from __future__ import annotations
 
@@ -19,8 +19,8 @@ from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.files import check_output_file
 from flightdyn.model.aircraft import check_mass_coeff
 from flightdyn.core.units import parse_altitude, parse_mach, parse_speed, parse_values
-from flightdyn.model.registry import get_aircraft, list_aircraft
-from flightdyn.records import aircraft_record, grid_records, modes_record, trim_record
+from flightdyn.model.registry import get_aircraft
+from flightdyn.records import grid_records, modes_record, trim_record
 
 #: Most points one ``flightdyn sweep`` computes (the result is held in memory: ~0.4 kB a point).
 MAX_SWEEP_POINTS = 5_000_000
@@ -30,12 +30,6 @@ _TRIM_EXAMPLE = "example: flightdyn {cmd} --aircraft A320 --altitude FL260 --mac
 
 def register(sub) -> None:
     """Add the core sub-commands to ``sub``."""
-    p = sub.add_parser("aircraft", help="list the six aircraft of the seed (tables 1-3)",
-                       description="List the aircraft of tables 1-3 of the seed with their data (SI units).",
-                       epilog="example: flightdyn aircraft --json")
-    p.add_argument("--json", action="store_true", help="print one JSON document")
-    p.set_defaults(func=cmd_aircraft)
-
     for name, func, text in (
         ("trim", cmd_trim, "trim one flight condition: alpha, delta_PHR, delta_th and a status"),
         ("modes", cmd_modes, "trim, linearize and give the short period and the phugoid"),
@@ -55,7 +49,8 @@ def register(sub) -> None:
         epilog="examples:\n  flightdyn sweep\n  flightdyn sweep --aircraft A320 --altitude 3000:10000:1000 --mach 0.4 0.8 --out a320.nc\n"
         "  flightdyn sweep --aircraft all --json",
         formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--aircraft", nargs="+", default=["all"], metavar="NAME", help="aircraft names or 'all' (default all)")
+    p.add_argument("--aircraft", nargs="+", default=["all"], metavar="NAME|FILE",
+                   help="aircraft names, aircraft files (.toml/.json) or 'all' (default all)")
     p.add_argument("--altitude", nargs="+", metavar="H", help="altitudes (default 3000 ... 10000 m)")
     p.add_argument("--mach", nargs="+", metavar="M", help="Mach numbers (default 0.4 ... 0.8)")
     p.add_argument("--static-margin", nargs="+", metavar="MS", help="static margins (default 0.2 1)")
@@ -75,8 +70,9 @@ def register(sub) -> None:
 
 def add_condition_arguments(p) -> None:
     """Flags of one flight condition (shared by trim, modes and other commands)."""
-    p.add_argument("--aircraft", required=True, type=typed(get_aircraft, "aircraft"),
-                   help="A320, B737-800, A319, A321, B737-700, B737-300 (any case, dash optional), or a .toml file")
+    p.add_argument("--aircraft", required=True, type=typed(get_aircraft, "aircraft"), metavar="NAME|FILE",
+                   help="A320, B737-800, A319, A321, B737-700, B737-300 (any case, dash optional), or an aircraft "
+                        "file .toml/.json (flightdyn aircraft --template)")
     p.add_argument("--altitude", required=True, type=typed(parse_altitude, "altitude"), help="8000, 8000m, 26000ft or FL260")
     speed = p.add_mutually_exclusive_group(required=True)
     speed.add_argument("--mach", type=typed(parse_mach, "mach"), help="Mach number, 0 < M < 1 (0.7 or M0.7)")
@@ -94,20 +90,6 @@ def condition_kwargs(args) -> dict:
     (:func:`flightdyn.conditions.condition_kwargs`; argparse makes --mach and --speed exclusive)."""
     return conditions.condition_kwargs(altitude=args.altitude, static_margin=args.static_margin,
                                        mass_coeff=args.mass_coeff, mach=args.mach, speed=args.speed, gamma=args.gamma)
-
-
-def cmd_aircraft(args) -> int:
-    """``flightdyn aircraft``."""
-    fleet = list_aircraft()
-    if args.json:
-        print_json({"aircraft": [aircraft_record(a) for a in fleet]})
-        return 0
-    rows = [[a.name, a.full_name, a.team, a.engine, f"{a.max_thrust / 1000:.1f}", f"{a.aspect_ratio:g}",
-             f"{a.tail_aspect_ratio:g}", f"{a.wing_area:g}", f"{a.tail_area:g}", f"{a.mean_chord:g}",
-             f"{a.fuselage_length:g}", f"{a.mtow:g}", f"{a.owe:g}"] for a in fleet]
-    print(table(["name", "aircraft", "team", "engine", "F0 (kN)", "λ", "λt", "S (m²)", "St (m²)", "c̄ (m)",
-                 "Lfus (m)", "MTOW (kg)", "OWE (kg)"], rows))
-    return 0
 
 
 def _do_trim(args):

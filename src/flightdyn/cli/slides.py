@@ -7,7 +7,8 @@ import sys
 
 from flightdyn import slides as deck_builder
 from flightdyn.cli._common import add_command, typed
-from flightdyn.model.registry import get_aircraft
+from flightdyn.core.errors import InputError
+from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.slides import STORY_NAMES
 from flightdyn.slides.deck import reading_seconds
 
@@ -19,8 +20,11 @@ def register(sub) -> None:
         description="Write the slides of the 15-minute oral for an aircraft along a storyline: an editable "
         "DIR/NAME-STORY.pptx (16:9, text boxes, tables, pictures, speaker notes) and the same slides as "
         "DIR/NAME-STORY.pdf (rendered by LibreOffice). Prints the files and the talk time of the notes.",
-        epilog="examples:\n  flightdyn slides --aircraft A320\n  flightdyn slides --aircraft A320 --story fleet --lang en")
-    p.add_argument("--aircraft", default="A320", type=typed(get_aircraft, "aircraft"), help="an aircraft name (default A320)")
+        epilog="examples:\n  flightdyn slides --aircraft A320\n  flightdyn slides --aircraft my-a320.toml --lang en\n"
+        "  flightdyn slides --story fleet --aircraft my-a320.toml A320 B737-800")
+    p.add_argument("--aircraft", nargs="+", default=None, type=typed(get_aircraft, "aircraft"), metavar="NAME|FILE",
+                   help="an aircraft name or a .toml/.json aircraft file (default A320); with --story fleet, several: "
+                        "the first is compared with the others (default: with the six of the seed's table)")
     p.add_argument("--story", default="overview", choices=STORY_NAMES, metavar="AXIS",
                    help="storyline: " + ", ".join(STORY_NAMES) + " (default overview)")
     p.add_argument("--lang", default="fr", choices=("fr", "en"), help="language of the slides (default fr)")
@@ -32,7 +36,18 @@ def register(sub) -> None:
 
 def cmd_slides(args) -> int:
     """``flightdyn slides``."""
-    result = deck_builder.slides(args.aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf)
+    fleet = None
+    if args.aircraft is None:
+        aircraft = list_aircraft()[0]
+    else:
+        aircraft = args.aircraft[0]
+        if len(args.aircraft) > 1:
+            if args.story != "fleet":
+                raise InputError(f"--aircraft takes one aircraft for the storyline {args.story!r} "
+                                 f"(got {len(args.aircraft)}); several only with --story fleet")
+            fleet = args.aircraft[1:]
+    result = deck_builder.slides(aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf,
+                                 fleet=fleet)
     deck = result.deck
     if args.json:
         doc = {"aircraft": deck.aircraft, "story": deck.story, "lang": deck.lang, "pptx": str(result.pptx),

@@ -35,7 +35,7 @@ def cmd_validate(args) -> int:
     """``flightdyn validate``."""
     doc = validation.validate(args.aircraft, jsbsim=not args.no_jsbsim, jsbsim_fuel=args.jsbsim_fuel)
     if args.out:
-        written = write_outputs(doc, Path(args.out), lang=args.lang)
+        written = write_outputs(doc, Path(args.out), lang=args.lang, aircraft=args.aircraft)
         print(f"wrote {len(written)} files in {args.out}", file=sys.stderr)
     if args.json:
         print_json(doc)
@@ -44,8 +44,8 @@ def cmd_validate(args) -> int:
     return 0
 
 
-def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
-    """Figures and data of a :func:`~flightdyn.validation.validate` document into ``out``."""
+def write_outputs(doc: dict, out: Path, *, lang: str = "en", aircraft=None) -> list[Path]:
+    """Figures and data of a :func:`~flightdyn.validation.validate` document of ``aircraft`` into ``out``."""
     # lazy: pandas, matplotlib and the validity study (about 0.5 s), needed with --out only
     import pandas as pd
 
@@ -57,15 +57,16 @@ def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "validation.json"]
     written[0].write_text(json.dumps(to_jsonable(doc), indent=2, allow_nan=False) + "\n", encoding="utf-8")
-    pd.DataFrame(doc["openap"]["points"]).to_csv(out / "openap_points.csv", index=False, float_format="%.8g")
-    written.append(out / "openap_points.csv")
+    if doc.get("openap"):
+        pd.DataFrame(doc["openap"]["points"]).to_csv(out / "openap_points.csv", index=False, float_format="%.8g")
+        written.append(out / "openap_points.csv")
     if doc.get("jsbsim"):
         rows = [{"altitude_m": p["altitude_m"], "mach": p["mach"], "mass_kg": p["mass_kg"], "static_margin": p["static_margin"],
                  **{f"seed_{k}": v for k, v in p["seed"].items()}, **{f"jsbsim_{k}": v for k, v in p["jsbsim"].items()}}
                 for p in doc["jsbsim"]["points"]]
         pd.DataFrame(rows).to_csv(out / "jsbsim_points.csv", index=False, float_format="%.8g")
         written.append(out / "jsbsim_points.csv")
-    for key, fig in validity_figures(doc, lang=lang).items():
+    for key, fig in validity_figures(aircraft, doc, lang=lang).items():
         save(fig, out / key)
         written += [out / f"{key}.png", out / f"{key}.svg"]
     return written
@@ -73,17 +74,30 @@ def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
 
 def text_report(doc: dict) -> list[str]:
     """The comparison tables for a terminal."""
+    from flightdyn.studies.prose import texts
+
     lim = doc["limits"]
-    lines = [f"{doc['aircraft']} against the real aircraft",
-             f"Real limits: M_MO {lim['mmo']:g}, V_MO {lim['vmo_kt']:g} kt CAS, ceiling {lim['ceiling_m']:g} m, "
-             f"MTOW {lim['mtow_kg']:g} kg, OEW {lim['oew_kg']:g} kg (OpenAP {lim['openap_type']}: {lim['openap_aircraft']}); "
-             f"limit load factor {lim['load_factor_limit']:g} (CS-25.337)"]
-    if lim["note"]:
-        lines.append(f"  note: {lim['note']}")
-    g = doc["grid"]
-    lines.append(f"Seed grid: {g['outside']} of {g['points']} points outside the real envelope "
-                 f"({', '.join(f'{k}: {v}' for k, v in g['by_reason'].items()) or 'none'})")
+    lines = [f"{doc['aircraft']} against the real aircraft"]
+    for key in doc.get("missing") or []:
+        keys = ", ".join(k for k in ("mmo", "vmo_kt", "ceiling_m", "mtow_kg", "oew_kg", "load_factor_limit")
+                         if lim is not None and lim.get(k) is None)
+        found = texts(f"validity.missing.{key}", **({"keys": keys} if key == "limits_partial" else {}))["en"]
+        lines.append(found[:1].upper() + found[1:])
+    if lim is not None:
+        def shown(key, unit=""):
+            return "not given" if lim[key] is None else f"{lim[key]:g}{unit}"
+
+        lines.append(f"Real limits: M_MO {shown('mmo')}, V_MO {shown('vmo_kt', ' kt CAS')}, ceiling {shown('ceiling_m', ' m')}, "
+                     f"MTOW {shown('mtow_kg', ' kg')}, OEW {shown('oew_kg', ' kg')} (OpenAP {lim['openap_type'] or 'none'}: "
+                     f"{lim['openap_aircraft'] or '-'}); limit load factor {shown('load_factor_limit')} (CS-25.337)")
+        if lim["note"]:
+            lines.append(f"  note: {lim['note']}")
+        g = doc["grid"]
+        lines.append(f"Seed grid: {g['outside']} of {g['points']} points outside the real envelope "
+                     f"({', '.join(f'{k}: {v}' for k, v in g['by_reason'].items()) or 'none'})")
     oa = doc["openap"]
+    if oa is None:
+        return lines + _approximation_lines(doc, _jsbsim_lines(doc))
     lines += ["", f"Seed model / OpenAP at the seed-grid trims inside the envelope (m_s {oa['static_margin']:g}, "
                   f"k_m {oa['mass_coeff']:g}; climb thrust at {oa['climb_roc_ftmin']:g} ft/min)"]
     rows = [[fmt(p["altitude_m"], 5), fmt(p["mach"], 2), fmt(p["mass_kg"] / 1000, 4), fmt(p["drag_seed_n"] / 1000, 4),
@@ -97,6 +111,11 @@ def text_report(doc: dict) -> list[str]:
     lines.append(f"L/D max: seed {ld['seed']:.2f} at C_L {ld['cl_seed']:.3f}; OpenAP {ld['openap']:.2f} at C_L {ld['cl_openap']:.3f}. "
                  f"Polar C_D0 + k C_L^2: seed (trimmed, fitted) {pol['seed_cd0']:.4f} + {pol['seed_k']:.4f}; "
                  f"OpenAP {pol['openap_cd0']:.4f} + {pol['openap_k']:.4f}")
+    return lines + _approximation_lines(doc, _jsbsim_lines(doc))
+
+
+def _jsbsim_lines(doc: dict) -> list[str]:
+    lines: list[str] = []
     js = doc.get("jsbsim")
     if js:
         lines += ["", f"Modes: seed against JSBSim's {js['model']}, fuel '{js['fuel']}' ({js['method']})"]
@@ -116,6 +135,10 @@ def text_report(doc: dict) -> list[str]:
             lines.append(f"  note: {js['weak_reference']}")
         if js["failed"]:
             lines.append("  JSBSim could not trim at: " + ", ".join(f"{c['altitude_m']:g} m M {c['mach']:g}" for c in js["failed"]))
+    return lines
+
+
+def _approximation_lines(doc: dict, lines: list[str]) -> list[str]:
     s = doc["approximations"]["summary"]
     lines += ["", "Textbook approximations / exact (seed model, grid points inside the envelope): "
               f"Lanchester π√2 V/g vs A4 phugoid {s['lanchester_vs_a4']['median']:.3f}, vs A5 {s['lanchester_vs_a5']['median']:.3f}; "

@@ -9,7 +9,8 @@ grids of aircraft x m_s x k_m are evaluated at once.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
+from typing import Any
 
 import numpy as np
 
@@ -55,6 +56,16 @@ class Aircraft(display.Displayed):
         Number of engines (2 for the seed's six).
     source : str
         Where the numbers come from.
+    limits : RealLimits or None
+        The real operating limits (SPEC decisions 15, 17): the six airliners have OpenAP's and
+        CS-25's; a user's file may give them (``[aircraft.limits]``); None when unknown.
+    openap_type : str
+        OpenAP type code (``"a320"``) for the drag and thrust comparison, or ``""``.
+    jsbsim_model : str
+        The JSBSim aircraft compared with it (``"A320"`` or ``"737"``), or ``""``.
+
+    The aircraft flows down from the edge (command line, web, :func:`flightdyn.get_aircraft`):
+    every function below takes this object and never looks a name up again.
     """
 
     name: str
@@ -72,6 +83,9 @@ class Aircraft(display.Displayed):
     owe: float
     engine_count: int = 2
     source: str = ""
+    limits: Any = field(default=None, hash=False, repr=False)
+    openap_type: str = ""
+    jsbsim_model: str = ""
 
     def numeric(self) -> dict[str, float]:
         """The numeric fields as a dict (the inputs of :func:`configure_parameters`)."""
@@ -130,6 +144,28 @@ class Configuration(display.Displayed):
 
     def _table(self) -> display.Table:
         return display.configuration_table(self)
+
+
+def require_aircraft(aircraft, what: str = "aircraft") -> Aircraft:
+    """``aircraft`` itself if it is an :class:`Aircraft`; else a clear :class:`InputError`.
+
+    Below the edge every function takes the object (SPEC decision 17): a name reaching here means
+    a caller skipped :func:`flightdyn.get_aircraft`.
+
+    Examples
+    --------
+    >>> require_aircraft("A320")
+    Traceback (most recent call last):
+    ...
+    flightdyn.core.errors.InputError: aircraft must be an Aircraft (resolve a name or a file with flightdyn.get_aircraft first), got 'A320'
+    """
+    if isinstance(aircraft, Aircraft):
+        return aircraft
+    from flightdyn.core.errors import InputError
+
+    shown = repr(aircraft) if len(repr(aircraft)) <= 60 else repr(aircraft)[:57] + "..."
+    raise InputError(f"{what} must be an Aircraft (resolve a name or a file with flightdyn.get_aircraft first), "
+                     f"got {shown}")
 
 
 def lift_gradient(aspect_ratio):

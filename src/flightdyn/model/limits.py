@@ -2,7 +2,9 @@
 
 The seed's model knows no operating limit: it trims wherever lift and thrust allow, up to the
 top of the troposphere and at any load factor. The aircraft it names do not fly there. This
-module holds the limits a real aircraft of each type is certified to (SPEC decision 15):
+module holds the limits a real aircraft of each type is certified to (SPEC decisions 15, 17); an
+aircraft carries its own (:attr:`Aircraft.limits <flightdyn.model.aircraft.Aircraft.limits>`, None
+when unknown), so a user's file can give them:
 
 - M_MO, V_MO (calibrated airspeed), ceiling, MTOW and OEW from OpenAP's aircraft data
   (``model/data/limits.toml``, each value with its source; checked against
@@ -18,6 +20,7 @@ outside: ``above MMO``, ``above VMO``, ``above ceiling``, ``above MTOW``,
 
 from __future__ import annotations
 
+import math
 import tomllib
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -40,7 +43,7 @@ LOAD_FACTOR_SOURCE = ("CS-25.337(b): n = 2.1 + 24000/(W + 10000), W in lb, at le
 #: Reasons a point is outside the real envelope, in the order of their bits.
 REASONS = ("above MMO", "above VMO", "above ceiling", "above MTOW", "above load factor limit")
 #: Reason given for an aircraft without known real limits (a user's file).
-UNKNOWN_REASON = "no real limits known"
+UNKNOWN_REASON = "limits unknown"
 #: Code of a point whose aircraft has no known limits.
 UNKNOWN_CODE = -1
 #: Longest reason text (all five joined), for fixed-width string arrays.
@@ -75,6 +78,8 @@ class RealLimits:
         The source of each value, by key.
     note : str
         A remark (the synonym used for the B737-300), or ``""``.
+
+    A limit a user's file leaves out is NaN: it is never checked, and :meth:`record` gives null.
     """
 
     aircraft: str
@@ -105,12 +110,21 @@ class RealLimits:
 
         Examples
         --------
-        >>> real_limits("A320").record()["vmo_kt"]
+        >>> from flightdyn import get_aircraft
+        >>> get_aircraft("A320").limits.record()["vmo_kt"]
         350.0
         """
-        return {"mmo": self.mmo, "vmo_kt": round(self.vmo_kt, 9), "ceiling_m": self.ceiling, "mtow_kg": self.mtow,
-                "oew_kg": self.oew, "load_factor_limit": self.load_factor_limit, "openap_type": self.openap_type,
-                "openap_aircraft": self.openap_aircraft, "note": self.note, "source": dict(self.source)}
+        def known(value):
+            return value if math.isfinite(value) else None
+
+        return {"mmo": known(self.mmo), "vmo_kt": known(round(self.vmo_kt, 9)), "ceiling_m": known(self.ceiling),
+                "mtow_kg": known(self.mtow), "oew_kg": known(self.oew), "load_factor_limit": known(self.load_factor_limit),
+                "openap_type": self.openap_type, "openap_aircraft": self.openap_aircraft, "note": self.note,
+                "source": dict(self.source)}
+
+    def missing(self) -> list[str]:
+        """File keys of the limits that are not known (NaN), in the order of :data:`LIMIT_FIELDS`."""
+        return [key for key, (attr, *_rest) in LIMIT_FIELDS.items() if not math.isfinite(getattr(self, attr))]
 
 
 def cs25_limit_load_factor(mass):
@@ -180,41 +194,96 @@ def calibrated_airspeed(mach, altitude):
     return a0 * np.sqrt(2.0 / (KAPPA - 1.0) * ((qc / p0 + 1.0) ** e - 1.0))
 
 
+#: Fields of a user's ``[aircraft.limits]`` table: file key -> (RealLimits attribute, factor to SI,
+#: plausible range in the key's unit, meaning).
+LIMIT_FIELDS: dict[str, tuple[str, float, tuple[float, float], str]] = {
+    "mmo": ("mmo", 1.0, (0.1, 0.99), "maximum operating Mach number M_MO"),
+    "vmo_kt": ("vmo", KNOT, (50.0, 500.0), "maximum operating speed V_MO, kt CAS"),
+    "ceiling_m": ("ceiling", 1.0, (1000.0, 20000.0), "certified ceiling, m"),
+    "mtow_kg": ("mtow", 1.0, (500.0, 700000.0), "certified maximum take-off mass, kg"),
+    "oew_kg": ("oew", 1.0, (300.0, 400000.0), "operating empty mass, kg"),
+    "load_factor_limit": ("load_factor_limit", 1.0, (1.5, 6.0), "positive limit manoeuvring load factor, clean"),
+}
+
+
 @lru_cache(maxsize=1)
 def _table() -> dict[str, dict]:
     text = resources.files("flightdyn.model").joinpath("data/limits.toml").read_text(encoding="utf-8")
     return {row["name"]: row for row in tomllib.loads(text)["aircraft"]}
 
 
-def _name(aircraft) -> str:
-    if hasattr(aircraft, "name"):
-        return aircraft.name
-    from flightdyn.model.registry import get_aircraft
+def builtin_reference(name: str) -> dict:
+    """``limits``, ``openap_type`` and ``jsbsim_model`` of a built-in aircraft, from ``data/limits.toml``.
 
-    return get_aircraft(aircraft).name
-
-
-def limits_known(aircraft) -> bool:
-    """Whether real limits are known for ``aircraft`` (an Aircraft or any name of one).
-
-    Examples
-    --------
-    >>> limits_known("a-320")
-    True
+    Read once by :mod:`flightdyn.model.registry` when it builds the six aircraft; every other
+    module takes the limits from :attr:`Aircraft.limits <flightdyn.model.aircraft.Aircraft.limits>`.
     """
-    try:
-        return _name(aircraft) in _table()
-    except InputError:
-        return False
+    row = _table().get(name)
+    if row is None:
+        return {}
+    where = f"OpenAP 2.6.2, openap/data/aircraft/{row['openap_file']}.yml ({row['openap_aircraft']}), limits"
+    source = {"mmo": f"{where}.MMO", "vmo_kt": f"{where}.VMO (kt CAS)", "ceiling_m": f"{where}.ceiling",
+              "mtow_kg": f"{where}.MTOW", "oew_kg": f"{where}.OEW", "load_factor_limit": LOAD_FACTOR_SOURCE}
+    n_limit = float(cs25_limit_load_factor(row["mtow_kg"]))
+    limits = RealLimits(aircraft=name, openap_type=row["openap_type"], openap_aircraft=row["openap_aircraft"],
+                        mmo=float(row["mmo"]), vmo=float(row["vmo_kt"]) * KNOT, ceiling=float(row["ceiling_m"]),
+                        mtow=float(row["mtow_kg"]), oew=float(row["oew_kg"]), load_factor_limit=n_limit,
+                        source=source, note=row.get("note", ""))
+    return {"limits": limits, "openap_type": row["openap_type"], "jsbsim_model": row.get("jsbsim_model", "")}
 
 
-def real_limits(aircraft) -> RealLimits:
-    """The real limits of one of the six airliners.
+def limits_from_values(name: str, values: dict, sources: dict, *, openap_type: str = "") -> RealLimits:
+    """The :class:`RealLimits` of a user's aircraft from the given values (SI; a missing one is NaN).
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        One of the six (any spelling :func:`~flightdyn.get_aircraft` accepts).
+    name : str
+        The aircraft's name.
+    values : dict
+        RealLimits attribute -> value in SI (``mmo``, ``vmo`` m/s CAS, ``ceiling`` m, ``mtow``,
+        ``oew`` kg, ``load_factor_limit``); those left out are unknown (NaN, never checked).
+    sources : dict
+        File key -> the source the file gives for it.
+    openap_type : str, optional
+        The OpenAP type code the file names.
+
+    Examples
+    --------
+    >>> lim = limits_from_values("X1", {"mmo": 0.8}, {"mmo": "type certificate"})
+    >>> lim.mmo, lim.missing()
+    (0.8, ['vmo_kt', 'ceiling_m', 'mtow_kg', 'oew_kg', 'load_factor_limit'])
+    """
+    nan = float("nan")
+    return RealLimits(aircraft=name, openap_type=openap_type, openap_aircraft="",
+                      mmo=values.get("mmo", nan), vmo=values.get("vmo", nan), ceiling=values.get("ceiling", nan),
+                      mtow=values.get("mtow", nan), oew=values.get("oew", nan),
+                      load_factor_limit=values.get("load_factor_limit", nan), source=dict(sources))
+
+
+def limits_known(aircraft) -> bool:
+    """Whether real limits are known for ``aircraft`` (its :attr:`~flightdyn.model.aircraft.Aircraft.limits`).
+
+    Examples
+    --------
+    >>> from flightdyn import get_aircraft
+    >>> limits_known(get_aircraft("a-320"))
+    True
+    """
+    return _aircraft_limits(aircraft) is not None
+
+
+def _aircraft_limits(aircraft):
+    from flightdyn.model.aircraft import require_aircraft
+
+    return require_aircraft(aircraft).limits
+
+
+def real_limits(aircraft) -> RealLimits:
+    """The real limits of an aircraft (the six airliners have them; a user's file may give them).
+
+    Parameters
+    ----------
+    aircraft : Aircraft
 
     Returns
     -------
@@ -223,30 +292,24 @@ def real_limits(aircraft) -> RealLimits:
     Raises
     ------
     InputError
-        For an aircraft without known limits (a user's file).
+        For an aircraft without known limits (a user's file that gives none).
 
     References
     ----------
-    OpenAP 2.6.2 aircraft data; CS-25.337(b); SPEC decision 15.
+    OpenAP 2.6.2 aircraft data; CS-25.337(b); SPEC decisions 15 and 17.
 
     Examples
     --------
-    >>> lim = real_limits("A320")
+    >>> from flightdyn import get_aircraft
+    >>> lim = real_limits(get_aircraft("A320"))
     >>> lim.mmo, round(lim.vmo_kt, 6), lim.ceiling, lim.load_factor_limit
     (0.82, 350.0, 12500.0, 2.5)
     """
-    name = _name(aircraft)
-    if name not in _table():
-        raise InputError(f"no real limits are known for aircraft {name!r}: they exist for {', '.join(_table())}")
-    row = _table()[name]
-    where = f"OpenAP 2.6.2, openap/data/aircraft/{row['openap_file']}.yml ({row['openap_aircraft']}), limits"
-    source = {"mmo": f"{where}.MMO", "vmo_kt": f"{where}.VMO (kt CAS)", "ceiling_m": f"{where}.ceiling",
-              "mtow_kg": f"{where}.MTOW", "oew_kg": f"{where}.OEW", "load_factor_limit": LOAD_FACTOR_SOURCE}
-    n_limit = float(cs25_limit_load_factor(row["mtow_kg"]))
-    return RealLimits(aircraft=name, openap_type=row["openap_type"], openap_aircraft=row["openap_aircraft"],
-                      mmo=float(row["mmo"]), vmo=float(row["vmo_kt"]) * KNOT, ceiling=float(row["ceiling_m"]),
-                      mtow=float(row["mtow_kg"]), oew=float(row["oew_kg"]), load_factor_limit=n_limit,
-                      source=source, note=row.get("note", ""))
+    lim = _aircraft_limits(aircraft)
+    if lim is None:
+        raise InputError(f"no real limits are known for aircraft {aircraft.name!r}: give them in its file "
+                         "([aircraft.limits], see flightdyn aircraft --template)")
+    return lim
 
 
 def envelope_code(altitude, mach, *, mass, load_factor, mmo, vmo, ceiling, mtow, load_factor_limit):
@@ -291,7 +354,8 @@ def limit_arrays(aircraft) -> dict | None:
 
     Examples
     --------
-    >>> limit_arrays("A320")["mmo"]
+    >>> from flightdyn import get_aircraft
+    >>> limit_arrays(get_aircraft("A320"))["mmo"]
     0.82
     """
     if not limits_known(aircraft):
@@ -323,8 +387,8 @@ def inside_envelope(aircraft, altitude, mach, *, mass=None, load_factor=1.0) -> 
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        The aircraft.
+    aircraft : Aircraft
+        The aircraft (its :attr:`~flightdyn.model.aircraft.Aircraft.limits`).
     altitude : float or array_like
         Pressure altitude, m.
     mach : float or array_like
@@ -345,10 +409,12 @@ def inside_envelope(aircraft, altitude, mach, *, mass=None, load_factor=1.0) -> 
 
     Examples
     --------
-    >>> chk = inside_envelope("A320", [3000.0, 10000.0], 0.8)
+    >>> from flightdyn import get_aircraft
+    >>> a320 = get_aircraft("A320")
+    >>> chk = inside_envelope(a320, [3000.0, 10000.0], 0.8)
     >>> chk.inside.tolist(), chk.reason.tolist()
     ([False, True], ['above VMO', ''])
-    >>> inside_envelope("A320", 0.0, 0.54, load_factor=3.97).reason
+    >>> inside_envelope(a320, 0.0, 0.54, load_factor=3.97).reason
     'above VMO, above load factor limit'
     """
     shape = np.broadcast_shapes(np.shape(altitude), np.shape(mach), np.shape(mass) if mass is not None else (),
@@ -400,7 +466,7 @@ def max_operating_mach(aircraft, altitude):
 
     Parameters
     ----------
-    aircraft : Aircraft or str
+    aircraft : Aircraft
     altitude : float or array_like
         m (0–11 000).
 
@@ -410,8 +476,10 @@ def max_operating_mach(aircraft, altitude):
 
     Examples
     --------
-    >>> round(float(max_operating_mach("A320", 3000.0)), 3), float(max_operating_mach("A320", 10000.0))
+    >>> from flightdyn import get_aircraft
+    >>> a320 = get_aircraft("A320")
+    >>> round(float(max_operating_mach(a320, 3000.0)), 3), float(max_operating_mach(a320, 10000.0))
     (0.627, 0.82)
     """
     lim = real_limits(aircraft)
-    return np.minimum(lim.mmo, mach_at_cas(lim.vmo, altitude))
+    return np.fmin(lim.mmo, mach_at_cas(lim.vmo, altitude))  # fmin: a limit the file leaves out (NaN) bounds nothing

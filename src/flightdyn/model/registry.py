@@ -101,13 +101,67 @@ def aircraft_from_record(record: dict, *, source: str) -> Aircraft:
         raise AircraftDataError(
             f"{source}: aircraft {label!r}: mtow_kg = {values['mtow']:g} must exceed owe_kg = {values['owe']:g}"
         )
-    known = set(FILE_FIELDS) | set(TEXT_FIELDS) | {"engine_count"}
+    reference = _reference_fields(record, label, source)
+    known = set(FILE_FIELDS) | set(TEXT_FIELDS) | set(REFERENCE_FIELDS)
     unknown = sorted(set(record) - known)
     if unknown:
         raise AircraftDataError(
             f"{source}: aircraft {label!r}: unknown field(s) {', '.join(_shown(k) for k in unknown[:5])}; allowed: {', '.join(sorted(known))}"
         )
-    return Aircraft(engine_count=count, source=source, **values)
+    return Aircraft(engine_count=count, source=source, **values, **reference)
+
+
+#: Optional fields beside those of tables 1–3: the engine count and what the model is compared with.
+REFERENCE_FIELDS = ("engine_count", "openap_type", "jsbsim_model", "limits")
+#: JSBSim aircraft a file may name (the two that JSBSim's distribution models).
+JSBSIM_CHOICES = ("A320", "737")
+
+
+def _reference_fields(record: dict, label: str, source: str) -> dict:
+    """``openap_type``, ``jsbsim_model`` and ``limits`` of a file's aircraft, checked (all optional)."""
+    from flightdyn.model.limits import LIMIT_FIELDS, cs25_limit_load_factor, limits_from_values
+
+    where = f"{source}: aircraft {label!r}"
+    out: dict = {}
+    openap_type = record.get("openap_type", "")
+    if not isinstance(openap_type, str) or not re.fullmatch(r"[a-z0-9]{0,8}", openap_type):
+        raise AircraftDataError(f"{where}: field 'openap_type' must be an OpenAP type code of up to 8 lower-case "
+                                f"letters and digits (e.g. 'a320', 'b738'), got {_shown(openap_type)}")
+    out["openap_type"] = openap_type
+    jsbsim = record.get("jsbsim_model", "")
+    if jsbsim not in ("", *JSBSIM_CHOICES):
+        raise AircraftDataError(f"{where}: field 'jsbsim_model' = {_shown(jsbsim)}: JSBSim models "
+                                f"{' and '.join(repr(c) for c in JSBSIM_CHOICES)} only (or leave it out)")
+    out["jsbsim_model"] = jsbsim
+    table = record.get("limits")
+    if table is None:
+        return out
+    if not isinstance(table, dict):
+        raise AircraftDataError(f"{where}: 'limits' must be a table ([aircraft.limits]), got {_shown(table)}")
+    unknown = sorted(set(table) - set(LIMIT_FIELDS))
+    if unknown:
+        raise AircraftDataError(f"{where}: unknown limit(s) {', '.join(_shown(k) for k in unknown[:5])}; "
+                                f"allowed: {', '.join(LIMIT_FIELDS)}")
+    values, sources = {}, {}
+    for key, entry in table.items():
+        attr, factor, (low, high), _meaning = LIMIT_FIELDS[key]
+        value, text = (entry.get("value"), entry.get("source", "")) if isinstance(entry, dict) else (entry, "")
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+                or not low <= value <= high:
+            raise AircraftDataError(f"{where}: limit '{key}' = {_shown(value)} must be a number in the plausible "
+                                    f"range [{low:g}, {high:g}]")
+        if not isinstance(text, str) or len(text) > 2 * MAX_TEXT_LENGTH or not text.isprintable():
+            raise AircraftDataError(f"{where}: the source of limit '{key}' must be printable text of at most "
+                                    f"{2 * MAX_TEXT_LENGTH} characters")
+        values[attr] = float(value) * factor
+        sources[key] = text or "not given in the file"
+    if not values:
+        return out
+    if "load_factor_limit" not in values and "mtow" in values:
+        values["load_factor_limit"] = float(cs25_limit_load_factor(values["mtow"]))
+        sources["load_factor_limit"] = "CS-25.337(b) at the file's mtow_kg limit (not given in the file)"
+    out["limits"] = limits_from_values(label, values, sources, openap_type=openap_type)
+    return out
 
 
 def _shown(value, limit: int = 40) -> str:
@@ -156,13 +210,29 @@ def load_aircraft_file(path: str | Path) -> tuple[Aircraft, ...]:
     except RecursionError:
         raise AircraftDataError(f"aircraft file {shown} is nested too deeply: an aircraft file holds "
                                 "[[aircraft]] tables of numbers and text") from None
-    return parse_aircraft_document(document, source=str(path))
+    found = parse_aircraft_document(document, source=str(path))
+    for ac in found:
+        clash = _index().get(_key(ac.name))
+        if clash is not None:
+            raise AircraftDataError(f"aircraft file {shown}: name {ac.name!r} is the built-in {clash.name}'s; "
+                                    f"rename it (e.g. name = \"{ac.name}-mod\") so that its data are not taken for "
+                                    f"the {clash.full_name}'s")
+    names = [ac.name for ac in found]
+    if len(set(map(_key, names))) != len(names):
+        raise AircraftDataError(f"aircraft file {shown}: two aircraft share a name in {names}: name each once")
+    return found
 
 
 @lru_cache(maxsize=1)
 def _builtin() -> tuple[Aircraft, ...]:
+    """The six aircraft of tables 1–3, each with its real limits and references (``data/limits.toml``)."""
+    from dataclasses import replace
+
+    from flightdyn.model.limits import builtin_reference
+
     text = resources.files("flightdyn.model").joinpath("data/airliners.toml").read_text(encoding="utf-8")
-    return parse_aircraft_document(tomllib.loads(text), source="seed tables 1-3 (airliners.toml)")
+    found = parse_aircraft_document(tomllib.loads(text), source="seed tables 1-3 (airliners.toml)")
+    return tuple(replace(ac, **builtin_reference(ac.name)) for ac in found)
 
 
 @lru_cache(maxsize=1)

@@ -570,8 +570,8 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
         From ``flightdyn.trim_grid(..., include_matrices=True)`` (needs ``A`` and ``B``).
     category : {"A", "B", "C"}, optional
         MIL-F-8785C flight-phase category; default B.
-    aircraft : sequence of Aircraft, optional
-        For n/α, see :func:`flightdyn.qualities.handling.grid_n_per_alpha`.
+    aircraft : Aircraft or sequence of Aircraft
+        The dataset's aircraft, for n/α (:func:`flightdyn.qualities.handling.grid_n_per_alpha`).
     statuses : sequence of str, optional
         Trim statuses whose points are candidates (default ``(Status.OK,)``, the seed's question).
     sp_zeta, ph_zeta_min, cap_margin, wn_margin : float, optional
@@ -597,7 +597,8 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
     Examples
     --------
     >>> import flightdyn as fd
-    >>> g = design_grid_feedback(fd.trim_grid("A320", include_matrices=True))
+    >>> a320 = fd.get_aircraft("A320")
+    >>> g = design_grid_feedback(fd.trim_grid(a320, include_matrices=True), aircraft=a320)
     >>> g.n_candidates == g.n_designed, g.all_level1
     (True, True)
     """

@@ -537,6 +537,26 @@ def _dims_of(ds):
     return ds["status"].dims
 
 
+def dataset_aircraft(ds, aircraft) -> list:
+    """The Aircraft of a grid's ``aircraft`` coordinate, checked against its names, in order.
+
+    Raises
+    ------
+    InputError
+        When ``aircraft`` is missing, or its names are not the dataset's.
+    """
+    from flightdyn.model.aircraft import Aircraft, require_aircraft
+
+    names = np.atleast_1d(ds["aircraft"].values).tolist()
+    if aircraft is None:
+        raise InputError(f"give aircraft= the Aircraft of the dataset ({', '.join(map(str, names))}): a grid holds "
+                         "only their names")
+    found = [require_aircraft(a) for a in ([aircraft] if isinstance(aircraft, Aircraft) else aircraft)]
+    if [a.name for a in found] != names:
+        raise InputError(f"aircraft {[a.name for a in found]} are not the dataset's {names}: give one per name, in order")
+    return found
+
+
 def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     """n/α (g per rad) at every point of a :func:`~flightdyn.trim_grid` dataset.
 
@@ -546,9 +566,9 @@ def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     ----------
     ds : xarray.Dataset
         From :func:`flightdyn.trim_grid` (needs ``va``, ``mass``, ``altitude`` and ``aircraft``).
-    aircraft : sequence of Aircraft, optional
-        The aircraft of the ``aircraft`` coordinate, in order; default: looked up by name with
-        :func:`flightdyn.get_aircraft` (give them for aircraft loaded from a user file).
+    aircraft : Aircraft or sequence of Aircraft
+        The aircraft of the ``aircraft`` coordinate, in order (their wing area and C_Lα: the
+        dataset holds only their names, and names are never looked up again below the edge).
 
     Returns
     -------
@@ -558,25 +578,19 @@ def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     Examples
     --------
     >>> import flightdyn as fd
-    >>> ds = fd.trim_grid("A320", altitude=[8000], mach=[0.7], static_margin=[0.2], mass_coeff=[0.5])
-    >>> round(float(grid_n_per_alpha(ds).item()), 3)
+    >>> a320 = fd.get_aircraft("A320")
+    >>> ds = fd.trim_grid(a320, altitude=[8000], mach=[0.7], static_margin=[0.2], mass_coeff=[0.5])
+    >>> round(float(grid_n_per_alpha(ds, aircraft=a320).item()), 3)
     15.87
     """
     import xarray as xr
 
     from flightdyn.model.aircraft import configure
-    from flightdyn.model.registry import get_aircraft
 
     for name in ("status", "va", "mass", "altitude", "aircraft"):
         if name not in ds.variables:
             raise InputError(f"the dataset has no {name!r}: give a dataset made by flightdyn.trim_grid")
-    names = np.atleast_1d(ds["aircraft"].values).tolist()
-    if aircraft is None:
-        found = [get_aircraft(n) for n in names]
-    else:
-        found = list(aircraft)
-        if len(found) != len(names):
-            raise InputError(f"aircraft lists {len(found)} aircraft, the dataset has {len(names)}: give one per name")
+    found = dataset_aircraft(ds, aircraft)
     geometry = [(a.wing_area, float(configure(a, static_margin=0.0, mass_coeff=1.0).cl_alpha)) for a in found]
     if "aircraft" in ds["aircraft"].dims:
         s = xr.DataArray([g[0] for g in geometry], dims=("aircraft",), coords={"aircraft": ds["aircraft"].values})
@@ -601,7 +615,7 @@ def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -
         ``mass``, ``altitude``, ``aircraft``).
     category : {"A", "B", "C"}, optional
         Default B.
-    aircraft : sequence of Aircraft, optional
+    aircraft : Aircraft or sequence of Aircraft
         See :func:`grid_n_per_alpha`.
 
     Returns
@@ -614,7 +628,8 @@ def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -
     Examples
     --------
     >>> import flightdyn as fd
-    >>> hl = handling_from_grid(fd.trim_grid("A320"), category="B")
+    >>> a320 = fd.get_aircraft("A320")
+    >>> hl = handling_from_grid(fd.trim_grid(a320), category="B", aircraft=a320)
     >>> hl.overall.shape
     (1, 8, 5, 2, 2)
     """
@@ -638,7 +653,7 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
         From :func:`flightdyn.trim_grid`.
     categories : sequence of {"A", "B", "C"}, optional
         Default all three.
-    aircraft : sequence of Aircraft, optional
+    aircraft : Aircraft or sequence of Aircraft
         See :func:`grid_n_per_alpha`.
 
     Returns
@@ -651,7 +666,8 @@ def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):
     Examples
     --------
     >>> import flightdyn as fd
-    >>> out = handling_dataset(fd.trim_grid("A320"))
+    >>> a320 = fd.get_aircraft("A320")
+    >>> out = handling_dataset(fd.trim_grid(a320), aircraft=a320)
     >>> out["level_overall"].dims[0], out.sizes["category"]
     ('category', 3)
     """

@@ -123,7 +123,7 @@ def closed_loop_eigenvalues(a, b, gains, model: str = "a4") -> np.ndarray:
     return eigenvalues(a - np.asarray(b, dtype=float) @ k[..., None, :])
 
 
-def grid_levels(ds, *, model: str = "a4", gains=None, category: str = DEFAULT_CATEGORY) -> HandlingLevels:
+def grid_levels(ds, *, model: str = "a4", gains=None, category: str = DEFAULT_CATEGORY, aircraft=None) -> HandlingLevels:
     """MIL-F-8785C levels at every grid point on A4 or on the 5-state model, open or closed loop.
 
     Parameters
@@ -136,6 +136,8 @@ def grid_levels(ds, *, model: str = "a4", gains=None, category: str = DEFAULT_CA
         PHR gains K (NaN rows: open loop at that point). Default: open loop.
     category : {"A", "B", "C"}, optional
         Default B.
+    aircraft : Aircraft or sequence of Aircraft
+        The dataset's aircraft (:func:`~flightdyn.qualities.handling.grid_n_per_alpha`).
 
     Returns
     -------
@@ -149,16 +151,19 @@ def grid_levels(ds, *, model: str = "a4", gains=None, category: str = DEFAULT_CA
     Examples
     --------
     >>> import flightdyn as fd
-    >>> ds = fd.trim_grid("A320", altitude=[8000], mach=[0.7], static_margin=[0.2], mass_coeff=[1.0],
+    >>> a320 = fd.get_aircraft("A320")
+    >>> ds = fd.trim_grid(a320, altitude=[8000], mach=[0.7], static_margin=[0.2], mass_coeff=[1.0],
     ...                   include_matrices=True)
-    >>> int(grid_levels(ds, model="a4").phugoid.item()), int(grid_levels(ds, model="a5").phugoid.item())
+    >>> lv4, lv5 = grid_levels(ds, model="a4", aircraft=a320), grid_levels(ds, model="a5", aircraft=a320)
+    >>> int(lv4.phugoid.item()), int(lv5.phugoid.item())
     (1, 1)
     """
     cat = check_category(category)
     a, b = grid_matrices(ds, model)
     eigs = closed_loop_eigenvalues(a, b, gains, model)
     assessed = np.isin(np.asarray(ds["status"].values), EQUILIBRIUM_STATUSES)
-    return _levels_from_eigenvalues(_phugoid_eigenvalues(eigs, model), grid_n_per_alpha(ds), cat, assessed=assessed)
+    return _levels_from_eigenvalues(_phugoid_eigenvalues(eigs, model), grid_n_per_alpha(ds, aircraft=aircraft), cat,
+                                    assessed=assessed)
 
 
 def level_counts(levels: HandlingLevels, mask, criterion: str = "overall") -> dict:

@@ -17,7 +17,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from flightdyn.model.registry import get_aircraft, list_aircraft
+from flightdyn.model.aircraft import require_aircraft
+from flightdyn.model.registry import list_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
 from flightdyn.i18n import check_lang, pick, translate_fr, typography
@@ -65,11 +66,14 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple
 
     blocks, numbers = [], {}
     for study in _builders()[name](ac):
-        fig = study.plot(lang=lang)
-        save(fig, work / "figures" / study.key)
-        fig.clear()
+        figure = None
+        if study.plotter is not None:  # a study without a figure (what an aircraft file leaves out) is text only
+            fig = study.plot(lang=lang)
+            save(fig, work / "figures" / study.key)
+            fig.clear()
+            figure = f"figures/{study.key}"
         data_file = _write_data(study, work / "data")
-        blocks.append(page_html.block(study, f"figures/{study.key}", data_file and f"data/{data_file}", lang))
+        blocks.append(page_html.block(study, figure, data_file and f"data/{data_file}", lang))
         numbers[study.key] = study.numbers
         if progress:
             progress(study.key)
@@ -96,7 +100,7 @@ def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None,
     is built in a temporary folder inside ``out_dir`` and swapped into place only when complete:
     an interrupted build (error, Ctrl-C, SIGTERM) leaves the previous report and nothing else.
     """
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     lang = check_lang(lang)
     wanted = check_sections(sections)
     out_dir = check_output_dir(out_dir)
@@ -172,7 +176,8 @@ def _summary_html(summary: dict, lang: str) -> str:
     if "feedback" in summary:
         k = summary["feedback"]["K"]
         items.append(pick("PHR feedback gain K", "Gain du retour d'état K", lang) + " = [" + ", ".join(f"{v:.4g}" for v in k) + "]")
-    if "validity" in summary:
+    if "validity" in summary and summary["validity"].get("drag_ratio_median") is not None \
+            and summary["validity"].get("grid_outside") is not None:
         v = summary["validity"]
         fr = lang == "fr"
         num = (lambda x, d: f"{x:.{d}f}".replace(".", ",")) if fr else (lambda x, d: f"{x:.{d}f}")
@@ -187,9 +192,10 @@ def _summary_html(summary: dict, lang: str) -> str:
     return f"<ul>{lis}</ul>" if lis else ""
 
 
-def build_report(aircraft="A320", out_dir="report", *, lang: str = "en", progress: bool = False,
+def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress: bool = False,
                  workers: int | None = None, sections=None) -> list[Path]:
-    """Build the report of one aircraft or of ``"all"``; returns the ``index.html`` paths.
+    """Build the report of one :class:`~flightdyn.Aircraft`, a list of them or ``"all"``; returns the
+    ``index.html`` paths.
 
     Several aircraft are built in parallel processes (``workers``, default: the number of cores),
     each writing only its own ``out_dir/<aircraft>/``.
@@ -197,16 +203,21 @@ def build_report(aircraft="A320", out_dir="report", *, lang: str = "en", progres
     Examples
     --------
     >>> import tempfile
-    >>> paths = build_report("A320", tempfile.mkdtemp())  # doctest: +SKIP
+    >>> import flightdyn as fd
+    >>> paths = build_report(fd.get_aircraft("A320"), tempfile.mkdtemp())  # doctest: +SKIP
     """
     import os
 
     check_lang(lang)
     sections = check_sections(sections)
-    if isinstance(aircraft, str) and aircraft.strip().lower() == "all":
+    if aircraft is None:
+        fleet = list_aircraft()[:1]  # the default aircraft, the A320 (team Alpha)
+    elif isinstance(aircraft, str) and aircraft.strip().lower() == "all":
         fleet = list_aircraft()
+    elif isinstance(aircraft, (list, tuple)):
+        fleet = [require_aircraft(a) for a in aircraft]
     else:
-        fleet = [get_aircraft(aircraft)]
+        fleet = [require_aircraft(aircraft)]
     out_dir = check_output_dir(out_dir)
     bar = None
     if progress:

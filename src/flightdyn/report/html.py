@@ -46,16 +46,18 @@ def table_html(table, lang: str = "en") -> str:
     return shown.to_html(index=not isinstance(table.index, pd.RangeIndex), border=0, na_rep="-")
 
 
-def block(study, figure_stem: str, data_file: str | None, lang: str) -> str:
-    """One question: heading, figure, finding, table, links to the files."""
-    links = [f'<a href="{figure_stem}.png">PNG</a>', f'<a href="{figure_stem}.svg">SVG</a>']
+def block(study, figure_stem: str | None, data_file: str | None, lang: str) -> str:
+    """One question: heading, figure (if any), finding, table, links to the files."""
+    links = [f'<a href="{figure_stem}.png">PNG</a>', f'<a href="{figure_stem}.svg">SVG</a>'] if figure_stem else []
     if data_file:
         links.append(f'<a href="{data_file}">{pick("data", "données", lang)}</a>')
+    figure = (f'<figure><img src="{figure_stem}.png" alt="{html.escape(study.heading(lang))}"></figure>'
+              if figure_stem else "")
+    files = f'<p class="files">{" · ".join(links)}</p>' if links else ""
     return (
         f'<section id="{study.key}"><h3>{html.escape(study.key.upper())} — {html.escape(study.heading(lang))}</h3>'
-        f'<figure><img src="{figure_stem}.png" alt="{html.escape(study.heading(lang))}"></figure>'
-        f'<p class="finding">{html.escape(study.finding(lang))}</p>{table_html(study.table, lang)}'
-        f'<p class="files">{" · ".join(links)}</p></section>'
+        f'{figure}<p class="finding">{html.escape(study.finding(lang))}</p>{table_html(study.table, lang)}'
+        f'{files}</section>'
     )
 
 

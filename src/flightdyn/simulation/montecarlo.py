@@ -52,7 +52,7 @@ import numpy as np
 import xarray as xr
 
 from flightdyn.model.aircraft import Aircraft
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.feedback_batch import design_phr_feedback_batch
 from flightdyn.simulation.batch import EXIT_REASONS, _check_step, simulate_batch
 from flightdyn.simulation.inputs import _check_duration
@@ -472,7 +472,7 @@ def monte_carlo(
     >>> bool((q["peak_dphr_excursion"].sel(feedback="on") > 0).all())
     True
     """
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     if np.ndim(altitude) != 0 or np.ndim(mach) != 0:
         raise InputError("altitude and mach must be single numbers: the Monte-Carlo flies one flight condition")
     h, _, m = check_flight_condition(altitude, mach)

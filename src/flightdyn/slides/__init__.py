@@ -53,29 +53,47 @@ def check_story(story: str) -> str:
     return story
 
 
-def build_deck(aircraft="A320", *, story: str = "overview", lang: str = "fr") -> Deck:
-    """The slides of ``story`` for ``aircraft`` in ``lang`` (nothing written)."""
-    from flightdyn.model.registry import get_aircraft
-    from flightdyn.slides.facts import facts, fleet_facts
+def _fleet(ac, fleet):
+    """The aircraft of the ``fleet`` storyline: ``ac`` first, then ``fleet`` (default: the six of the
+    seed's table) without ``ac``, each once."""
+    from flightdyn.model.aircraft import require_aircraft
+    from flightdyn.model.registry import list_aircraft
+
+    others = [require_aircraft(a) for a in (list_aircraft() if fleet is None else fleet)]
+    out = [ac] + [a for a in others if a.name != ac.name]
+    names = [a.name for a in out]
+    if len(out) < 2:
+        raise InputError(f"the fleet storyline compares several aircraft, got only {names}: give two or more")
+    return out
+
+
+def build_deck(aircraft=None, *, story: str = "overview", lang: str = "fr", fleet=None) -> Deck:
+    """The slides of ``story`` for ``aircraft`` (an :class:`~flightdyn.Aircraft`; default the A320) in
+    ``lang`` (nothing written). ``fleet``: the aircraft the ``fleet`` storyline compares it with
+    (default the six of the seed's table)."""
+    from flightdyn.model.aircraft import require_aircraft
+    from flightdyn.model.registry import list_aircraft
+    from flightdyn.slides.facts import FLEET_KEYS, facts
     from flightdyn.slides.storylines import STORIES, build
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(list_aircraft()[0] if aircraft is None else aircraft)
     spec = STORIES[check_story(story)]
     lang = check_lang(lang)
     if spec.fleet:
-        found = [facts(ac)] + [f for f in fleet_facts(exclude=ac.name)]
+        found = [facts(ac)] + [facts(other, FLEET_KEYS) for other in _fleet(ac, fleet)[1:]]
     else:
         found = facts(ac)
     return Deck(ac.name, story, lang, tuple(build(found, spec, lang)))
 
 
-def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_dir="slides", pdf: bool = True) -> SlidesResult:
+def slides(aircraft=None, *, story: str = "overview", lang: str = "fr", out_dir="slides", pdf: bool = True,
+           fleet=None) -> SlidesResult:
     """Write the deck of ``story`` for ``aircraft``: ``out_dir/NAME-STORY.pptx`` and ``.pdf``.
 
     Parameters
     ----------
-    aircraft : str or Aircraft
-        One of the six aircraft (any spelling :func:`flightdyn.get_aircraft` accepts) or a file.
+    aircraft : Aircraft, optional
+        From :func:`flightdyn.get_aircraft` (a built-in or a file's); default the A320.
     story : str
         ``"overview"`` (default), ``"static-margin"``, ``"linear-vs-nonlinear"``, ``"fleet"`` or
         ``"reality"`` (the model against OpenAP, CS-25 and JSBSim).
@@ -86,6 +104,8 @@ def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_di
     pdf : bool
         Also render the PDF with LibreOffice (:class:`~flightdyn.slides.pdf.PdfUnavailable` if it
         cannot; the PPTX is written first).
+    fleet : sequence of Aircraft, optional
+        The aircraft the ``fleet`` storyline compares ``aircraft`` with (default the seed's six).
 
     Returns
     -------
@@ -94,19 +114,21 @@ def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_di
     Examples
     --------
     >>> import flightdyn as fd, tempfile
-    >>> result = fd.slides("A320", out_dir=tempfile.mkdtemp(), pdf=False)  # doctest: +SKIP
+    >>> result = fd.slides(fd.get_aircraft("A320"), out_dir=tempfile.mkdtemp(), pdf=False)  # doctest: +SKIP
     >>> result.pptx.name  # doctest: +SKIP
     'A320-overview.pptx'
     """
-    from flightdyn.model.registry import get_aircraft
     from flightdyn.core.files import atomic_output, check_output_dir, safe_name
+    from flightdyn.model.aircraft import require_aircraft
+    from flightdyn.model.registry import list_aircraft
     from flightdyn.slides.builder import write_pptx
 
     check_story(story)
     check_lang(lang)
-    name = safe_name(get_aircraft(aircraft).name)
+    ac = require_aircraft(list_aircraft()[0] if aircraft is None else aircraft)
+    name = safe_name(ac.name)
     out = check_output_dir(out_dir)  # refused before any work
-    deck = build_deck(aircraft, story=story, lang=lang)
+    deck = build_deck(ac, story=story, lang=lang, fleet=fleet)
     pptx = out / f"{name}-{deck.story}.pptx"
     with atomic_output(pptx) as tmp:
         write_pptx(deck, tmp)
@@ -120,8 +142,8 @@ def slides(aircraft="A320", *, story: str = "overview", lang: str = "fr", out_di
     return SlidesResult(deck, pptx, pdf_path)
 
 
-def deck_file(aircraft: str, story: str, lang: str, fmt: str) -> tuple[str, str, bytes]:
-    """Build one deck file in a temporary folder: ``(file name, media type, bytes)``.
+def deck_file(aircraft, story: str, lang: str, fmt: str, fleet=None) -> tuple[str, str, bytes]:
+    """Build one deck file of an :class:`~flightdyn.Aircraft` in a temporary folder: ``(file name, media type, bytes)``.
 
     ``fmt`` is ``"pptx"`` or ``"pdf"``. Used by the web explorer's download (in a worker process).
     """
@@ -131,7 +153,7 @@ def deck_file(aircraft: str, story: str, lang: str, fmt: str) -> tuple[str, str,
         raise InputError(f"format {fmt!r} is not available: use pptx or pdf")
     media = {"pptx": "application/vnd.openxmlformats-officedocument.presentationml.presentation", "pdf": "application/pdf"}
     with tempfile.TemporaryDirectory(prefix="flightdyn-slides-") as tmp:
-        result = slides(aircraft, story=story, lang=lang, out_dir=tmp, pdf=fmt == "pdf")
+        result = slides(aircraft, story=story, lang=lang, out_dir=tmp, pdf=fmt == "pdf", fleet=fleet)
         path = result.pdf if fmt == "pdf" else result.pptx
         return path.name, media[fmt], path.read_bytes()
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 
 #: Studies of the report that the decks use, by key.
 SESSION_KEYS = ("s1q1", "s1q2", "s1q3", "s1q4", "s1q5", "s1q6", "s2q1", "s2q3", "s2q4", "s2q5",
@@ -61,10 +61,10 @@ class Facts:
 
 @lru_cache(maxsize=16)
 def facts(aircraft, keys: tuple[str, ...] = SESSION_KEYS) -> Facts:
-    """Run the studies ``keys`` for ``aircraft`` (an Aircraft or a name; cached by aircraft and keys)."""
+    """Run the studies ``keys`` for ``aircraft`` (an Aircraft; cached by aircraft and keys)."""
     from flightdyn.report import summarise
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     functions = _functions()
     studies = {key: functions[key](ac) for key in keys}
     return Facts(ac, studies, summarise(ac, {k: s.numbers for k, s in studies.items()}))
@@ -92,9 +92,6 @@ def margin_facts(aircraft) -> dict:
     return out
 
 
-def fleet_facts(*, exclude: str | None = None) -> list[Facts]:
-    """:func:`facts` (:data:`FLEET_KEYS`) of the six aircraft of the seed's table, in the table's
-    order, without ``exclude``."""
-    from flightdyn.model.registry import list_aircraft
-
-    return [facts(ac, FLEET_KEYS) for ac in list_aircraft() if ac.name != exclude]
+def fleet_facts(fleet) -> list[Facts]:
+    """:func:`facts` (:data:`FLEET_KEYS`) of each aircraft of ``fleet`` (Aircraft), in its order."""
+    return [facts(require_aircraft(ac), FLEET_KEYS) for ac in fleet]

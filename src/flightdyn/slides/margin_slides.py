@@ -84,7 +84,7 @@ def handling(F, lang):
 
     cat = F.numbers("s3q5a")["category"]
     ds = trim_grid(F.aircraft, include_matrices=True).squeeze("aircraft")
-    lv = grid_levels(ds, model="a5", category=cat)
+    lv = grid_levels(ds, model="a5", category=cat, aircraft=F.aircraft)
     axis = ds.status.dims.index("static_margin")
     lo, hi = _margins(F)
     ok = ds.status.values == Status.OK

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
+from flightdyn.model.limits import limits_known, real_limits
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import both, listed, texts
 from flightdyn.studies.validity import decimal
@@ -26,37 +27,50 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     from flightdyn.envelope import envelope_maps
     from flightdyn.plotting.envelope import plot_envelope
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = envelope_maps(ac, static_margin=static_margin, mass_coeff=mass_coeff)
     total = ds.status.size
     status_share = {k: float((ds.status.values == k).sum()) / total for k in np.unique(ds.status.values)}
     has = ds.level_overall.values > 0
     level_share = {int(k): float((ds.level_overall.values[has] == k).mean()) for k in np.unique(ds.level_overall.values[has])}
-    model_bank = np.rad2deg(ds.model_max_bank.values)
-    i = np.unravel_index(np.nanargmax(model_bank), model_bank.shape)
-    best = {"altitude_m": float(ds.altitude.values[i[0]]), "mach": float(ds.mach.values[i[1]]),
-            "bank_deg": float(model_bank[i]), "load_factor": float(1 / np.cos(np.deg2rad(model_bank[i])))}
-    inside = ds.inside_envelope.values
-    real_bank = np.where(inside, np.rad2deg(ds.max_bank.values), np.nan)
-    j = np.unravel_index(np.nanargmax(real_bank), real_bank.shape)
-    real_best = {"altitude_m": float(ds.altitude.values[j[0]]), "mach": float(ds.mach.values[j[1]]),
-                 "bank_deg": float(real_bank[j]), "limited_by": str(ds.limited_by.values[j])}
     feasible = np.isin(ds.status.values, (Status.OK, Status.IDLE_LIMITED))
-    outside_feasible = float((feasible & ~inside).sum()) / total
-    numbers = {"status_share": status_share, "level_share": level_share, "steepest_turn": best,
-               "steepest_real_turn": real_best, "ok_outside_real_envelope_share": outside_feasible,
-               "static_margin": static_margin, "mass_coeff": mass_coeff}
     from flightdyn.i18n import translate_fr
 
     shares = listed("envelope.share", [{"status": {"en": k, "fr": translate_fr(k)}, "pct": 100 * v}
                                        for k, v in status_share.items()])
-    levels = listed("envelope.level", [{"level": k, "pct": 100 * v} for k, v in level_share.items()])
-    en, fr = both("envelope.finding", mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
-                  static_margin=static_margin, shares=shares, category=ds.attrs["category"], levels=levels,
-                  outside_pct=100 * outside_feasible, altitude_m=best["altitude_m"],
-                  real_altitude_m=real_best["altitude_m"], limited_by=_limited_by(real_best["limited_by"]),
-                  **decimal(trim_zeros=True, bank_deg=best["bank_deg"], load_factor=best["load_factor"],
-                            mach=best["mach"], real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"]))
+    axes_values = dict(mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
+                       static_margin=static_margin)
+    numbers = {"status_share": status_share, "level_share": level_share, "static_margin": static_margin,
+               "mass_coeff": mass_coeff}
+    model_bank = np.rad2deg(ds.model_max_bank.values)
+    if not np.isfinite(model_bank).any():  # nothing trims: say so, the maps stay (one status)
+        en, fr = both("envelope.no_trim", shares=shares, **axes_values)
+        numbers.update(steepest_turn=None, steepest_real_turn=None, ok_outside_real_envelope_share=0.0)
+    else:
+        i = np.unravel_index(np.nanargmax(model_bank), model_bank.shape)
+        best = {"altitude_m": float(ds.altitude.values[i[0]]), "mach": float(ds.mach.values[i[1]]),
+                "bank_deg": float(model_bank[i]), "load_factor": float(1 / np.cos(np.deg2rad(model_bank[i])))}
+        model_values = dict(altitude_m=best["altitude_m"], **decimal(trim_zeros=True, bank_deg=best["bank_deg"],
+                                                                     load_factor=best["load_factor"], mach=best["mach"]))
+        inside = ds.inside_envelope.values
+        real_bank = np.where(inside, np.rad2deg(ds.max_bank.values), np.nan)
+        numbers["steepest_turn"] = best
+        if limits_known(ac) and np.isfinite(real_bank).any():
+            j = np.unravel_index(np.nanargmax(real_bank), real_bank.shape)
+            real_best = {"altitude_m": float(ds.altitude.values[j[0]]), "mach": float(ds.mach.values[j[1]]),
+                         "bank_deg": float(real_bank[j]), "limited_by": str(ds.limited_by.values[j])}
+            outside_feasible = float((feasible & ~inside).sum()) / total
+            turns = texts("envelope.real", outside_pct=100 * outside_feasible, real_altitude_m=real_best["altitude_m"],
+                          limited_by=_limited_by(real_best["limited_by"]), **model_values,
+                          **decimal(trim_zeros=True, real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"],
+                                    n_limit=real_limits(ac).load_factor_limit))
+        else:
+            real_best, outside_feasible = None, None
+            turns = texts("envelope.no_limits", **model_values)
+        numbers.update(steepest_real_turn=real_best, ok_outside_real_envelope_share=outside_feasible)
+        levels = listed("envelope.level", [{"level": k, "pct": 100 * v} for k, v in level_share.items()])
+        en, fr = both("envelope.finding", shares=shares, category=ds.attrs["category"], levels=levels, turns=turns,
+                      **axes_values)
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
     def plot(study, fig, lang, ax=None):

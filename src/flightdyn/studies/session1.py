@@ -13,7 +13,7 @@ from scipy.optimize import minimize_scalar
 
 from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, pitch_moment_coefficient, trim_dphr
 from flightdyn.model.aircraft import Aircraft, configure
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
 from flightdyn.i18n import text
@@ -44,7 +44,7 @@ def stall_alpha(ac: Aircraft | str, *, static_margin: float = 0.2, trimmed: bool
     From eq. (59): C_stall (180/π)^N N |α − α0|^(N−1) = slope, slope = C_Lα, or the trimmed
     slope C_Lα + C_Lδ dδ_PHRe/dα = C_Lα − C_Lδ C_mα / C_mδ.
     """
-    cfg = _cfg(get_aircraft(ac), static_margin)
+    cfg = _cfg(require_aircraft(ac), static_margin)
     slope = float(cfg.cl_alpha - (cfg.cl_dphr * cfg.cm_alpha / cfg.cm_dphr if trimmed else 0.0))
     k = C_STALL * (180.0 / np.pi) ** N_STALL * N_STALL
     return ALPHA0 + (slope / k) ** (1.0 / (N_STALL - 1.0))
@@ -52,7 +52,7 @@ def stall_alpha(ac: Aircraft | str, *, static_margin: float = 0.2, trimmed: bool
 
 def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
     """Q1: maximum thrust F_max = F(δ_th = 1) vs Mach at two altitudes, eq. (24)."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     mach = np.linspace(0.4, 0.8, 41) if mach is None else np.asarray(mach, dtype=float)
     h = np.asarray(altitudes, dtype=float)
     fmax = thrust(density(h)[:, None], mach[None, :], 1.0, ac.max_thrust)
@@ -84,7 +84,7 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
 
 def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
     """Q2: C_L(α) for two PHR deflections, with the stall of eq. (59) located."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     cfg = _cfg(ac)
     alpha = _alpha_axis()
     d = np.deg2rad(np.asarray(dphr_deg, dtype=float))
@@ -118,7 +118,7 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
 
 def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
     """Q3: C_m(α) for several static margins at δ_PHR = 0, eq. (75), (77)."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
     alpha = _alpha_axis()
     cfg = _cfg(ac, ms[:, None])
@@ -145,7 +145,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
 
 def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scales=TAIL_VOLUME_SCALES) -> Study:
     """Q4: δ_PHRe(α) making C_m = 0 (q = 0), for several m_s and tail volumes V_t."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
     vt = np.asarray(tail_volume_scales, dtype=float)
     alpha = _alpha_axis()
@@ -193,7 +193,7 @@ def trimmed_coefficients(ac: Aircraft, alpha, static_margin):
 
 def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     """Q5: trimmed lift C_Le(α_e) for two static margins."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
     alpha = _alpha_axis()
     cle, _ = trimmed_coefficients(ac, alpha[None, :], ms[:, None])
@@ -228,7 +228,7 @@ def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, f
 
     Bounded scalar maximisation (Brent) on [α0, α_stall,trimmed], from the polar of Q6.
     """
-    ac = get_aircraft(ac)
+    ac = require_aircraft(ac)
     hi = stall_alpha(ac, static_margin=static_margin, trimmed=True)
 
     def neg_ld(a):
@@ -241,7 +241,7 @@ def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, f
 
 def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     """Q6: trimmed polar C_Le(C_De) for two static margins, max L/D and its α_e."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
     alpha = _alpha_axis()
     cle, cde = trimmed_coefficients(ac, alpha[None, :], ms[:, None])
@@ -288,7 +288,7 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
     from flightdyn.analysis.trim import trim
     from flightdyn.studies.points import PREFERRED_POINT
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = dict(point or PREFERRED_POINT)
     tr = trim(ac, **point)
     cfg = tr.configuration

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
@@ -33,7 +33,7 @@ def _status_masks(status):
 
 def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) -> Study:
     """Q1: thrust needed for level flight vs Mach (from the trim), with F_max overlaid."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac, altitude=list(altitudes), mach=list(mach), static_margin=list(SEED_STATIC_MARGINS),
                    mass_coeff=list(SEED_MASS_COEFFS)).squeeze("aircraft", drop=True)
     h = ds.altitude.values
@@ -104,7 +104,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
 
 def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -> Study:
     """Q2: α_e, δ_PHRe and δ_th,e vs altitude for two Mach numbers, per (m_s, k_m), statuses shown."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac, altitude=list(altitudes), mach=list(machs), static_margin=list(SEED_STATIC_MARGINS),
                    mass_coeff=list(SEED_MASS_COEFFS)).squeeze("aircraft", drop=True)
     rows = []
@@ -198,7 +198,7 @@ def small_alpha_estimate(ac, altitude, mach, static_margin, mass_coeff):
     from flightdyn.model.aircraft import configure
     from flightdyn.model.atmosphere import speed_of_sound
 
-    ac = get_aircraft(ac)
+    ac = require_aircraft(ac)
     cfg = configure(ac, static_margin=static_margin, mass_coeff=mass_coeff)
     va = mach * speed_of_sound(altitude)
     qs = 0.5 * density(altitude) * va**2 * ac.wing_area
@@ -217,7 +217,7 @@ def small_alpha_estimate(ac, altitude, mach, static_margin, mass_coeff):
 
 def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     """Q3: the small-α (graphical) method against the numerical trim, on the chosen point and the grid."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac).squeeze("aircraft", drop=True)
     point = point or choose_point(ds)
     rows = []
@@ -314,7 +314,7 @@ def _ordered_color(j: int, n: int):
 
 def q5_eigenvalues(aircraft) -> Study:
     """Q5: eigenvalues of A4 on the 160 seed points, coloured by each parameter, with the trends."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac).squeeze("aircraft", drop=True)
     trends = eigen_trends(ds)
     counts = {k: int(v) for k, v in zip(*np.unique(ds.status.values, return_counts=True))}
@@ -394,7 +394,7 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
     from flightdyn.simulation.trajectory import simulate
     from flightdyn.analysis.trim import trim
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = point or choose_point(trim_grid(ac).squeeze("aircraft", drop=True))
     tr = trim(ac, **point)
     res = simulate(tr, duration=duration, dt=0.5, rtol=1e-11)

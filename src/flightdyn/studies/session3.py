@@ -14,7 +14,7 @@ import xarray as xr
 
 from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import trim_grid
 from flightdyn.i18n import pick, text
@@ -69,7 +69,7 @@ def _relative_error(a: xr.Dataset, b: xr.Dataset, name: str) -> float:
 
 def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     """Q1: non-linear vs linear wind-shear responses over 240 s, and the phugoid period three ways."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = _point(ac, point)
     tr = trim(ac, **point)
     lin = linearize(tr)
@@ -113,7 +113,7 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
 
 def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     """Q2: the same responses over 10 s: the short period."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = _point(ac, point)
     tr = trim(ac, **point)
     md = modes(linearize(tr))
@@ -148,7 +148,7 @@ def other_point(ds: xr.Dataset, point: dict) -> dict:
 
 def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = None) -> Study:
     """Q3: the linear model of one trim against the non-linear model started at another trim."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac).squeeze("aircraft", drop=True)
     point = point or choose_point(ds)
     other = other or other_point(ds, point)
@@ -194,7 +194,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     """Q4: modal (real block-diagonal) form of {A4, B4}, stability and controllability."""
     from flightdyn.analysis.stability import analyze_stability
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = _point(ac, point)
     tr = trim(ac, **point)
     lin = linearize(tr)
@@ -255,10 +255,10 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     from flightdyn.plotting.handling import cap_chart, short_period_chart
     from flightdyn.studies.session3_feedback import both_models
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True)
-    levels = handling_dataset(ds)
-    models = both_models(ds, category=category)
+    levels = handling_dataset(ds, aircraft=ac)
+    models = both_models(ds, ac, category=category)
     ok = models["ok"]
     n_ok, n_tl = int(ok.sum()), int((ds.status.values == Status.THRUST_LIMITED).sum())
     counts = {}
@@ -338,7 +338,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
     category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.control_design import design_phr_feedback
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = _point(ac, point)
     tr = trim(ac, **point)
     lin = linearize(tr)

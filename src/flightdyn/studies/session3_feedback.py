@@ -10,7 +10,7 @@ import xarray as xr
 
 from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.i18n import pick, text
 from flightdyn.analysis.linear import linearize
@@ -33,24 +33,25 @@ SCHEDULE_MACHS = (0.4, 0.6, 0.8)
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
 
 
-def both_models(ds, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
+def both_models(ds, aircraft, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.
 
     The design at each failing point is :func:`~flightdyn.qualities.control_design.design_phr_feedback`
     (pole placement on A4, phugoid damping at least ``ph_zeta_min``); its gain is then flown on
-    both models (A5 − b5 [0, K]).
+    both models (A5 − b5 [0, K]). ``ds`` is ``aircraft``'s grid.
     """
+    ac = require_aircraft(aircraft)
     one = ds.squeeze("aircraft") if "aircraft" in ds.dims else ds
     ok = one.status.values == Status.OK
-    l4, l5 = grid_levels(one, model="a4", category=category), grid_levels(one, model="a5", category=category)
+    l4, l5 = (grid_levels(one, model="a4", category=category, aircraft=ac),
+              grid_levels(one, model="a5", category=category, aircraft=ac))
     fail = ok & ((np.asarray(l4.overall) > 1) | (np.asarray(l5.overall) > 1))
     gains = np.full(ok.shape + (4,), np.nan)
-    ac = get_aircraft(str(np.atleast_1d(ds["aircraft"].values)[0]))
     for index in zip(*np.nonzero(fail)):
         point = {d: float(one[d].values[i]) for d, i in zip(one.status.dims, index)}
         gains[index] = design_phr_feedback(trim(ac, **point), category=category, ph_zeta_min=ph_zeta_min).K
-    c4, c5 = grid_levels(one, model="a4", gains=gains, category=category), grid_levels(one, model="a5", gains=gains,
-                                                                                        category=category)
+    c4, c5 = (grid_levels(one, model="a4", gains=gains, category=category, aircraft=ac),
+              grid_levels(one, model="a5", gains=gains, category=category, aircraft=ac))
     crit = {m: {name: level_counts(lv, ok, name) for name in ("overall", "phugoid", "sp_damping", "sp_frequency")}
             for m, lv in (("a4", l4), ("a5", l5))}
     closed = {m: level_counts(lv, fail) for m, lv in (("a4", c4), ("a5", c5))}
@@ -63,8 +64,9 @@ def point_levels(tr, lin, k, category: str = DEFAULT_CATEGORY) -> dict:
     ds = xr.Dataset({"A": (("row", "col"), lin.A), "B": (("row", "input"), lin.B), "status": ((), tr.status),
                      "va": ((), tr.va), "mass": ((), float(tr.configuration.mass)), "altitude": ((), float(tr.state[1]))},
                     coords={"aircraft": tr.aircraft.name})
-    return {m: {"open": int(np.asarray(grid_levels(ds, model=m, category=category).overall)),
-                "closed": int(np.asarray(grid_levels(ds, model=m, gains=k, category=category).overall))}
+    ac = tr.aircraft
+    return {m: {"open": int(np.asarray(grid_levels(ds, model=m, category=category, aircraft=ac).overall)),
+                "closed": int(np.asarray(grid_levels(ds, model=m, gains=k, category=category, aircraft=ac).overall))}
             for m in ("a4", "a5")}
 
 
@@ -96,7 +98,7 @@ def _limited_series(run, k=0):
 def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY) -> Study:
     """The PHR feedback where it is needed: a point that fails Level 1 open loop (issue 13, item 17)."""
     category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     point = dict(point or FAILING_POINT)
     tr = trim(ac, **point)
     lin = linearize(tr)
@@ -171,7 +173,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.analysis.grid import trim_grid
 
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     ds = trim_grid(ac, include_matrices=True).squeeze("aircraft", drop=True)
     ds = ds.assign_coords(aircraft=ac.name)
     ok = ds.status.values == Status.OK
@@ -183,7 +185,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     m = ds.mach.broadcast_like(ds.status).transpose(*dims).values
     k_sched = sched.gains(h, m)
     cases = {"single": np.broadcast_to(k_single, ok.shape + (4,)), "schedule": k_sched}
-    levels = {c: {mdl: grid_levels(ds, model=mdl, gains=g, category=category) for mdl in ("a4", "a5")}
+    levels = {c: {mdl: grid_levels(ds, model=mdl, gains=g, category=category, aircraft=ac) for mdl in ("a4", "a5")}
               for c, g in cases.items()}
     both_l1 = {c: ok & (np.asarray(v["a4"].overall) == 1) & (np.asarray(v["a5"].overall) == 1) for c, v in levels.items()}
     counts = {c: {mdl: level_counts(lv, ok) for mdl, lv in v.items()} for c, v in levels.items()}

@@ -10,7 +10,7 @@ import pandas as pd
 from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.i18n import pick, translate_fr
 from flightdyn.studies.prose import both, listed, texts
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
 from flightdyn.studies.base import Study
@@ -105,7 +105,7 @@ def rules_of_thumb() -> Study:
 
 def turn_limits_study(aircraft) -> Study:
     """The aircraft's steepest coordinated level turn vs Mach at several altitudes (k_m 0.5, m_s 0.2)."""
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     grid = turn_limits_grid(ac, static_margin=LIMIT_POINT["static_margin"], mass_coeff=LIMIT_POINT["mass_coeff"])
     lim = turn_limits(ac, **LIMIT_POINT)
     limited_by = str(lim.limited_by)

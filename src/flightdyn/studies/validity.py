@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.i18n import pick, text
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import both, listed, texts
@@ -122,8 +122,8 @@ def drag_study(ac, doc) -> Study:
     oa = doc["openap"]
     r, ld, pol = oa["ratios"], oa["ld_max"], oa["polar"]
     curves = drag_curves(ac)
-    note = texts("validity.drag.note", openap_aircraft=oa["aircraft"], note=doc["limits"]["note"],
-                 name=ac.name) if doc["limits"]["note"] else ""
+    synonym = (doc["limits"] or {}).get("note")
+    note = texts("validity.drag.note", openap_aircraft=oa["aircraft"], note=synonym, name=ac.name) if synonym else ""
     d, t = r["drag_ratio"], r["thrust_ratio_cruise"]
     frame = pd.DataFrame(oa["points"])
     by_alt = frame.groupby("altitude_m")["thrust_ratio_cruise"].median()
@@ -266,19 +266,49 @@ def approximations_study(ac, doc) -> Study:
                  table, {"summary_ratios": s}, {"en": en, "fr": fr}, plot, table.round(3))
 
 
-def validity_studies(aircraft, *, jsbsim: bool = True) -> list[Study]:
-    """The section: limits, OpenAP, JSBSim, approximations (JSBSim left out if it cannot run)."""
-    from flightdyn.validation import validate
+#: Limits the envelope figure (v1) draws: M_MO, V_MO, the ceiling and the load factor.
+FIGURE_LIMITS = ("mmo", "vmo_kt", "ceiling_m", "load_factor_limit")
 
-    ac = get_aircraft(aircraft)
-    doc = validate(ac, jsbsim=jsbsim)
-    studies = [limits_study(ac, doc), drag_study(ac, doc), modes_study(ac, doc), approximations_study(ac, doc)]
+
+def missing_study(ac, doc) -> Study | None:
+    """v0: what the aircraft's file leaves out of the comparison (one sentence each), or None."""
+    from flightdyn.validation import headline
+
+    missing = doc.get("missing") or []
+    if not missing:
+        return None
+    items = []
+    for key in missing:
+        values = {"keys": ", ".join(ac.limits.missing())} if key == "limits_partial" else {}
+        found = texts(f"validity.missing.{key}", **values)
+        items.append({lang: text[:1].upper() + text[1:] for lang, text in found.items()})
+    joined = {lang: " ".join(item[lang] for item in items) for lang in ("en", "fr")}
+    en, fr = both("validity.missing.finding", name=ac.name, items=joined)
+    numbers = {"missing": list(missing)}
+    if doc.get("openap") is None:  # v2 carries the headline otherwise
+        numbers["summary"] = {"validity": headline(doc)}
+    return Study("v0", {"en": "What this aircraft's data leave out", "fr": "Ce que les données de cet avion omettent"},
+                 None, numbers, {"en": en, "fr": fr}, None)
+
+
+def _studies(ac, doc) -> list[Study]:
+    lim = doc.get("limits")
+    drawable = lim is not None and all(lim.get(k) is not None for k in FIGURE_LIMITS)
+    studies = [missing_study(ac, doc), limits_study(ac, doc) if drawable else None,
+               drag_study(ac, doc) if doc.get("openap") else None, modes_study(ac, doc), approximations_study(ac, doc)]
     return [s for s in studies if s is not None]
 
 
-def validity_figures(doc: dict, *, lang: str = "en") -> dict:
-    """The section's figures from a :func:`~flightdyn.validation.validate` document, by study key."""
-    ac = get_aircraft(doc["aircraft"])
-    studies = [limits_study(ac, doc), drag_study(ac, doc), modes_study(ac, doc), approximations_study(ac, doc)]
+def validity_studies(aircraft, *, jsbsim: bool = True) -> list[Study]:
+    """The section: what is missing, limits, OpenAP, JSBSim, approximations (each left out when its data are)."""
+    from flightdyn.validation import validate
+
+    ac = require_aircraft(aircraft)
+    return _studies(ac, validate(ac, jsbsim=jsbsim))
+
+
+def validity_figures(ac, doc: dict, *, lang: str = "en") -> dict:
+    """The section's figures from a :func:`~flightdyn.validation.validate` document of ``ac``, by study key."""
+    studies = [s for s in _studies(require_aircraft(ac), doc) if s.plotter is not None]
     names = {"v1": "real_envelope", "v2": "drag_vs_mach", "v3": "poles_jsbsim", "v4": "approximations"}
     return {names[s.key]: s.plot(lang=lang) for s in studies if s is not None}

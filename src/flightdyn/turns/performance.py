@@ -28,7 +28,7 @@ from flightdyn.core.status import Status
 from flightdyn.core.errors import InputError
 from flightdyn.model.aircraft import Aircraft
 from flightdyn.model.limits import limits_known, real_limits
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import require_aircraft
 
 #: Upper bound of the bank search set by the trim's accepted inputs: n <= 10 and |q| <= 1 rad/s.
 LOAD_FACTOR_SEARCH_MAX = 10.0
@@ -255,7 +255,7 @@ def turn_limits(
     >>> str(low.limited_by), round(float(np.rad2deg(low.max_bank)), 2), round(float(np.rad2deg(low.model_max_bank)), 1)
     ('load-factor', 66.42, 75.4)
     """
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     n_limit = _load_factor_limit(ac, load_factor_limit)
     h, va, m = check_flight_condition(altitude, mach, va)
     tol = float(bank_tolerance)

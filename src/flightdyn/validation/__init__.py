@@ -8,8 +8,7 @@ textbook approximations (:mod:`.approximations`), as one JSON-ready document —
 
 from __future__ import annotations
 
-from flightdyn.model.registry import get_aircraft
-from flightdyn.model.limits import real_limits
+from flightdyn.model.aircraft import require_aircraft
 
 
 def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, jsbsim: bool = True,
@@ -35,7 +34,9 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
     -------
     dict
         ``aircraft``, ``limits``, ``grid`` (seed-grid points outside the real envelope, by
-        reason), ``openap``, ``jsbsim`` (or None), ``approximations``.
+        reason), ``openap``, ``jsbsim`` (or None), ``approximations`` and ``missing``: what the
+        aircraft's data leave out, as ids (``"limits"``, ``"limits_partial"``, ``"openap"``,
+        ``"jsbsim"``), each comparison it prevents being None (SPEC decision 17: never fatal).
 
     References
     ----------
@@ -43,7 +44,8 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
 
     Examples
     --------
-    >>> doc = validate("A320", jsbsim=False)
+    >>> from flightdyn import get_aircraft
+    >>> doc = validate(get_aircraft("A320"), jsbsim=False)
     >>> doc["limits"]["load_factor_limit"], doc["openap"]["type"]
     (2.5, 'a320')
     """
@@ -55,26 +57,59 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
     from flightdyn.validation.jsbsim_compare import DEFAULT_CONDITIONS, compare_jsbsim
     from flightdyn.validation.openap_compare import compare_openap
 
-    ac = get_aircraft(aircraft)
-    lim = real_limits(ac)
+    ac = require_aircraft(aircraft)
+    missing = missing_references(ac)
     ds = trim_grid(ac)
     codes = ds.envelope_code.values.ravel()
-    reasons = {str(reason_text(c)): int(np.sum(codes == c)) for c in np.unique(codes) if c != 0}
-    grid = {"points": int(codes.size), "outside": int(np.sum(codes != 0)), "by_reason": reasons}
-    cmp = compare_openap(ac, static_margin=static_margin, mass_coeff=mass_coeff)
+    if ac.limits is None:
+        grid = {"points": int(codes.size), "outside": None, "by_reason": {}}
+    else:
+        reasons = {str(reason_text(c)): int(np.sum(codes == c)) for c in np.unique(codes) if c != 0}
+        grid = {"points": int(codes.size), "outside": int(np.sum(codes != 0)), "by_reason": reasons}
+    cmp = compare_openap(ac, static_margin=static_margin, mass_coeff=mass_coeff) if ac.openap_type else None
     approx = approximation_table(ac, static_margin=static_margin, mass_coeff=mass_coeff)
-    inside = approx[approx["inside_envelope"]]
+    inside = approx[approx["inside_envelope"]] if ac.limits is not None else approx
+    limits = ac.limits.record() if ac.limits is not None else None
+    if limits is not None and cmp is not None and not limits["openap_aircraft"]:
+        limits["openap_aircraft"] = cmp.openap_aircraft
     doc = {
         "aircraft": ac.name,
-        "limits": lim.record(),
+        "limits": limits,
         "grid": grid,
-        "openap": cmp.record(),
+        "openap": cmp.record() if cmp is not None else None,
         "jsbsim": (compare_jsbsim(ac, conditions=conditions or DEFAULT_CONDITIONS, static_margin=static_margin,
-                                  pulse=pulse, fuel=jsbsim_fuel) if jsbsim else None),
+                                  pulse=pulse, fuel=jsbsim_fuel) if jsbsim and ac.jsbsim_model else None),
         "approximations": {"static_margin": static_margin, "mass_coeff": mass_coeff,
                            "summary": approximation_summary(inside), "points": inside.to_dict("records")},
+        "missing": missing,
     }
     return doc
+
+
+def missing_references(aircraft) -> list[str]:
+    """What an aircraft's data leave out of the comparison with reality, as ids, in the section's order.
+
+    ``"limits"`` (no real limit at all), ``"limits_partial"`` (some: the others are not checked),
+    ``"openap"`` (no OpenAP type: no drag and thrust comparison), ``"jsbsim"`` (no JSBSim model:
+    no modes comparison).
+
+    Examples
+    --------
+    >>> from flightdyn import get_aircraft
+    >>> missing_references(get_aircraft("A320"))
+    []
+    """
+    ac = require_aircraft(aircraft)
+    out = []
+    if ac.limits is None:
+        out.append("limits")
+    elif ac.limits.missing():
+        out.append("limits_partial")
+    if not ac.openap_type:
+        out.append("openap")
+    if not ac.jsbsim_model:
+        out.append("jsbsim")
+    return out
 
 
 def headline(doc: dict) -> dict:
@@ -93,13 +128,18 @@ def headline(doc: dict) -> dict:
         ``grid_outside_by_reason``, ``limits`` and, with JSBSim, ``jsbsim_model`` and per
         condition the seed/JSBSim ratios of ω_sp and of the phugoid period (seed at m_s 0.2).
     """
-    r = doc["openap"]["ratios"]
+    oa = doc["openap"]
+    none = {"median": None, "min": None, "max": None}
+    r = oa["ratios"] if oa else {"drag_ratio": none, "thrust_ratio_cruise": none, "thrust_ratio_climb": none}
+    lim = doc["limits"]
     out = {"drag_ratio_median": r["drag_ratio"]["median"], "drag_ratio_range": [r["drag_ratio"]["min"], r["drag_ratio"]["max"]],
            "thrust_ratio_cruise_median": r["thrust_ratio_cruise"]["median"],
-           "thrust_ratio_climb_median": r["thrust_ratio_climb"]["median"], "ld_max": doc["openap"]["ld_max"],
-           "openap_points": len(doc["openap"]["points"]), "grid_outside": doc["grid"]["outside"],
+           "thrust_ratio_climb_median": r["thrust_ratio_climb"]["median"], "ld_max": oa["ld_max"] if oa else None,
+           "openap_points": len(oa["points"]) if oa else 0, "grid_outside": doc["grid"]["outside"],
            "grid_points": doc["grid"]["points"], "grid_outside_by_reason": doc["grid"]["by_reason"],
-           "limits": {k: doc["limits"][k] for k in ("mmo", "vmo_kt", "ceiling_m", "load_factor_limit")}}
+           "limits": {k: lim[k] for k in ("mmo", "vmo_kt", "ceiling_m", "load_factor_limit")} if lim else None}
+    if doc.get("missing"):
+        out["missing"] = list(doc["missing"])
     js = doc.get("jsbsim")
     if js:
         out["jsbsim_model"] = js["model"]
@@ -114,4 +154,4 @@ def _ratio(a, b):
     return None if a is None or b is None or b == 0 else float(a) / float(b)
 
 
-__all__ = ["validate", "headline"]
+__all__ = ["validate", "headline", "missing_references"]

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import DENSITY_EXPONENT
 from flightdyn.core.constants import G0, T0, T_H
 from flightdyn.core.status import Status
@@ -156,7 +157,7 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
     from flightdyn.model.aerodynamics import drag_coefficient
     from flightdyn.model.aircraft import configure
 
-    cfg = configure(_aircraft(aircraft), static_margin=static_margin,
+    cfg = configure(require_aircraft(aircraft), static_margin=static_margin,
                     mass_coeff=mass_coeff)
     cd = drag_coefficient(alpha, flat.dphr.values, 0.0, va, cfg)
     has = np.isin(flat.status.values, (Status.OK, Status.THRUST_LIMITED))
@@ -170,12 +171,6 @@ def approximation_table(aircraft, *, static_margin: float = 0.2, mass_coeff: flo
         "sp_zeta": flat.sp_zeta.values.ravel(), "sp_zeta_2state": z2.ravel(),
     })
     return frame[has.ravel()].reset_index(drop=True)
-
-
-def _aircraft(aircraft):
-    from flightdyn.model.registry import get_aircraft
-
-    return get_aircraft(aircraft)
 
 
 def approximation_summary(frame) -> dict:

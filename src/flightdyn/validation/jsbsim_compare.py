@@ -34,10 +34,11 @@ import numpy as np
 from flightdyn.core.constants import FOOT
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.status import Status
+from flightdyn.model.aircraft import require_aircraft
 
-#: The JSBSim model standing for each seed aircraft.
-JSBSIM_MODELS = {"A320": "A320", "A319": "A320", "A321": "A320", "B737-800": "737", "B737-700": "737",
-                 "B737-300": "737"}
+#: The JSBSim models compared (an aircraft names its own: :attr:`Aircraft.jsbsim_model
+#: <flightdyn.model.aircraft.Aircraft.jsbsim_model>`, from ``model/data/limits.toml`` for the six).
+JSBSIM_MODELS = ("A320", "737")
 #: Default comparison conditions: (altitude m, Mach).
 DEFAULT_CONDITIONS = ((6000.0, 0.7), (10000.0, 0.7))
 #: Integration step of the non-linear run, s (the Python bindings leave dt = 0 after do_trim).
@@ -86,8 +87,8 @@ def load_jsbsim(model: str):
     """
     import jsbsim
 
-    if model not in set(JSBSIM_MODELS.values()):
-        raise InputError(f"JSBSim model {model!r}: use one of {sorted(set(JSBSIM_MODELS.values()))}")
+    if model not in JSBSIM_MODELS:
+        raise InputError(f"JSBSim model {model!r}: use one of {sorted(JSBSIM_MODELS)}")
     root = Path(jsbsim.get_default_root_dir())
     with tempfile.TemporaryDirectory(prefix="flightdyn-jsbsim-") as tmp:
         tmp = Path(tmp)
@@ -359,9 +360,7 @@ def modes_of(a4, a5=None) -> dict:
 
 def seed_mass_coeff(aircraft, mass: float) -> tuple[float, float]:
     """k_m giving ``mass`` by eq. (8), clipped to [0.1, 1]; and the seed's mass at that k_m (kg)."""
-    from flightdyn.model.registry import get_aircraft
-
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     k = float(np.clip((mass - ac.owe) / (ac.mtow - ac.owe), 0.1, 1.0))
     return k, float((1 - k) * ac.owe + k * ac.mtow)
 
@@ -407,12 +406,11 @@ def compare_jsbsim(aircraft, *, conditions=DEFAULT_CONDITIONS, static_margin: fl
     ----------
     JSBSim 1.3 (FGTrim, FGLinearization); seed 000 eqs. (3), (8); SPEC decision 8.
     """
-    from flightdyn.model.registry import get_aircraft
-
-    ac = get_aircraft(aircraft)
-    if ac.name not in JSBSIM_MODELS:
-        raise InputError(f"no JSBSim model stands for {ac.name!r}: there is one for {', '.join(JSBSIM_MODELS)}")
-    model = JSBSIM_MODELS[ac.name]
+    ac = require_aircraft(aircraft)
+    if not ac.jsbsim_model:
+        raise InputError(f"no JSBSim model stands for {ac.name!r}: JSBSim models the A320 and the 737 "
+                         "(a file names one with jsbsim_model = \"A320\" or \"737\")")
+    model = ac.jsbsim_model
     fuel = DEFAULT_FUEL[model] if fuel is None else fuel
     fdm = load_jsbsim(model)
     set_fuel(fdm, model, fuel)

@@ -23,11 +23,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from flightdyn.model.aerodynamics import drag_coefficient, lift_coefficient, trim_dphr
-from flightdyn.model.aircraft import configure
-from flightdyn.model.registry import get_aircraft
+from flightdyn.model.aircraft import configure, require_aircraft
 from flightdyn.model.atmosphere import density, speed_of_sound
 from flightdyn.core.constants import ALPHA0, FOOT, KNOT
-from flightdyn.model.limits import inside_envelope, real_limits
+from flightdyn.core.errors import InputError
+from flightdyn.model.limits import inside_envelope, limits_known, real_limits
 from flightdyn.model.propulsion import thrust_lapse
 from flightdyn.core.status import Status
 
@@ -114,8 +114,8 @@ def openap_models(aircraft):
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        One of the six airliners.
+    aircraft : Aircraft
+        One with an :attr:`~flightdyn.model.aircraft.Aircraft.openap_type`.
 
     Returns
     -------
@@ -124,11 +124,29 @@ def openap_models(aircraft):
     """
     import openap
 
-    lim = real_limits(aircraft)
+    ac = require_aircraft(aircraft)
+    if not ac.openap_type:
+        raise InputError(f"aircraft {ac.name!r} names no OpenAP type (openap_type in its file): nothing to compare with")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        synonym = {"use_synonym": True} if lim.note else {}
-        return openap.Drag(lim.openap_type, **synonym), openap.Thrust(lim.openap_type, **synonym)
+        synonym = {"use_synonym": True} if ac.limits is not None and ac.limits.note else {}
+        try:
+            return openap.Drag(ac.openap_type, **synonym), openap.Thrust(ac.openap_type, **synonym)
+        except Exception as exc:  # openap raises a bare RuntimeError/ValueError for a type it does not know
+            raise InputError(f"OpenAP has no aircraft of type {ac.openap_type!r} ({' '.join(str(exc).split())[:120]})"
+                             ) from None
+
+
+def openap_name(aircraft) -> str:
+    """The OpenAP aircraft whose data stand for ``aircraft`` (``"Airbus A320"``), from its limits or OpenAP."""
+    ac = require_aircraft(aircraft)
+    if ac.limits is not None and ac.limits.openap_aircraft:
+        return ac.limits.openap_aircraft
+    import openap
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        return str(openap.prop.aircraft(ac.openap_type, use_synonym=True).get("aircraft", ac.openap_type))
 
 
 def openap_drag(drag_model, mass, va, altitude):
@@ -169,7 +187,7 @@ def seed_polar(aircraft, *, static_margin: float, n: int = 4001) -> dict:
     ----------
     Seed 000 eqs. (59), (71)–(75); session 1, Q6.
     """
-    ac = get_aircraft(aircraft)
+    ac = require_aircraft(aircraft)
     cfg = configure(ac, static_margin=static_margin, mass_coeff=0.5)
     alpha = np.linspace(ALPHA0 + 1e-4, np.deg2rad(20.0), n)
     d = trim_dphr(alpha, 0.0, 100.0, cfg)
@@ -188,8 +206,8 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        One of the six airliners.
+    aircraft : Aircraft
+        One with an OpenAP type; without real limits every trimmed point is compared.
     static_margin : float, optional
         m_s of the seed's trims (default 0.2).
     mass_coeff : float, optional
@@ -208,14 +226,15 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
 
     Examples
     --------
-    >>> cmp = compare_openap("A320", altitude=[8000.0], mach=[0.7])
+    >>> from flightdyn import get_aircraft
+    >>> cmp = compare_openap(get_aircraft("A320"), altitude=[8000.0], mach=[0.7])
     >>> len(cmp.points), 1.0 < cmp.points[0]["drag_ratio"] < 2.0
     (1, True)
     """
     from flightdyn.analysis.grid import trim_grid
 
-    ac = get_aircraft(aircraft)
-    lim = real_limits(ac)
+    ac = require_aircraft(aircraft)
+    drag_model, thrust_model = openap_models(ac)
     ds = trim_grid(ac, altitude=altitude, mach=mach, static_margin=[static_margin], mass_coeff=[mass_coeff])
     flat = ds.isel(aircraft=0, static_margin=0, mass_coeff=0)
     hh, mm = np.meshgrid(flat.altitude.values, flat.mach.values, indexing="ij")
@@ -223,15 +242,16 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     va = flat.va.values
     mass = flat.mass.values
     chk = inside_envelope(ac, hh, mm, mass=mass)
+    # without real limits nothing is known to be outside: every trimmed point is compared
+    inside = chk.inside if limits_known(ac) else np.ones_like(status, dtype=bool)
     has = np.isin(status, (Status.OK, Status.THRUST_LIMITED))
-    use = has & chk.inside
+    use = has & inside
     excluded = {}
-    for reason in np.unique(chk.reason[~chk.inside]):
+    for reason in np.unique(chk.reason[~inside]):
         excluded[str(reason)] = int(np.sum(chk.reason == reason))
-    for st in np.unique(status[chk.inside & ~has]):
-        excluded[str(st)] = int(np.sum(chk.inside & (status == st)))
+    for st in np.unique(status[inside & ~has]):
+        excluded[str(st)] = int(np.sum(inside & (status == st)))
 
-    drag_model, thrust_model = openap_models(ac)
     cfg = configure(ac, static_margin=static_margin, mass_coeff=mass_coeff)
     alpha, dphr = flat.alpha.values, flat.dphr.values
     rho = density(hh)
@@ -251,7 +271,8 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
             "drag_seed_n": float(drag_seed[i, j]), "drag_openap_n": d_oa,
             "thrust_seed_n": float(thrust_seed[i, j]), "thrust_cruise_n": t_cr, "thrust_climb_n": t_cl,
             "drag_ratio": float(drag_seed[i, j]) / d_oa, "thrust_ratio_cruise": float(thrust_seed[i, j]) / t_cr,
-            "thrust_ratio_climb": float(thrust_seed[i, j]) / t_cl, "inside_envelope": True,
+            "thrust_ratio_climb": float(thrust_seed[i, j]) / t_cl,
+            "inside_envelope": True if limits_known(ac) else None,
         })
     cl_pts = np.array([p["cl"] for p in points])
     cd_pts = np.array([p["cd"] for p in points])
@@ -263,13 +284,13 @@ def compare_openap(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     cd0, k = float(oa["cd0"]), float(oa["k"])
     polar = seed_polar(ac, static_margin=static_margin)
     return OpenAPComparison(
-        aircraft=ac.name, openap_type=lim.openap_type, openap_aircraft=lim.openap_aircraft,
+        aircraft=ac.name, openap_type=ac.openap_type, openap_aircraft=openap_name(ac),
         static_margin=float(static_margin), mass_coeff=float(mass_coeff), points=points, excluded=excluded,
         polar={"seed_cd0": float(cd0_fit), "seed_k": float(k_fit), "openap_cd0": cd0, "openap_k": k,
                "openap_e": float(oa["e"])},
         ld_max={"seed": polar["ld_max"], "openap": 1.0 / (2.0 * np.sqrt(cd0 * k)), "cl_seed": polar["cl_at_ld_max"],
                 "cl_openap": float(np.sqrt(cd0 / k))},
-        note=lim.note,
+        note=ac.limits.note if ac.limits is not None else "",
     )
 
 
@@ -279,11 +300,11 @@ def drag_curves(aircraft, *, altitudes=(4000.0, 10000.0), machs=None, static_mar
 
     Parameters
     ----------
-    aircraft : Aircraft or str
+    aircraft : Aircraft
     altitudes : sequence of float, optional
         m.
     machs : sequence of float, optional
-        Default 0.3–0.82 (M_MO) every 0.01.
+        Default 0.3 to M_MO (0.85 when it is not known) every 0.01.
     static_margin, mass_coeff : float, optional
         m_s and k_m.
 
@@ -295,10 +316,10 @@ def drag_curves(aircraft, *, altitudes=(4000.0, 10000.0), machs=None, static_mar
     """
     from flightdyn.analysis.trim import trim
 
-    ac = get_aircraft(aircraft)
-    lim = real_limits(ac)
+    ac = require_aircraft(aircraft)
+    mmo = real_limits(ac).mmo if limits_known(ac) and np.isfinite(real_limits(ac).mmo) else 0.85
     h = np.asarray(altitudes, dtype=float)[:, None]
-    m = np.asarray(np.round(np.arange(0.3, lim.mmo + 1e-9, 0.01), 3) if machs is None else machs, dtype=float)[None, :]
+    m = np.asarray(np.round(np.arange(0.3, mmo + 1e-9, 0.01), 3) if machs is None else machs, dtype=float)[None, :]
     tr = trim(ac, altitude=h, mach=m, static_margin=static_margin, mass_coeff=mass_coeff)
     cfg = tr.configuration
     has = np.isin(tr.status, (Status.OK, Status.THRUST_LIMITED))
@@ -309,4 +330,4 @@ def drag_curves(aircraft, *, altitudes=(4000.0, 10000.0), machs=None, static_mar
     mass = float(np.asarray(cfg.mass).ravel()[0])
     drag_oa = openap_drag(drag_model, mass, va, np.broadcast_to(h, va.shape))
     return {"altitude": h[:, 0], "mach": m[0], "drag_seed": drag_seed, "drag_openap": drag_oa,
-            "inside": np.asarray(inside_envelope(ac, h, m, mass=mass).inside), "mass": mass}
+            "inside": np.asarray(inside_envelope(ac, h, m, mass=mass).inside) | (not limits_known(ac)), "mass": mass}

@@ -52,7 +52,7 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
 
     Examples
     --------
-    >>> ds = envelope_maps("A320", altitude=[3000.0, 10000.0], mach=[0.4, 0.8], turn=False)
+    >>> ds = envelope_maps(get_aircraft("A320"), altitude=[3000.0, 10000.0], mach=[0.4, 0.8], turn=False)
     >>> ds.status.sel(altitude=10000.0, mach=0.4).item(), ds.status.sel(altitude=3000.0, mach=0.4).item()
     ('no-equilibrium', 'ok')
     """

@@ -11,8 +11,9 @@ import errno
 import socket
 import sys
 
-from flightdyn.cli._common import add_command, bounded_int
+from flightdyn.cli._common import add_command, bounded_int, typed
 from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.model.registry import load_aircraft_file
 
 DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8050
@@ -45,6 +46,9 @@ def register(subparsers) -> None:
                         "0 computes them in the server process)")
     p.add_argument("--log-level", choices=("critical", "error", "warning", "info", "debug"), default="warning",
                    help="uvicorn's log level (default warning)")
+    p.add_argument("--aircraft-file", action="append", default=[], metavar="FILE", type=typed(load_aircraft_file, "aircraft file"),
+                   help="an aircraft file (.toml/.json) whose aircraft every tab offers beside the six (repeatable); "
+                        "read here, at start: the explorer never reads a path sent by a client")
     p.set_defaults(strict_numerics=False)
     p.set_defaults(func=cmd_serve)
 
@@ -107,7 +111,11 @@ def cmd_serve(args) -> int:
               "reach this machine can use the explorer (it reads and writes no files); use --host 127.0.0.1 to keep "
               "it local", file=sys.stderr)
     hosts = tuple(dict.fromkeys((*LOOPBACK_HOSTS, args.host.strip().lower()))) if loopback else None
-    app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers)
+    extra = [ac for found in args.aircraft_file for ac in found]
+    names = [ac.name for ac in extra]
+    if len(set(names)) != len(names):
+        raise InputError(f"--aircraft-file: the files name an aircraft twice ({', '.join(names)}): rename one")
+    app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers, aircraft=extra)
     shown = f"[{args.host}]" if ":" in args.host else args.host
     print(f"flightdyn explorer on http://{shown}:{port}/  (API reference: /docs; Ctrl+C to stop)", flush=True)
     config = uvicorn.Config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),

@@ -285,10 +285,35 @@ def get_aircraft(name: str | Aircraft) -> Aircraft:
         if len(found) != 1:
             raise AircraftDataError(f"{name}: holds {len(found)} aircraft; name one file per aircraft here")
         return found[0]
-    try:
-        return _index()[_key(name)]
-    except KeyError:
-        raise InputError(
-            f"unknown aircraft {_shown(name, 60)}: known aircraft are {', '.join(aircraft_names())} "
-            "(any case, with or without the dash, or the full name), or a .toml/.json file"
-        ) from None
+    return builtin_aircraft(name, hint="or a .toml/.json file")
+
+
+def builtin_aircraft(name: str, *, extra=(), hint: str = "") -> Aircraft:
+    """One of the six built-in aircraft (or of ``extra``) by any usual spelling; never reads a file.
+
+    Parameters
+    ----------
+    name : str
+        ``"A320"``, ``"a-320"``, ``"Airbus A-320"``, a team name.
+    extra : sequence of Aircraft, optional
+        Other aircraft accepted by their name (the files a server was started with).
+    hint : str, optional
+        Added to the list of known names in the error.
+
+    Raises
+    ------
+    InputError
+        Listing the known names when ``name`` matches none.
+
+    Examples
+    --------
+    >>> builtin_aircraft("alpha").name
+    'A320'
+    """
+    key = _key(str(name))
+    found = _index().get(key) or next((ac for ac in extra if _key(ac.name) == key), None)
+    if found is None:
+        names = aircraft_names() + [ac.name for ac in extra]
+        raise InputError(f"unknown aircraft {_shown(name, 60)}: known aircraft are {', '.join(names)} "
+                         f"(any case, with or without the dash, or the full name){', ' + hint if hint else ''}")
+    return found

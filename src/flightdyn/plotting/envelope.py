@@ -36,7 +36,7 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None):
     Examples
     --------
     >>> from flightdyn.envelope import envelope_maps
-    >>> ds = envelope_maps("A320", altitude=[3000.0, 10000.0], mach=[0.4, 0.8], turn=False)
+    >>> ds = envelope_maps(get_aircraft("A320"), altitude=[3000.0, 10000.0], mach=[0.4, 0.8], turn=False)
     >>> len(plot_envelope(ds).axes)
     4
     """

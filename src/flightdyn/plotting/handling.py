@@ -83,7 +83,7 @@ def short_period_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_C
     --------
     >>> import flightdyn as fd
     >>> from flightdyn.qualities.handling import handling_from_grid
-    >>> fig = short_period_chart(handling_from_grid(fd.trim_grid("A320")))
+    >>> fig = short_period_chart(handling_from_grid(fd.trim_grid("A320"), aircraft=fd.get_aircraft("A320")))
     >>> fig.axes[0].get_xlabel()
     'short-period damping ratio ζ_sp (-)'
     """
@@ -151,7 +151,7 @@ def cap_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_CATEGORY,
     --------
     >>> import flightdyn as fd
     >>> from flightdyn.qualities.handling import handling_from_grid
-    >>> fig = cap_chart(handling_from_grid(fd.trim_grid("A320")), category="A")
+    >>> fig = cap_chart(handling_from_grid(fd.trim_grid("A320"), aircraft=fd.get_aircraft("A320")), category="A")
     >>> fig.axes[0].get_xscale(), fig.axes[0].get_ylabel()
     ('log', 'short-period natural frequency ω_sp (rad/s)')
     """

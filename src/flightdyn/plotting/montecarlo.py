@@ -34,7 +34,7 @@ def monte_carlo_figure(result: MonteCarloResult, *, path=None):
     Examples
     --------
     >>> from flightdyn.simulation.montecarlo import monte_carlo
-    >>> mc = monte_carlo("A320", altitude=8000, mach=0.7, n_runs=10, seed=2, duration=20.0)
+    >>> mc = monte_carlo(get_aircraft("A320"), altitude=8000, mach=0.7, n_runs=10, seed=2, duration=20.0)
     >>> fig = monte_carlo_figure(mc)
     >>> len(fig.axes), fig.get_size_inches().round(2).tolist()
     (4, [12.8, 7.2])

@@ -136,7 +136,7 @@ def plot_turn_performance(aircraft: Aircraft | str | None = None, *, grid=None, 
 
     Examples
     --------
-    >>> fig = plot_turn_performance("A320", altitudes=[10000.0], machs=[0.6, 0.7])
+    >>> fig = plot_turn_performance(get_aircraft("A320"), altitudes=[10000.0], machs=[0.6, 0.7])
     >>> [ax.get_ylabel() for ax in fig.axes]
     ['limiting bank φ (°)', 'minimum turn radius (NM)']
     """

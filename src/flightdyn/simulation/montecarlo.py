@@ -422,8 +422,8 @@ def monte_carlo(
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        One aircraft (any name :func:`flightdyn.get_aircraft` accepts).
+    aircraft : Aircraft
+        One aircraft (from :func:`flightdyn.get_aircraft`: a built-in or a file's).
     altitude : float
         Pressure altitude, m (0–11 000).
     mach : float
@@ -465,7 +465,7 @@ def monte_carlo(
 
     Examples
     --------
-    >>> mc = monte_carlo("A320", altitude=8000, mach=0.7, n_runs=20, seed=1, duration=30.0)
+    >>> mc = monte_carlo(get_aircraft("A320"), altitude=8000, mach=0.7, n_runs=20, seed=1, duration=30.0)
     >>> mc.feedback, mc.counts("off")["flown"], mc.counts("on")["left_domain"]
     (('off', 'on'), 20, 0)
     >>> q = mc.quantiles()

@@ -168,7 +168,7 @@ class TurnLimits(display.Displayed):
 
         Examples
         --------
-        >>> rec = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5).record()
+        >>> rec = turn_limits(get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5).record()
         >>> rec["limited_by"], round(rec["max_bank_deg"], 1)
         ('thrust', 58.3)
         """
@@ -248,10 +248,10 @@ def turn_limits(
 
     Examples
     --------
-    >>> lim = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    >>> lim = turn_limits(get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     >>> str(lim.limited_by), round(float(np.rad2deg(lim.max_bank)), 1), round(float(np.rad2deg(lim.stall_bank)), 1)
     ('thrust', 58.3, 66.9)
-    >>> low = turn_limits("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5)
+    >>> low = turn_limits(get_aircraft("A320"), altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5)
     >>> str(low.limited_by), round(float(np.rad2deg(low.max_bank)), 2), round(float(np.rad2deg(low.model_max_bank)), 1)
     ('load-factor', 66.42, 75.4)
     """
@@ -370,8 +370,8 @@ def turn_limits_grid(
 
     Parameters
     ----------
-    aircraft : Aircraft or str
-        An aircraft or any name :func:`~flightdyn.get_aircraft` accepts.
+    aircraft : Aircraft
+        An aircraft (from :func:`~flightdyn.get_aircraft`).
     altitudes : array_like, shape (n_alt,), optional
         Altitudes, m (default 3000, 6000, 10 000).
     machs : array_like, shape (n_mach,), optional
@@ -397,7 +397,7 @@ def turn_limits_grid(
 
     Examples
     --------
-    >>> ds = turn_limits_grid("A320", altitudes=[10000.0], machs=[0.7])
+    >>> ds = turn_limits_grid(get_aircraft("A320"), altitudes=[10000.0], machs=[0.7])
     >>> str(ds["limited_by"].item())
     'thrust'
     """

@@ -62,7 +62,6 @@ from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.core.units import parse_altitude, parse_mach
 from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
-from flightdyn.model.registry import list_aircraft
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_grid, handling_from_trim,
                                           n_per_alpha_from_trim)
 from flightdyn.records import aircraft_record, modes_record, trim_record
@@ -71,7 +70,8 @@ from flightdyn.web.classroom import CLASSROOM_ROUTES
 from flightdyn.web.conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
                          ENVELOPE_MACHS, ENVELOPE_MAX_POINTS, EXAMPLE, FEEDBACK, POLE_MAX_RADPS, SAMPLES_MAX, SIMULATE,
                          SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, _matrix, _series, builtin_aircraft,
-                         condition, levels_doc, request_aircraft, trim_point, verdict)
+                         condition, levels_doc, request_aircraft, serve_aircraft, served_aircraft, trim_point,
+                         verdict)
 from flightdyn.web.guard import LOOPBACK_HOSTS, SECURITY_HEADERS, Guard, is_loopback, parse_host  # noqa: F401 - public names
 from flightdyn.web.parsing import (MAX_BODY_BYTES, MAX_INTEGER_DIGITS, MAX_JSON_DEPTH, MAX_PARAMETERS,  # noqa: F401
                       MAX_QUERY_BYTES, MAX_VALUE_CHARS, BadRequest, Params, PayloadTooLarge, UnsupportedMediaType,
@@ -118,7 +118,7 @@ def api_info(raw: Mapping) -> dict:
 def api_aircraft(raw: Mapping) -> dict:
     """``flightdyn aircraft --json``."""
     Params(raw, {}, "/api/aircraft")
-    return {"aircraft": [aircraft_record(a) for a in list_aircraft()]}
+    return {"aircraft": [aircraft_record(a) for a in served_aircraft()]}
 
 
 def api_trim(raw: Mapping) -> dict:
@@ -260,9 +260,10 @@ SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default
 def api_slides(raw: Mapping) -> FileAnswer:
     """The deck of ``flightdyn slides`` as a file (:func:`flightdyn.slides.deck_file`)."""
     p = Params(raw, SLIDES, "/api/slides")
-    args = [p.get(name, str, default=default) for name, default in
-            (("aircraft", "A320"), ("story", "overview"), ("lang", "fr"), ("format", "pptx"))]
-    return FileAnswer(*deck_file(*args))
+    name, story, lang, fmt = [p.get(key, str, default=default) for key, default in
+                              (("aircraft", "A320"), ("story", "overview"), ("lang", "fr"), ("format", "pptx"))]
+    ac = builtin_aircraft(name)  # a name only: never a path (the server's files come from its command line)
+    return FileAnswer(*deck_file(ac, story, lang, fmt, fleet=served_aircraft()))
 
 
 ROUTES["/api/slides"] = Route(api_slides, SLIDES, "The 15-minute oral as slides (flightdyn slides): PPTX or PDF",
@@ -395,11 +396,14 @@ def docs_page(openapi: dict) -> str:
 WARM = threading.Event()
 
 
-def warm_up(*, heavy: bool = False) -> None:
+def warm_up(*, heavy: bool = False, aircraft=()) -> None:
     """Import the numerical stack and run each kind of computation once, off the request path.
 
     In the server process (``heavy`` False) the light routes; in a worker process the heavy ones.
+    ``aircraft``: the server's aircraft files, offered in this (worker) process (:func:`serve_aircraft`).
     """
+    if aircraft:
+        serve_aircraft(aircraft)
     cond = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
     try:
         if heavy:
@@ -422,7 +426,7 @@ def default_heavy_workers() -> int:
 
 
 def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_workers: int | None = None,
-               heavy_deadline: float = HEAVY_DEADLINE_S):
+               heavy_deadline: float = HEAVY_DEADLINE_S, aircraft=()):
     """The FastAPI application of the explorer: the JSON API, the page, Plotly.js, the API docs.
 
     Parameters
@@ -437,6 +441,9 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
     heavy_deadline : float, optional
         Longest computation of one heavy request in a worker, s of its CPU (default
         :data:`~flightdyn.web.pool.HEAVY_DEADLINE_S`): the worker is then ended and the answer is 504.
+    aircraft : sequence of Aircraft, optional
+        Aircraft offered beside the six, by name, in every route (``flightdyn serve --aircraft-file``:
+        files are read by the command line, never by a route).
 
     Returns
     -------
@@ -462,8 +469,10 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
         raise InputError(f"heavy_workers = {count} must be >= 0")
     if not heavy_deadline > 0:
         raise InputError(f"heavy_deadline = {heavy_deadline} s must be > 0")
+    extra = tuple(aircraft)
+    serve_aircraft(extra)
     heavy = HeavyWorkers(count, deadline=float(heavy_deadline), task=heavy_task,
-                         warm_up=functools.partial(warm_up, heavy=True))
+                         warm_up=functools.partial(warm_up, heavy=True, aircraft=extra))
 
     @asynccontextmanager
     async def lifespan(app):

@@ -16,7 +16,8 @@ from flightdyn.conditions import PARSERS, condition_kwargs
 from flightdyn.core.errors import AircraftDataError, InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY
-from flightdyn.model.registry import get_aircraft, list_aircraft, parse_aircraft_document
+from flightdyn.model.registry import builtin_aircraft as registry_builtin
+from flightdyn.model.registry import list_aircraft, parse_aircraft_document
 from flightdyn.qualities.handling import criteria
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import describe_type as _describe_type
@@ -116,8 +117,27 @@ EXAMPLE = "aircraft=A320&altitude=8000&mach=0.7&static_margin=0.2&mass_coeff=0.5
 # Aircraft and flight condition
 
 
+#: Aircraft the server was started with (``flightdyn serve --aircraft-file``), beside the six.
+#: Set once per process by :func:`serve_aircraft` (the server, and each worker at its start).
+_SERVED: list = []
+
+
+def serve_aircraft(aircraft) -> None:
+    """Offer ``aircraft`` (Aircraft from the server's own command line) beside the six, in this process."""
+    from flightdyn.model.aircraft import require_aircraft
+
+    _SERVED[:] = [require_aircraft(a) for a in aircraft]
+
+
+def served_aircraft() -> list:
+    """The six built-in aircraft, then those of :func:`serve_aircraft`."""
+    return list_aircraft() + list(_SERVED)
+
+
 def builtin_aircraft(name: str):
-    """One of the six built-in aircraft by any usual spelling; never a file.
+    """One of the aircraft served (the six, and the server's files) by its name; never reads a file.
+
+    A client's string is a name, never a path: it is only compared with the names known.
 
     Raises
     ------
@@ -125,13 +145,11 @@ def builtin_aircraft(name: str):
         For a file name or path (the web API reads no files) or an unknown name.
     """
     text = name.strip()
-    if text.lower().endswith((".toml", ".json")) or any(c in text for c in "/\\"):
-        raise InputError(f"aircraft {text[:80]!r}: the web API takes a built-in name (A320, B737-800, A319, A321, "
-                         "B737-700, B737-300) or, in a POST body, an aircraft record as JSON; it reads no files")
-    found = get_aircraft(text)
-    if found not in list_aircraft():  # pragma: no cover - get_aircraft only loads files for the suffixes above
-        raise InputError(f"aircraft {text!r} is not one of the built-in aircraft")
-    return found
+    if text.lower().endswith((".toml", ".json")) or any(c in text for c in "/\\\0"):
+        raise InputError(f"aircraft {text[:80]!r}: the web API takes the name of an aircraft it serves "
+                         f"({', '.join(a.name for a in served_aircraft())}) or, in a POST body, an aircraft record "
+                         "as JSON; it reads no files")
+    return registry_builtin(text, extra=_SERVED)
 
 
 def request_aircraft(p: Params):

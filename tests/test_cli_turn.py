@@ -15,6 +15,8 @@ import sys
 
 import pytest
 
+import flightdyn as fd
+
 G0 = 9.80665
 KT = 1852.0 / 3600.0
 
@@ -206,7 +208,7 @@ def test_aircraft_limits():
     assert doc["max_bank_deg"] == pytest.approx(58.29, abs=0.01)
     from flightdyn.turns.performance import turn_limits
 
-    api = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    api = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     assert doc["stall_bank_deg"] == pytest.approx(math.degrees(api.stall_bank), abs=1e-9)  # the CLI prints the API's
     phi = math.radians(doc["max_bank_deg"])
     v = doc["va_mps"]

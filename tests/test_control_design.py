@@ -138,7 +138,7 @@ def test_bad_options_and_systems():
 @pytest.mark.parametrize("category", CATS, ids=CATS)
 def test_grid_design_brings_every_failing_ok_point_to_level1(seed_grid_matrices, category):
     ds = seed_grid_matrices
-    g = design_grid_feedback(ds, category=category)
+    g = design_grid_feedback(ds, category=category, aircraft=fd.list_aircraft())
     status = ds["status"].values
     before = np.asarray(g.levels_before.overall)
     assert np.array_equal(g.candidate, (status == "ok") & (before > 1))
@@ -162,7 +162,7 @@ def test_grid_design_brings_every_failing_ok_point_to_level1(seed_grid_matrices,
 
 def test_grid_design_needs_matrices():
     with pytest.raises(InputError, match="include_matrices=True"):
-        design_grid_feedback(fd.trim_grid("A320", altitude=[8000], mach=[0.7]))
+        design_grid_feedback(fd.trim_grid("A320", altitude=[8000], mach=[0.7]), aircraft=fd.get_aircraft("A320"))
 
 
 @pytest.fixture(scope="module")

@@ -114,7 +114,7 @@ def test_level_turn_shows_pilot_units():
 
 
 def test_turn_limits_show_the_limit():
-    lim = fd.turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    lim = fd.turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     rows = html_rows(lim)
     assert close(rows["max bank φ"][0][0], lim.max_bank * DEG)
     assert close(rows["max load factor n"][0][0], 1.0 / math.cos(lim.max_bank))

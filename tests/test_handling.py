@@ -233,7 +233,7 @@ def test_real_pairs():
 
 def test_grid_equals_batched_trim(seed_grid):
     ds = seed_grid.sel(aircraft=["A320"])
-    hl = handling_from_grid(ds)
+    hl = handling_from_grid(ds, aircraft=fd.get_aircraft("A320"))
     h = ds.altitude.values[:, None, None, None]
     tr = fd.trim("A320", altitude=h, mach=ds.mach.values[None, :, None, None],
                  static_margin=ds.static_margin.values[None, None, :, None],
@@ -247,9 +247,9 @@ def test_grid_equals_batched_trim(seed_grid):
 
 
 def test_grid_all_aircraft_and_dataset(seed_grid):
-    hl = handling_from_grid(seed_grid, category="C")
+    hl = handling_from_grid(seed_grid, category="C", aircraft=fd.list_aircraft())
     assert hl.overall.shape == seed_grid["status"].shape
-    out = handling_dataset(seed_grid)
+    out = handling_dataset(seed_grid, aircraft=fd.list_aircraft())
     assert out["level_overall"].dims == ("category",) + seed_grid["status"].dims
     assert list(out["category"].values) == CATS
     assert np.array_equal(out["level_overall"].sel(category="C").values, hl.overall)
@@ -297,7 +297,7 @@ def test_charts_are_slide_ready():
 
     matplotlib.use("Agg")
     grid = fd.trim_grid("A320", altitude=[5000, 9000], mach=[0.5, 0.7])
-    before = handling_from_grid(grid)
+    before = handling_from_grid(grid, aircraft=fd.get_aircraft("A320"))
     after = handling_levels(sp_wn=np.where(before.overall > 0, before.sp_wn, 1.0), sp_zeta=0.7, ph_zeta=0.1,
                             ph_t_double=INF, n_alpha=np.where(before.overall > 0, before.n_alpha, 1.0))
     for chart in (short_period_chart, cap_chart):

@@ -19,7 +19,7 @@ KT = 1852.0 / 3600.0
 
 @pytest.mark.parametrize("name", NAMES, ids=NAMES)
 def test_limits_equal_openap_data(name):
-    lim = real_limits(name)
+    lim = real_limits(fd.get_aircraft(name))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         data = openap.prop.aircraft(lim.openap_type, use_synonym=bool(lim.note))
@@ -32,7 +32,7 @@ def test_limits_equal_openap_data(name):
 
 
 def test_b733_uses_the_b737_400_synonym():
-    lim = real_limits("B737-300")
+    lim = real_limits(fd.get_aircraft("B737-300"))
     assert lim.openap_type == "b733" and lim.openap_aircraft == "Boeing 737-400" and "synonym" in lim.note
 
 
@@ -42,7 +42,7 @@ def test_cs25_load_factor_by_hand():
     assert 2.1 + 24000.0 / (w_lb + 10000.0) < 2.5
     assert float(cs25_limit_load_factor(78000.0)) == 2.5
     assert float(cs25_limit_load_factor(4000.0)) == pytest.approx(2.1 + 24000.0 / (4000.0 / 0.45359237 + 10000.0))
-    assert all(real_limits(n).load_factor_limit == 2.5 for n in NAMES)
+    assert all(real_limits(fd.get_aircraft(n)).load_factor_limit == 2.5 for n in NAMES)
     assert np.rad2deg(np.arccos(1 / 2.5)) == pytest.approx(66.4218, abs=1e-4)
 
 
@@ -53,14 +53,14 @@ def test_cas_against_openap():
 
 
 def test_inside_envelope_reasons():
-    lim = real_limits("A320")
+    lim = real_limits(fd.get_aircraft("A320"))
     m_vmo = float(mach_at_cas(lim.vmo, 3000.0))
-    chk = inside_envelope("A320", 3000.0, [m_vmo - 1e-3, m_vmo + 1e-3])
+    chk = inside_envelope(fd.get_aircraft("A320"), 3000.0, [m_vmo - 1e-3, m_vmo + 1e-3])
     assert chk.inside.tolist() == [True, False] and chk.reason.tolist() == ["", "above VMO"]
-    assert inside_envelope("A320", 10500.0, 0.85).reason == "above MMO"
-    assert inside_envelope("A320", 8000.0, 0.6, mass=80000.0).reason == "above MTOW"
-    assert inside_envelope("A320", 8000.0, 0.6, load_factor=2.6).reason == "above load factor limit"
-    assert float(max_operating_mach("A320", 10000.0)) == 0.82
+    assert inside_envelope(fd.get_aircraft("A320"), 10500.0, 0.85).reason == "above MMO"
+    assert inside_envelope(fd.get_aircraft("A320"), 8000.0, 0.6, mass=80000.0).reason == "above MTOW"
+    assert inside_envelope(fd.get_aircraft("A320"), 8000.0, 0.6, load_factor=2.6).reason == "above load factor limit"
+    assert float(max_operating_mach(fd.get_aircraft("A320"), 10000.0)) == 0.82
 
 
 def test_trim_record_and_grid_carry_the_flag():
@@ -76,7 +76,7 @@ def test_trim_record_and_grid_carry_the_flag():
 
 
 def test_a320_steep_turn_is_load_factor_limited():
-    lim = turn_limits("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5)
     assert lim.limited_by == "load-factor"
     assert np.rad2deg(lim.max_bank) == pytest.approx(np.rad2deg(np.arccos(1 / 2.5)), abs=1e-9)
     assert lim.max_load_factor == pytest.approx(2.5, rel=1e-12)
@@ -84,7 +84,7 @@ def test_a320_steep_turn_is_load_factor_limited():
     tr = fd.trim("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5, load_factor=2.5,
                  pitch_rate=float(9.80665 * np.tan(lim.max_bank) * np.sin(lim.max_bank) / lim.speed))
     assert tr.status == "ok" and tr.dth == pytest.approx(lim.dth, rel=1e-9)
-    free = turn_limits("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5, load_factor_limit=None)
+    free = turn_limits(fd.get_aircraft("A320"), altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5, load_factor_limit=None)
     assert free.max_bank == pytest.approx(lim.model_max_bank, abs=1e-12)
     with pytest.raises(fd.InputError):
-        turn_limits("A320", altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5, load_factor_limit=0.5)
+        turn_limits(fd.get_aircraft("A320"), altitude=0, mach=0.54, static_margin=0.2, mass_coeff=0.5, load_factor_limit=0.5)

@@ -29,7 +29,7 @@ CLI = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7"
 
 @pytest.fixture(scope="module")
 def mc():
-    return monte_carlo("A320", **COND, n_runs=40, seed=5, duration=60.0)
+    return monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=40, seed=5, duration=60.0)
 
 
 def run_cli(*args):
@@ -96,9 +96,9 @@ def test_samples_follow_their_distribution():
 
 
 def test_same_seed_same_numbers_different_seed_different(mc):
-    again = monte_carlo("A320", **COND, n_runs=40, seed=5, duration=60.0)
+    again = monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=40, seed=5, duration=60.0)
     xr.testing.assert_identical(mc.data, again.data)
-    other = monte_carlo("A320", **COND, n_runs=40, seed=6, duration=60.0)
+    other = monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=40, seed=6, duration=60.0)
     for name in ("w_h", "mass_coeff", "static_margin"):
         assert not np.array_equal(mc.data[name].values, other.data[name].values)
     assert not np.array_equal(mc.data["peak_load_factor"].values, other.data["peak_load_factor"].values)
@@ -106,7 +106,7 @@ def test_same_seed_same_numbers_different_seed_different(mc):
 
 def test_each_input_has_its_own_stream(mc):
     """Changing the gust distribution does not change the masses and centres of gravity drawn."""
-    other = monte_carlo("A320", **COND, n_runs=40, seed=5, w_h="uniform(1, 3)", feedback="off", duration=5.0)
+    other = monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=40, seed=5, w_h="uniform(1, 3)", feedback="off", duration=5.0)
     np.testing.assert_array_equal(other.data["mass_coeff"].values, mc.data["mass_coeff"].values)
     np.testing.assert_array_equal(other.data["static_margin"].values, mc.data["static_margin"].values)
     assert not np.array_equal(other.data["w_h"].values, mc.data["w_h"].values)
@@ -162,7 +162,7 @@ def test_counts_quantiles_and_summary(mc):
 
 
 def test_runs_without_equilibrium_are_counted_and_not_flown():
-    res = monte_carlo("A320", altitude=11000.0, mach=0.5, n_runs=30, seed=2, mass_coeff="normal(0.8, 0.4)",
+    res = monte_carlo(fd.get_aircraft("A320"), altitude=11000.0, mach=0.5, n_runs=30, seed=2, mass_coeff="normal(0.8, 0.4)",
                       feedback="on", duration=20.0)
     counts = res.status_counts
     assert sum(counts.values()) == 30 and 0 < counts["no-equilibrium"] < 30
@@ -181,7 +181,7 @@ def test_runs_without_equilibrium_are_counted_and_not_flown():
 
 
 def test_runs_that_leave_the_domain_are_counted():
-    res = monte_carlo("A320", altitude=10990.0, mach=0.75, n_runs=20, seed=4, w_h="normal(3, 1)", feedback="off",
+    res = monte_carlo(fd.get_aircraft("A320"), altitude=10990.0, mach=0.75, n_runs=20, seed=4, w_h="normal(3, 1)", feedback="off",
                       duration=120.0)
     counts = res.counts("off")
     assert counts["left_domain"] == counts["altitude"] > 0
@@ -231,9 +231,9 @@ def test_bad_input_raises_input_error(kwargs):
 
 def test_unknown_keywords_and_positional_options_are_rejected():
     with pytest.raises(TypeError):
-        monte_carlo("A320", **COND, n_runs=3, seed=1, wind=2.0)
+        monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=3, seed=1, wind=2.0)
     with pytest.raises(TypeError):
-        monte_carlo("A320", 8000.0, 0.7, 3, 1)
+        monte_carlo(fd.get_aircraft("A320"), 8000.0, 0.7, 3, 1)
 
 
 def test_result_is_a_frozen_named_result(mc):
@@ -257,7 +257,7 @@ def test_cli_json_is_reproducible_and_writes_files(tmp_path):
     assert doc["files"] == {"netcdf": str(tmp_path / "mc.nc"), "figure": str(tmp_path / "mc.png")}
     assert (tmp_path / "mc.nc").exists() and (tmp_path / "mc.png").exists()
     assert doc["feedback"]["off"]["flown"] == 12 and "design_failed" in doc["feedback"]["on"]
-    api = monte_carlo("A320", **COND, n_runs=12, seed=3, duration=30.0)
+    api = monte_carlo(fd.get_aircraft("A320"), **COND, n_runs=12, seed=3, duration=30.0)
     assert doc["feedback"]["on"]["distributions"]["peak_load_factor"] == \
         api.quantiles()["peak_load_factor"].sel(feedback="on").values.tolist()
     second = run_cli(*args)

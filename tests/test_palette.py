@@ -14,6 +14,8 @@ import itertools
 import numpy as np
 import pytest
 
+import flightdyn as fd
+
 from flightdyn.core import palette
 
 colorspacious = pytest.importorskip("colorspacious")
@@ -89,7 +91,7 @@ def test_report_figures_use_the_palette():
     from flightdyn.envelope import envelope_maps
     from flightdyn.plotting.envelope import plot_envelope
 
-    ds = envelope_maps("A320", altitude=[2000.0, 11000.0], mach=[0.3, 0.7], static_margin=0.2, mass_coeff=1.0)
+    ds = envelope_maps(fd.get_aircraft("A320"), altitude=[2000.0, 11000.0], mach=[0.3, 0.7], static_margin=0.2, mass_coeff=1.0)
     fig = plot_envelope(ds)
     ax = fig.axes[0]
     mesh = ax.collections[0]

@@ -6,6 +6,8 @@ import sys
 
 import pytest
 
+import flightdyn as fd
+
 from flightdyn.report import build_report
 
 from test_golden import differences, recorded
@@ -13,7 +15,7 @@ from test_golden import differences, recorded
 
 @pytest.mark.slow
 def test_report_builds_with_contract(tmp_path):
-    (path,) = build_report("A320", tmp_path, lang="fr", workers=2)
+    (path,) = build_report(fd.get_aircraft("A320"), tmp_path, lang="fr", workers=2)
     folder = path.parent
     assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # nothing else left behind
     summary = json.loads((folder / "summary.json").read_text())

@@ -13,18 +13,21 @@ from flightdyn.qualities.handling import handling_from_eigenvalues, handling_fro
 from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
 
 
+A320 = fd.get_aircraft("A320")
+
+
 @pytest.fixture(scope="module")
 def grid():
     return fd.trim_grid("A320", altitude=[6000, 10000], mach=[0.5, 0.7], include_matrices=True)
 
 
 def test_open_loop_a4_levels_are_the_library_levels(grid):
-    ours, ref = grid_levels(grid, model="a4"), handling_from_grid(grid)
+    ours, ref = grid_levels(grid, model="a4", aircraft=A320), handling_from_grid(grid, aircraft=A320)
     np.testing.assert_array_equal(np.asarray(ours.overall), np.asarray(ref.overall))
 
 
 def test_a5_levels_from_numpy_eigenvalues(grid):
-    levels = grid_levels(grid, model="a5")
+    levels = grid_levels(grid, model="a5", aircraft=A320)
     ok = grid.status.values == "ok"
     a = grid.A.transpose("aircraft", "altitude", "mach", "static_margin", "mass_coeff", "row", "col").values
     for index in zip(*np.nonzero(ok)):
@@ -57,12 +60,12 @@ def test_single_gain_over_a_grid_counts(grid):
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=1.0)
     k = design_phr_feedback(tr).K
     ok = grid.status.values == "ok"
-    c = level_counts(grid_levels(grid, model="a5", gains=k), ok)
+    c = level_counts(grid_levels(grid, model="a5", gains=k, aircraft=A320), ok)
     assert sum(c.values()) == int(ok.sum())
 
 
 def test_gain_schedule_interpolates_bilinearly():
-    s = gain_schedule("A320", altitudes=[6000, 10000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
+    s = gain_schedule(fd.get_aircraft("A320"), altitudes=[6000, 10000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
     assert s.designed.all()
     node = design_phr_feedback(fd.trim("A320", altitude=6000, mach=0.6, static_margin=0.2, mass_coeff=1.0)).K
     np.testing.assert_allclose(s.gains(6000, 0.6), node, rtol=1e-12)
@@ -71,9 +74,9 @@ def test_gain_schedule_interpolates_bilinearly():
     with pytest.raises(InputError, match="no extrapolation"):
         s.gains(11000, 0.7)
     with pytest.raises(InputError, match="increasing"):
-        gain_schedule("A320", altitudes=[9000, 6000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
+        gain_schedule(fd.get_aircraft("A320"), altitudes=[9000, 6000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
 
 
 def test_bad_model_refused(grid):
     with pytest.raises(InputError, match="a4"):
-        grid_levels(grid, model="a6")
+        grid_levels(grid, model="a6", aircraft=A320)

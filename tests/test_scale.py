@@ -82,7 +82,7 @@ def test_bad_chunks():
 
 def test_envelope_maps_agree_with_trims():
     alt, mach = np.array([1000.0, 6000.0, 11000.0]), np.array([0.3, 0.55, 0.85])
-    ds = envelope_maps("A321", altitude=alt, mach=mach, static_margin=0.3, mass_coeff=0.7)
+    ds = envelope_maps(fd.get_aircraft("A321"), altitude=alt, mach=mach, static_margin=0.3, mass_coeff=0.7)
     for i, h in enumerate(alt):
         for j, m in enumerate(mach):
             tr = fd.trim("A321", altitude=h, mach=m, static_margin=0.3, mass_coeff=0.7)
@@ -91,5 +91,5 @@ def test_envelope_maps_agree_with_trims():
                 assert np.isnan(ds.max_bank.values[i, j])
     ok = ds.status.values == "ok"
     assert np.all(ds.level_overall.values[ok] >= 1) and np.all(ds.level_overall.values[~ok & (ds.status.values == "no-equilibrium")] == 0)
-    lim = fd.turn_limits("A321", altitude=6000.0, mach=0.55, static_margin=0.3, mass_coeff=0.7)
+    lim = fd.turn_limits(fd.get_aircraft("A321"), altitude=6000.0, mach=0.55, static_margin=0.3, mass_coeff=0.7)
     assert ds.max_bank.values[1, 1] == pytest.approx(lim.max_bank, abs=1e-6)

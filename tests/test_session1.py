@@ -70,7 +70,7 @@ def test_q6_max_lift_to_drag_against_dense_scan(aircraft):
 
 
 def test_figures_and_french():
-    for st in s1.session1("B737-300"):
+    for st in s1.session1(fd.get_aircraft("B737-300")):
         fig = st.plot(lang="fr")
         assert fig.axes and all(a.get_xlabel() for a in fig.axes)
         assert st.finding("fr") != st.finding("en")

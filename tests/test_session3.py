@@ -11,7 +11,7 @@ from flightdyn.studies import session3 as s3
 
 @pytest.fixture(scope="module")
 def q1():
-    return s3.q1_phugoid("A320")
+    return s3.q1_phugoid(fd.get_aircraft("A320"))
 
 
 def test_phugoid_period_three_ways(q1):
@@ -37,19 +37,19 @@ def test_chosen_trim_is_stable_ok(q1):
 
 
 def test_short_period_linear_matches_nonlinear():
-    st = s3.q2_short_period("A320")
+    st = s3.q2_short_period(fd.get_aircraft("A320"))
     assert st.numbers["error_a4"]["alpha"] < 0.02  # 2 m/s gust: the linear model is good over 10 s
 
 
 def test_linear_model_of_another_trim_is_worse():
-    st = s3.q3_other_trim("A320")
+    st = s3.q3_other_trim(fd.get_aircraft("A320"))
     n = st.numbers
     assert n["other"] != n["point"]
     assert n["error_wrong_trim"]["alpha"] > n["error_own_trim"]["alpha"]
 
 
 def test_modal_form_and_ranks():
-    st = s3.q4_modal_form("B737-800")
+    st = s3.q4_modal_form(fd.get_aircraft("B737-800"))
     assert st.numbers["kalman_rank_phr"] == 4 and st.numbers["kalman_rank_both"] == 4
     a_modal = st.numbers["A_modal"]
     t = st.numbers["T"]
@@ -59,14 +59,14 @@ def test_modal_form_and_ranks():
 
 
 def test_handling_feedback_brings_failures_to_level1():
-    st = s3.q5_handling("A321")
+    st = s3.q5_handling(fd.get_aircraft("A321"))
     assert st.numbers["brought_to_level1"]["a5"] == st.numbers["fail_level1"]
     counts = st.numbers["level_counts"]["B"]
     assert sum(counts.values()) == st.numbers["ok_points"]
 
 
 def test_feedback_closed_loop_on_both_models():
-    st = s3.q5_feedback("A320")
+    st = s3.q5_feedback(fd.get_aircraft("A320"))
     n = st.numbers
     k = np.asarray(n["K"])
     tr = fd.trim("A320", **n["point"])
@@ -83,7 +83,7 @@ def test_failing_point_feedback_level1_on_both_models():
     from flightdyn.studies.session3_feedback import q5_failing_point
     from flightdyn.qualities.robustness import closed_loop_eigenvalues
 
-    st = q5_failing_point("A320")
+    st = q5_failing_point(fd.get_aircraft("A320"))
     n = st.numbers
     fp = n["summary"]["feedback_failing_point"]
     assert n["sp_zeta_open"] == pytest.approx(0.185, abs=0.005) and fp["open_loop_level"] > 1
@@ -98,7 +98,7 @@ def test_failing_point_feedback_level1_on_both_models():
 
 
 def test_handling_counts_on_both_models():
-    st = s3.q5_handling("A320")
+    st = s3.q5_handling(fd.get_aircraft("A320"))
     h = st.numbers["summary"]["handling_counts"]
     assert sum(h["a4"].values()) == sum(h["a5"].values()) == st.numbers["ok_points"]
     # the phugoid is less damped with h_G: fewer Level 1 points on the 5-state model

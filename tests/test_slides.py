@@ -41,7 +41,7 @@ def decks(tmp_path_factory):
     out = tmp_path_factory.mktemp("slides")
     found = {}
     for story, lang in CASES:
-        deck = build_deck("A320", story=story, lang=lang)
+        deck = build_deck(fd.get_aircraft("A320"), story=story, lang=lang)
         path = write_pptx(deck, out / f"A320-{story}-{lang}.pptx")
         found[(story, lang)] = (deck, pptx.Presentation(str(path)), path)
     return found
@@ -177,7 +177,7 @@ def test_titles_and_bullets_fit_their_boxes(story, lang):
 
 @functools.lru_cache(maxsize=None)
 def _deck(story, lang):
-    return build_deck("A320", story=story, lang=lang)
+    return build_deck(fd.get_aircraft("A320"), story=story, lang=lang)
 
 
 def _deck_text(deck):
@@ -242,7 +242,7 @@ def test_numbers_come_from_the_summary(decks):
     from flightdyn.slides.text import num
 
     deck = decks[("overview", "fr")][0]
-    summary = facts("A320").summary
+    summary = facts(fd.get_aircraft("A320")).summary
     text = "\n".join(s.title + " " + s.notes for s in deck.slides)
     assert num(summary["phugoid"]["period_sim_s"], 1, "fr") in text
     assert num(summary["max_lift_to_drag"][0]["value"], 1, "fr") in text
@@ -251,7 +251,7 @@ def test_numbers_come_from_the_summary(decks):
 
 def test_slide_xml_is_identical_run_to_run(decks, tmp_path):
     deck, _, path = decks[("overview", "fr")]
-    again = write_pptx(build_deck("A320", story="overview", lang="fr"), tmp_path / "again.pptx")
+    again = write_pptx(build_deck(fd.get_aircraft("A320"), story="overview", lang="fr"), tmp_path / "again.pptx")
     assert again.read_bytes() == path.read_bytes()
 
 
@@ -264,7 +264,7 @@ def test_fd_slides_is_callable_and_cli_refuses_bad_input(tmp_path, capsys):
     assert main(["slides", "--out", str(tmp_path / "afile"), "--no-pdf"]) == 2  # refused before any work
     assert "afile" in capsys.readouterr().err
     with pytest.raises(fd.InputError, match="storyline"):
-        fd.slides("A320", story="nonsense", out_dir=tmp_path, pdf=False)
+        fd.slides(fd.get_aircraft("A320"), story="nonsense", out_dir=tmp_path, pdf=False)
 
 
 @pytest.mark.slow
@@ -281,7 +281,7 @@ def test_pdf_same_pages_and_identical_twice(tmp_path, capsys):
     first = tmp_path / "a" / "A320-overview.pdf"
     n_slides = len(pptx.Presentation(str(tmp_path / "a" / "A320-overview.pptx")).slides)
     assert page_count(first) == n_slides
-    result = fd.slides("A320", out_dir=tmp_path / "b")
+    result = fd.slides(fd.get_aircraft("A320"), out_dir=tmp_path / "b")
     assert result.pdf.read_bytes() == first.read_bytes()
 
 
@@ -295,7 +295,7 @@ def test_web_download_of_the_deck():
         assert r.status_code == 200, r.text
         assert 'filename="A320-overview.pptx"' in r.headers["content-disposition"]
         prs = pptx.Presentation(io.BytesIO(r.content))
-        assert len(prs.slides) == len(build_deck("A320", story="overview", lang="fr").slides)
+        assert len(prs.slides) == len(build_deck(fd.get_aircraft("A320"), story="overview", lang="fr").slides)
         bad = client.get("/api/slides", params={"story": "nonsense"})
         assert bad.status_code == 422 and "nonsense" in bad.json()["error"]
         assert client.get("/api/slides", params={"colour": "red"}).status_code == 422  # as every route's unknown parameter

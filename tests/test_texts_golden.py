@@ -27,6 +27,8 @@ from pathlib import Path
 
 import pytest
 
+import flightdyn as fd
+
 GOLDEN = Path(__file__).parent / "golden" / "slides_texts.json.gz"
 #: (aircraft, storylines) whose decks are recorded; the fleet and reality decks need the A320 only.
 DECKS = (("A320", ("overview", "static-margin", "linear-vs-nonlinear", "fleet", "reality")),
@@ -62,7 +64,7 @@ def deck_texts() -> dict:
     for aircraft, stories in DECKS:
         for story in stories:
             for lang in ("en", "fr"):
-                deck = build_deck(aircraft, story=story, lang=lang)
+                deck = build_deck(fd.get_aircraft(aircraft), story=story, lang=lang)
                 out[f"{aircraft}/{story}/{lang}"] = [_slide(i, s) for i, s in enumerate(deck.slides)]
     return out
 
@@ -77,8 +79,8 @@ def study_texts() -> dict:
     from flightdyn.studies.turns import turn_studies
     from flightdyn.studies.validity import validity_studies
 
-    studies = (session1(STUDY_AIRCRAFT) + session2(STUDY_AIRCRAFT) + session3(STUDY_AIRCRAFT) + turn_studies(STUDY_AIRCRAFT)
-               + validity_studies(STUDY_AIRCRAFT) + envelope_studies(STUDY_AIRCRAFT))
+    ac = fd.get_aircraft(STUDY_AIRCRAFT)
+    studies = session1(ac) + session2(ac) + session3(ac) + turn_studies(ac) + validity_studies(ac) + envelope_studies(ac)
     return {s.key: dict(s.findings) for s in studies}
 
 

@@ -13,6 +13,8 @@ import math
 import numpy as np
 import pytest
 
+import flightdyn as fd
+
 from flightdyn.model.registry import aircraft_names
 from flightdyn.core.errors import InputError
 from flightdyn.analysis.trim import trim
@@ -49,7 +51,7 @@ def test_turn_condition_hand_values():
 
 
 def test_a320_10000m_mach07_closing_note_point():
-    lim = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     # a(10000 m) = sqrt(1.4 × 287.05 × (288.15 − 65)) = 299.4617 m/s -> V = 209.6232 m/s
     assert lim.speed == pytest.approx(209.6232, abs=1e-3)
     assert lim.level_status == "ok"
@@ -62,7 +64,7 @@ def test_a320_10000m_mach07_closing_note_point():
 
     n, q = turn_condition(lim.stall_bank - 1e-7, lim.speed)
     tr = trim("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5, load_factor=n, pitch_rate=q)
-    assert tr.alpha == pytest.approx(stall_alpha("A320", static_margin=0.2, trimmed=True), abs=1e-4)
+    assert tr.alpha == pytest.approx(stall_alpha(fd.get_aircraft("A320"), static_margin=0.2, trimmed=True), abs=1e-4)
     assert 60 < math.degrees(lim.stall_bank) < 70
     assert lim.thrust_bank == lim.max_bank
     # derived quantities at the limit, by hand from the bank
@@ -80,7 +82,7 @@ def test_a320_10000m_mach07_closing_note_point():
 
 def test_a320_limits_against_an_independent_fine_scan():
     # no bisection: trim 0 ... 80° every 0.005° in one batch and look for the first change of status
-    lim = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     banks = np.deg2rad(np.arange(0.0, 80.0, 0.005))
     status, _ = _status("A320", 10000, lim.speed, banks)
     first_not_ok = banks[np.argmax(status != "ok")]
@@ -92,7 +94,7 @@ def test_a320_limits_against_an_independent_fine_scan():
 
 def test_stall_limited_point():
     # 10 000 m, Mach 0.48: slow and high, the lift runs out before the thrust
-    lim = turn_limits("A320", altitude=10000, mach=0.48, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.48, static_margin=0.2, mass_coeff=0.5)
     assert lim.level_status == "ok" and lim.limited_by == "stall"
     assert np.isnan(lim.thrust_bank)
     assert lim.max_bank == pytest.approx(lim.stall_bank, abs=2 * BANK_TOLERANCE)
@@ -103,11 +105,11 @@ def test_stall_limited_point():
 
 def test_no_level_flight_points():
     # 10 000 m, Mach 0.3: no equilibrium even in straight flight
-    lim = turn_limits("A320", altitude=10000, mach=0.3, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.3, static_margin=0.2, mass_coeff=0.5)
     assert lim.level_status == "no-equilibrium" and lim.limited_by == "stall"
     assert np.isnan(lim.max_bank) and np.isnan(lim.stall_bank) and np.isnan(lim.min_radius)
     # 3000 m, Mach 0.8: straight flight already needs δ_th > 1
-    lim = turn_limits("A320", altitude=3000, mach=0.8, static_margin=0.2, mass_coeff=0.5)
+    lim = turn_limits(fd.get_aircraft("A320"), altitude=3000, mach=0.8, static_margin=0.2, mass_coeff=0.5)
     assert lim.level_status == "thrust-limited" and lim.limited_by == "thrust"
     assert np.isnan(lim.max_bank) and np.isnan(lim.thrust_bank)
     assert np.isfinite(lim.stall_bank)  # the equilibrium exists (with δ_th > 1) up to the stall
@@ -120,7 +122,7 @@ def test_limits_consistent_with_trim_statuses_all_aircraft(name):
     altitude = np.array([3000.0, 6000.0, 10000.0])[:, None]
     mach = np.array([0.35, 0.5, 0.65, 0.8])[None, :]
     # the model's own limits (the aircraft's limit load factor is tested in test_limits.py)
-    lim = turn_limits(name, altitude=altitude, mach=mach, static_margin=0.2, mass_coeff=0.5, load_factor_limit=None)
+    lim = turn_limits(fd.get_aircraft(name), altitude=altitude, mach=mach, static_margin=0.2, mass_coeff=0.5, load_factor_limit=None)
     assert np.shape(lim.max_bank) == (3, 4)
     h = np.broadcast_to(altitude, (3, 4))
     v = np.asarray(lim.speed)
@@ -146,17 +148,17 @@ def test_limits_consistent_with_trim_statuses_all_aircraft(name):
 
 def test_batched_equals_looped():
     machs = [0.45, 0.6, 0.75]
-    batch = turn_limits("B737-800", altitude=8000, mach=np.array(machs), static_margin=0.2, mass_coeff=0.5)
+    batch = turn_limits(fd.get_aircraft("B737-800"), altitude=8000, mach=np.array(machs), static_margin=0.2, mass_coeff=0.5)
     for i, m in enumerate(machs):
-        one = turn_limits("B737-800", altitude=8000, mach=m, static_margin=0.2, mass_coeff=0.5)
+        one = turn_limits(fd.get_aircraft("B737-800"), altitude=8000, mach=m, static_margin=0.2, mass_coeff=0.5)
         assert batch.limited_by[i] == one.limited_by
         assert batch.max_bank[i] == pytest.approx(one.max_bank, abs=2 * BANK_TOLERANCE)
         assert batch.min_radius[i] == pytest.approx(one.min_radius, rel=1e-5)
 
 
 def test_true_airspeed_input_and_record():
-    lim_m = turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
-    lim_v = turn_limits("A320", altitude=10000, va=lim_m.speed, static_margin=0.2, mass_coeff=0.5)
+    lim_m = turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    lim_v = turn_limits(fd.get_aircraft("A320"), altitude=10000, va=lim_m.speed, static_margin=0.2, mass_coeff=0.5)
     assert lim_v.max_bank == pytest.approx(lim_m.max_bank, abs=2 * BANK_TOLERANCE)
     rec = lim_m.record()
     assert rec["aircraft"] == "A320" and rec["limited_by"] == "thrust"
@@ -167,31 +169,31 @@ def test_true_airspeed_input_and_record():
 
 
 def test_heavier_aircraft_turns_less():
-    light = turn_limits("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.1)
-    heavy = turn_limits("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=1.0)
+    light = turn_limits(fd.get_aircraft("A320"), altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.1)
+    heavy = turn_limits(fd.get_aircraft("A320"), altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=1.0)
     assert heavy.max_bank < light.max_bank
     assert heavy.min_radius > light.min_radius
 
 
 def test_input_checks():
     with pytest.raises(InputError, match="bank tolerance"):
-        turn_limits("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5, bank_tolerance=0.0)
+        turn_limits(fd.get_aircraft("A320"), altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5, bank_tolerance=0.0)
     with pytest.raises(InputError, match="Mach number"):
-        turn_limits("A320", altitude=8000, mach=1.2, static_margin=0.2, mass_coeff=0.5)
+        turn_limits(fd.get_aircraft("A320"), altitude=8000, mach=1.2, static_margin=0.2, mass_coeff=0.5)
     with pytest.raises(InputError, match="altitude"):
-        turn_limits("A320", altitude=12000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+        turn_limits(fd.get_aircraft("A320"), altitude=12000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     with pytest.raises(InputError, match="k_m"):
-        turn_limits("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.0)
+        turn_limits(fd.get_aircraft("A320"), altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.0)
     with pytest.raises(InputError, match="unknown aircraft"):
-        turn_limits("A380", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+        turn_limits(fd.get_aircraft("A380"), altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     with pytest.raises(TypeError):
-        turn_limits("A320", 8000, 0.7)  # keyword-only
+        turn_limits(fd.get_aircraft("A320"), 8000, 0.7)  # keyword-only
 
 
 def test_grid_and_chart():
-    ds = turn_limits_grid("A320", altitudes=[3000.0, 10000.0], machs=[0.3, 0.5, 0.7])
+    ds = turn_limits_grid(fd.get_aircraft("A320"), altitudes=[3000.0, 10000.0], machs=[0.3, 0.5, 0.7])
     assert ds["max_bank"].dims == ("altitude", "mach") and ds["max_bank"].attrs["units"] == "rad"
-    one = turn_limits("A320", altitude=10000.0, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+    one = turn_limits(fd.get_aircraft("A320"), altitude=10000.0, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     assert float(ds["max_bank"].sel(altitude=10000.0, mach=0.7)) == pytest.approx(one.max_bank, abs=2 * BANK_TOLERANCE)
     assert str(ds["limited_by"].sel(altitude=10000.0, mach=0.3).item()) == "stall"
     fig = plot_turn_performance(grid=ds)

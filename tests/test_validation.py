@@ -4,6 +4,8 @@ import numpy as np
 import openap
 import pytest
 
+import flightdyn as fd
+
 from flightdyn.model.aerodynamics import drag_coefficient
 from flightdyn.model.atmosphere import density, speed_of_sound
 from flightdyn.model.propulsion import thrust
@@ -15,7 +17,7 @@ FT, KT = 0.3048, 1852.0 / 3600.0
 
 
 def test_openap_point_matches_openap_called_directly():
-    cmp = compare_openap("A320", altitude=[8000.0], mach=[0.7])
+    cmp = compare_openap(fd.get_aircraft("A320"), altitude=[8000.0], mach=[0.7])
     (p,) = cmp.points
     tas_kt, alt_ft = p["va_mps"] / KT, 8000.0 / FT
     assert p["drag_openap_n"] == pytest.approx(openap.Drag("a320").clean(p["mass_kg"], tas_kt, alt_ft), rel=1e-12)
@@ -31,7 +33,7 @@ def test_openap_point_matches_openap_called_directly():
 
 
 def test_seed_ld_max_is_the_trimmed_polar_maximum():
-    cmp = compare_openap("B737-800", altitude=[8000.0], mach=[0.6, 0.7])
+    cmp = compare_openap(fd.get_aircraft("B737-800"), altitude=[8000.0], mach=[0.6, 0.7])
     tr = trim("B737-800", altitude=8000.0, mach=np.linspace(0.35, 0.8, 200), static_margin=0.2, mass_coeff=0.5)
     ok = tr.status == "ok"
     cd = drag_coefficient(tr.alpha, tr.dphr, 0.0, tr.va, tr.configuration)
@@ -76,7 +78,7 @@ def test_report_validity_section_in_french(tmp_path):
 
     from flightdyn.report import build_report
 
-    (path,) = build_report("B737-800", tmp_path, lang="fr", workers=1, sections=["validity"])
+    (path,) = build_report(fd.get_aircraft("B737-800"), tmp_path, lang="fr", workers=1, sections=["validity"])
     html = path.read_text()
     assert "Le modèle face aux avions réels" in html
     for key in ("v1", "v2", "v3", "v4"):
@@ -87,8 +89,6 @@ def test_report_validity_section_in_french(tmp_path):
     # the report's headline ratio is the median of the points `flightdyn validate` lists
     import numpy as np
 
-    import flightdyn as fd
-
-    points = fd.validate("B737-800", jsbsim=False)["openap"]["points"]
+    points = fd.validate(fd.get_aircraft("B737-800"), jsbsim=False)["openap"]["points"]
     ratios = [q["drag_ratio"] for q in points if q["inside_envelope"] and q["drag_ratio"] is not None]
     assert validity["drag_ratio_median"] == pytest.approx(float(np.median(ratios)), rel=1e-9)

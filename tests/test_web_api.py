@@ -359,7 +359,7 @@ def test_envelope_equals_trim_grid(client):
     assert doc["altitude_m"] == ds["altitude"].values.tolist() and doc["mach"] == ds["mach"].values.tolist()
     assert doc["status"] == ds["status"].values[0, :, :, 0, 0].tolist()
     assert sum(doc["counts"].values()) == 40 and doc["counts"]["no-equilibrium"] > 0  # the seed's grid has some
-    assert doc["level_overall"] == handling_from_grid(ds, category="C").overall[0, :, :, 0, 0].tolist()
+    assert doc["level_overall"] == handling_from_grid(ds, category="C", aircraft=fd.get_aircraft("A320")).overall[0, :, :, 0, 0].tolist()
     zeta = np.array(doc["sp_zeta"], dtype=float)
     assert np.array_equal(np.isnan(zeta), ds["status"].values[0, :, :, 0, 0] == "no-equilibrium")
     default = ok(client, "/api/envelope", {"aircraft": "A320", "static_margin": "0.2", "mass_coeff": "0.5"})

@@ -434,9 +434,9 @@ def test_envelope_maps_draw_the_real_boundary(page, server):
         document.getElementById(id).data.filter((tr) => tr.meta === 'real-envelope').map((tr) => ({x: tr.x, y: tr.y, name: tr.name})))""")
     assert all(len(t) == 1 for t in traces)
     line = traces[0][0]
-    keep = [h for h in line["y"] if h <= real_limits("A320").ceiling]
+    keep = [h for h in line["y"] if h <= real_limits(fd.get_aircraft("A320")).ceiling]
     assert line["y"] == keep and len(keep) > 5
-    assert line["x"] == pytest.approx(max_operating_mach("A320", keep).tolist(), rel=1e-12)
+    assert line["x"] == pytest.approx(max_operating_mach(fd.get_aircraft("A320"), keep).tolist(), rel=1e-12)
     assert "real envelope" in line["name"]
     legend = "() => [...document.querySelectorAll('#env-status .legend text')].map((e) => e.textContent).join(' ')"
     assert "real envelope" in page.evaluate(legend)
@@ -459,7 +459,7 @@ def test_slides_download_opens_with_python_pptx(page, server):
     path = Path(dl.value.path())
     assert dl.value.suggested_filename == "B737-800-static-margin.pptx"
     prs = Presentation(str(path))
-    assert len(prs.slides) == len(build_deck("B737-800", story="static-margin", lang="en").slides)
+    assert len(prs.slides) == len(build_deck(fd.get_aircraft("B737-800"), story="static-margin", lang="en").slides)
     page.wait_for_selector('#slides-state[data-state="done"]', state="attached", timeout=TIMEOUT_MS)
 
 

@@ -54,7 +54,7 @@ def test_turn_limits_equal_the_command_line(client, capsys, aircraft, altitude, 
 def test_turn_limits_by_speed_and_refusals(client):
     no_mach = {k: v for k, v in COND.items() if k != "mach"}
     by_tas = get(client, "/api/turn_limits", **no_mach, speed="420kt")
-    lim = fd.turn_limits("A320", altitude=8000, va=420 * 1852 / 3600, static_margin=0.2, mass_coeff=0.5)
+    lim = fd.turn_limits(fd.get_aircraft("A320"), altitude=8000, va=420 * 1852 / 3600, static_margin=0.2, mass_coeff=0.5)
     assert by_tas["max_bank_deg"] == float(np.rad2deg(lim.max_bank))
     r = client.get("/api/turn_limits", params=COND | {"speed": "250kt"})
     assert r.status_code == 422 and "exactly one of mach" in r.json()["error"]

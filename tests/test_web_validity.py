@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import flightdyn as fd
+
 from flightdyn.model.limits import calibrated_airspeed, max_operating_mach, real_limits
 from flightdyn.core.constants import KNOT
 
@@ -29,8 +31,8 @@ def test_envelope_carries_the_real_speed_boundary(client):
     doc = get(client, "/api/envelope", aircraft="A320", static_margin="0.2", mass_coeff="0.5",
               altitude="0:10000:2000", mach="0.3:0.9:0.1")
     altitude = np.asarray(doc["altitude_m"])
-    assert doc["real_max_mach"] == pytest.approx(max_operating_mach("A320", altitude).tolist(), rel=1e-12)
-    lim = real_limits("A320")
+    assert doc["real_max_mach"] == pytest.approx(max_operating_mach(fd.get_aircraft("A320"), altitude).tolist(), rel=1e-12)
+    lim = real_limits(fd.get_aircraft("A320"))
     assert doc["real_limits"]["mmo"] == lim.mmo == 0.82
     assert doc["real_limits"]["vmo_kt"] == pytest.approx(350.0)
     assert doc["real_limits"]["ceiling_m"] == lim.ceiling
@@ -57,5 +59,5 @@ def test_envelope_of_a_custom_aircraft_has_no_real_boundary(client):
 def test_trim_flag_against_the_hand_check(client, altitude, mach, inside, reason):
     rec = get(client, "/api/trim", aircraft="A320", altitude=altitude, mach=mach, static_margin="0.2", mass_coeff="0.5")
     cas_kt = calibrated_airspeed(float(mach), float(altitude)) / KNOT
-    assert bool(cas_kt <= real_limits("A320").vmo_kt) is inside
+    assert bool(cas_kt <= real_limits(fd.get_aircraft("A320")).vmo_kt) is inside
     assert rec["inside_envelope"] is inside and rec["envelope_reason"] == reason

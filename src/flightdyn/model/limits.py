@@ -343,7 +343,7 @@ def reason_text(code):
     Examples
     --------
     >>> str(reason_text(3)), str(reason_text(-1))
-    ('above MMO, above VMO', 'no real limits known')
+    ('above MMO, above VMO', 'limits unknown')
     """
     code = np.asarray(code, dtype=int)
     return np.where(code == UNKNOWN_CODE, UNKNOWN_REASON, _REASON_TABLE[np.where(code < 0, 0, code)])

@@ -262,7 +262,7 @@ def gain_schedule(aircraft, *, altitudes, machs, static_margin: float, mass_coef
 
     Examples
     --------
-    >>> s = gain_schedule(fd.get_aircraft("A320"), altitudes=[7000, 9000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
+    >>> s = gain_schedule(get_aircraft("A320"), altitudes=[7000, 9000], machs=[0.6, 0.8], static_margin=0.2, mass_coeff=1.0)
     >>> s.K.shape, bool(s.designed.all()), s.gains(8000, 0.7).shape
     ((2, 2, 4), True, (4,))
     """

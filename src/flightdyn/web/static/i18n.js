@@ -207,7 +207,7 @@
     "reason.above ceiling": ["above the ceiling", "au-dessus du plafond"],
     "reason.above MTOW": ["above the MTOW", "au-delà de la masse maximale au décollage"],
     "reason.above load factor limit": ["above the limit load factor", "au-delà du facteur de charge limite"],
-    "reason.no real limits known": ["no real limits known", "limites réelles inconnues"],
+    "reason.limits unknown": ["limits unknown", "limites réelles inconnues"],
     "slides.title": ["Slides for the oral", "Diapositives de l'oral"],
     "slides.story": ["Storyline", "Axe de présentation"],
     "slides.format": ["Format", "Format"],

@@ -8,6 +8,7 @@ import re
 
 import pytest
 
+from flightdyn.model.registry import get_aircraft
 from flightdyn.report import _builders
 
 SECTIONS = ("session1", "session2", "session3", "turn", "envelope")
@@ -74,7 +75,7 @@ def figure_problems(fig, name):
 def studies():
     out = []
     for section in SECTIONS:
-        out += list(_builders()[section]("A320"))
+        out += list(_builders()[section](get_aircraft("A320")))
     return out
 
 

@@ -44,7 +44,7 @@ def _visible_strings(study, lang):
 def studies():
     out = []
     for section in ("session1", "session2", "session3", "turn", "envelope"):
-        out += list(_builders()[section]("A320"))
+        out += list(_builders()[section](get_aircraft("A320")))
     return out
 
 

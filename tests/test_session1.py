@@ -12,7 +12,7 @@ from flightdyn.studies import session1 as s1
 
 
 def test_q1_ratios_by_hand():
-    st = s1.q1_max_thrust("A320")
+    st = s1.q1_max_thrust(fd.get_aircraft("A320"))
     ratio = (density(10000.0) / density(3000.0)) ** 0.6
     assert st.numbers["altitude_ratio"] == pytest.approx(ratio, rel=1e-12)
     assert st.numbers["mach_ratio"] == pytest.approx((0.568 + 0.25 * 0.4**3) / (0.568 + 0.25 * 0.8**3), rel=1e-12)
@@ -29,7 +29,7 @@ def test_q2_stall_alpha_against_dense_scan(aircraft):
 
 
 def test_q3_slopes_and_signs():
-    st = s1.q3_pitch_moment("A320")
+    st = s1.q3_pitch_moment(fd.get_aircraft("A320"))
     slopes = st.numbers["cm_alpha_per_rad"]
     data = st.data.cm
     for ms, value in slopes.items():
@@ -40,7 +40,7 @@ def test_q3_slopes_and_signs():
 
 
 def test_q4_tail_volume_scales_deflections():
-    st = s1.q4_trim_dphr("A320")
+    st = s1.q4_trim_dphr(fd.get_aircraft("A320"))
     d = st.data.dphr
     np.testing.assert_allclose(d.sel(tail_volume_scale=0.5), 2 * d.sel(tail_volume_scale=1.0), rtol=1e-12)
     # C_m = 0 on every curve
@@ -51,7 +51,7 @@ def test_q4_tail_volume_scales_deflections():
 
 
 def test_q5_max_trimmed_lift_against_scan():
-    st = s1.q5_trimmed_lift("A321")
+    st = s1.q5_trimmed_lift(fd.get_aircraft("A321"))
     ac = fd.get_aircraft("A321")
     alpha = np.radians(np.linspace(0, 25, 250001))
     for ms in (0.2, 1.0):
@@ -79,7 +79,7 @@ def test_figures_and_french():
 
 
 def test_q7_q_terms_from_the_coefficients():
-    st = s1.q7_why_q_zero("A320")
+    st = s1.q7_why_q_zero(fd.get_aircraft("A320"))
     n = st.numbers
     tr = fd.trim("A320", **n["point"])
     cfg = tr.configuration

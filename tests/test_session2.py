@@ -12,8 +12,8 @@ from flightdyn.studies.points import choose_point
 
 
 def test_q1_minimum_thrust_is_weight_over_max_lift_to_drag():
-    st = s2.q1_thrust_needed("A320")
-    ld = {e["static_margin"]: e["value"] for e in s1.q6_trimmed_polar("A320").numbers["max_lift_to_drag"]}
+    st = s2.q1_thrust_needed(fd.get_aircraft("A320"))
+    ld = {e["static_margin"]: e["value"] for e in s1.q6_trimmed_polar(fd.get_aircraft("A320")).numbers["max_lift_to_drag"]}
     for row in st.numbers["rows"]:
         if row["altitude (m)"] != 10000.0:  # at 3000 m the minimum lies below the plotted Mach range
             continue
@@ -23,7 +23,7 @@ def test_q1_minimum_thrust_is_weight_over_max_lift_to_drag():
 
 
 def test_q1_thrust_needed_is_trim_throttle_times_max():
-    st = s2.q1_thrust_needed("B737-800")
+    st = s2.q1_thrust_needed(fd.get_aircraft("B737-800"))
     sel = st.data.sel(altitude=10000.0, mach=0.7, static_margin=0.2, mass_coeff=0.1)
     tr = fd.trim("B737-800", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.1)
     f = dynamics.forces(tr.state, tr.control, tr.configuration)
@@ -31,13 +31,13 @@ def test_q1_thrust_needed_is_trim_throttle_times_max():
 
 
 def test_q2_statuses_match_trim():
-    st = s2.q2_trim_vs_altitude("A320")
+    st = s2.q2_trim_vs_altitude(fd.get_aircraft("A320"))
     sel = st.data.sel(altitude=7250.0, mach=0.4, static_margin=0.2, mass_coeff=1.0)
     assert str(sel.status.values) == fd.trim("A320", altitude=7250, mach=0.4, static_margin=0.2, mass_coeff=1.0).status
 
 
 def test_q3_small_alpha_by_hand():
-    st = s2.q3_small_alpha("A320")
+    st = s2.q3_small_alpha(fd.get_aircraft("A320"))
     p = st.numbers["point"]
     c = st.numbers["chosen"]
     va = p["mach"] * float(speed_of_sound(p["altitude"]))
@@ -59,7 +59,7 @@ def test_choose_point_rule():
 
 
 def test_q5_trend_static_margin_against_two_trims():
-    st = s2.q5_eigenvalues("A320")
+    st = s2.q5_eigenvalues(fd.get_aircraft("A320"))
     trends = {(r["parameter"], r["quantity"]): r for r in st.numbers["trends"]}
     lo = fd.modes(fd.linearize(fd.trim("A320", altitude=6000, mach=0.6, static_margin=0.2, mass_coeff=0.1)))
     hi = fd.modes(fd.linearize(fd.trim("A320", altitude=6000, mach=0.6, static_margin=1.0, mass_coeff=0.1)))
@@ -75,10 +75,10 @@ def test_session2_figures():
 
 
 def test_q3_counts_the_points_where_the_method_has_no_solution():
-    st = s2.q3_small_alpha("A320")
+    st = s2.q3_small_alpha(fd.get_aircraft("A320"))
     n = st.numbers
     assert n["solved_points"] == n["ok_points"] - len(n["unsolved"])
-    cle_max = s1.q5_trimmed_lift("A320").numbers["cle_max"]
+    cle_max = s1.q5_trimmed_lift(fd.get_aircraft("A320")).numbers["cle_max"]
     ac = fd.get_aircraft("A320")
     for p in n["unsolved"]:
         mass = float(fd.configure(ac, static_margin=p["static_margin"], mass_coeff=p["mass_coeff"]).mass)
@@ -89,14 +89,14 @@ def test_q3_counts_the_points_where_the_method_has_no_solution():
 
 
 def test_q4_figure_does_not_draw_integrator_noise():
-    st = s2.q4_trajectory("A320")
+    st = s2.q4_trajectory(fd.get_aircraft("A320"))
     fig = st.plot()
     lo, hi = fig.axes[0].get_ylim()
     assert hi - lo >= 10.0 and fig.axes[0].yaxis.get_offset_text().get_text() == ""
 
 
 def test_q5_shows_a4_b4_and_lanchester_ratio():
-    st = s2.q5_eigenvalues("A320")
+    st = s2.q5_eigenvalues(fd.get_aircraft("A320"))
     n = st.numbers
     lin = fd.linearize(fd.trim("A320", **n["point"]))
     np.testing.assert_array_equal(n["A4"], lin.A4)

@@ -238,7 +238,9 @@ def test_nothing_trims_is_said(monkeypatch):
 
 
 def _renamed(value, old=COPY, new="A320"):
-    return json.loads(json.dumps(value).replace(old, new))
+    from flightdyn.core.jsonable import to_jsonable_tree
+
+    return json.loads(json.dumps(to_jsonable_tree(value)).replace(old, new))
 
 
 @pytest.mark.slow
@@ -268,7 +270,7 @@ def test_copy_decks_and_validate_equal_the_a320s(copy_file):
             got = _same(_renamed([_slide(i, s) for i, s in enumerate(deck.slides)]))
             assert got == _same(recorded[f"A320/{story}/{lang}"]), (story, lang)
     ours, theirs = fd.validate(copy, jsbsim=True), fd.validate(a320, jsbsim=True)
-    assert _renamed(ours) == theirs
+    assert _renamed(ours) == _renamed(theirs)
 
 
 @pytest.mark.slow
@@ -285,4 +287,5 @@ def test_no_limits_report_is_complete(tmp_path):
     from flightdyn.studies.validity import validity_studies
 
     (note, *_rest) = validity_studies(ac, jsbsim=False)
-    assert "aucun type OpenAP donné : la comparaison de traînée et de poussée est omise." in note.finding("fr")
+    french = note.finding("fr").replace("\u00a0", " ").replace("\u202f", " ")
+    assert "Aucun type OpenAP donné : la comparaison de traînée et de poussée est omise." in french

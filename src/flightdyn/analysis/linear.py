@@ -15,7 +15,7 @@ import numpy as np
 from flightdyn.core import display
 from flightdyn.model.aircraft import Configuration
 from flightdyn.model.dynamics import IDX4, IDX5, INPUT_NAMES, STATE_NAMES, state_derivative
-from flightdyn.core.errors import InputError
+from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.analysis.trim import TrimResult
 
 _H = 1e-30
@@ -126,7 +126,7 @@ class LinearModel(display.Displayed):
         if np.ndim(self.A) != 2:
             raise InputError("to_statespace() needs a single point; index the batch first")
         if not np.isfinite(self.A).all():
-            raise InputError(f"no state space at a point with status {str(self.status)!r}: there is no equilibrium to linearize")
+            raise NoEquilibriumError(f"no state space at a point with status {str(self.status)!r}: there is no equilibrium to linearize")
         idx = {4: IDX4, 5: IDX5, 6: tuple(range(6))}.get(order)
         if idx is None:
             raise InputError(f"order = {order!r} is not allowed: use 4, 5 or 6")

@@ -18,3 +18,11 @@ class InputError(FlightdynError, ValueError):
 
 class AircraftDataError(InputError):
     """An aircraft data file is missing, malformed or has an invalid field."""
+
+
+class NoEquilibriumError(InputError):
+    """A computation needs an equilibrium where the trim found none (status ``no-equilibrium``).
+
+    The report catches it per section and says so in a sentence (an aircraft that cannot fly level
+    at the session's chosen point still gets every other section).
+    """

@@ -40,7 +40,7 @@ import numpy as np
 
 from flightdyn.core.status import Status
 from flightdyn.model.dynamics import IDX4
-from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.errors import FlightdynError, InputError, NoEquilibriumError
 from flightdyn.qualities.handling import (
     DEFAULT_CATEGORY,
     MIL_F_8785C_CLASS_III,
@@ -240,7 +240,7 @@ def _resolve(system, n_alpha):
                          "design_grid_feedback")
     if isinstance(system, TrimResult):
         if system.status not in EQUILIBRIUM_STATUSES:
-            raise InputError(f"trim status is {str(system.status)!r}: there is no equilibrium to stabilise")
+            raise NoEquilibriumError(f"trim status is {str(system.status)!r}: there is no equilibrium to stabilise")
         lin = linearize(system)
         na = n_per_alpha_from_trim(system) if n_alpha is None else n_alpha
     else:
@@ -249,7 +249,7 @@ def _resolve(system, n_alpha):
         lin, na = system, n_alpha
     a4 = np.asarray(lin.A4, dtype=float)
     if not (np.isfinite(a4).all() and np.isfinite(lin.B4).all()):
-        raise InputError("A4 or B4 contains NaN (no equilibrium): nothing to design")
+        raise NoEquilibriumError("A4 or B4 contains NaN (no equilibrium): nothing to design")
     state = np.asarray(lin.state, dtype=float)
     return (a4, np.asarray(lin.B4, dtype=float)[:, :1], state[list(IDX4)], float(np.asarray(lin.control)[0]),
             float(state[2]), _positive(na, "n_alpha (g/rad)"))

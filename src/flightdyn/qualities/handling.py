@@ -50,7 +50,7 @@ import numpy as np
 
 from flightdyn.model.atmosphere import _density, check_altitude
 from flightdyn.core.constants import G0
-from flightdyn.core.errors import InputError
+from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import eigenvalues as _eigenvalues
 from flightdyn.analysis.modes import modes_from_eigenvalues
@@ -515,7 +515,7 @@ def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_al
     if isinstance(trim_or_linear, TrimResult):
         status = trim_or_linear.status
         if np.ndim(status) == 0 and status not in EQUILIBRIUM_STATUSES:
-            raise InputError(f"trim status is {str(status)!r}: there is no equilibrium, hence no modes to assess")
+            raise NoEquilibriumError(f"trim status is {str(status)!r}: there is no equilibrium, hence no modes to assess")
         lin = linearize(trim_or_linear)
         na = n_per_alpha_from_trim(trim_or_linear) if n_alpha is None else n_alpha
     elif isinstance(trim_or_linear, LinearModel):
@@ -529,7 +529,7 @@ def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_al
     a4 = np.asarray(lin.A4, dtype=float)
     assessed = np.isin(status, EQUILIBRIUM_STATUSES) & np.isfinite(a4).all(axis=(-2, -1))
     if np.ndim(a4) == 2 and not assessed:
-        raise InputError("the linear model has no finite A4 (no equilibrium): nothing to assess")
+        raise NoEquilibriumError("the linear model has no finite A4 (no equilibrium): nothing to assess")
     return _levels_from_eigenvalues(_eigenvalues(a4), na, cat, assessed=assessed)
 
 

@@ -65,7 +65,7 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple
     from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
-    for study in _builders()[name](ac):
+    for study in _section_studies(name, ac):
         figure = None
         if study.plotter is not None:  # a study without a figure (what an aircraft file leaves out) is text only
             fig = study.plot(lang=lang)
@@ -78,6 +78,22 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple
         if progress:
             progress(study.key)
     return blocks, numbers
+
+
+def _section_studies(name: str, ac) -> list:
+    """The studies of section ``name``, or one text block saying that they need an equilibrium the
+    aircraft does not have (an aircraft of a user's file that cannot fly level there)."""
+    from flightdyn.core.errors import NoEquilibriumError
+
+    try:
+        return _builders()[name](ac)
+    except NoEquilibriumError as exc:
+        from flightdyn.studies.base import Study
+        from flightdyn.studies.prose import texts
+
+        found = texts("report.no_equilibrium", name=ac.name, reason=str(exc).split(";")[0])
+        return [Study(f"{name}-none", {"en": "No equilibrium to study", "fr": "Pas d'équilibre à étudier"}, None,
+                      {"no_equilibrium": True}, found, None)]
 
 
 def check_sections(sections) -> tuple[str, ...]:

@@ -63,7 +63,7 @@ from flightdyn.analysis.modes import eigenvalues as _eigenvalues_4x4
 from flightdyn.analysis.trim import TrimResult
 from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.core.checks import check_range
-from flightdyn.core.errors import InputError
+from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.model.aircraft import Configuration
 from flightdyn.model.dynamics import IDX4
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
@@ -124,7 +124,7 @@ def _check_trims(trim_result) -> TrimResult:
     bad = ~np.isin(status, EQUILIBRIUM_STATUSES) | ~np.isfinite(state).all(axis=-1)
     if bad.any():
         first = int(np.flatnonzero(bad)[0])
-        raise InputError(f"trim status is {str(status[first])!r} for {int(bad.sum())} of {status.size} runs "
+        raise NoEquilibriumError(f"trim status is {str(status[first])!r} for {int(bad.sum())} of {status.size} runs "
                          f"(first: run {first}): there is no equilibrium to start from; fly only the trims "
                          f"with status {', '.join(EQUILIBRIUM_STATUSES)}, e.g. select_trims(tr, tr.success)")
     return trim_result

@@ -19,7 +19,7 @@ from flightdyn.analysis.linear import LinearModel
 from flightdyn.analysis.trim import TrimResult
 from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.core.checks import check_range
-from flightdyn.core.errors import InputError
+from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.model.dynamics import IDX4, IDX5
 
 #: Longest simulated time accepted, s (one hour of flight).
@@ -42,7 +42,7 @@ def _check_trim(trim_result) -> TrimResult:
             f"trim_result holds a batch of shape {np.shape(trim_result.status)}: simulate one trim point at a time"
         )
     if trim_result.status not in EQUILIBRIUM_STATUSES or not np.all(np.isfinite(trim_result.state)):
-        raise InputError(
+        raise NoEquilibriumError(
             f"trim status is {str(trim_result.status)!r}: there is no equilibrium to start from; "
             f"simulate a trim whose status is one of {', '.join(EQUILIBRIUM_STATUSES)}"
         )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from flightdyn.core.errors import InputError
+from flightdyn.core.errors import NoEquilibriumError
 from flightdyn.core.status import Status
 
 #: The point the rule aims for: a cruise-like condition of the seed grid.
@@ -31,15 +31,16 @@ def choose_point(ds: xr.Dataset, *, preferred: dict | None = None) -> dict:
 
     Raises
     ------
-    InputError
-        If no point of the grid qualifies.
+    NoEquilibriumError
+        If no point of the grid qualifies (an :class:`~flightdyn.InputError`).
     """
     target = dict(PREFERRED_POINT if preferred is None else preferred)
     good = stable_ok(ds)
     if "aircraft" in good.dims:
         good = good.squeeze("aircraft", drop=True)
     if not bool(good.any()):
-        raise InputError("no grid point is 'ok' with all eigenvalues of A4 stable: give the trim point explicitly")
+        raise NoEquilibriumError("no point of the seed grid is 'ok' with all eigenvalues of A4 stable: give the trim "
+                                 "point explicitly")
     dist = xr.zeros_like(good, dtype=float)
     for dim in POINT_DIMS:
         axis = ds[dim].values

@@ -10,6 +10,7 @@ import pandas as pd
 from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.i18n import pick, translate_fr
 from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.validity import decimal
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -118,12 +119,22 @@ def turn_limits_study(aircraft) -> Study:
                                  model_bank=np.rad2deg(lim.model_max_bank))}.get(limited_by, limited_by)
     capped = int(np.sum(grid.limited_by.values == "load-factor"))
     numbers["load_factor_limited_points"] = capped
-    en, fr = both("turns.turn_limits_study.finding", p_altitude=p['altitude'], p_mach=p['mach'],
-                  p_mass_coeff=p['mass_coeff'], p_static_margin=p['static_margin'], name_ac=ac.name,
-                  max_bank_lim=np.rad2deg(lim.max_bank), max_load_factor=lim.max_load_factor, what=what,
-                  min_radius_nm=lim.min_radius / NAUTICAL_MILE, max_rate_lim=np.rad2deg(lim.max_rate),
-                  stall_bank_lim=np.rad2deg(lim.stall_bank), capped=capped,
-                  size_limited_by_grid=grid.limited_by.size)
+    where = dict(p_altitude=p['altitude'], p_mach=p['mach'], p_mass_coeff=p['mass_coeff'],
+                 p_static_margin=p['static_margin'], name_ac=ac.name, size_limited_by_grid=grid.limited_by.size)
+    if not np.isfinite(lim.max_bank):  # no equilibrium at the point: no number to quote
+        turning = int(np.isfinite(grid.max_bank.values).sum())
+        en, fr = both("turns.turn_limits_study.no_equilibrium", turning=turning, **where)
+    else:
+        n_limit = float(lim.load_factor_limit)
+        source = ac.limits.source.get("load_factor_limit", "") if ac.limits is not None else ""
+        chart = (texts("turns.turn_limits_study.chart", capped=capped, size_limited_by_grid=grid.limited_by.size,
+                       n_source="CS-25.337" if "CS-25" in source else (source[:60] or "CS-25.337"),
+                       **decimal(n_limit=n_limit, n_bank_deg=float(np.rad2deg(np.arccos(1.0 / n_limit)))))
+                 if np.isfinite(n_limit) else texts("turns.turn_limits_study.chart_no_limit"))
+        en, fr = both("turns.turn_limits_study.finding", max_bank_lim=np.rad2deg(lim.max_bank),
+                      max_load_factor=lim.max_load_factor, what=what, min_radius_nm=lim.min_radius / NAUTICAL_MILE,
+                      max_rate_lim=np.rad2deg(lim.max_rate), stall_bank_lim=np.rad2deg(lim.stall_bank), chart=chart,
+                      **where)
     table = pd.DataFrame({
         "altitude (m)": np.repeat(grid.altitude.values, grid.mach.size),
         "Mach": np.tile(grid.mach.values, grid.altitude.size),

@@ -167,8 +167,8 @@ def drag_study(ac, doc) -> Study:
 def modes_study(ac, doc) -> Study | None:
     """v3: the modes against JSBSim (FGLinearization), with the pulse check."""
     js = doc.get("jsbsim")
-    if not js or not js["points"]:
-        return None
+    if not js or not js["points"] or any("sp_wn_radps" not in p["seed"] for p in js["points"][:2]):
+        return None  # no JSBSim run, or the seed model has no equilibrium at JSBSim's condition
     rows = []
     for p in js["points"]:
         s, j, pu = p["seed"], p["jsbsim"], (p["jsbsim_pulse"] or {}).get("phugoid") or {}
@@ -285,7 +285,7 @@ def missing_study(ac, doc) -> Study | None:
     joined = {lang: " ".join(item[lang] for item in items) for lang in ("en", "fr")}
     en, fr = both("validity.missing.finding", name=ac.name, items=joined)
     numbers = {"missing": list(missing)}
-    if doc.get("openap") is None:  # v2 carries the headline otherwise
+    if not (doc.get("openap") or {}).get("points"):  # v2 carries the headline otherwise
         numbers["summary"] = {"validity": headline(doc)}
     return Study("v0", {"en": "What this aircraft's data leave out", "fr": "Ce que les données de cet avion omettent"},
                  None, numbers, {"en": en, "fr": fr}, None)
@@ -295,7 +295,8 @@ def _studies(ac, doc) -> list[Study]:
     lim = doc.get("limits")
     drawable = lim is not None and all(lim.get(k) is not None for k in FIGURE_LIMITS)
     studies = [missing_study(ac, doc), limits_study(ac, doc) if drawable else None,
-               drag_study(ac, doc) if doc.get("openap") else None, modes_study(ac, doc), approximations_study(ac, doc)]
+               drag_study(ac, doc) if (doc.get("openap") or {}).get("points") else None, modes_study(ac, doc),
+               approximations_study(ac, doc) if doc["approximations"]["points"] else None]
     return [s for s in studies if s is not None]
 
 

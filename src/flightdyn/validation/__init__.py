@@ -36,7 +36,8 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
         ``aircraft``, ``limits``, ``grid`` (seed-grid points outside the real envelope, by
         reason), ``openap``, ``jsbsim`` (or None), ``approximations`` and ``missing``: what the
         aircraft's data leave out, as ids (``"limits"``, ``"limits_partial"``, ``"openap"``,
-        ``"jsbsim"``), each comparison it prevents being None (SPEC decision 17: never fatal).
+        ``"jsbsim"``; ``"no_points"`` when no trimmed point is there to compare), each comparison
+        it prevents being None or empty (SPEC decision 17: never fatal).
 
     References
     ----------
@@ -69,6 +70,11 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
     cmp = compare_openap(ac, static_margin=static_margin, mass_coeff=mass_coeff) if ac.openap_type else None
     approx = approximation_table(ac, static_margin=static_margin, mass_coeff=mass_coeff)
     inside = approx[approx["inside_envelope"]] if ac.limits is not None else approx
+    js = (compare_jsbsim(ac, conditions=conditions or DEFAULT_CONDITIONS, static_margin=static_margin,
+                          pulse=pulse, fuel=jsbsim_fuel) if jsbsim and ac.jsbsim_model else None)
+    seed_untrimmed = js is not None and any("sp_wn_radps" not in p["seed"] for p in js["points"][:2])
+    if (cmp is not None and not cmp.points) or inside.empty or seed_untrimmed:
+        missing.append("no_points")
     limits = ac.limits.record() if ac.limits is not None else None
     if limits is not None and cmp is not None and not limits["openap_aircraft"]:
         limits["openap_aircraft"] = cmp.openap_aircraft
@@ -77,8 +83,7 @@ def validate(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5, j
         "limits": limits,
         "grid": grid,
         "openap": cmp.record() if cmp is not None else None,
-        "jsbsim": (compare_jsbsim(ac, conditions=conditions or DEFAULT_CONDITIONS, static_margin=static_margin,
-                                  pulse=pulse, fuel=jsbsim_fuel) if jsbsim and ac.jsbsim_model else None),
+        "jsbsim": js,
         "approximations": {"static_margin": static_margin, "mass_coeff": mass_coeff,
                            "summary": approximation_summary(inside), "points": inside.to_dict("records")},
         "missing": missing,

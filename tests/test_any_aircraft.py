@@ -289,3 +289,102 @@ def test_no_limits_report_is_complete(tmp_path):
     (note, *_rest) = validity_studies(ac, jsbsim=False)
     french = note.finding("fr").replace("\u00a0", " ").replace("\u202f", " ")
     assert "Aucun type OpenAP donné : la comparaison de traînée et de poussée est omise." in french
+
+
+# --- the explorer: files only from the server's command line; a client's string is never a path -------
+
+PATHS = ("/etc/x.toml", "../pyproject.toml", "x320.toml", "C:\\aircraft.json", "a320/../../etc/passwd",
+         "%00.toml", "\x00A320")
+
+
+def _client(aircraft=()):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        from fastapi.testclient import TestClient
+
+    from flightdyn.web import create_app
+
+    return TestClient(create_app(heavy_workers=0, aircraft=aircraft))
+
+
+def test_served_file_in_every_tab(tmp_path):
+    x320 = fd.get_aircraft(str(_modified(tmp_path)))
+    with _client([x320]) as client:
+        names = [a["name"] for a in client.get("/api/aircraft").json()["aircraft"]]
+        assert names == [*[a.name for a in fd.list_aircraft()], "X320"]
+        cond = {"altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
+        got = client.get("/api/trim", params={"aircraft": "x320", **cond}).json()
+        ours = fd.trim(x320, altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+        assert got["aircraft"] == "X320" and got["alpha_rad"] == pytest.approx(float(ours.alpha), rel=1e-12)
+        env = client.get("/api/envelope", params={"aircraft": "X320", "static_margin": "0.2", "mass_coeff": "0.5",
+                                                   "altitude": "8000", "mach": "0.7"})
+        assert env.status_code == 200, env.text
+    with _client() as client:  # another server, started without the file, does not know it
+        r = client.get("/api/trim", params={"aircraft": "X320", "altitude": "8000", "mach": "0.7",
+                                            "static_margin": "0.2", "mass_coeff": "0.5"})
+        assert r.status_code == 422 and "unknown aircraft 'X320'" in r.json()["error"]
+
+
+def test_no_route_opens_a_client_path(monkeypatch):
+    """Path-like aircraft names sent to every route: none reaches open() or the file loader."""
+    import builtins
+    import io
+
+    from flightdyn.model import registry
+    from flightdyn.web.app import ROUTES
+
+    opened, loaded = [], []
+    real_open = builtins.open
+
+    def watched_open(file, *args, **kwargs):
+        if isinstance(file, (str, bytes, Path)) and any(str(file).endswith(p.lstrip("./")) for p in PATHS):
+            opened.append(str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "open", watched_open)
+    monkeypatch.setattr(io, "open", watched_open)
+    monkeypatch.setattr(registry, "load_aircraft_file", lambda *a, **k: loaded.append(a) or ())
+    with _client() as client:
+        for path, route in ROUTES.items():
+            cond = {k: v for k, v in (("altitude", "8000"), ("mach", "0.7"), ("static_margin", "0.2"),
+                                      ("mass_coeff", "0.5")) if k in route.params}
+            for name in PATHS:
+                r = client.get(path, params={"aircraft": name, **cond})
+                assert r.status_code < 500, (path, name, r.status_code, r.text[:200])
+                if "aircraft" in route.params:
+                    assert r.status_code == 422 and "reads no files" in r.json()["error"], (path, name, r.text[:200])
+    assert opened == [] and loaded == []
+
+
+@pytest.mark.slow
+def test_report_of_an_aircraft_that_cannot_fly_level(tmp_path):
+    text = template(fd.get_aircraft("A320"), name="Brick")
+    for old, new in (("wing_area_m2 = 122.44", "wing_area_m2 = 5.0"), ("mtow_kg = 73500.0", "mtow_kg = 700000.0"),
+                     ("owe_kg = 39733.0", "owe_kg = 400000.0")):
+        text = text.replace(old, new, 1)
+    path = tmp_path / "brick.toml"
+    path.write_text(text, encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", "report", "--aircraft", str(path), "--out", str(tmp_path),
+                           "--sections", "session3", "turn", "envelope", "--lang", "fr", "--quiet"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    html = (tmp_path / "Brick" / "index.html").read_text().replace("\u00a0", " ").replace("\u202f", " ")
+    assert "aucun point de cette grille n'a d'équilibre : l'avion ne peut pas y voler en palier" in html
+    assert "demandent un point d'équilibre" in html and "nan" not in html.lower().replace("nanti", "")
+
+
+@pytest.mark.slow
+def test_slides_fleet_mixes_files_and_names(tmp_path, copy_file):
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", "slides", "--story", "fleet", "--aircraft", str(copy_file),
+                           "B737-800", "--no-pdf", "--json", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads(proc.stdout)
+    assert doc["aircraft"] == COPY and Path(doc["pptx"]).name == f"{COPY}-fleet.pptx"
+    titles = " ".join(s["title"] for s in doc["slides"])
+    assert COPY in titles or "B737-800" in titles
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", "slides", "--aircraft", str(copy_file), "A320",
+                           "--no-pdf", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 2 and "several only with --story fleet" in proc.stderr

@@ -100,8 +100,9 @@ def test_a_builtin_name_is_refused_in_a_file(tmp_path):
         fd.get_aircraft(str(path))
     for command in (["trim", "--altitude", "8000", "--mach", "0.7", "--static-margin", "0.2", "--mass-coeff", "0.5"],
                     ["report"], ["slides"], ["validate"], ["sweep"],
-                    ["montecarlo", "--altitude", "8000", "--mach", "0.7"], ["aircraft", "--check"]):
-        flag = [] if command[0] == "aircraft" else ["--aircraft"]
+                    ["montecarlo", "--altitude", "8000", "--mach", "0.7"], ["aircraft", "--check"],
+                    ["serve", "--port", "0", "--aircraft-file"]):
+        flag = [] if command[0] in ("aircraft", "serve") else ["--aircraft"]
         proc = subprocess.run([sys.executable, "-m", "flightdyn", *command, *flag, str(path)], capture_output=True,
                               text=True, cwd=tmp_path)
         assert proc.returncode == 2, (command, proc.stderr)
@@ -170,6 +171,8 @@ def test_modified_aircraft_trims_by_hand_balance(tmp_path):
 def test_modified_aircraft_through_the_commands(tmp_path):
     path = _modified(tmp_path)
     runs = {
+        "trim": ["trim", "--aircraft", str(path), "--altitude", "FL260", "--mach", "0.7", "--static-margin", "0.2",
+                 "--mass-coeff", "0.5", "--json"],
         "modes": ["modes", "--aircraft", str(path), "--altitude", "8000", "--mach", "0.7", "--static-margin", "0.2",
                   "--mass-coeff", "0.5", "--json"],
         "sweep": ["sweep", "--aircraft", str(path), "A320", "--altitude", "8000", "--mach", "0.7", "--json"],
@@ -261,8 +264,15 @@ def test_copy_decks_and_validate_equal_the_a320s(copy_file):
 
     from flightdyn.slides import build_deck
 
-    recorded = json.loads(gzip.decompress(GOLDEN.read_bytes()).decode())["decks"]
+    golden = json.loads(gzip.decompress(GOLDEN.read_bytes()).decode())
+    recorded = golden["decks"]
     copy, a320 = fd.get_aircraft(str(copy_file)), fd.get_aircraft("A320")
+    from flightdyn.slides.facts import facts
+
+    studies = facts(copy).studies  # the report's questions of sessions 1-3 and the turn, both languages
+    assert len(studies) >= 15
+    for key, study in studies.items():
+        assert _same(_renamed(dict(study.findings))) == _same(golden["studies"][key]), key
     others = [a for a in fd.list_aircraft() if a.name != "A320"]
     for story in dict(DECKS)["A320"]:
         for lang in ("en", "fr"):
@@ -371,7 +381,9 @@ def test_report_of_an_aircraft_that_cannot_fly_level(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert "Traceback" not in proc.stderr
-    html = (tmp_path / "Brick" / "index.html").read_text().replace("\u00a0", " ").replace("\u202f", " ")
+    import html as markup
+
+    html = markup.unescape((tmp_path / "Brick" / "index.html").read_text()).replace("\u00a0", " ").replace("\u202f", " ")
     assert "aucun point de cette grille n'a d'équilibre : l'avion ne peut pas y voler en palier" in html
     assert "demandent un point d'équilibre" in html and "nan" not in html.lower().replace("nanti", "")
 

@@ -3,8 +3,11 @@ Your own aircraft file
 ======================
 
 Describe an aircraft in a TOML (or JSON) file with the schema of the six airliners
-(``src/flightdyn/aircraft/data/airliners.toml``) and use it everywhere a name is accepted:
-``fd.get_aircraft("my_x1.toml")`` or ``flightdyn trim --aircraft my_x1.toml ...``.
+(``src/flightdyn/model/data/airliners.toml``) and use it everywhere a name is accepted:
+``fd.get_aircraft("my_x1.toml")`` or ``flightdyn report --aircraft my_x1.toml``. The quickest
+start is ``flightdyn aircraft --template > my_x1.toml`` (every field commented, with its unit,
+range and seed symbol); ``flightdyn aircraft --check my_x1.toml`` checks it. The name is resolved
+once: every study, report and slide function takes the :class:`~flightdyn.Aircraft` itself.
 """
 
 # %%
@@ -49,6 +52,18 @@ tr
 
 # %%
 fd.modes(fd.linearize(tr))
+
+# %%
+# Every study takes the aircraft object; here the steepest turn of the X1 (session's turn limits).
+from flightdyn.studies.turns import turn_limits_study
+
+print(turn_limits_study(ac).finding("en"))
+
+# %%
+# What the file does not give (real limits, an OpenAP type, a JSBSim model) is said, never fatal:
+from flightdyn.validation import missing_references
+
+missing_references(ac)
 
 # %%
 # A mistake in the file is refused with one line:

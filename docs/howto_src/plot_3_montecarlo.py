@@ -13,7 +13,7 @@ This page uses 40 runs of 60 s so that it runs quickly when the site is built.
 # %%
 import flightdyn as fd
 
-mc = fd.monte_carlo("A320", altitude=8000, mach=0.7, n_runs=40, seed=1, duration=60.0,
+mc = fd.monte_carlo(fd.get_aircraft("A320"), altitude=8000, mach=0.7, n_runs=40, seed=1, duration=60.0,
                     w_h="normal(2, 0.5)", mass_coeff="uniform(0.1, 1)", static_margin="uniform(0.1, 0.5)")
 print(mc.status_counts)
 print("open loop:", mc.counts("off"))

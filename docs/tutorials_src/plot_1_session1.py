@@ -61,36 +61,36 @@ from flightdyn.studies import session1
 
 # %%
 # Q1 — maximum thrust vs Mach at 3000 m and 10 000 m, eq. (24):
-q1 = session1.q1_max_thrust("A320")
+q1 = session1.q1_max_thrust(ac)
 print(q1.finding())
 q1.plot()
 
 # %%
 # Q2 — lift coefficient vs α for δ_PHR = −30° and +20°; the stall term of eq. (59):
-q2 = session1.q2_lift("A320")
+q2 = session1.q2_lift(ac)
 print(q2.finding())
 q2.plot()
 
 # %%
 # Q3 — pitch moment coefficient vs α for four static margins, eq. (75):
-q3 = session1.q3_pitch_moment("A320")
+q3 = session1.q3_pitch_moment(ac)
 print(q3.finding())
 q3.plot()
 
 # %%
 # Q4 — the PHR deflection that trims C_m = 0, against α, for several static margins and tail volumes:
-q4 = session1.q4_trim_dphr("A320")
+q4 = session1.q4_trim_dphr(ac)
 print(q4.finding())
 q4.plot()
 
 # %%
 # Q5 — trimmed lift coefficient C_Le vs α_e for m_s = 0.2 and 1:
-q5 = session1.q5_trimmed_lift("A320")
+q5 = session1.q5_trimmed_lift(ac)
 print(q5.finding())
 q5.plot()
 
 # %%
 # Q6 — trimmed polar and maximum lift-to-drag ratio:
-q6 = session1.q6_trimmed_polar("A320")
+q6 = session1.q6_trimmed_polar(ac)
 print(q6.finding())
 q6.plot()

@@ -52,32 +52,34 @@ md
 # One function of :mod:`flightdyn.studies.session2` per question.
 from flightdyn.studies import session2
 
+ac = fd.get_aircraft("A320")  # names are resolved once, here; every study takes the Aircraft
+
 # %%
 # Q1 — thrust needed for level flight vs Mach (δ_th > 1: thrust-limited; no point: no equilibrium):
-q1 = session2.q1_thrust_needed("A320")
+q1 = session2.q1_thrust_needed(ac)
 print(q1.finding())
 q1.plot()
 
 # %%
 # Q2 — trim values α_e, δ_PHRe, δ_th,e vs altitude at M 0.4 and 0.8:
-q2 = session2.q2_trim_vs_altitude("A320")
+q2 = session2.q2_trim_vs_altitude(ac)
 print(q2.finding())
 q2.plot()
 
 # %%
 # Q3 — the small-α method against the numerical trim:
-q3 = session2.q3_small_alpha("A320")
+q3 = session2.q3_small_alpha(ac)
 print(q3.finding())
 q3.plot()
 
 # %%
 # Q4 — non-linear flight from the trim over 100 s (it stays on the trim):
-q4 = session2.q4_trajectory("A320")
+q4 = session2.q4_trajectory(ac)
 print(q4.finding())
 q4.plot()
 
 # %%
 # Q5 — eigenvalues of A4 on the 160 trim points:
-q5 = session2.q5_eigenvalues("A320")
+q5 = session2.q5_eigenvalues(ac)
 print(q5.finding())
 q5.plot()

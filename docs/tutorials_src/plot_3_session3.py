@@ -37,38 +37,40 @@ print(f"category {levels.category}: overall Level {levels.overall} "
 # report chooses on the grid.
 from flightdyn.studies import session3
 
+ac = fd.get_aircraft("A320")  # names are resolved once, here; every study takes the Aircraft
+
 # %%
 # Q1 — wind-shear response over 240 s, non-linear against A4 and the 5-state model: the phugoid:
-q1 = session3.q1_phugoid("A320")
+q1 = session3.q1_phugoid(ac)
 print(q1.finding())
 q1.plot()
 
 # %%
 # Q2 — the same over 10 s: the short period:
-q2 = session3.q2_short_period("A320")
+q2 = session3.q2_short_period(ac)
 print(q2.finding())
 q2.plot()
 
 # %%
 # Q3 — a linear model used away from its trim point:
-q3 = session3.q3_other_trim("A320")
+q3 = session3.q3_other_trim(ac)
 print(q3.finding())
 q3.plot()
 
 # %%
 # Q4 — modal form, stability and controllability:
-q4 = session3.q4_modal_form("A320")
+q4 = session3.q4_modal_form(ac)
 print(q4.finding())
 q4.plot()
 
 # %%
 # Q5 — handling qualities (MIL-F-8785C, category B) on the 160 points:
-q5 = session3.q5_handling("A320")
+q5 = session3.q5_handling(ac)
 print(q5.finding())
 q5.plot()
 
 # %%
 # Q5 — a state feedback on the PHR, proven on the non-linear model:
-q6 = session3.q5_feedback("A320")
+q6 = session3.q5_feedback(ac)
 print(q6.finding())
 q6.plot()

@@ -32,12 +32,14 @@ table.values
 # %%
 # The steepest turn of the A320 at 10 000 m, M 0.7
 # -------------------------------------------------
-fd.turn_limits("A320", altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
+fd.turn_limits(fd.get_aircraft("A320"), altitude=10000, mach=0.7, static_margin=0.2, mass_coeff=0.5)
 
 # %%
 # The figures of the report
 # -------------------------
 from flightdyn.studies import turns
+
+ac = fd.get_aircraft("A320")  # names are resolved once, here; every study takes the Aircraft
 
 # %%
 # The document's three tables recomputed, and the cells that change with g = 9.80665:
@@ -53,6 +55,6 @@ rules.plot()
 
 # %%
 # The steepest level turns of the A320 over its envelope:
-limits = turns.turn_limits_study("A320")
+limits = turns.turn_limits_study(ac)
 print(limits.finding())
 limits.plot()

@@ -457,13 +457,16 @@ def test_serve_command(monkeypatch, capsys):
     started = []
 
     class FakeSocket:
-        def getsockname(self):
-            return ("0.0.0.0", 8050)
+        def __init__(self, host):
+            self.host = host
+
+        def getsockname(self):  # the address bound decides the guard (issue 22, item 2)
+            return (self.host, 8050)
 
         def close(self):
             pass
 
-    monkeypatch.setattr(serve, "bind", lambda host, port: FakeSocket())
+    monkeypatch.setattr(serve, "bind", lambda host, port: FakeSocket(host))
     monkeypatch.setattr(uvicorn.Server, "run", lambda self, sockets=None: started.append(self.config.app))
     assert cli_main(["serve", "--host", "0.0.0.0"]) == 0
     err = capsys.readouterr().err

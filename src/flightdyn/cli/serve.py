@@ -1,8 +1,10 @@
 """The ``flightdyn serve`` command: the local web explorer (FastAPI + uvicorn).
 
 Binds to 127.0.0.1:8050 by default. Any other address exposes the explorer to the network: the
-command then says so on stderr, and the server accepts any ``Host`` header (on loopback it
-accepts only the loopback names, a guard against DNS rebinding).
+command then says so on stderr, and the server accepts any ``Host`` header. On loopback (decided
+from the address bound, whatever the spelling of ``--host``: ``127.1``, ``0x7f000001``, the
+machine's name, ``localhost``, ``::1``) it accepts only the loopback names and the name given, a
+guard against DNS rebinding.
 """
 
 from __future__ import annotations
@@ -75,6 +77,26 @@ def bind(host: str, port: int) -> socket.socket:
     return sock
 
 
+def guarded_hosts(host: str, address: str, loopback_hosts: tuple[str, ...]) -> tuple[str, ...] | None:
+    """The ``Host`` names the server accepts when bound to ``address`` for ``--host host``.
+
+    None (any host) only when the bound address is not a loopback address; otherwise the
+    loopback names and ``host`` as typed (so ``http://127.1:8050/`` works).
+
+    Examples
+    --------
+    >>> guarded_hosts("127.1", "127.0.0.1", ("localhost",))
+    ('localhost', '127.1')
+    >>> guarded_hosts("0.0.0.0", "0.0.0.0", ("localhost",)) is None
+    True
+    """
+    from flightdyn.web.guard import address_is_loopback
+
+    if not address_is_loopback(address):
+        return None
+    return tuple(dict.fromkeys((*loopback_hosts, host.strip().lower())))
+
+
 def _server_class(uvicorn):
     """uvicorn's server, ending the heavy workers as soon as SIGTERM or SIGINT arrives.
 
@@ -97,16 +119,15 @@ def cmd_serve(args) -> int:
     # lazy: uvicorn, starlette and the web application (about 0.3 s), needed by this command only
     import uvicorn
 
-    from flightdyn.web.app import LOOPBACK_HOSTS, create_app, is_loopback
+    from flightdyn.web.app import LOOPBACK_HOSTS, create_app
 
-    loopback = is_loopback(args.host)
     sock = bind(args.host, args.port)
-    port = sock.getsockname()[1]
-    if not loopback:
+    address, port = sock.getsockname()[:2]
+    hosts = guarded_hosts(args.host, address, LOOPBACK_HOSTS)
+    if hosts is None:
         print(f"flightdyn: warning: serving on {args.host}:{port}, which is not a loopback address: anyone who can "
               "reach this machine can use the explorer (it reads and writes no files); use --host 127.0.0.1 to keep "
               "it local", file=sys.stderr)
-    hosts = tuple(dict.fromkeys((*LOOPBACK_HOSTS, args.host.strip().lower()))) if loopback else None
     app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers)
     shown = f"[{args.host}]" if ":" in args.host else args.host
     print(f"flightdyn explorer on http://{shown}:{port}/  (API reference: /docs; Ctrl+C to stop)", flush=True)

@@ -76,6 +76,29 @@ def is_loopback(host: str) -> bool:
         return False
 
 
+def address_is_loopback(address: str) -> bool:
+    """True when ``address``, a numeric IP address as a socket reports it, is a loopback address.
+
+    This is decided from the address the server is bound to, never from how ``--host`` was
+    spelled: ``127.1``, ``0x7f000001``, ``2130706433``, the machine's name or ``localhost`` all
+    bind 127.0.0.1. An IPv4-mapped IPv6 address (``::ffff:127.0.0.1``) counts as its IPv4
+    address; a zone (``%lo``) is ignored.
+
+    Examples
+    --------
+    >>> address_is_loopback("127.0.0.1"), address_is_loopback("::1"), address_is_loopback("::ffff:127.0.0.1")
+    (True, True, True)
+    >>> address_is_loopback("0.0.0.0"), address_is_loopback("192.0.2.1"), address_is_loopback("localhost")
+    (False, False, False)
+    """
+    try:
+        ip = ipaddress.ip_address(str(address).split("%", 1)[0])
+    except ValueError:
+        return False
+    mapped = getattr(ip, "ipv4_mapped", None)
+    return (mapped or ip).is_loopback
+
+
 class Guard:
     """ASGI middleware: Host check, size limits before the app runs, security headers on every answer."""
 

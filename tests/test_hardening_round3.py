@@ -1,0 +1,90 @@
+"""Hardening, round 3 (issue 22): each test is named after the attack it holds against.
+
+The items are numbered as in the issue. Where a reproduction needs a real process (a server, a
+signal, a full disk), the test runs ``flightdyn`` as one and checks what the system reports
+(``/proc``, the files left), not what the program says about itself.
+"""
+
+from __future__ import annotations
+
+import re
+import socket
+import subprocess
+import sys
+import warnings
+
+import pytest
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+
+from flightdyn.cli import serve as serve_cli
+from flightdyn.web.guard import LOOPBACK_HOSTS, Guard
+
+COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
+
+
+def _scope(host: str, path: str = "/api/info", headers: dict | None = None) -> dict:
+    raw = [(b"host", host.encode())] + [(k.encode(), v.encode()) for k, v in (headers or {}).items()]
+    return {"type": "http", "method": "GET", "path": path, "query_string": b"", "headers": raw}
+
+
+def _http(port: int, target: str, host: str, extra: str = "", timeout: float = 30.0) -> int:
+    """The status of one GET of ``target`` on 127.0.0.1:``port`` with ``Host: host``."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
+        s.sendall(f"GET {target} HTTP/1.1\r\nHost: {host}\r\n{extra}Connection: close\r\n\r\n".encode())
+        data = b""
+        while chunk := s.recv(65536):
+            data += chunk
+    return int(data.split()[1])
+
+
+# --- item 2: the DNS-rebinding guard holds for every spelling of loopback -----------------------
+
+
+def _loopback_spellings() -> list[str]:
+    names = ["127.0.0.1", "127.1", "0x7f000001", "2130706433", "localhost", "::1"]
+    try:
+        if serve_cli.bind(socket.gethostname(), 0).getsockname()[0].startswith("127."):
+            names.append(socket.gethostname())
+    except Exception:  # noqa: BLE001 - the machine's name does not resolve to loopback here
+        pass
+    return names
+
+
+@pytest.mark.parametrize("spelling", _loopback_spellings())
+def test_host_guard_on_for_every_loopback_spelling(spelling):
+    try:
+        sock = serve_cli.bind(spelling, 0)
+    except Exception as exc:  # noqa: BLE001 - e.g. no IPv6 on this machine
+        pytest.skip(f"cannot bind {spelling}: {exc}")
+    with sock:
+        address, port = sock.getsockname()[:2]
+        hosts = serve_cli.guarded_hosts(spelling, address, LOOPBACK_HOSTS)
+    assert hosts is not None, f"{spelling} binds {address}, a loopback address: the Host check must stay on"
+    guard = Guard(None, allowed_hosts=hosts)
+    assert guard.problem(_scope(f"evil.example:{port}"))[0] == 400
+    assert guard.problem(_scope(f"127.0.0.1:{port}")) is None
+    assert guard.problem(_scope(f"localhost:{port}")) is None
+
+
+def test_host_guard_off_only_for_a_network_address():
+    with serve_cli.bind("0.0.0.0", 0) as sock:
+        assert serve_cli.guarded_hosts("0.0.0.0", sock.getsockname()[0], LOOPBACK_HOSTS) is None
+
+
+@pytest.mark.parametrize("spelling", ["127.1", "0x7f000001"])
+def test_served_on_loopback_spelling_refuses_foreign_host(tmp_path, spelling):
+    log = open(tmp_path / "serve.log", "w")
+    proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "serve", "--host", spelling, "--port", "0",
+                             "--heavy-workers", "0"], stdout=subprocess.PIPE, stderr=log, text=True)
+    try:
+        match = re.search(r":(\d+)/", proc.stdout.readline())
+        assert match, (tmp_path / "serve.log").read_text()
+        port = int(match.group(1))
+        assert _http(port, "/api/aircraft", "evil.example") == 400
+        assert _http(port, "/api/aircraft", f"127.0.0.1:{port}") == 200
+    finally:
+        proc.kill()
+        proc.wait(10)
+    assert "not a loopback address" not in (tmp_path / "serve.log").read_text()

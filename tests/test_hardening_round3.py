@@ -17,8 +17,10 @@ import pytest
 
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")
+    from fastapi.testclient import TestClient
 
 from flightdyn.cli import serve as serve_cli
+from flightdyn.web import create_app
 from flightdyn.web.guard import LOOPBACK_HOSTS, Guard
 
 COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
@@ -88,3 +90,45 @@ def test_served_on_loopback_spelling_refuses_foreign_host(tmp_path, spelling):
         proc.kill()
         proc.wait(10)
     assert "not a loopback address" not in (tmp_path / "serve.log").read_text()
+
+
+# --- item 3: cross-site requests are refused on every API route --------------------------------
+
+
+@pytest.fixture(scope="module")
+def client():
+    with TestClient(create_app(heavy_workers=0)) as c:
+        yield c
+
+
+def _api_paths() -> list[str]:
+    from flightdyn.web.app import ROUTES
+
+    return sorted(ROUTES)
+
+
+CROSS_SITE = [{"sec-fetch-site": "cross-site"}, {"sec-fetch-site": "same-site"}, {"origin": "http://evil.example"},
+              {"origin": "null"}, {"origin": "http://testserver:8051"}, {"origin": "https://testserver"},
+              {"sec-fetch-site": "same-origin", "origin": "http://evil.example"}]
+
+
+@pytest.mark.parametrize("path", _api_paths())
+def test_cross_site_request_refused_on_every_api_route(client, path):
+    from flightdyn.web import app as webapp
+
+    for headers in CROSS_SITE:
+        r = client.get(path, headers=headers)
+        assert r.status_code == 403, (headers, r.status_code, r.text[:200])
+        message = r.json()["error"]
+        assert "cross-site" in message and "\n" not in message
+        if webapp.ROUTES[path].post:
+            assert client.post(path, json=COND, headers=headers).status_code == 403
+
+
+def test_same_origin_requests_accepted(client):
+    for headers in ({}, {"sec-fetch-site": "same-origin"}, {"sec-fetch-site": "none"},
+                    {"origin": "http://testserver", "sec-fetch-site": "same-origin"}, {"origin": "http://TestServer:80"}):
+        assert client.get("/api/aircraft", headers=headers).status_code == 200, headers
+    assert client.post("/api/trim", json=COND, headers={"origin": "http://testserver"}).status_code == 200
+    # the page itself and its files are not API routes: a link from elsewhere may open them
+    assert client.get("/", headers={"sec-fetch-site": "cross-site"}).status_code == 200

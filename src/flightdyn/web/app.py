@@ -21,7 +21,8 @@ as a JSON object, where ``aircraft`` may also be one aircraft record of the data
 
 Errors: bad input gives 422 with ``{"error": message}``, the message the command line prints;
 a malformed JSON body 400, a body over :data:`MAX_BODY_BYTES` 413, a query string over
-:data:`MAX_QUERY_BYTES` 414, a ``Host`` that is not the server's 400 (DNS-rebinding guard).
+:data:`MAX_QUERY_BYTES` 414, a ``Host`` that is not the server's 400 (DNS-rebinding guard), a
+cross-site request to ``/api/...`` 403 (:func:`~flightdyn.web.guard.cross_site_problem`).
 Heavy requests (simulations, designs, envelopes) run in worker processes, one per worker at a
 time, with a deadline (:data:`~flightdyn.web.pool.HEAVY_DEADLINE_S`, then 504) and stopped when
 the client disconnects; light ones :data:`LIGHT_CONCURRENCY` at a time in the server's event

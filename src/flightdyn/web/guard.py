@@ -4,12 +4,19 @@ The ``Host`` header is parsed as RFC 9110 defines it (``uri-host [ ":" port ]``)
 IPv4 address, or an IPv6 address in brackets, then an optional decimal port. Anything else
 (``127.0.0.1:8050@evil.example``, a path, a user part, spaces) is refused, whatever the list of
 allowed names.
+
+Cross-site requests to the API (``/api/...``) are refused with 403 before any work: a page of
+another site could otherwise make the server compute with ``no-cors`` requests. A request is
+cross-site when the browser says so (``Sec-Fetch-Site`` other than ``same-origin`` or ``none``)
+or when its ``Origin`` is not the server's own (scheme ``http``, the ``Host`` it was sent to).
+Clients that are not browsers send neither header and are served.
 """
 
 from __future__ import annotations
 
 import ipaddress
 import re
+from urllib.parse import urlsplit
 
 from flightdyn.web.parsing import MAX_BODY_BYTES, MAX_QUERY_BYTES
 from flightdyn.web.responses import error_response
@@ -19,6 +26,11 @@ from flightdyn.web.responses import error_response
 LOOPBACK_HOSTS = ("127.0.0.1", "localhost", "::1", "testserver")
 
 _HOST = re.compile(r"(?:\[(?P<ip6>[0-9a-f:.]+)\]|(?P<name>[a-z0-9](?:[a-z0-9.-]{0,251}[a-z0-9])?))(?::(?P<port>[0-9]{1,5}))?")
+
+#: ``Sec-Fetch-Site`` values of a request from the server's own page, or typed by the user.
+SAME_ORIGIN_FETCH = ("same-origin", "none")
+#: Paths refused to cross-site requests (every route of the JSON API).
+API_PREFIX = "/api/"
 
 SECURITY_HEADERS = [
     (b"x-content-type-options", b"nosniff"),
@@ -99,8 +111,47 @@ def address_is_loopback(address: str) -> bool:
     return (mapped or ip).is_loopback
 
 
+def same_origin(origin: str, host: str) -> bool:
+    """True when the ``Origin`` header ``origin`` is this server's, reached with ``Host: host``.
+
+    The server speaks plain HTTP: the origin must be ``http://`` followed by the same name (any
+    case) and port (80 when absent) as the ``Host`` header. ``null`` (a sandboxed page, a file)
+    is never the same origin.
+
+    Examples
+    --------
+    >>> same_origin("http://127.0.0.1:8050", "127.0.0.1:8050"), same_origin("http://LOCALHOST", "localhost:80")
+    (True, True)
+    >>> same_origin("http://evil.example", "127.0.0.1:8050"), same_origin("null", "127.0.0.1:8050")
+    (False, False)
+    >>> same_origin("https://127.0.0.1:8050", "127.0.0.1:8050"), same_origin("http://127.0.0.1:8051", "127.0.0.1:8050")
+    (False, False)
+    """
+    try:
+        url, ours = urlsplit(origin.strip()), urlsplit("http://" + host.strip())
+        theirs, mine = (url.hostname, url.port or 80), (ours.hostname, ours.port or 80)
+    except ValueError:  # a port out of range, a malformed IPv6 literal
+        return False
+    return url.scheme.lower() == "http" and not url.path.strip("/") and theirs[0] is not None and theirs == mine
+
+
+def cross_site_problem(headers: dict, path: str) -> str | None:
+    """Why a request to ``path`` with ``headers`` (lower-case bytes names) is refused as cross-site, or None."""
+    if not path.startswith(API_PREFIX):
+        return None
+    site = headers.get(b"sec-fetch-site")
+    if site is not None and site.decode("latin-1").strip().lower() not in SAME_ORIGIN_FETCH:
+        return (f"cross-site request refused: Sec-Fetch-Site is {site.decode('latin-1')[:40]!r}; the API answers only "
+                "the explorer's own page (same-origin) or a request typed by the user")
+    origin = headers.get(b"origin")
+    if origin is not None and not same_origin(origin.decode("latin-1"), headers.get(b"host", b"").decode("latin-1")):
+        return (f"cross-site request refused: Origin {origin.decode('latin-1')[:80]!r} is not this server; the API "
+                "answers only the explorer's own page")
+    return None
+
+
 class Guard:
-    """ASGI middleware: Host check, size limits before the app runs, security headers on every answer."""
+    """ASGI middleware: Host check, cross-site refusal, size limits before the app runs, security headers."""
 
     def __init__(self, app, *, allowed_hosts: tuple[str, ...] | None):
         self.app = app
@@ -115,6 +166,9 @@ class Guard:
             return 400, f"malformed Host header {host[:80]!r}: expected a name or address and an optional port"
         if self.allowed_hosts is not None and name not in self.allowed_hosts:
             return 400, f"host {host[:80]!r} is not served here: use http://127.0.0.1 or http://localhost"
+        cross_site = cross_site_problem(headers, scope.get("path", ""))
+        if cross_site is not None:
+            return 403, cross_site
         if len(scope.get("query_string", b"")) > MAX_QUERY_BYTES:
             return 414, f"the query string has {len(scope['query_string'])} bytes; at most {MAX_QUERY_BYTES} are allowed"
         length = headers.get(b"content-length")

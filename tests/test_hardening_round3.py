@@ -7,6 +7,7 @@ signal, a full disk), the test runs ``flightdyn`` as one and checks what the sys
 
 from __future__ import annotations
 
+import json
 import re
 import socket
 import subprocess
@@ -132,3 +133,41 @@ def test_same_origin_requests_accepted(client):
     assert client.post("/api/trim", json=COND, headers={"origin": "http://testserver"}).status_code == 200
     # the page itself and its files are not API routes: a link from elsewhere may open them
     assert client.get("/", headers={"sec-fetch-site": "cross-site"}).status_code == 200
+
+
+# --- item 10: a client gone mid-body is one log line; a NUL in a slide's aircraft is a 4xx ------
+
+
+def test_client_disconnect_mid_body_is_one_log_line(client, caplog):
+    import asyncio
+    import logging
+
+    app = client.app
+    body = json.dumps(COND).encode()
+    messages = [{"type": "http.request", "body": body[:10], "more_body": True}, {"type": "http.disconnect"}]
+    sent = []
+
+    async def receive():
+        return messages.pop(0) if messages else {"type": "http.disconnect"}
+
+    async def send(message):
+        sent.append(message)
+
+    scope = _scope("testserver", "/api/modes") | {
+        "method": "POST", "scheme": "http", "http_version": "1.1", "root_path": "", "raw_path": b"/api/modes",
+        "server": ("testserver", 80), "client": ("127.0.0.1", 5000), "app": app,
+        "headers": [(b"host", b"testserver"), (b"content-type", b"application/json"),
+                    (b"content-length", str(len(body)).encode())]}
+    with caplog.at_level(logging.INFO):
+        asyncio.run(app(scope, receive, send))  # raised ClientDisconnect before the fix
+    records = [r for r in caplog.records if r.levelno >= logging.WARNING or r.exc_info]
+    assert len(records) == 1 and records[0].exc_info is None, [r.getMessage() for r in caplog.records]
+    assert "\n" not in records[0].getMessage()
+
+
+@pytest.mark.parametrize("name", ["\x00.toml", "%00.toml", "a\x00", "\x1b[31m"])
+def test_slides_bad_aircraft_name_is_4xx(name):
+    with TestClient(create_app(heavy_workers=0), raise_server_exceptions=False) as c:
+        r = c.get("/api/slides", params={"aircraft": name})
+    assert 400 <= r.status_code < 500, (r.status_code, r.text[:200])
+    assert "\n" not in r.json()["error"]

@@ -50,7 +50,7 @@ from pathlib import Path
 import anyio
 import numpy as np
 from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.requests import Request
+from starlette.requests import ClientDisconnect, Request
 from starlette.responses import FileResponse, HTMLResponse, RedirectResponse, Response
 from starlette.staticfiles import StaticFiles
 
@@ -258,10 +258,20 @@ SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default
           "lang": "fr or en (default fr)", "format": "pptx or pdf (default pptx)"}
 
 
+def _printable(name: str):
+    """A parser of a text without control characters (a NUL reached the file system as a 500)."""
+    def parse(text: str) -> str:
+        if any(ord(c) < 32 or ord(c) == 127 for c in text):
+            raise InputError(f"{name} {text[:40]!r} holds control characters: expected {SLIDES[name]}")
+        return text
+
+    return parse
+
+
 def api_slides(raw: Mapping) -> FileAnswer:
     """The deck of ``flightdyn slides`` as a file (:func:`flightdyn.slides.deck_file`)."""
     p = Params(raw, SLIDES, "/api/slides")
-    args = [p.get(name, str, default=default) for name, default in
+    args = [p.get(name, _printable(name), default=default) for name, default in
             (("aircraft", "A320"), ("story", "overview"), ("lang", "fr"), ("format", "pptx"))]
     return FileAnswer(*deck_file(*args))
 
@@ -336,6 +346,10 @@ def _endpoint(path: str, route: Route, post: bool):
             return error_response(503, str(exc))
         except ClientGone:
             return error_response(499, "the client closed the request; its computation was stopped")
+        except ClientDisconnect:  # gone mid-body: nothing to answer, one line in the log (no traceback)
+            client = request.client.host if request.client else "a client"
+            log.warning("%s closed the connection before sending the whole body of POST %s", client, path)
+            return error_response(499, "the client closed the connection before sending the whole body")
 
     return endpoint
 

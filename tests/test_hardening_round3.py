@@ -12,6 +12,7 @@ import re
 import socket
 import subprocess
 import sys
+import time
 import warnings
 
 import pytest
@@ -171,3 +172,27 @@ def test_slides_bad_aircraft_name_is_4xx(name):
         r = c.get("/api/slides", params={"aircraft": name})
     assert 400 <= r.status_code < 500, (r.status_code, r.text[:200])
     assert "\n" not in r.json()["error"]
+
+
+# --- item 11: an envelope's size is counted in the server, before it waits for a worker ---------
+
+
+def test_envelope_size_refused_before_queueing(monkeypatch):
+    with TestClient(create_app(heavy_workers=0), raise_server_exceptions=False) as c:
+        heavy = c.app.state.heavy
+
+        async def queued(*args, **kwargs):
+            raise AssertionError("the envelope was queued for a worker before its size was checked")
+
+        from flightdyn.web.app import WARM
+
+        assert WARM.wait(60)  # the light routes' warm-up, in a thread of the server, is over
+        monkeypatch.setattr(heavy, "count", 1)
+        monkeypatch.setattr(heavy, "run", queued)
+        body = {"aircraft": "A320", "static_margin": 0.2, "mass_coeff": 0.5, "mach": "0.7",
+                "altitude": ",".join(["0:11000:0.5"] * 50)}  # 50 ranges of 22 001 values
+        start = time.perf_counter()
+        r = c.post("/api/envelope", json=body)
+        assert time.perf_counter() - start < 1.0
+        assert r.status_code == 422, r.text[:200]
+        assert r.json()["error"].startswith("the envelope has 22001 or more points")

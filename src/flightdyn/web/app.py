@@ -170,21 +170,30 @@ def api_handling(raw: Mapping) -> dict:
     return doc | {"assessed": True, "levels": levels_doc(hl), "verdict": verdict(hl, category)}
 
 
-def api_envelope(raw: Mapping) -> dict:
-    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
-    # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
-    # which imports them in its warm-up, and the server process starts without them
-    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+def check_envelope_size(raw: Mapping) -> Params:
+    """The parameters of an envelope, refused when its axes stand for more than :data:`ENVELOPE_MAX_POINTS` points.
 
+    Counted from the ranges before any list is made (500 ranges of 1e5 values are refused at
+    once), in the server before the request waits for a worker (issue 22, item 11).
+    """
     p = Params(raw, ENVELOPE, "/api/envelope")
-    ac = request_aircraft(p)
-    # counted from the ranges before any list is made: 500 ranges of 1e5 values are refused at once
     n_alt, all_alt = p.count("altitude", parse_altitude, default=ENVELOPE_ALTITUDES, most=ENVELOPE_MAX_POINTS)
     n_mach, all_mach = p.count("mach", parse_mach, default=ENVELOPE_MACHS, most=ENVELOPE_MAX_POINTS)
     if n_alt * n_mach > ENVELOPE_MAX_POINTS:
         more = "" if all_alt and all_mach else " or more"
         raise InputError(f"the envelope has {n_alt * n_mach}{more} points ({n_alt} altitudes x {n_mach} Mach numbers); "
                          f"at most {ENVELOPE_MAX_POINTS} are allowed: use larger steps")
+    return p
+
+
+def api_envelope(raw: Mapping) -> dict:
+    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
+    # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
+    # which imports them in its warm-up, and the server process starts without them
+    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+
+    p = check_envelope_size(raw)
+    ac = request_aircraft(p)
     altitude = p.items("altitude", parse_altitude, "altitude", default=ENVELOPE_ALTITUDES)
     mach = p.items("mach", parse_mach, "mach", default=ENVELOPE_MACHS)
     static_margin = p.get("static_margin", PARSERS["static_margin"], required=True)
@@ -244,7 +253,8 @@ ROUTES: dict[str, Route] = {
     "/api/feedback": Route(api_feedback, FEEDBACK, "PHR state feedback: K, poles, levels, closed-loop responses",
                            EXAMPLE + "&ph_zeta_min=0.5", heavy=True),
     "/api/envelope": Route(api_envelope, ENVELOPE, "Status, damping and level maps over altitude x Mach, and the real speed boundary (M_MO, V_MO)",
-                           "aircraft=A320&static_margin=0.2&mass_coeff=0.5", heavy=True),
+                           "aircraft=A320&static_margin=0.2&mass_coeff=0.5", heavy=True,
+                           check=check_envelope_size),
     "/api/turn": Route(api_turn, TURN, "Coordinated level turn, rules of thumb, seed tables (flightdyn turn --json)",
                        "speed=180kt&bank=27", post=False),
 }
@@ -306,6 +316,8 @@ def heavy_task(path: str, raw: dict) -> tuple[str, bytes | str]:
 async def _compute(request: Request, path: str, route: Route, raw: dict):
     """The answer of ``route`` for ``raw``: light routes in a server thread, heavy ones in a worker."""
     heavy = request.app.state.heavy
+    if route.check is not None:  # cheap checks here, before the request waits for a worker or a thread
+        route.check(raw)
     if route.heavy and heavy.count > 0:
         kind, payload = await heavy.run(path, raw, disconnected=request.is_disconnected)
         if kind == "ok":

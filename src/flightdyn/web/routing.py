@@ -26,6 +26,9 @@ class Route:
         Also answer a POST with a JSON body.
     heavy : bool
         Computed in a worker process, with a deadline.
+    check : callable, optional
+        Cheap checks of the raw parameters (sizes counted, not built), run in the server before a
+        heavy route waits for a worker; raises :class:`~flightdyn.core.errors.InputError`.
 
     Examples
     --------
@@ -39,4 +42,5 @@ class Route:
     example: str = ""
     post: bool = True
     heavy: bool = False
+    check: Callable[[Mapping], None] | None = None
     tags: tuple[str, ...] = field(default=("flightdyn",))

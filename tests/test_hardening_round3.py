@@ -196,3 +196,137 @@ def test_envelope_size_refused_before_queueing(monkeypatch):
         assert time.perf_counter() - start < 1.0
         assert r.status_code == 422, r.text[:200]
         assert r.json()["error"].startswith("the envelope has 22001 or more points")
+
+
+# --- item 9: slowloris: read timeouts, a connection cap below the descriptor limit, quiet accept ----
+
+
+@pytest.fixture
+def live_server():
+    """A started uvicorn server of the explorer in a thread, configured as ``flightdyn serve`` does.
+
+    Yields a function ``start(**settings) -> (port, server)``; short timeouts make the test fast.
+    """
+    import threading
+
+    from flightdyn.web import server as web_server
+
+    running = []
+
+    def start(**settings):
+        sock = serve_cli.bind("127.0.0.1", 0)
+        config = web_server.server_config(create_app(heavy_workers=0), log_level="warning", **settings)
+        server = web_server.make_server(config)
+        thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+        thread.start()
+        running.append((server, thread, sock))
+        for _ in range(200):
+            if server.started:
+                break
+            time.sleep(0.02)
+        return sock.getsockname()[1], server
+
+    yield start
+    for server, thread, sock in running:
+        server.should_exit = True
+        thread.join(10)
+        sock.close()
+
+
+def _closed_by_server(s: socket.socket, within: float) -> bool:
+    s.settimeout(within)
+    try:
+        while s.recv(4096):
+            pass
+        return True
+    except (TimeoutError, socket.timeout):
+        return False
+    except ConnectionResetError:
+        return True
+
+
+def test_slow_heads_and_bodies_are_closed(live_server):
+    port, _ = live_server(header_timeout_s=0.5, body_timeout_s=1.0)
+    head = socket.create_connection(("127.0.0.1", port))
+    head.sendall(b"GET /api/info HTTP/1.1\r\nHost: 127.0.0.1\r\nX-a: ")  # never ends its headers
+    body = socket.create_connection(("127.0.0.1", port))
+    body.sendall(b"POST /api/trim HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                 b"Content-Length: 1000\r\n\r\n{\"a")  # never ends its body
+    silent = socket.create_connection(("127.0.0.1", port))  # sends nothing at all
+    try:
+        assert _closed_by_server(head, 5.0) and _closed_by_server(body, 5.0) and _closed_by_server(silent, 5.0)
+        assert _http(port, "/api/info", f"127.0.0.1:{port}") == 200  # a prompt request is served
+    finally:
+        for s in (head, body, silent):
+            s.close()
+
+
+def test_connections_capped_oldest_idle_closed(live_server):
+    port, server = live_server(max_connections=8, header_timeout_s=60, body_timeout_s=60)
+    idle = [socket.create_connection(("127.0.0.1", port)) for _ in range(20)]
+    try:
+        for s in idle:
+            s.sendall(b"GET / HTTP/1.1\r\n")
+        time.sleep(0.5)
+        assert len(server.server_state.connections) <= 8
+        assert _http(port, "/api/info", f"127.0.0.1:{port}", timeout=5) == 200  # an idle one made room
+        assert sum(_closed_by_server(s, 0.05) for s in idle) >= 12
+    finally:
+        for s in idle:
+            s.close()
+
+
+def test_connection_cap_below_descriptor_limit():
+    from flightdyn.web.server import connection_cap
+
+    for limit in (64, 256, 1024, 4096, 1 << 20):
+        assert 0 < connection_cap(limit) < limit - 32
+
+
+def test_accept_errors_logged_at_most_once_per_interval(caplog):
+    import asyncio
+    import errno
+    import logging
+
+    from flightdyn.web.server import quiet_accept_errors
+
+    handler = quiet_accept_errors(interval_s=60.0)
+    loop = asyncio.new_event_loop()
+    try:
+        with caplog.at_level(logging.WARNING):
+            for _ in range(1000):
+                handler(loop, {"message": "socket.accept() out of system resource",
+                               "exception": OSError(errno.EMFILE, "Too many open files")})
+    finally:
+        loop.close()
+    lines = [r for r in caplog.records if "open files" in r.getMessage() or "accept" in r.getMessage()]
+    assert len(lines) == 1 and lines[0].exc_info is None and "\n" not in lines[0].getMessage()
+
+
+@pytest.mark.slow
+def test_slowloris_with_a_small_descriptor_limit(tmp_path):
+    import resource
+
+    def small_limit():
+        resource.setrlimit(resource.RLIMIT_NOFILE, (256, 256))
+
+    log = open(tmp_path / "serve.log", "w")
+    proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "serve", "--port", "0", "--heavy-workers", "0"],
+                            stdout=subprocess.PIPE, stderr=log, text=True, preexec_fn=small_limit)
+    held = []
+    try:
+        port = int(re.search(r":(\d+)/", proc.stdout.readline()).group(1))
+        for _ in range(400):  # more idle connections than the server has descriptors
+            s = socket.create_connection(("127.0.0.1", port))
+            s.sendall(b"GET /api/info HTTP/1.1\r\nHost: 127.0.0.1\r\n")
+            held.append(s)
+        start = time.monotonic()
+        assert _http(port, "/api/info", f"127.0.0.1:{port}", timeout=10) == 200
+        assert time.monotonic() - start < 5
+    finally:
+        for s in held:
+            s.close()
+        proc.kill()
+        proc.wait(10)
+    text = (tmp_path / "serve.log").read_text()
+    assert "Traceback" not in text and len(text) < 5000, text[:2000]

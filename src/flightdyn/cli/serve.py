@@ -97,29 +97,11 @@ def guarded_hosts(host: str, address: str, loopback_hosts: tuple[str, ...]) -> t
     return tuple(dict.fromkeys((*loopback_hosts, host.strip().lower())))
 
 
-def _server_class(uvicorn):
-    """uvicorn's server, ending the heavy workers as soon as SIGTERM or SIGINT arrives.
-
-    uvicorn then stops accepting connections, waits at most :data:`SHUTDOWN_GRACE_S` for open
-    requests (a heavy one answers 503 at once: its worker is gone) and runs the application's
-    shutdown, which joins the workers: the process exits within seconds and leaves no worker.
-    """
-    class Server(uvicorn.Server):
-        def handle_exit(self, sig, frame) -> None:
-            heavy = getattr(self.config.app.state, "heavy", None)
-            if heavy is not None:
-                heavy.terminate_now()
-            super().handle_exit(sig, frame)
-
-    return Server
-
-
 def cmd_serve(args) -> int:
     """``flightdyn serve``."""
     # lazy: uvicorn, starlette and the web application (about 0.3 s), needed by this command only
-    import uvicorn
-
     from flightdyn.web.app import LOOPBACK_HOSTS, create_app
+    from flightdyn.web.server import make_server, server_config
 
     sock = bind(args.host, args.port)
     address, port = sock.getsockname()[:2]
@@ -131,9 +113,9 @@ def cmd_serve(args) -> int:
     app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers)
     shown = f"[{args.host}]" if ":" in args.host else args.host
     print(f"flightdyn explorer on http://{shown}:{port}/  (API reference: /docs; Ctrl+C to stop)", flush=True)
-    config = uvicorn.Config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),
-                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S)
-    server = _server_class(uvicorn)(config)
+    config = server_config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),
+                           graceful_shutdown_s=SHUTDOWN_GRACE_S)
+    server = make_server(config)  # read timeouts, a connection cap, quiet accept errors (issue 22, item 9)
     try:
         server.run(sockets=[sock])
     finally:

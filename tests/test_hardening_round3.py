@@ -330,3 +330,31 @@ def test_slowloris_with_a_small_descriptor_limit(tmp_path):
         proc.wait(10)
     text = (tmp_path / "serve.log").read_text()
     assert "Traceback" not in text and len(text) < 5000, text[:2000]
+
+
+# --- item 7: atomic_folder under concurrency -------------------------------------------------------
+
+SWAPPER = """
+import sys
+from pathlib import Path
+from flightdyn.core.files import atomic_folder
+root, me, count = Path(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+for k in range(count):
+    with atomic_folder(root, "A320") as work:
+        (work / "a.txt").write_text(f"{me} {k}")
+        (work / "b.txt").write_text(f"{me} {k}")
+"""
+
+
+@pytest.mark.parametrize("mode", ["exchange", "lock"])
+def test_atomic_folder_concurrent_swaps(tmp_path, mode):
+    env = dict(__import__("os").environ, FLIGHTDYN_NO_RENAME_EXCHANGE="1" if mode == "lock" else "")
+    procs = [subprocess.Popen([sys.executable, "-c", SWAPPER, str(tmp_path), f"p{i}", "300"], env=env,
+                              stderr=subprocess.PIPE, text=True) for i in range(4)]
+    errors = [p.communicate(timeout=120)[1] for p in procs]
+    assert all(p.returncode == 0 for p in procs), [e[-300:] for e in errors]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # no hidden folder, no lock file left
+    final = tmp_path / "A320"
+    a, b = (final / "a.txt").read_text(), (final / "b.txt").read_text()
+    assert a == b and a.endswith(" 299")  # one whole folder, from the last swap of one process
+    assert sorted(p.name for p in final.iterdir()) == ["a.txt", "b.txt"]

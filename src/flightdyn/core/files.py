@@ -10,11 +10,14 @@ computation starts, with a message that names the path and the reason.
 
 from __future__ import annotations
 
+import ctypes
+import errno
 import os
 import re
 import secrets
 import shutil
 import stat
+import sys
 import tempfile
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -270,12 +273,108 @@ def atomic_output(path) -> Iterator[Path]:
             tmp.unlink()
 
 
+#: Flags of Linux's ``renameat2``: fail if the target exists; swap two paths atomically.
+RENAME_NOREPLACE, RENAME_EXCHANGE = 1, 2
+_AT_FDCWD = -100
+
+
+def _renameat2():
+    """libc's ``renameat2`` (Linux, glibc >= 2.28) through ctypes, or None where there is none.
+
+    ``FLIGHTDYN_NO_RENAME_EXCHANGE=1`` makes it None (the lock is then used: tests run both ways).
+    """
+    if not sys.platform.startswith("linux") or os.environ.get("FLIGHTDYN_NO_RENAME_EXCHANGE"):
+        return None
+    try:
+        function = ctypes.CDLL(None, use_errno=True).renameat2
+    except (OSError, AttributeError):
+        return None
+    function.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    function.restype = ctypes.c_int
+    return function
+
+
+_RENAMEAT2 = _renameat2()
+
+
+def _rename2(src: Path, dst: Path, flags: int) -> None:
+    """``renameat2(src, dst, flags)``; an ``OSError`` with its errno on failure."""
+    if _RENAMEAT2(_AT_FDCWD, os.fsencode(src), _AT_FDCWD, os.fsencode(dst), flags) != 0:
+        code = ctypes.get_errno()
+        raise OSError(code, os.strerror(code), str(dst))
+
+
+def _present(path: Path) -> bool:
+    return path.exists() or path.is_symlink()
+
+
+def _remove(path: Path) -> None:
+    """Remove ``path`` if present: a link or a file unlinked, a folder with its contents."""
+    if path.is_symlink() or path.is_file():
+        path.unlink(missing_ok=True)
+    elif path.exists():
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def _swap_exchanging(work: Path, final: Path) -> bool:
+    """Put ``work`` at ``final`` atomically, whatever other processes do at the same time.
+
+    The previous ``final`` (if any) ends at ``work``, to be removed. False when the file system
+    cannot exchange (nothing is moved then).
+    """
+    while True:
+        try:
+            _rename2(work, final, RENAME_NOREPLACE)
+            return True
+        except OSError as exc:
+            if exc.errno in (errno.EINVAL, errno.ENOSYS, errno.EPERM):
+                return False
+            if exc.errno != errno.EEXIST:
+                raise
+        try:
+            _rename2(work, final, RENAME_EXCHANGE)  # the previous folder is now at ``work``
+            return True
+        except OSError as exc:
+            if exc.errno in (errno.EINVAL, errno.ENOSYS, errno.EPERM):
+                return False
+            if exc.errno != errno.ENOENT:  # removed in between by another writer: try again
+                raise
+
+
+@contextmanager
+def _folder_locked(folder: Path) -> Iterator[None]:
+    """An exclusive lock on ``folder`` itself (``flock`` of the folder: no lock file is left)."""
+    import fcntl
+
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def _swap_locked(work: Path, final: Path, old: Path) -> None:
+    """Put ``work`` at ``final`` with two renames, under the folder's lock; the previous one ends at ``old``."""
+    with _folder_locked(final.parent):
+        try:
+            if _present(final):
+                final.rename(old)
+            work.rename(final)
+        finally:
+            if _present(old) and not _present(final):
+                old.rename(final)  # interrupted between the two renames: the previous folder comes back
+
+
 @contextmanager
 def atomic_folder(folder, name: str) -> Iterator[Path]:
     """Build ``folder/name`` in a temporary folder beside it; swap it into place at the end.
 
     The previous ``folder/name`` (if any) stays whole until the new one is complete; on any
-    exception the temporary folder is removed and the previous one is kept.
+    exception the temporary folder is removed and the previous one is kept. Several processes
+    may swap the same folder at once: each swap is atomic and the last one wins, with Linux's
+    ``renameat2(RENAME_EXCHANGE)`` where the system and file system have it, else under an
+    exclusive lock of ``folder``.
 
     Parameters
     ----------
@@ -302,7 +401,7 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
     final = folder / safe_name(name)
     token = secrets.token_hex(8)
     # Both names are bound before anything is created or moved, so that an interruption at any
-    # instant finds, in the ``finally`` below, what there is to remove or to put back.
+    # instant finds, in the ``finally`` below, what there is to remove.
     work: Path | None = folder / f".{name}-{token}"
     old = folder / f".{name}-old-{token}"
     try:
@@ -312,19 +411,12 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
             work = None
             raise
         yield work
-        if final.exists() or final.is_symlink():
-            final.rename(old)
-        work.rename(final)
+        if _RENAMEAT2 is None or not _swap_exchanging(work, final):
+            _swap_locked(work, final, old)
     finally:
-        if old.exists() or old.is_symlink():
-            if not (final.exists() or final.is_symlink()):
-                old.rename(final)  # interrupted between the two renames: the previous folder comes back
-            elif old.is_symlink():
-                old.unlink()
-            else:
-                shutil.rmtree(old, ignore_errors=True)
-        if work is not None and work.exists():
-            shutil.rmtree(work, ignore_errors=True)
+        _remove(old)
+        if work is not None:
+            _remove(work)  # the unfinished folder, or the previous one after an exchange
 
 
 def save_figure(fig, path, **savefig_kwargs) -> Path:

@@ -227,13 +227,94 @@ def _umask_mode(base: int) -> int:
     return base & ~mask
 
 
+def _part_name(target: Path) -> Path:
+    """A new temporary name beside ``target``, with its suffix (writers choose a format from it)."""
+    folder = target.parent if str(target.parent) else Path(".")
+    return folder / f".{target.stem}-{secrets.token_hex(8)}.part{target.suffix}"
+
+
+@contextmanager
+def _signals_held() -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP held (delivered at the end of the block), where the system allows it."""
+    import signal
+    import threading
+
+    held = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
+@contextmanager
+def atomic_outputs(paths) -> Iterator[list[Path]]:
+    """Write several files as one set: yield temporary paths; rename them all onto ``paths`` at the end.
+
+    Each temporary file is in its target's folder (so each rename is atomic) and has its suffix.
+    If the block raises anything, Ctrl-C and SIGTERM included, every temporary file is removed and
+    every target is left as it was. The renames themselves run with SIGINT, SIGTERM and SIGHUP
+    held, so a signal cannot fall between two of them: the outputs of one command are swapped in
+    together or not at all (only a SIGKILL or a crash of the machine there could split them).
+
+    Parameters
+    ----------
+    paths : sequence of str or Path
+        The final files, all different.
+
+    Yields
+    ------
+    list of Path
+        Where to write each, in the order of ``paths``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> root = tempfile.mkdtemp()
+    >>> with atomic_outputs([os.path.join(root, "a.nc"), os.path.join(root, "a.png")]) as (nc, png):
+    ...     _ = nc.write_text("data"), png.write_text("figure")
+    >>> sorted(os.listdir(root))
+    ['a.nc', 'a.png']
+    """
+    targets = [Path(p) for p in paths]
+    if len({os.path.abspath(t) for t in targets}) != len(targets):
+        raise InputError(f"the same output file is given twice among {', '.join(map(str, targets))}: give different names")
+    # Each name is bound before its file exists, so that an interruption at any instant after its
+    # creation (Ctrl-C, SIGTERM) still finds it in the ``finally`` below.
+    tmps: list[Path] = []
+    try:
+        for target in targets:
+            tmp = _part_name(target)
+            tmps.append(tmp)
+            try:
+                os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
+            except FileExistsError:  # 64 random bits taken by another file: not ours to remove
+                tmps.pop()
+                raise
+        yield list(tmps)
+        mode = _umask_mode(0o666)
+        for tmp in tmps:
+            os.chmod(tmp, mode)
+        with _signals_held():
+            for tmp, target in zip(tmps, targets):
+                os.replace(tmp, target)
+    finally:
+        for tmp in tmps:
+            if tmp.exists():
+                tmp.unlink()
+
+
 @contextmanager
 def atomic_output(path) -> Iterator[Path]:
     """Write ``path`` whole or not at all: yield a temporary path, rename it onto ``path`` at the end.
 
     The temporary file is in the same folder (so the rename is atomic) and has the same suffix
     (so writers that choose a format from it work). If the block raises anything, Ctrl-C and
-    SIGTERM included, the temporary file is removed and ``path`` is left as it was.
+    SIGTERM included, the temporary file is removed and ``path`` is left as it was. Several
+    files written as one set: :func:`atomic_outputs`.
 
     Parameters
     ----------
@@ -254,23 +335,8 @@ def atomic_output(path) -> Iterator[Path]:
     >>> open(target).read()
     'done'
     """
-    target = Path(path)
-    folder = target.parent if str(target.parent) else Path(".")
-    # The name is bound before the file exists, so that an interruption at any instant after its
-    # creation (Ctrl-C, SIGTERM) still finds it in the ``finally`` below.
-    tmp: Path | None = folder / f".{target.stem}-{secrets.token_hex(8)}.part{target.suffix}"
-    try:
-        try:
-            os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
-        except FileExistsError:  # 64 random bits taken by another file: not ours to remove
-            tmp = None
-            raise
+    with atomic_outputs([path]) as (tmp,):
         yield tmp
-        os.chmod(tmp, _umask_mode(0o666))
-        os.replace(tmp, target)
-    finally:
-        if tmp is not None and tmp.exists():
-            tmp.unlink()
 
 
 #: Flags of Linux's ``renameat2``: fail if the target exists; swap two paths atomically.

@@ -358,3 +358,96 @@ def test_atomic_folder_concurrent_swaps(tmp_path, mode):
     a, b = (final / "a.txt").read_text(), (final / "b.txt").read_text()
     assert a == b and a.endswith(" 299")  # one whole folder, from the last swap of one process
     assert sorted(p.name for p in final.iterdir()) == ["a.txt", "b.txt"]
+
+
+# --- items 4 and 6: outputs of one command swapped in together, checked before the work -----------
+
+
+def _leftovers(folder) -> list[str]:
+    return sorted(p.name for p in folder.iterdir() if p.name.startswith("."))
+
+
+def test_validate_out_checked_before_the_work(tmp_path, monkeypatch, capsys):
+    from flightdyn import validation
+    from flightdyn.cli import main
+
+    monkeypatch.setattr(validation, "validate", lambda *a, **k: pytest.fail("validated before --out was checked"))
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["validate", "--no-jsbsim", "--out", str(blocker)]) == 2
+    assert main(["validate", "--no-jsbsim", "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 2 and "--out" in err
+
+
+def _fake_validation(monkeypatch):
+    """validate() -> a small document, and one figure for it (the writing is what is tested)."""
+    import matplotlib.figure
+
+    from flightdyn import validation
+    from flightdyn.studies import validity
+
+    doc = {"aircraft": "A320", "openap": {"points": [{"altitude_m": 1.0, "mach": 0.5}]}, "jsbsim": None}
+    monkeypatch.setattr(validation, "validate", lambda *a, **k: doc)
+    monkeypatch.setattr(validity, "validity_figures", lambda d, lang="en": {"drag_vs_mach": matplotlib.figure.Figure()})
+    monkeypatch.setattr("flightdyn.cli.validate.text_report", lambda d: ["report"])
+    return doc
+
+
+def test_validate_out_replaced_whole_or_not_at_all(tmp_path, monkeypatch, capsys):
+    import errno
+
+    import pandas as pd
+
+    from flightdyn.cli import main
+
+    doc = _fake_validation(monkeypatch)
+    out = tmp_path / "validation"
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert set(before) == {"validation.json", "openap_points.csv", "drag_vs_mach.png", "drag_vs_mach.svg"}
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    doc["aircraft"] = "A320, second run"
+    monkeypatch.setattr(pd.DataFrame, "to_csv", full)  # the disk fills after validation.json was written
+    capsys.readouterr()
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "No space left" in err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # nothing mixed, nothing left over
+
+
+@pytest.fixture(scope="module")
+def small_monte_carlo():
+    from flightdyn.simulation.montecarlo import monte_carlo
+
+    return monte_carlo("A320", altitude=8000, mach=0.7, n_runs=3, seed=1, feedback="off", duration=5.0)
+
+
+@pytest.mark.parametrize("interruption", [KeyboardInterrupt, OSError])
+def test_montecarlo_outputs_swapped_in_together(tmp_path, monkeypatch, capsys, small_monte_carlo, interruption):
+    from flightdyn.cli import main
+    from flightdyn.plotting import montecarlo as mc_plot
+    from flightdyn.simulation import montecarlo as mc_sim
+
+    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
+    nc, png = tmp_path / "mc.nc", tmp_path / "mc.png"
+    nc.write_bytes(b"old netcdf")
+    png.write_bytes(b"old figure")
+    argv = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "3", "--quiet",
+            "--out", str(nc), "--figure", str(png)]
+
+    def stopped(*args, **kwargs):  # the signal, or a full disk, between the two writes
+        raise interruption(28, "No space left on device") if interruption is OSError else interruption()
+
+    monkeypatch.setattr(mc_plot, "monte_carlo_figure", stopped)
+    assert main(argv) == (130 if interruption is KeyboardInterrupt else 1)
+    assert nc.read_bytes() == b"old netcdf" and png.read_bytes() == b"old figure"
+    assert _leftovers(tmp_path) == []
+    monkeypatch.undo()
+    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
+    assert main(argv) == 0
+    assert nc.read_bytes()[:4] == b"\x89HDF" and png.read_bytes()[:4] == b"\x89PNG"
+    assert _leftovers(tmp_path) == []

@@ -8,7 +8,7 @@ import numpy as np
 
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
-from flightdyn.core.files import check_output_file
+from flightdyn.core.files import atomic_outputs, check_output_file
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Status
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
 from flightdyn.cli._common import add_command, fmt, print_json, table, typed
@@ -97,20 +97,28 @@ def cmd_montecarlo(args) -> int:
                          w_h=args.wind_shear, mass_coeff=args.mass_coeff, static_margin=args.static_margin,
                          feedback=args.feedback, duration=args.duration, dt=args.dt, category=args.category,
                          progress=not args.quiet and sys.stderr.isatty())
-    files = {}
-    if args.out:
-        result.to_netcdf(args.out)
-        files["netcdf"] = args.out
-    if args.figure:
-        from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
-
-        monte_carlo_figure(result, path=args.figure)
-        files["figure"] = args.figure
+    files = write_outputs(result, netcdf=args.out, figure=args.figure)
     if args.json:
         print_json(result.summary() | {"files": files})
         return 0
     print(_summary_text(result, files))
     return 0
+
+
+def write_outputs(result, *, netcdf: str | None, figure: str | None) -> dict:
+    """Write the NetCDF file and the figure of ``result`` as one set (both or neither): ``{kind: path}``."""
+    files = {kind: path for kind, path in (("netcdf", netcdf), ("figure", figure)) if path}
+    if not files:
+        return files
+    with atomic_outputs(list(files.values())) as tmps:
+        where = dict(zip(files, tmps))
+        if "netcdf" in where:
+            result.to_netcdf(where["netcdf"])
+        if "figure" in where:
+            from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
+
+            monte_carlo_figure(result, path=where["figure"])
+    return files
 
 
 def _summary_text(result, files: dict) -> str:

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from flightdyn.cli._common import add_command, fmt, print_json, table, to_jsonable, typed
-from flightdyn.core.errors import InputError
+from flightdyn.core.files import atomic_outputs, check_output_dir
 from flightdyn.model.registry import get_aircraft
 from flightdyn import validation
 
@@ -33,9 +33,10 @@ def register(sub) -> None:
 
 def cmd_validate(args) -> int:
     """``flightdyn validate``."""
+    out = check_output_dir(args.out) if args.out else None  # refused before the work (about 10 s)
     doc = validation.validate(args.aircraft, jsbsim=not args.no_jsbsim, jsbsim_fuel=args.jsbsim_fuel)
-    if args.out:
-        written = write_outputs(doc, Path(args.out), lang=args.lang)
+    if out is not None:
+        written = write_outputs(doc, out, lang=args.lang)
         print(f"wrote {len(written)} files in {args.out}", file=sys.stderr)
     if args.json:
         print_json(doc)
@@ -45,29 +46,35 @@ def cmd_validate(args) -> int:
 
 
 def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
-    """Figures and data of a :func:`~flightdyn.validation.validate` document into ``out``."""
+    """Figures and data of a :func:`~flightdyn.validation.validate` document into ``out``.
+
+    Every file is built aside and all are swapped in together (:func:`~flightdyn.core.files.atomic_outputs`):
+    a failure (a full disk) or an interruption leaves the previous files of ``out`` as they were.
+    """
     # lazy: pandas, matplotlib and the validity study (about 0.5 s), needed with --out only
     import pandas as pd
 
     from flightdyn.plotting.style import save
     from flightdyn.studies.validity import validity_figures
 
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {str(out)!r} is a file: give a folder")
-    out.mkdir(parents=True, exist_ok=True)
-    written = [out / "validation.json"]
-    written[0].write_text(json.dumps(to_jsonable(doc), indent=2, allow_nan=False) + "\n", encoding="utf-8")
-    pd.DataFrame(doc["openap"]["points"]).to_csv(out / "openap_points.csv", index=False, float_format="%.8g")
-    written.append(out / "openap_points.csv")
+    out = check_output_dir(out)
+    writers = {"validation.json": lambda tmp: tmp.write_text(
+        json.dumps(to_jsonable(doc), indent=2, allow_nan=False) + "\n", encoding="utf-8")}
+    openap = pd.DataFrame(doc["openap"]["points"])
+    writers["openap_points.csv"] = lambda tmp: openap.to_csv(tmp, index=False, float_format="%.8g")
     if doc.get("jsbsim"):
         rows = [{"altitude_m": p["altitude_m"], "mach": p["mach"], "mass_kg": p["mass_kg"], "static_margin": p["static_margin"],
                  **{f"seed_{k}": v for k, v in p["seed"].items()}, **{f"jsbsim_{k}": v for k, v in p["jsbsim"].items()}}
                 for p in doc["jsbsim"]["points"]]
-        pd.DataFrame(rows).to_csv(out / "jsbsim_points.csv", index=False, float_format="%.8g")
-        written.append(out / "jsbsim_points.csv")
+        jsbsim = pd.DataFrame(rows)
+        writers["jsbsim_points.csv"] = lambda tmp: jsbsim.to_csv(tmp, index=False, float_format="%.8g")
     for key, fig in validity_figures(doc, lang=lang).items():
-        save(fig, out / key)
-        written += [out / f"{key}.png", out / f"{key}.svg"]
+        for fmt_ in ("png", "svg"):
+            writers[f"{key}.{fmt_}"] = lambda tmp, fig=fig, fmt_=fmt_: save(fig, tmp, formats=(fmt_,))
+    written = [out / name for name in writers]
+    with atomic_outputs(written) as tmps:
+        for write, tmp in zip(writers.values(), tmps):
+            write(tmp)
     return written
 
 

@@ -415,7 +415,7 @@ def test_validate_out_replaced_whole_or_not_at_all(tmp_path, monkeypatch, capsys
     capsys.readouterr()
     assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 1
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "No space left" in err
+    assert err.count("\n") == 1 and "no space left" in err.lower()
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # nothing mixed, nothing left over
 
 
@@ -451,3 +451,64 @@ def test_montecarlo_outputs_swapped_in_together(tmp_path, monkeypatch, capsys, s
     assert main(argv) == 0
     assert nc.read_bytes()[:4] == b"\x89HDF" and png.read_bytes()[:4] == b"\x89PNG"
     assert _leftovers(tmp_path) == []
+
+
+# --- item 5: a full disk: one line, exit 1, the previous output intact, no partial file -----------
+
+
+@pytest.fixture
+def tiny_disk(tmp_path):
+    """A 300 kB tmpfs mounted on ``tmp_path/disk`` (skipped where mounting is not allowed)."""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=300k", "tmpfs", str(disk)], capture_output=True,
+                             text=True)
+    if mounted.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here (needs root or CAP_SYS_ADMIN): {mounted.stderr.strip()[:100]}")
+    try:
+        yield disk
+    finally:
+        subprocess.run(["umount", "-l", str(disk)], capture_output=True)
+
+
+def _fill(disk, *, leave: int) -> None:
+    """Fill ``disk`` with a file until about ``leave`` bytes are free."""
+    import os
+
+    free = os.statvfs(disk).f_bavail * os.statvfs(disk).f_frsize
+    (disk / "filler").write_bytes(b"\0" * max(0, free - leave))
+
+
+FULL_DISK_COMMANDS = {
+    "sweep": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out", "g.nc"],
+              ["g.nc"]),
+    "sweep-csv": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out",
+                   "g.csv"], ["g.csv"]),
+    "montecarlo": (["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "200",
+                    "--duration", "5", "--feedback", "off", "--quiet", "--out", "mc.nc", "--figure", "mc.png"],
+                   ["mc.nc", "mc.png"]),
+    "report": (["report", "--aircraft", "A320", "--out", "."], ["A320"]),
+    "validate": (["validate", "--aircraft", "A320", "--no-jsbsim", "--out", "."], ["validation.json"]),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", list(FULL_DISK_COMMANDS))
+def test_full_disk_is_one_line_exit_1_previous_kept(tiny_disk, command):
+    argv, outputs = FULL_DISK_COMMANDS[command]
+    for name in outputs:  # the previous outputs, to be kept
+        if name == "A320":
+            (tiny_disk / name).mkdir()
+            (tiny_disk / name / "index.html").write_text("previous")
+        else:
+            (tiny_disk / name).write_text("previous")
+    _fill(tiny_disk, leave=24 * 1024)
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", *argv], cwd=tiny_disk, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 1, (proc.returncode, proc.stderr[-500:])  # was 139 (segmentation fault)
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr, proc.stderr[-800:]
+    assert "no space left" in proc.stderr.lower()
+    for name in outputs:
+        kept = tiny_disk / name / "index.html" if name == "A320" else tiny_disk / name
+        assert kept.read_text() == "previous"
+    assert _leftovers(tiny_disk) == [], _leftovers(tiny_disk)

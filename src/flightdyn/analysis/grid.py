@@ -463,6 +463,21 @@ def to_netcdf_ready(ds: xr.Dataset) -> xr.Dataset:
     return out
 
 
+def netcdf_bytes(ds: xr.Dataset) -> bytes:
+    """The NetCDF4 file of ``ds`` (h5netcdf), made in memory; the caller writes the bytes.
+
+    HDF5 never writes to the disk itself: on a full disk its failed flush left an open file
+    behind, and the interpreter crashed at exit (segmentation fault, exit 139). Written by Python,
+    a full disk is an ``OSError`` like any other, and the file is removed whole.
+
+    Examples
+    --------
+    >>> netcdf_bytes(xr.Dataset({"a": ("x", [1.0, 2.0])}))[:4]
+    b'\\x89HDF'
+    """
+    return bytes(ds.to_netcdf(engine="h5netcdf"))
+
+
 def write_grid(ds: xr.Dataset, path) -> None:
     """Write a grid dataset to ``.nc`` (NetCDF4 through h5netcdf) or ``.csv`` (one row a point).
 
@@ -486,7 +501,7 @@ def write_grid(ds: xr.Dataset, path) -> None:
         table = table.merge(eig.reset_index(), on=list(DIMS))
     with atomic_output(path) as tmp:
         if suffix == ".nc":
-            ready.to_netcdf(tmp, engine="h5netcdf")
+            tmp.write_bytes(netcdf_bytes(ready))
         else:
             table.to_csv(tmp, index=False, float_format="%.10g")
 

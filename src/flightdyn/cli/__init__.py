@@ -7,6 +7,7 @@ one line on stderr; other failures exit with status 1, also on one line — neve
 
 from __future__ import annotations
 
+import errno
 import importlib
 import signal
 import sys
@@ -86,6 +87,8 @@ def _run(argv) -> int:
         return _exit("failure: out of memory: ask for fewer points", 1)
     except RecursionError:
         return _exit("failure: an input is nested too deeply", 1)
+    except OSError as exc:
+        return _exit(f"failure: {_os_failure(exc)}", 1)
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # noqa: BLE001 - the contract is one line, never a traceback
@@ -96,6 +99,22 @@ def _exit(message: str, status: int) -> int:
     """Print ``flightdyn: <message>`` on stderr (the one line of the contract); return ``status``."""
     print(f"flightdyn: {message}", file=sys.stderr)
     return status
+
+
+#: Errors of a write that mean the disk (or the user's quota) is full.
+FULL_DISK_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT})
+
+
+def _os_failure(exc: OSError) -> str:
+    """The one line of a failed system call: a full disk in plain words, any other as the system says it.
+
+    Every output is written aside and renamed at the end (:mod:`flightdyn.core.files`), so a
+    failed write leaves the previous outputs as they were.
+    """
+    if exc.errno in FULL_DISK_ERRNOS:
+        return ("no space left on the device: nothing was written and the previous outputs are kept; free some "
+                "space or write elsewhere")
+    return f"{type(exc).__name__}: {_one_line(exc)}"
 
 
 def _one_line(exc: BaseException) -> str:

@@ -51,10 +51,10 @@ def _write_data(study, folder: Path) -> str | None:
         data.to_csv(folder / name, index=False, float_format="%.10g")
         return name
     if isinstance(data, xr.Dataset):
-        from flightdyn.analysis.grid import to_netcdf_ready
+        from flightdyn.analysis.grid import netcdf_bytes, to_netcdf_ready
 
         name = f"{study.key}.nc"
-        to_netcdf_ready(data).to_netcdf(folder / name, engine="h5netcdf")
+        (folder / name).write_bytes(netcdf_bytes(to_netcdf_ready(data)))  # in memory: HDF5 never meets a full disk
         return name
     return None
 

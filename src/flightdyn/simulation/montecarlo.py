@@ -370,7 +370,7 @@ class MonteCarloResult:
         """
         from pathlib import Path
 
-        from flightdyn.analysis.grid import to_netcdf_ready
+        from flightdyn.analysis.grid import netcdf_bytes, to_netcdf_ready
 
         path = Path(path)
         if path.suffix.lower() != ".nc":
@@ -380,7 +380,7 @@ class MonteCarloResult:
         ready = to_netcdf_ready(self.data)
         ready.attrs.update(_file_attrs(self))
         with atomic_output(path) as tmp:
-            ready.to_netcdf(tmp, engine="h5netcdf")
+            tmp.write_bytes(netcdf_bytes(ready))  # made in memory: HDF5 never meets a full disk
 
 
 def _file_attrs(result: MonteCarloResult) -> dict:

@@ -512,3 +512,117 @@ def test_full_disk_is_one_line_exit_1_previous_kept(tiny_disk, command):
         kept = tiny_disk / name / "index.html" if name == "A320" else tiny_disk / name
         assert kept.read_text() == "previous"
     assert _leftovers(tiny_disk) == [], _leftovers(tiny_disk)
+
+
+# --- item 8: LibreOffice never outlives an interruption; its temporary folders go with it ----------
+
+
+def _processes_mentioning(marker: str) -> list[int]:
+    """Live processes (not zombies) whose command line holds ``marker``."""
+    import os
+
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit() or int(entry) == os.getpid():
+            continue
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                cmdline = f.read().decode("utf-8", "replace")
+            with open(f"/proc/{entry}/stat") as f:
+                state = f.read().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if marker in cmdline and state != "Z":
+            found.append(int(entry))
+    return found
+
+
+def _wait_for(predicate, timeout: float, step: float = 0.2):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(step)
+    return predicate()
+
+
+needs_soffice = pytest.mark.skipif(__import__("shutil").which("soffice") is None,
+                                   reason="LibreOffice (soffice) is not installed: apt-get install libreoffice-impress")
+
+
+@needs_soffice
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGINT"])
+def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
+    import os
+    import signal
+
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = dict(os.environ, TMPDIR=str(temp))
+    proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "slides", "--aircraft", "A320", "--out",
+                             str(tmp_path / "out")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True, start_new_session=True)
+    try:
+        assert _wait_for(lambda: [p for p in _processes_mentioning(str(temp)) if p != proc.pid], 120), \
+            "LibreOffice never started"
+        time.sleep(1.0)
+        proc.send_signal(getattr(signal, sig))
+        proc.wait(30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode in (130, 143), proc.stderr.read()[-500:]
+    _wait_for(lambda: not _processes_mentioning(str(temp)), 10)
+    assert _processes_mentioning(str(temp)) == [], "soffice outlived the command"
+    assert sorted(p.name for p in temp.iterdir()) == [], "temporary files were left"
+
+
+def _temp_leftovers(temp) -> list[str]:
+    import os
+
+    found = []
+    for folder, dirs, files in os.walk(temp):  # folders vanish while it walks: os.walk ignores them
+        found += [os.path.join(folder, n) for n in dirs + files
+                  if n.startswith(("flightdyn-slides-", "flightdyn-soffice-", "lu"))]
+    return sorted(found)
+
+
+@needs_soffice
+@pytest.mark.slow
+@pytest.mark.parametrize("interruption", ["disconnect", "SIGTERM"])
+def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, interruption):
+    import os
+    import signal
+
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    log = open(tmp_path / "serve.log", "w")
+    proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "serve", "--port", "0", "--heavy-workers", "1"],
+                            env=dict(os.environ, TMPDIR=str(temp)), stdout=subprocess.PIPE, stderr=log, text=True)
+    try:
+        port = int(re.search(r":(\d+)/", proc.stdout.readline()).group(1))
+        client = socket.create_connection(("127.0.0.1", port))
+        client.sendall(f"GET /api/slides?format=pdf HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode())
+        assert _wait_for(lambda: [p for p in _processes_mentioning("soffice") if p in _processes_mentioning(str(temp))],
+                         180), "LibreOffice never started"
+        time.sleep(1.0)
+        if interruption == "disconnect":
+            client.close()
+            _wait_for(lambda: not _processes_mentioning(str(temp) + "/flightdyn-soffice"), 15)
+        else:
+            proc.send_signal(signal.SIGTERM)
+            proc.wait(30)
+            client.close()
+        _wait_for(lambda: not _processes_mentioning(str(temp) + "/flightdyn-soffice"), 10)
+        assert _processes_mentioning(str(temp) + "/flightdyn-soffice") == [], "soffice outlived its request"
+        _wait_for(lambda: not _temp_leftovers(temp), 10)
+        assert _temp_leftovers(temp) == []
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(10)
+    if interruption == "SIGTERM":
+        assert sorted(p.name for p in temp.iterdir()) == []
+    assert "Traceback" not in (tmp_path / "serve.log").read_text()

@@ -4,10 +4,13 @@ ID are then fixed so that two runs give the same file."""
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
+import time
 from pathlib import Path
 
 from flightdyn.core.errors import FlightdynError
@@ -46,25 +49,69 @@ def fix_metadata(blob: bytes) -> bytes:
                                     m.group(0)), blob)
 
 
+#: Longest wait for LibreOffice's processes to be gone once killed, s.
+KILL_WAIT_S = 5.0
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # a process of the group we may not signal: it exists
+        return True
+    return True
+
+
+def end_group(proc: subprocess.Popen) -> None:
+    """Kill ``proc``'s process group (LibreOffice and the ``soffice.bin`` it starts) and wait for it.
+
+    A no-op for a group already gone; waits at most :data:`KILL_WAIT_S` for the processes to
+    leave, so that their folders can be removed after.
+    """
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    try:
+        proc.wait(KILL_WAIT_S)
+    except subprocess.TimeoutExpired:
+        pass
+    end = time.monotonic() + KILL_WAIT_S
+    while _group_alive(proc.pid) and time.monotonic() < end:
+        time.sleep(0.05)
+
+
 def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:
-    """Render ``pptx_path`` to ``pdf_path`` with LibreOffice; raises :class:`PdfUnavailable`."""
+    """Render ``pptx_path`` to ``pdf_path`` with LibreOffice; raises :class:`PdfUnavailable`.
+
+    LibreOffice runs in a process group of its own, with its profile and temporary files in one
+    temporary folder; on every way out of this function (success, failure, timeout, Ctrl-C,
+    SIGTERM) the group is killed and the folder removed, so no ``soffice.bin`` outlives it.
+    """
     exe = soffice()
     if exe is None:
         raise PdfUnavailable(f"no PDF: LibreOffice is not installed (Debian: apt-get install {DEBIAN_PACKAGE}); "
                              "the .pptx is written, or use --no-pdf")
     pptx_path, pdf_path = Path(pptx_path), Path(pdf_path)
     with tempfile.TemporaryDirectory(prefix="flightdyn-soffice-") as tmp:
-        profile = Path(tmp) / "profile"
+        profile, scratch = Path(tmp) / "profile", Path(tmp) / "tmp"
+        scratch.mkdir()
         cmd = [exe, f"-env:UserInstallation={profile.as_uri()}", "--headless", "--norestore", "--nolockcheck",
                "--convert-to", "pdf", "--outdir", tmp, str(pptx_path)]
+        env = dict(os.environ, TMPDIR=str(scratch), TMP=str(scratch), TEMP=str(scratch))
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
+                                text=True, env=env, process_group=0)
         try:
-            run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
+            stdout, stderr = proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired as exc:
             raise PdfUnavailable(f"no PDF: LibreOffice did not finish within {timeout:.0f} s") from exc
+        finally:
+            end_group(proc)
         out = Path(tmp) / (pptx_path.stem + ".pdf")
-        if run.returncode != 0 or not out.exists():
-            why = (run.stderr or run.stdout).strip().splitlines()
-            raise PdfUnavailable(f"no PDF: LibreOffice failed (status {run.returncode}: {why[-1] if why else 'no message'})")
+        if proc.returncode != 0 or not out.exists():
+            why = (stderr or stdout).strip().splitlines()
+            raise PdfUnavailable(f"no PDF: LibreOffice failed (status {proc.returncode}: {why[-1] if why else 'no message'})")
         pdf_path.write_bytes(fix_metadata(out.read_bytes()))
     return pdf_path
 

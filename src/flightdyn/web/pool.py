@@ -6,6 +6,11 @@ passes its deadline (:data:`HEAVY_DEADLINE_S` of CPU, answered 504), when the cl
 when the server stops (SIGTERM). A worker that ended is replaced by a fresh one, which warms up
 (imports, first solves) before it takes work. Workers never outlive the server: they are ended
 on shutdown, and each also exits on its own within a second of its parent's death.
+
+Each worker leads a session of its own and keeps its temporary files in a folder of its own
+(``flightdyn-worker-*``, its ``TMPDIR``). Ending a worker ends every process of its session
+(LibreOffice converting a deck, in a process group of its own, included) and removes that
+folder, even when the worker itself was killed without a chance to clean up.
 """
 
 from __future__ import annotations
@@ -14,7 +19,9 @@ import asyncio
 import logging
 import multiprocessing
 import os
+import shutil
 import signal
+import tempfile
 import threading
 import time
 from collections.abc import Awaitable, Callable
@@ -51,40 +58,97 @@ class ClientGone(Exception):
     """The client closed the connection; its work was stopped."""
 
 
-def _watch_parent(parent: int) -> None:
-    """Exit this worker within a second once the server process that started it is gone."""
+def session_members(session: int) -> list[int]:
+    """Processes of ``session`` (Linux ``/proc``; empty elsewhere), zombies included."""
+    members = []
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return members
+    for entry in entries:
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:  # gone meanwhile
+            continue
+        if len(fields) > 3 and int(fields[3]) == session:
+            members.append(int(entry))
+    return members
+
+
+def kill_session(session: int, *, spare: int | None = None) -> None:
+    """SIGKILL every process of ``session`` but ``spare`` (two passes: a process may fork meanwhile)."""
+    for _ in range(2):
+        for pid in session_members(session):
+            if pid != spare:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
+
+
+def _watch_parent(parent: int, tmp: str | None) -> None:
+    """Exit this worker within a second once the server process that started it is gone (its
+    session's other processes killed, its temporary folder removed)."""
     def watch() -> None:
         while os.getppid() == parent:
             time.sleep(0.5)
+        _leave(tmp)
         os._exit(0)
 
     threading.Thread(target=watch, name="flightdyn-parent-watch", daemon=True).start()
 
 
-def worker_main(conn, parent: int, task: Callable[[str, dict], tuple], warm_up: Callable[[], None]) -> None:
+def _own_session(tmp: str | None) -> None:
+    """Lead a new session, and keep temporary files in ``tmp`` (both removed with the worker)."""
+    try:
+        os.setsid()
+    except OSError:  # already a leader
+        pass
+    if tmp is not None:
+        os.environ["TMPDIR"] = tmp
+        tempfile.tempdir = tmp
+
+
+def worker_main(conn, parent: int, task: Callable[[str, dict], tuple], warm_up: Callable[[], None],
+                tmp: str | None = None) -> None:
     """The loop of one worker process: ``warm_up()``, say ``ready``, then answer each request
     ``(path, raw)`` with ``task(path, raw)`` until EOF."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl+C reaches the whole group: the server ends us
-    _watch_parent(parent)
+    _own_session(tmp)
+    _watch_parent(parent, tmp)
     try:
         os.nice(WORKER_NICE)
     except OSError:  # not permitted here: the worker runs at the server's priority
         pass
-    warm_up()
-    conn.send(("ready", None))
-    while True:
-        try:
-            path, raw = conn.recv()
-        except (EOFError, OSError):
-            return
-        conn.send(task(path, raw))
+    try:
+        warm_up()
+        conn.send(("ready", None))
+        while True:
+            try:
+                path, raw = conn.recv()
+            except (EOFError, OSError):  # the server closed the pipe, or died
+                return
+            conn.send(task(path, raw))
+    finally:
+        _leave(tmp)
+
+
+def _leave(tmp: str | None) -> None:
+    """What a worker does on its way out: the other processes of its session killed, its folder removed."""
+    kill_session(os.getpid(), spare=os.getpid())
+    if tmp is not None:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 class _Worker:
     def __init__(self, context, task, warm_up):
         ours, theirs = context.Pipe(duplex=True)
-        self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up), daemon=True,
-                                       name="flightdyn-heavy-worker")
+        self.tmp = tempfile.mkdtemp(prefix="flightdyn-worker-")
+        self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up, self.tmp),
+                                       daemon=True, name="flightdyn-heavy-worker")
         self.process.start()
         theirs.close()
         self.conn = ours
@@ -109,15 +173,22 @@ class _Worker:
             return None
 
     def kill(self) -> None:
+        """SIGKILL the worker and every process of its session (safe in a signal handler)."""
+        pid = self.process.pid
         try:
             self.process.kill()
         except (OSError, ValueError):  # already reaped or closed
             pass
+        if pid is not None:
+            kill_session(pid)
 
     def close(self, timeout: float = 2.0) -> None:
         self.kill()
         self.process.join(timeout)
         self.conn.close()
+        if self.process.pid is not None:
+            kill_session(self.process.pid)  # a process its last instant started
+        shutil.rmtree(self.tmp, ignore_errors=True)
 
 
 class _Ticket:

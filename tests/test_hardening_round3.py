@@ -626,3 +626,30 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
     if interruption == "SIGTERM":
         assert sorted(p.name for p in temp.iterdir()) == []
     assert "Traceback" not in (tmp_path / "serve.log").read_text()
+
+
+# --- item 12: no writable numba cache folder: a fallback under the temp folder, one line -----------
+
+NO_CACHE_FOLDER = """
+import sys
+import numba.core.caching as caching
+for name in ("UserProvidedCacheLocator", "InTreeCacheLocator", "UserWideCacheLocator"):  # read-only package, HOME
+    setattr(getattr(caching, name), "from_function", classmethod(lambda cls, py_func, py_file: None))
+from flightdyn.cli import main
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+@pytest.mark.slow
+def test_no_numba_cache_folder_falls_back_with_one_line(tmp_path):
+    import os
+
+    env = dict(os.environ, TMPDIR=str(tmp_path))
+    env.pop("NUMBA_CACHE_DIR", None)
+    proc = subprocess.run([sys.executable, "-c", NO_CACHE_FOLDER, "sweep", "--aircraft", "A320", "--altitude", "8000",
+                           "--mach", "0.7", "--json"], env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-600:]
+    assert proc.stderr.count("\n") == 1 and "compile" in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
+    assert json.loads(proc.stdout)["points"][0]["status"] == "ok"
+    caches = [p for p in tmp_path.iterdir() if p.name.startswith("flightdyn-numba-")]
+    assert len(caches) == 1 and any(caches[0].rglob("*.nbi")), "the fallback cache folder holds the compiled code"

@@ -22,6 +22,9 @@ from __future__ import annotations
 import hashlib
 import inspect
 import os
+import stat
+import sys
+import tempfile
 from pathlib import Path
 
 from numba.core import caching
@@ -79,10 +82,72 @@ class _UserWideModelLocator(_ModelStamp, caching.UserWideCacheLocator):
     pass
 
 
-# numba's own order (NUMBA_CACHE_DIR first, then next to the source, then the user's cache), ahead of numba's.
+def fallback_cache_dir() -> Path:
+    """The cache folder used when no other can be written: ``<temp>/flightdyn-numba-<uid>``.
+
+    Made private to this user (mode 0700). A folder of that name that is not this user's, or that
+    others can write, is not trusted (numba's cache holds pickles): a new private folder is made.
+    """
+    uid = os.getuid() if hasattr(os, "getuid") else 0
+    folder = Path(tempfile.gettempdir()) / f"flightdyn-numba-{uid}"
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+        info = folder.lstat()
+        if stat.S_ISDIR(info.st_mode) and info.st_uid == uid and not info.st_mode & 0o022:
+            return folder
+    except OSError:
+        pass
+    return Path(tempfile.mkdtemp(prefix=f"flightdyn-numba-{uid}-"))
+
+
+_FALLBACK: list[Path] = []
+
+
+def _fallback_root() -> Path:
+    """:func:`fallback_cache_dir`, chosen once; says in one line on stderr that the first grid will compile."""
+    if not _FALLBACK:
+        _FALLBACK.append(fallback_cache_dir())
+        print(f"flightdyn: note: no writable cache folder for compiled code (NUMBA_CACHE_DIR, the package folder, the "
+              f"home folder): using {_FALLBACK[0]}; the first grid or simulation will compile first (up to a minute)",
+              file=sys.stderr, flush=True)
+    return _FALLBACK[0]
+
+
+class _TempDirLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
+    """The last resort of numba's cache: a private folder under the temporary folder (issue 22, item 12)."""
+
+    def __init__(self, py_func, py_file):
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        self._cache_path = str(_fallback_root() / self.get_suitable_cache_subpath(py_file))
+
+    def get_cache_path(self):
+        return self._cache_path
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if not os.path.exists(py_file):
+            return None
+        locator = cls(py_func, py_file)
+        try:
+            locator.ensure_cache_path()
+        except OSError:
+            return None
+        return locator
+
+
+class _TempDirModelLocator(_ModelStamp, _TempDirLocator):
+    pass
+
+
+# numba's own order (NUMBA_CACHE_DIR first, then next to the source, then the user's cache), ahead of numba's;
+# the temporary folder after all of numba's, instead of "cannot cache function: no locator available".
 for _locator in (_UserWideModelLocator, _InTreeModelLocator, _UserProvidedModelLocator):
     if _locator not in caching.CacheImpl._locator_classes:
         caching.CacheImpl._locator_classes.insert(0, _locator)
+for _locator in (_TempDirModelLocator, _TempDirLocator):
+    if _locator not in caching.CacheImpl._locator_classes:
+        caching.CacheImpl._locator_classes.append(_locator)
 
 
 def cache_keyed_on_model(module_file) -> tuple[Path, ...]:

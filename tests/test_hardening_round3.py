@@ -653,3 +653,61 @@ def test_no_numba_cache_folder_falls_back_with_one_line(tmp_path):
     assert json.loads(proc.stdout)["points"][0]["status"] == "ok"
     caches = [p for p in tmp_path.iterdir() if p.name.startswith("flightdyn-numba-")]
     assert len(caches) == 1 and any(caches[0].rglob("*.nbi")), "the fallback cache folder holds the compiled code"
+
+
+# --- item 13: text from files is shown literally in figures; no glyph warning reaches the user -----
+
+HOSTILE_FULL_NAMES = ["$\\frac{}{}$", "a $x^{ $ b", "$x$ and \\$y", "✈ 飛行機 😀"]
+
+
+def _figure_texts(fig):
+    from matplotlib.axis import Axis
+    from matplotlib.text import Text
+
+    ticks = {id(t) for ax in fig.axes for axis in (ax.xaxis, ax.yaxis) for t in axis.get_ticklabels(which="both")}
+    ticks |= {id(ax.xaxis.get_offset_text()) for ax in fig.axes} | {id(ax.yaxis.get_offset_text()) for ax in fig.axes}
+    del Axis
+    return [t for t in fig.findobj(Text) if id(t) not in ticks and t.get_text()]
+
+
+@pytest.mark.parametrize("full_name", HOSTILE_FULL_NAMES)
+def test_full_name_shown_literally_in_figures(full_name, tmp_path):
+    import dataclasses
+
+    import flightdyn as fd
+    from flightdyn.plotting.style import save
+    from flightdyn.studies import session1
+
+    ac = dataclasses.replace(fd.get_aircraft("A320"), full_name=full_name)
+    study = session1.session1(ac)[0]
+    fig = study.plot(lang="en")
+    shown = [t for t in _figure_texts(fig) if "Maximum thrust vs Mach" in t.get_text()]
+    assert shown, "the full name is in the figure"
+    for text in shown:
+        rendered, math = text._preprocess_math(text.get_text())
+        assert not math and full_name in rendered, (text.get_text(), rendered, math)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a parse error or a missing-glyph UserWarning fails here
+        save(fig, tmp_path / "f", formats=("png", "svg"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("lang", ["en", "fr"])
+def test_every_report_figure_with_hostile_full_name(tmp_path, lang):
+    import dataclasses
+
+    import flightdyn as fd
+    from flightdyn.plotting.style import save
+    from flightdyn.report import _builders
+
+    ac = dataclasses.replace(fd.get_aircraft("A320"), full_name="a $x^{ $ b 😀 $\\frac{}{}$")
+    count = 0
+    for section, build in _builders().items():
+        for study in build(ac):
+            fig = study.plot(lang=lang)
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", UserWarning)  # a parse error or a missing-glyph warning fails
+                save(fig, tmp_path / study.key, formats=("png",))
+            fig.clear()
+            count += 1
+    assert count > 10

@@ -17,6 +17,7 @@ from flightdyn import __version__
 from flightdyn.cli._common import ArgumentParser
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.processes import Terminated, terminate_like_interrupt
+from flightdyn.plotting.style import quiet_glyphs
 
 COMMAND_MODULES = ("core", "turn", "report", "montecarlo", "serve", "validate", "slides")
 
@@ -73,6 +74,7 @@ def _run(argv) -> int:
         with warnings.catch_warnings():
             if getattr(args, "strict_numerics", True):  # the server keeps its own policy per request
                 warnings.simplefilter("error", RuntimeWarning)
+            quiet_glyphs()  # a name in a script the fonts lack is drawn as boxes, without 7 warning lines
             return int(args.func(args) or 0)
     except InputError as exc:
         return _exit(f"error: {_one_line(exc)}", 2)

@@ -26,6 +26,28 @@ RC = {
 }
 
 
+#: The warning matplotlib gives for a character its fonts lack (the character is drawn as a box).
+MISSING_GLYPH = r"Glyph \d+ .*missing from (current )?font"
+
+
+def literal(text) -> str:
+    """``text`` (from a file: an aircraft's full name) drawn as it is: every ``$`` escaped, no mathtext.
+
+    Examples
+    --------
+    >>> literal("a $x^{ $ b")
+    'a \\\\$x^{ \\\\$ b'
+    """
+    return str(text).replace("$", r"\$")
+
+
+def quiet_glyphs() -> None:
+    """Never show matplotlib's missing-glyph warnings (a name in a script the fonts lack is drawn as boxes)."""
+    import warnings
+
+    warnings.filterwarnings("ignore", message=MISSING_GLYPH, category=UserWarning)
+
+
 def _pyplot():
     import matplotlib
 
@@ -79,13 +101,17 @@ def save(fig, stem, *, formats=("png", "svg")) -> list:
     """Save ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``; deterministic metadata."""
     from pathlib import Path
 
+    import warnings
+
     stem = Path(stem)
     paths = []
-    for fmt in formats:
-        path = stem.with_suffix(f".{fmt}")
-        metadata = {"Date": None} if fmt == "svg" else {"Software": None}
-        fig.savefig(path, dpi=DPI, format=fmt, metadata=metadata)
-        paths.append(path)
+    with warnings.catch_warnings():
+        quiet_glyphs()
+        for fmt in formats:
+            path = stem.with_suffix(f".{fmt}")
+            metadata = {"Date": None} if fmt == "svg" else {"Software": None}
+            fig.savefig(path, dpi=DPI, format=fmt, metadata=metadata)
+            paths.append(path)
     return paths
 
 

@@ -57,9 +57,14 @@ def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, l
 def png_bytes(fig) -> bytes:
     """The figure as PNG (deterministic: no software or date metadata)."""
     import io
+    import warnings
+
+    from flightdyn.plotting.style import quiet_glyphs
 
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
+    with warnings.catch_warnings():
+        quiet_glyphs()  # no missing-glyph warning reaches the user (issue 22, item 13)
+        fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     return buf.getvalue()
 
 

@@ -20,7 +20,7 @@ from flightdyn.i18n import text
 from flightdyn.studies.prose import both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
-from flightdyn.plotting.style import axes, label_axes
+from flightdyn.plotting.style import axes, label_axes, literal
 
 ALPHA_RANGE_DEG = (-10.0, 20.0)
 STATIC_MARGINS_Q3 = (-0.1, 0.0, 0.2, 1.0)
@@ -76,7 +76,7 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
         a = axes(fig, ax=ax)
         for alt in study.data.altitude.values:
             a.plot(study.data.mach, study.data.max_thrust.sel(altitude=alt) / 1e3, label=f"h = {alt:.0f} m")
-        label_axes(a, text("mach", lang), text("max_thrust_kn", lang), f"{ac.full_name} — {study.heading(lang)}")
+        label_axes(a, text("mach", lang), text("max_thrust_kn", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s1q1", {"en": "Maximum thrust vs Mach", "fr": "Poussée maximale en fonction du Mach"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(1))
@@ -110,7 +110,7 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
             a.plot(np.rad2deg(alpha), cl[i], label=f"δ_PHR = {x:g}°")
             a.plot(numbers["stall_alpha_deg"], cl_max[i], "o", color=a.lines[-1].get_color())
         a.axvline(numbers["stall_alpha_deg"], ls="--", color="0.4", lw=1.2, label=f"{text('stall', lang)} α = {numbers['stall_alpha_deg']:.1f}°")
-        label_axes(a, text("alpha_deg", lang), text("cl", lang), f"{ac.full_name} — {study.heading(lang)}")
+        label_axes(a, text("alpha_deg", lang), text("cl", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s1q2", {"en": "Lift coefficient vs angle of attack", "fr": "Coefficient de portance en fonction de l'incidence"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -137,7 +137,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
         for i, m in enumerate(ms):
             a.plot(np.rad2deg(alpha), cm[i], label=f"m_s = {m:g}")
         a.axhline(0.0, color="0.3", lw=1)
-        label_axes(a, text("alpha_deg", lang), text("cm", lang), f"{ac.full_name} — {study.heading(lang)} (δ_PHR = 0)")
+        label_axes(a, text("alpha_deg", lang), text("cm", lang), f"{literal(ac.full_name)} — {study.heading(lang)} (δ_PHR = 0)")
 
     return Study("s1q3", {"en": "Pitch moment vs angle of attack", "fr": "Moment de tangage en fonction de l'incidence"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -177,7 +177,7 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
             a.set_xlabel(text("alpha_e_deg", lang))
         grid[0, 0].set_ylabel(text("dphre_deg", lang))
         grid[0, 0].legend()
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s1q4", {"en": "Trim stabiliser deflection vs trim angle of attack",
                           "fr": "Braquage du PHR d'équilibre en fonction de l'incidence d'équilibre"},
@@ -216,7 +216,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
         for i, m in enumerate(ms):
             a.plot(np.rad2deg(alpha), cle[i], label=f"m_s = {m:g}")
             a.plot(np.rad2deg(a_max[i]), cle_max[i], "o", color=a.lines[-1].get_color())
-        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), f"{ac.full_name} — {study.heading(lang)}")
+        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s1q5", {"en": "Trimmed lift coefficient vs trim angle of attack",
                           "fr": "Portance équilibrée en fonction de l'incidence d'équilibre"},
@@ -275,7 +275,7 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
             a.plot([0, c / v * 1.6], [0, 1.6 * c], ls=":", color=a.lines[-1].get_color(), lw=1.3)
             a.plot(c / v, c, "o", color=a.lines[-1].get_color(), label=f"{text('max_ld', lang)} {v:.2f} (α_e = {np.rad2deg(al):.1f}°)")
         a.set_xlim(0, None)
-        label_axes(a, text("cde", lang), text("cle", lang), f"{ac.full_name} — {study.heading(lang)}")
+        label_axes(a, text("cde", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s1q6", {"en": "Trimmed polar and maximum lift-to-drag ratio", "fr": "Polaire équilibrée et finesse maximale"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -318,7 +318,7 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
         a = axes(fig, ax=ax)
         a.plot(run.time, np.rad2deg(q))
         a.axvline(30.0, color="0.4", ls="--", lw=1.2)
-        label_axes(a, text("time_s", lang), text("q_degps", lang), f"{ac.full_name} — {study.heading(lang)}", legend=False)
+        label_axes(a, text("time_s", lang), text("q_degps", lang), f"{literal(ac.full_name)} — {study.heading(lang)}", legend=False)
 
     return Study("s1q7", {"en": "Why q = 0 in session 1", "fr": "Pourquoi q = 0 en séance 1"},
                  run.data, numbers, {"en": en, "fr": fr}, plot, table)

@@ -16,7 +16,7 @@ from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import _alpha_axis, stall_alpha, trimmed_coefficients
-from flightdyn.plotting.style import COLORS, axes, label_axes
+from flightdyn.plotting.style import COLORS, axes, label_axes, literal
 from flightdyn.core.status import Status
 
 Q1_MACHS = np.round(np.arange(0.30, 0.8501, 0.01), 2)
@@ -96,7 +96,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
         handles += [Patch(facecolor="0.5", alpha=0.25, lw=0), Patch(facecolor="none", hatch="//", edgecolor="0.3", lw=0)]
         names += [text("thrust_limited", lang), text("no_equilibrium", lang)]
         fig.legend(handles, names, loc="outside lower center", ncol=3, fontsize=11)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s2q1", {"en": "Thrust needed for level flight vs Mach", "fr": "Poussée nécessaire au vol en palier"},
                  ds, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -171,7 +171,7 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
                     a.set_ylabel(label, fontsize=12)
                 a.tick_params(labelsize=11)
         grid[0, 0].legend(fontsize=11)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}\n(o: δ_th > 1, ×: {text('no_equilibrium', lang)})")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n(o: δ_th > 1, ×: {text('no_equilibrium', lang)})")
 
     return Study("s2q2", {"en": "Trim values vs altitude", "fr": "Valeurs de trim en fonction de l'altitude"},
                  ds, numbers, {"en": en, "fr": fr}, plot, pd.DataFrame(rows))
@@ -273,7 +273,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
         label_axes(b, pick("numerical trim α_e (deg)", "α_e du trim numérique (deg)", lang),
                    pick("small-α error", "écart de la méthode α petit", lang),
                    pick(f"The {solved} ok points with a solution", f"Les {solved} points ok avec solution", lang), fontsize=11)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s2q3", {"en": "Small angle-of-attack method vs numerical trim", "fr": "Méthode « α petit » et trim numérique"},
                  frame, numbers, {"en": en, "fr": fr}, plot, table.round(4))
@@ -383,7 +383,7 @@ def q5_eigenvalues(aircraft) -> Study:
             grid[1, k].set_xlabel(text("real", lang), fontsize=12)
         grid[0, 0].set_ylabel(f"{text('short_period', lang)}\n{text('imag', lang)}", fontsize=12)
         grid[1, 0].set_ylabel(f"{text('phugoid', lang)}\n{text('imag', lang)}", fontsize=12)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s2q5", {"en": "Eigenvalues of A4 on the 160 trim points", "fr": "Valeurs propres de A4 sur les 160 points de trim"},
                  ds, numbers, {"en": en, "fr": fr}, plot, [trends.round(3), matrices])
@@ -434,7 +434,7 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
             a.set_xlabel(text("time_s", lang))
             a.set_ylabel(label)
             a.ticklabel_format(axis="y", useOffset=False, style="plain")
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s2q4", {"en": f"Non-linear flight from the trim over {duration:.0f} s",
                           "fr": f"Vol non linéaire depuis le trim sur {duration:.0f} s"},

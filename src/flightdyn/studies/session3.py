@@ -27,7 +27,7 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import both, listed, texts
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.style import COLORS, axes, label_axes
+from flightdyn.plotting.style import COLORS, axes, label_axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -103,7 +103,7 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     def plot(study, fig, lang, ax=None):
         _plot_responses(fig, ax, (nl, l4, l5), (text("nonlinear", lang), f"{text('linear', lang)} A4",
                                                 f"{text('linear', lang)} A5 (+h_G)"), lang,
-                        f"{ac.full_name} — {study.heading(lang)}\n"
+                        f"{literal(ac.full_name)} — {study.heading(lang)}\n"
                         f"{pick('phugoid period', 'période de la phugoïde', lang)}: A4 {p4:.1f} s, A5 {p5:.1f} s, "
                         f"{pick('non-linear', 'non linéaire', lang)} {period_sim:.1f} s")
 
@@ -132,7 +132,7 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
 
     def plot(study, fig, lang, ax=None):
         _plot_responses(fig, ax, (nl, l4), (text("nonlinear", lang), f"{text('linear', lang)} A4"), lang,
-                        f"{ac.full_name} — {study.heading(lang)}")
+                        f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s3q2", {"en": "Wind-shear response over 10 s: the short period",
                           "fr": "Réponse au cisaillement sur 10 s : l'oscillation d'incidence"},
@@ -184,7 +184,7 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
             if k // 2 == 1:
                 a.set_xlabel(text("time_s", lang))
         grid[0, 0].legend(fontsize=11)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s3q3", {"en": "A linear model away from its trim", "fr": "Un modèle linéaire loin de son point de trim"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
@@ -241,7 +241,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
         b.set_yticks(range(4), [f"z{i + 1}" for i in range(4)])
         b.grid(False)
         b.set_title(pick("modal form T⁻¹ A4 T", "forme modale T⁻¹ A4 T", lang))
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s3q4", {"en": "Modal form, stability and controllability", "fr": "Forme modale, stabilité et commandabilité"},
                  data, numbers, {"en": en, "fr": fr}, plot, table.round(5))
@@ -305,7 +305,7 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
                            title=pick("short-period damping and CAP", "amortissement d'incidence et CAP", lang))
         cap_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 1], lang=lang,
                   title=pick("short-period frequency (CAP lines)", "pulsation d'incidence (droites de CAP)", lang))
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}\n({pick('category', 'catégorie', lang)} {category}, "
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n({pick('category', 'catégorie', lang)} {category}, "
                      f"{n_ok} {pick('ok points', 'points ok', lang)}; {pick('5-state model', 'modèle à 5 états', lang)})")
 
     return Study("s3q5a", {"en": "Handling qualities on the ok points, A4 and 5-state model (MIL-F-8785C)",
@@ -400,7 +400,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
             if i // 2 == 1:
                 a.set_xlabel(text("time_s", lang))
         grid[0, 0].legend(fontsize=12)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}\nK = [{kstr}]")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\nK = [{kstr}]")
 
     return Study("s3q5b", {"en": "PHR state feedback: the closed loop on the non-linear model",
                            "fr": "Retour d'état sur le PHR : la boucle fermée sur le modèle non linéaire"},

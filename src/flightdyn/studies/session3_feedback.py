@@ -20,7 +20,7 @@ from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import LANGS, both, texts
-from flightdyn.plotting.style import COLORS, axes
+from flightdyn.plotting.style import COLORS, axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
 #: The failing point of issue 13: ζ_sp ≈ 0.185 on the A320, worse than Level 1 in category B.
@@ -157,7 +157,7 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
         labels = (pick("open loop", "boucle ouverte", lang), pick("closed loop", "boucle fermée", lang),
                   pick(f"closed loop, PHR rate ≤ {rate_deg:.1f}°/s", f"boucle fermée, vitesse PHR ≤ {rate_deg:.1f}°/s", lang))
         _response_panels(fig, ax, runs, labels, ("-", "-", "--"), lang,
-                         f"{ac.full_name} — {study.heading(lang)}\n"
+                         f"{literal(ac.full_name)} — {study.heading(lang)}\n"
                          f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} ; "
                          f"K = [{kstr}]")
 
@@ -284,7 +284,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
                    Line2D([], [], ls="", marker="x", color="0.15", mew=1.5,
                           label=pick("trim δ_PHRe beyond the A320 THS travel", "δ_PHRe de trim hors débattement du PHR de l'A320", lang))]
         fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=10)
-        fig.suptitle(f"{ac.full_name} — {study.heading(lang)}\n"
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n"
                      + pick("closed-loop level on the 5-state model (A4's level written where it differs)",
                             "niveau en boucle fermée sur le modèle à 5 états (niveau A4 indiqué s'il diffère)", lang))
 

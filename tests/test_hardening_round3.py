@@ -711,3 +711,34 @@ def test_every_report_figure_with_hostile_full_name(tmp_path, lang):
             fig.clear()
             count += 1
     assert count > 10
+
+
+# --- item 15: an output encoding that is not UTF-8, a closed standard output ----------------------
+
+ENCODED_COMMANDS = [["turn", "--speed", "180kt", "--bank", "27"], ["turn", "--table", "radius"],
+                    ["modes", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--static-margin", "0.2",
+                     "--mass-coeff", "0.5"], ["aircraft"]]
+
+
+@pytest.mark.parametrize("encoding", ["latin-1", "ascii"])
+@pytest.mark.parametrize("argv", ENCODED_COMMANDS, ids=lambda a: " ".join(a[:2]))
+def test_non_utf8_output_is_transliterated_whole(argv, encoding):
+    import os
+
+    utf8 = subprocess.run([sys.executable, "-m", "flightdyn", *argv], capture_output=True, timeout=120,
+                          env=dict(os.environ, PYTHONIOENCODING="utf-8"))
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", *argv], capture_output=True, timeout=120,
+                          env=dict(os.environ, PYTHONIOENCODING=encoding))
+    assert proc.returncode == 0, proc.stderr.decode()[-300:]
+    assert proc.stderr == b""
+    text = proc.stdout.decode(encoding)  # all of it in the terminal's encoding
+    assert text.count("\n") == utf8.stdout.decode().count("\n")  # nothing cut half-way
+    if encoding == "ascii" and argv[0] == "turn" and len(argv) > 3:
+        assert "phi" in text or "bank" in text
+
+
+def test_closed_stdout_is_one_line_exit_1():
+    proc = subprocess.run(["bash", "-c", f"'{sys.executable}' -m flightdyn aircraft --json >&-"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 1, proc.stderr
+    assert proc.stderr.count("\n") == 1 and "standard output" in proc.stderr and "Traceback" not in proc.stderr

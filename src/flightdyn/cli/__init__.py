@@ -15,6 +15,7 @@ import warnings
 
 from flightdyn import __version__
 from flightdyn.cli._common import ArgumentParser
+from flightdyn.cli.output import stdout_problem, transliterate_stdout
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.processes import Terminated, terminate_like_interrupt
 from flightdyn.plotting.style import quiet_glyphs
@@ -66,11 +67,15 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(argv) -> int:
     try:
+        transliterate_stdout()  # a Latin-1 or ASCII terminal gets plain letters, not UnicodeEncodeError mid-table
         parser = build_parser()
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
             commands = ", ".join(sorted(parser._subparsers._group_actions[0].choices))
             return _exit(f"error: give a command: {commands} (see 'flightdyn --help')", 2)
+        problem = stdout_problem()
+        if problem is not None:  # before the work: its output could go nowhere
+            return _exit(f"failure: {problem}", 1)
         with warnings.catch_warnings():
             if getattr(args, "strict_numerics", True):  # the server keeps its own policy per request
                 warnings.simplefilter("error", RuntimeWarning)
@@ -99,7 +104,8 @@ def _run(argv) -> int:
 
 def _exit(message: str, status: int) -> int:
     """Print ``flightdyn: <message>`` on stderr (the one line of the contract); return ``status``."""
-    print(f"flightdyn: {message}", file=sys.stderr)
+    if sys.stderr is not None:
+        print(f"flightdyn: {message}", file=sys.stderr)
     return status
 
 

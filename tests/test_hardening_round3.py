@@ -742,3 +742,33 @@ def test_closed_stdout_is_one_line_exit_1():
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 1, proc.stderr
     assert proc.stderr.count("\n") == 1 and "standard output" in proc.stderr and "Traceback" not in proc.stderr
+
+
+# --- item 16: a distribution's or a step's bad parameter is exit 2, named, with its allowed range --
+
+MC = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "3", "--quiet"]
+
+
+@pytest.mark.parametrize("extra, names", [
+    (["--static-margin", "uniform(-1e308,1e308)"], ("high - low", "static_margin")),
+    (["--static-margin", "lognormal(0,1e3)"], ("sigma = 1000", "below")),
+    (["--static-margin", "lognormal(0,1e200)"], ("sigma", "below")),
+    (["--static-margin", "lognormal(800,1)"], ("mu = 800", "below")),
+    (["--dt", "nan"], ("--dt", "not a number")),
+    (["--duration", "nan"], ("--duration", "not a number")),
+    (["--dt", "1e400"], ("--dt", "too large")),
+    (["--mass-coeff", "normal(nan,1)"], ("mass_coeff", "mu", "not a number")),
+    (["--wind-shear", "uniform(0,nan)"], ("w_h", "high", "not a number")),
+])
+def test_montecarlo_bad_parameter_named_exit_2(capsys, extra, names):
+    from flightdyn.cli import main
+
+    assert main(MC + extra) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    for name in names:
+        assert name in err, (name, err)
+    if "--dt" in extra:
+        assert "duration 'nan'" not in err and "integration step" in err  # --dt is not called "duration"
+    if "lognormal(0,1e3)" in extra:
+        assert "mu below" not in err  # sigma is the culprit, not mu

@@ -42,6 +42,11 @@ def _whole(text: str, what: str, low: int) -> int:
     return value
 
 
+def _step(text: str) -> float:
+    """The ``--dt`` integration step, s, named as such in messages (its range is checked with the duration)."""
+    return parse_duration(text, what="integration step", examples="0.01, 0.01s or 10ms (> 0, at most the duration)")
+
+
 #: The ``montecarlo --help`` description (printed as written).
 _DESCRIPTION = """Draw the wind-shear gust W_h, the mass coefficient k_m and the static margin m_s from
 distributions, trim every run, fly the session-3 wind shear (alpha = alpha_e + atan(W_h / V))
@@ -75,7 +80,7 @@ def register(subparsers) -> None:
                    help=f"MIL-F-8785C category of the feedback's Level 1 targets (default {DEFAULT_CATEGORY})")
     p.add_argument("--duration", type=typed(parse_duration, "duration"), default=240.0,
                    help="simulated time (240, 240s, 4min; default 240 s)")
-    p.add_argument("--dt", type=typed(parse_duration, "duration"), default=None,
+    p.add_argument("--dt", type=typed(_step, "integration step"), default=None,
                    help="integration step (default: chosen from the fastest mode, about 1e-6 accuracy)")
     p.add_argument("--out", metavar="FILE.nc", help="write every run (draws, trims, outcomes) to a NetCDF file")
     p.add_argument("--figure", metavar="FILE.png", help="write the histograms (16:9; .png, .svg or .pdf)")

@@ -10,6 +10,7 @@ the command runs, in one line on stderr.
 from __future__ import annotations
 
 import codecs
+import io
 import os
 import sys
 import unicodedata
@@ -51,15 +52,20 @@ codecs.register_error(ERRORS, _transliterate)
 
 def stdout_problem() -> str | None:
     """Why standard output cannot be written (closed, no descriptor), or None."""
+    closed = "standard output is closed: nothing could be printed; run the command with an output (e.g. '> file')"
     out = sys.stdout
     if out is None or getattr(out, "closed", False):
-        return "standard output is closed: nothing could be printed; run the command with an output (e.g. '> file')"
+        return closed
     try:
-        os.fstat(out.fileno())
+        fd = out.fileno()
+    except (io.UnsupportedOperation, AttributeError):  # an in-memory stream (tests, an embedding program): fine
+        return None
     except (OSError, ValueError):
-        return "standard output is closed: nothing could be printed; run the command with an output (e.g. '> file')"
-    except (AttributeError, NotImplementedError, TypeError):  # an in-memory stream (tests): fine
-        pass
+        return closed
+    try:
+        os.fstat(fd)
+    except OSError:
+        return closed
     return None
 
 

@@ -79,6 +79,8 @@ def _quantity(text: str, what: str, default_unit: str, target: str, examples: st
         raise InputError(f"{what} {raw!r} has units of {unit}, not of {what}: use e.g. {examples}") from None
     except Exception:  # noqa: BLE001 - e.g. offset units or complex magnitudes
         raise InputError(f"malformed {what} {raw!r}: expected a number with a unit such as {examples}") from None
+    if math.isnan(si):
+        raise InputError(f"{what} {raw!r} is not a number: give a value such as {examples}")
     if not math.isfinite(si):
         raise InputError(f"{what} {raw!r} is too large: it is not a finite number in SI units")
     return si
@@ -168,9 +170,10 @@ def parse_rate(text: str | float, *, default_unit: str = "degree/minute") -> flo
     return _quantity(text, "turn rate", default_unit, "radian/second", "180deg/min, 3deg/s or 180")
 
 
-def parse_duration(text: str | float, *, default_unit: str = "second") -> float:
-    """Duration in s from ``"60s"``, ``"1min"``; a bare number takes ``default_unit``."""
-    return _quantity(text, "duration", default_unit, "second", "60, 60s or 1min")
+def parse_duration(text: str | float, *, default_unit: str = "second", what: str = "duration",
+                   examples: str = "60, 60s or 1min") -> float:
+    """Duration in s from ``"60s"``, ``"1min"``; a bare number takes ``default_unit``; ``what`` names it in messages."""
+    return _quantity(text, what, default_unit, "second", examples)
 
 
 def parse_float(text: str | float, what: str) -> float:

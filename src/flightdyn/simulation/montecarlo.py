@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import math
 import re
+import sys
 from dataclasses import dataclass
 from typing import Literal
 
@@ -203,18 +204,56 @@ def parse_distribution(spec, *, name: str = "value") -> Distribution:
                                  f"parameter(s), {kind}({', '.join(DISTRIBUTIONS[kind])}); got {len(values)}")
     else:
         raise InputError(f"{name} distribution must be {_FORMS}; got {spec!r}")
-    if not all(math.isfinite(v) for v in values):
-        raise InputError(f"{name} distribution {spec!r}: the parameters must be finite numbers")
-    if kind in ("normal", "lognormal", "truncnormal") and not values[1] > 0:
-        raise InputError(f"{name} distribution {spec!r}: sigma = {values[1]:g} must be > 0 "
-                         "(give a plain number for a constant)")
-    if kind == "uniform" and not values[0] < values[1]:
-        raise InputError(f"{name} distribution {spec!r}: low = {values[0]:g} must be below high = {values[1]:g}")
-    if kind == "truncnormal" and not values[2] < values[3]:
-        raise InputError(f"{name} distribution {spec!r}: low = {values[2]:g} must be below high = {values[3]:g}")
-    if kind == "lognormal" and values[0] + values[1] ** 2 / 2 > 700:
-        raise InputError(f"{name} distribution {spec!r}: exp(mu) overflows; give mu below 700")
+    check_parameters(kind, values, f"{name} distribution {spec!r}")
     return Distribution(kind, tuple(values))
+
+
+#: Largest argument of exp() that stays a finite float (exp(709.78) is the largest double).
+EXP_MAX = 700.0
+
+
+def check_parameters(kind: str, values, where: str) -> None:
+    """Refuse parameters a distribution cannot be drawn with, naming the parameter and its allowed range.
+
+    Raises
+    ------
+    InputError
+        ``where: <parameter> = <value> ...`` for a NaN (not a number), an infinity (too large), a
+        sigma <= 0, bounds in the wrong order or too far apart to subtract, a lognormal whose
+        exp(mu + sigma²/2) overflows (blaming mu or sigma, whichever is out of its range).
+
+    Examples
+    --------
+    >>> check_parameters("lognormal", [0.0, 1e3], "x")
+    Traceback (most recent call last):
+    ...
+    flightdyn.core.errors.InputError: x: sigma = 1000 is too large: exp(mu + sigma²/2) overflows; with mu = 0 give sigma below 37.42
+    """
+    names = ("value",) if kind == "constant" else DISTRIBUTIONS[kind]
+    form = "a number" if kind == "constant" else f"{kind}({', '.join(names)})"
+    for label, value in zip(names, values):
+        if math.isnan(value):
+            raise InputError(f"{where}: {label} = nan is not a number: give finite numbers, {form}")
+        if not math.isfinite(value):
+            raise InputError(f"{where}: {label} = {value:g} is too large: give finite numbers, {form}")
+    if kind in ("normal", "lognormal", "truncnormal") and not values[1] > 0:
+        raise InputError(f"{where}: sigma = {values[1]:g} must be > 0 (give a plain number for a constant)")
+    bounds = {"uniform": (0, 1), "truncnormal": (2, 3)}.get(kind)
+    if bounds is not None:
+        low, high = (values[i] for i in bounds)
+        if not low < high:
+            raise InputError(f"{where}: low = {low:g} must be below high = {high:g}")
+        if not math.isfinite(high - low):
+            raise InputError(f"{where}: high - low = {high:g} - ({low:g}) is too large to compute: give bounds "
+                             f"less than {sys.float_info.max:.3g} apart")
+    if kind == "lognormal":
+        mu, sigma = values[0], values[1]
+        if mu >= EXP_MAX:
+            raise InputError(f"{where}: mu = {mu:g} is too large: exp(mu) overflows; give mu below {EXP_MAX:g}")
+        limit = math.sqrt(2.0 * (EXP_MAX - mu))
+        if sigma >= limit:
+            raise InputError(f"{where}: sigma = {sigma:g} is too large: exp(mu + sigma²/2) overflows; with mu = {mu:g} "
+                             f"give sigma below {limit:.4g}")
 
 
 @dataclass(frozen=True)

@@ -7,6 +7,7 @@ one line on stderr; other failures exit with status 1, also on one line — neve
 
 from __future__ import annotations
 
+import errno
 import importlib
 import signal
 import sys
@@ -14,8 +15,10 @@ import warnings
 
 from flightdyn import __version__
 from flightdyn.cli._common import ArgumentParser
+from flightdyn.cli.output import stdout_problem, transliterate_stdout
 from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.processes import Terminated, terminate_like_interrupt
+from flightdyn.plotting.style import quiet_glyphs
 
 COMMAND_MODULES = ("aircraft", "core", "turn", "report", "montecarlo", "serve", "validate", "slides")
 
@@ -64,14 +67,19 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(argv) -> int:
     try:
+        transliterate_stdout()  # a Latin-1 or ASCII terminal gets plain letters, not UnicodeEncodeError mid-table
         parser = build_parser()
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
             commands = ", ".join(sorted(parser._subparsers._group_actions[0].choices))
             return _exit(f"error: give a command: {commands} (see 'flightdyn --help')", 2)
+        problem = stdout_problem()
+        if problem is not None:  # before the work: its output could go nowhere
+            return _exit(f"failure: {problem}", 1)
         with warnings.catch_warnings():
             if getattr(args, "strict_numerics", True):  # the server keeps its own policy per request
                 warnings.simplefilter("error", RuntimeWarning)
+            quiet_glyphs()  # a name in a script the fonts lack is drawn as boxes, without 7 warning lines
             return int(args.func(args) or 0)
     except InputError as exc:
         return _exit(f"error: {_one_line(exc)}", 2)
@@ -86,6 +94,8 @@ def _run(argv) -> int:
         return _exit("failure: out of memory: ask for fewer points", 1)
     except RecursionError:
         return _exit("failure: an input is nested too deeply", 1)
+    except OSError as exc:
+        return _exit(f"failure: {_os_failure(exc)}", 1)
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # noqa: BLE001 - the contract is one line, never a traceback
@@ -94,8 +104,25 @@ def _run(argv) -> int:
 
 def _exit(message: str, status: int) -> int:
     """Print ``flightdyn: <message>`` on stderr (the one line of the contract); return ``status``."""
-    print(f"flightdyn: {message}", file=sys.stderr)
+    if sys.stderr is not None:
+        print(f"flightdyn: {message}", file=sys.stderr)
     return status
+
+
+#: Errors of a write that mean the disk (or the user's quota) is full.
+FULL_DISK_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT})
+
+
+def _os_failure(exc: OSError) -> str:
+    """The one line of a failed system call: a full disk in plain words, any other as the system says it.
+
+    Every output is written aside and renamed at the end (:mod:`flightdyn.core.files`), so a
+    failed write leaves the previous outputs as they were.
+    """
+    if exc.errno in FULL_DISK_ERRNOS:
+        return ("no space left on the device: nothing was written and the previous outputs are kept; free some "
+                "space or write elsewhere")
+    return f"{type(exc).__name__}: {_one_line(exc)}"
 
 
 def _one_line(exc: BaseException) -> str:

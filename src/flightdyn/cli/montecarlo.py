@@ -8,7 +8,7 @@ import numpy as np
 
 from flightdyn.model.registry import get_aircraft
 from flightdyn.core.errors import InputError
-from flightdyn.core.files import check_output_file
+from flightdyn.core.files import atomic_outputs, check_output_file
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY, Status
 from flightdyn.core.units import parse_altitude, parse_duration, parse_mach
 from flightdyn.cli._common import add_command, fmt, print_json, table, typed
@@ -40,6 +40,11 @@ def _whole(text: str, what: str, low: int) -> int:
     if value < low:
         raise InputError(f"{what} = {value} is not allowed: give a whole number >= {low}")
     return value
+
+
+def _step(text: str) -> float:
+    """The ``--dt`` integration step, s, named as such in messages (its range is checked with the duration)."""
+    return parse_duration(text, what="integration step", examples="0.01, 0.01s or 10ms (> 0, at most the duration)")
 
 
 #: The ``montecarlo --help`` description (printed as written).
@@ -75,7 +80,7 @@ def register(subparsers) -> None:
                    help=f"MIL-F-8785C category of the feedback's Level 1 targets (default {DEFAULT_CATEGORY})")
     p.add_argument("--duration", type=typed(parse_duration, "duration"), default=240.0,
                    help="simulated time (240, 240s, 4min; default 240 s)")
-    p.add_argument("--dt", type=typed(parse_duration, "duration"), default=None,
+    p.add_argument("--dt", type=typed(_step, "integration step"), default=None,
                    help="integration step (default: chosen from the fastest mode, about 1e-6 accuracy)")
     p.add_argument("--out", metavar="FILE.nc", help="write every run (draws, trims, outcomes) to a NetCDF file")
     p.add_argument("--figure", metavar="FILE.png", help="write the histograms (16:9; .png, .svg or .pdf)")
@@ -97,20 +102,28 @@ def cmd_montecarlo(args) -> int:
                          w_h=args.wind_shear, mass_coeff=args.mass_coeff, static_margin=args.static_margin,
                          feedback=args.feedback, duration=args.duration, dt=args.dt, category=args.category,
                          progress=not args.quiet and sys.stderr.isatty())
-    files = {}
-    if args.out:
-        result.to_netcdf(args.out)
-        files["netcdf"] = args.out
-    if args.figure:
-        from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
-
-        monte_carlo_figure(result, path=args.figure)
-        files["figure"] = args.figure
+    files = write_outputs(result, netcdf=args.out, figure=args.figure)
     if args.json:
         print_json(result.summary() | {"files": files})
         return 0
     print(_summary_text(result, files))
     return 0
+
+
+def write_outputs(result, *, netcdf: str | None, figure: str | None) -> dict:
+    """Write the NetCDF file and the figure of ``result`` as one set (both or neither): ``{kind: path}``."""
+    files = {kind: path for kind, path in (("netcdf", netcdf), ("figure", figure)) if path}
+    if not files:
+        return files
+    with atomic_outputs(list(files.values())) as tmps:
+        where = dict(zip(files, tmps))
+        if "netcdf" in where:
+            result.to_netcdf(where["netcdf"])
+        if "figure" in where:
+            from flightdyn.plotting.montecarlo import monte_carlo_figure  # lazy: matplotlib only with --figure
+
+            monte_carlo_figure(result, path=where["figure"])
+    return files
 
 
 def _summary_text(result, files: dict) -> str:

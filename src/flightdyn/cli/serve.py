@@ -1,8 +1,10 @@
 """The ``flightdyn serve`` command: the local web explorer (FastAPI + uvicorn).
 
 Binds to 127.0.0.1:8050 by default. Any other address exposes the explorer to the network: the
-command then says so on stderr, and the server accepts any ``Host`` header (on loopback it
-accepts only the loopback names, a guard against DNS rebinding).
+command then says so on stderr, and the server accepts any ``Host`` header. On loopback (decided
+from the address bound, whatever the spelling of ``--host``: ``127.1``, ``0x7f000001``, the
+machine's name, ``localhost``, ``::1``) it accepts only the loopback names and the name given, a
+guard against DNS rebinding.
 """
 
 from __future__ import annotations
@@ -79,38 +81,39 @@ def bind(host: str, port: int) -> socket.socket:
     return sock
 
 
-def _server_class(uvicorn):
-    """uvicorn's server, ending the heavy workers as soon as SIGTERM or SIGINT arrives.
+def guarded_hosts(host: str, address: str, loopback_hosts: tuple[str, ...]) -> tuple[str, ...] | None:
+    """The ``Host`` names the server accepts when bound to ``address`` for ``--host host``.
 
-    uvicorn then stops accepting connections, waits at most :data:`SHUTDOWN_GRACE_S` for open
-    requests (a heavy one answers 503 at once: its worker is gone) and runs the application's
-    shutdown, which joins the workers: the process exits within seconds and leaves no worker.
+    None (any host) only when the bound address is not a loopback address; otherwise the
+    loopback names and ``host`` as typed (so ``http://127.1:8050/`` works).
+
+    Examples
+    --------
+    >>> guarded_hosts("127.1", "127.0.0.1", ("localhost",))
+    ('localhost', '127.1')
+    >>> guarded_hosts("0.0.0.0", "0.0.0.0", ("localhost",)) is None
+    True
     """
-    class Server(uvicorn.Server):
-        def handle_exit(self, sig, frame) -> None:
-            heavy = getattr(self.config.app.state, "heavy", None)
-            if heavy is not None:
-                heavy.terminate_now()
-            super().handle_exit(sig, frame)
+    from flightdyn.web.guard import address_is_loopback
 
-    return Server
+    if not address_is_loopback(address):
+        return None
+    return tuple(dict.fromkeys((*loopback_hosts, host.strip().lower())))
 
 
 def cmd_serve(args) -> int:
     """``flightdyn serve``."""
     # lazy: uvicorn, starlette and the web application (about 0.3 s), needed by this command only
-    import uvicorn
+    from flightdyn.web.app import LOOPBACK_HOSTS, create_app
+    from flightdyn.web.server import make_server, server_config
 
-    from flightdyn.web.app import LOOPBACK_HOSTS, create_app, is_loopback
-
-    loopback = is_loopback(args.host)
     sock = bind(args.host, args.port)
-    port = sock.getsockname()[1]
-    if not loopback:
+    address, port = sock.getsockname()[:2]
+    hosts = guarded_hosts(args.host, address, LOOPBACK_HOSTS)
+    if hosts is None:
         print(f"flightdyn: warning: serving on {args.host}:{port}, which is not a loopback address: anyone who can "
               "reach this machine can use the explorer (it reads and writes no files); use --host 127.0.0.1 to keep "
               "it local", file=sys.stderr)
-    hosts = tuple(dict.fromkeys((*LOOPBACK_HOSTS, args.host.strip().lower()))) if loopback else None
     extra = [ac for found in args.aircraft_file for ac in found]
     names = [ac.name for ac in extra]
     if len(set(names)) != len(names):
@@ -118,9 +121,9 @@ def cmd_serve(args) -> int:
     app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers, aircraft=extra)
     shown = f"[{args.host}]" if ":" in args.host else args.host
     print(f"flightdyn explorer on http://{shown}:{port}/  (API reference: /docs; Ctrl+C to stop)", flush=True)
-    config = uvicorn.Config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),
-                            timeout_graceful_shutdown=SHUTDOWN_GRACE_S)
-    server = _server_class(uvicorn)(config)
+    config = server_config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),
+                           graceful_shutdown_s=SHUTDOWN_GRACE_S)
+    server = make_server(config)  # read timeouts, a connection cap, quiet accept errors (issue 22, item 9)
     try:
         server.run(sockets=[sock])
     finally:

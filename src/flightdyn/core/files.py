@@ -10,11 +10,14 @@ computation starts, with a message that names the path and the reason.
 
 from __future__ import annotations
 
+import ctypes
+import errno
 import os
 import re
 import secrets
 import shutil
 import stat
+import sys
 import tempfile
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
@@ -224,13 +227,94 @@ def _umask_mode(base: int) -> int:
     return base & ~mask
 
 
+def _part_name(target: Path) -> Path:
+    """A new temporary name beside ``target``, with its suffix (writers choose a format from it)."""
+    folder = target.parent if str(target.parent) else Path(".")
+    return folder / f".{target.stem}-{secrets.token_hex(8)}.part{target.suffix}"
+
+
+@contextmanager
+def _signals_held() -> Iterator[None]:
+    """SIGINT, SIGTERM and SIGHUP held (delivered at the end of the block), where the system allows it."""
+    import signal
+    import threading
+
+    held = {signal.SIGINT, signal.SIGTERM, signal.SIGHUP}
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
+@contextmanager
+def atomic_outputs(paths) -> Iterator[list[Path]]:
+    """Write several files as one set: yield temporary paths; rename them all onto ``paths`` at the end.
+
+    Each temporary file is in its target's folder (so each rename is atomic) and has its suffix.
+    If the block raises anything, Ctrl-C and SIGTERM included, every temporary file is removed and
+    every target is left as it was. The renames themselves run with SIGINT, SIGTERM and SIGHUP
+    held, so a signal cannot fall between two of them: the outputs of one command are swapped in
+    together or not at all (only a SIGKILL or a crash of the machine there could split them).
+
+    Parameters
+    ----------
+    paths : sequence of str or Path
+        The final files, all different.
+
+    Yields
+    ------
+    list of Path
+        Where to write each, in the order of ``paths``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> root = tempfile.mkdtemp()
+    >>> with atomic_outputs([os.path.join(root, "a.nc"), os.path.join(root, "a.png")]) as (nc, png):
+    ...     _ = nc.write_text("data"), png.write_text("figure")
+    >>> sorted(os.listdir(root))
+    ['a.nc', 'a.png']
+    """
+    targets = [Path(p) for p in paths]
+    if len({os.path.abspath(t) for t in targets}) != len(targets):
+        raise InputError(f"the same output file is given twice among {', '.join(map(str, targets))}: give different names")
+    # Each name is bound before its file exists, so that an interruption at any instant after its
+    # creation (Ctrl-C, SIGTERM) still finds it in the ``finally`` below.
+    tmps: list[Path] = []
+    try:
+        for target in targets:
+            tmp = _part_name(target)
+            tmps.append(tmp)
+            try:
+                os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
+            except FileExistsError:  # 64 random bits taken by another file: not ours to remove
+                tmps.pop()
+                raise
+        yield list(tmps)
+        mode = _umask_mode(0o666)
+        for tmp in tmps:
+            os.chmod(tmp, mode)
+        with _signals_held():
+            for tmp, target in zip(tmps, targets):
+                os.replace(tmp, target)
+    finally:
+        for tmp in tmps:
+            if tmp.exists():
+                tmp.unlink()
+
+
 @contextmanager
 def atomic_output(path) -> Iterator[Path]:
     """Write ``path`` whole or not at all: yield a temporary path, rename it onto ``path`` at the end.
 
     The temporary file is in the same folder (so the rename is atomic) and has the same suffix
     (so writers that choose a format from it work). If the block raises anything, Ctrl-C and
-    SIGTERM included, the temporary file is removed and ``path`` is left as it was.
+    SIGTERM included, the temporary file is removed and ``path`` is left as it was. Several
+    files written as one set: :func:`atomic_outputs`.
 
     Parameters
     ----------
@@ -251,23 +335,101 @@ def atomic_output(path) -> Iterator[Path]:
     >>> open(target).read()
     'done'
     """
-    target = Path(path)
-    folder = target.parent if str(target.parent) else Path(".")
-    # The name is bound before the file exists, so that an interruption at any instant after its
-    # creation (Ctrl-C, SIGTERM) still finds it in the ``finally`` below.
-    tmp: Path | None = folder / f".{target.stem}-{secrets.token_hex(8)}.part{target.suffix}"
-    try:
-        try:
-            os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))
-        except FileExistsError:  # 64 random bits taken by another file: not ours to remove
-            tmp = None
-            raise
+    with atomic_outputs([path]) as (tmp,):
         yield tmp
-        os.chmod(tmp, _umask_mode(0o666))
-        os.replace(tmp, target)
+
+
+#: Flags of Linux's ``renameat2``: fail if the target exists; swap two paths atomically.
+RENAME_NOREPLACE, RENAME_EXCHANGE = 1, 2
+_AT_FDCWD = -100
+
+
+def _renameat2():
+    """libc's ``renameat2`` (Linux, glibc >= 2.28) through ctypes, or None where there is none.
+
+    ``FLIGHTDYN_NO_RENAME_EXCHANGE=1`` makes it None (the lock is then used: tests run both ways).
+    """
+    if not sys.platform.startswith("linux") or os.environ.get("FLIGHTDYN_NO_RENAME_EXCHANGE"):
+        return None
+    try:
+        function = ctypes.CDLL(None, use_errno=True).renameat2
+    except (OSError, AttributeError):
+        return None
+    function.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    function.restype = ctypes.c_int
+    return function
+
+
+_RENAMEAT2 = _renameat2()
+
+
+def _rename2(src: Path, dst: Path, flags: int) -> None:
+    """``renameat2(src, dst, flags)``; an ``OSError`` with its errno on failure."""
+    if _RENAMEAT2(_AT_FDCWD, os.fsencode(src), _AT_FDCWD, os.fsencode(dst), flags) != 0:
+        code = ctypes.get_errno()
+        raise OSError(code, os.strerror(code), str(dst))
+
+
+def _present(path: Path) -> bool:
+    return path.exists() or path.is_symlink()
+
+
+def _remove(path: Path) -> None:
+    """Remove ``path`` if present: a link or a file unlinked, a folder with its contents."""
+    if path.is_symlink() or path.is_file():
+        path.unlink(missing_ok=True)
+    elif path.exists():
+        shutil.rmtree(path, ignore_errors=True)
+
+
+def _swap_exchanging(work: Path, final: Path) -> bool:
+    """Put ``work`` at ``final`` atomically, whatever other processes do at the same time.
+
+    The previous ``final`` (if any) ends at ``work``, to be removed. False when the file system
+    cannot exchange (nothing is moved then).
+    """
+    while True:
+        try:
+            _rename2(work, final, RENAME_NOREPLACE)
+            return True
+        except OSError as exc:
+            if exc.errno in (errno.EINVAL, errno.ENOSYS, errno.EPERM):
+                return False
+            if exc.errno != errno.EEXIST:
+                raise
+        try:
+            _rename2(work, final, RENAME_EXCHANGE)  # the previous folder is now at ``work``
+            return True
+        except OSError as exc:
+            if exc.errno in (errno.EINVAL, errno.ENOSYS, errno.EPERM):
+                return False
+            if exc.errno != errno.ENOENT:  # removed in between by another writer: try again
+                raise
+
+
+@contextmanager
+def _folder_locked(folder: Path) -> Iterator[None]:
+    """An exclusive lock on ``folder`` itself (``flock`` of the folder: no lock file is left)."""
+    import fcntl
+
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
     finally:
-        if tmp is not None and tmp.exists():
-            tmp.unlink()
+        os.close(fd)  # releases the lock
+
+
+def _swap_locked(work: Path, final: Path, old: Path) -> None:
+    """Put ``work`` at ``final`` with two renames, under the folder's lock; the previous one ends at ``old``."""
+    with _folder_locked(final.parent):
+        try:
+            if _present(final):
+                final.rename(old)
+            work.rename(final)
+        finally:
+            if _present(old) and not _present(final):
+                old.rename(final)  # interrupted between the two renames: the previous folder comes back
 
 
 @contextmanager
@@ -275,7 +437,10 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
     """Build ``folder/name`` in a temporary folder beside it; swap it into place at the end.
 
     The previous ``folder/name`` (if any) stays whole until the new one is complete; on any
-    exception the temporary folder is removed and the previous one is kept.
+    exception the temporary folder is removed and the previous one is kept. Several processes
+    may swap the same folder at once: each swap is atomic and the last one wins, with Linux's
+    ``renameat2(RENAME_EXCHANGE)`` where the system and file system have it, else under an
+    exclusive lock of ``folder``.
 
     Parameters
     ----------
@@ -302,7 +467,7 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
     final = folder / safe_name(name)
     token = secrets.token_hex(8)
     # Both names are bound before anything is created or moved, so that an interruption at any
-    # instant finds, in the ``finally`` below, what there is to remove or to put back.
+    # instant finds, in the ``finally`` below, what there is to remove.
     work: Path | None = folder / f".{name}-{token}"
     old = folder / f".{name}-old-{token}"
     try:
@@ -312,19 +477,12 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
             work = None
             raise
         yield work
-        if final.exists() or final.is_symlink():
-            final.rename(old)
-        work.rename(final)
+        if _RENAMEAT2 is None or not _swap_exchanging(work, final):
+            _swap_locked(work, final, old)
     finally:
-        if old.exists() or old.is_symlink():
-            if not (final.exists() or final.is_symlink()):
-                old.rename(final)  # interrupted between the two renames: the previous folder comes back
-            elif old.is_symlink():
-                old.unlink()
-            else:
-                shutil.rmtree(old, ignore_errors=True)
-        if work is not None and work.exists():
-            shutil.rmtree(work, ignore_errors=True)
+        _remove(old)
+        if work is not None:
+            _remove(work)  # the unfinished folder, or the previous one after an exchange
 
 
 def save_figure(fig, path, **savefig_kwargs) -> Path:

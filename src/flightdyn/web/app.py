@@ -21,7 +21,8 @@ as a JSON object, where ``aircraft`` may also be one aircraft record of the data
 
 Errors: bad input gives 422 with ``{"error": message}``, the message the command line prints;
 a malformed JSON body 400, a body over :data:`MAX_BODY_BYTES` 413, a query string over
-:data:`MAX_QUERY_BYTES` 414, a ``Host`` that is not the server's 400 (DNS-rebinding guard).
+:data:`MAX_QUERY_BYTES` 414, a ``Host`` that is not the server's 400 (DNS-rebinding guard), a
+cross-site request to ``/api/...`` 403 (:func:`~flightdyn.web.guard.cross_site_problem`).
 Heavy requests (simulations, designs, envelopes) run in worker processes, one per worker at a
 time, with a deadline (:data:`~flightdyn.web.pool.HEAVY_DEADLINE_S`, then 504) and stopped when
 the client disconnects; light ones :data:`LIGHT_CONCURRENCY` at a time in the server's event
@@ -49,7 +50,7 @@ from pathlib import Path
 import anyio
 import numpy as np
 from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.requests import Request
+from starlette.requests import ClientDisconnect, Request
 from starlette.responses import FileResponse, HTMLResponse, RedirectResponse, Response
 from starlette.staticfiles import StaticFiles
 
@@ -169,21 +170,30 @@ def api_handling(raw: Mapping) -> dict:
     return doc | {"assessed": True, "levels": levels_doc(hl), "verdict": verdict(hl, category)}
 
 
-def api_envelope(raw: Mapping) -> dict:
-    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
-    # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
-    # which imports them in its warm-up, and the server process starts without them
-    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+def check_envelope_size(raw: Mapping) -> Params:
+    """The parameters of an envelope, refused when its axes stand for more than :data:`ENVELOPE_MAX_POINTS` points.
 
+    Counted from the ranges before any list is made (500 ranges of 1e5 values are refused at
+    once), in the server before the request waits for a worker (issue 22, item 11).
+    """
     p = Params(raw, ENVELOPE, "/api/envelope")
-    ac = request_aircraft(p)
-    # counted from the ranges before any list is made: 500 ranges of 1e5 values are refused at once
     n_alt, all_alt = p.count("altitude", parse_altitude, default=ENVELOPE_ALTITUDES, most=ENVELOPE_MAX_POINTS)
     n_mach, all_mach = p.count("mach", parse_mach, default=ENVELOPE_MACHS, most=ENVELOPE_MAX_POINTS)
     if n_alt * n_mach > ENVELOPE_MAX_POINTS:
         more = "" if all_alt and all_mach else " or more"
         raise InputError(f"the envelope has {n_alt * n_mach}{more} points ({n_alt} altitudes x {n_mach} Mach numbers); "
                          f"at most {ENVELOPE_MAX_POINTS} are allowed: use larger steps")
+    return p
+
+
+def api_envelope(raw: Mapping) -> dict:
+    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
+    # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
+    # which imports them in its warm-up, and the server process starts without them
+    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+
+    p = check_envelope_size(raw)
+    ac = request_aircraft(p)
     altitude = p.items("altitude", parse_altitude, "altitude", default=ENVELOPE_ALTITUDES)
     mach = p.items("mach", parse_mach, "mach", default=ENVELOPE_MACHS)
     static_margin = p.get("static_margin", PARSERS["static_margin"], required=True)
@@ -243,7 +253,8 @@ ROUTES: dict[str, Route] = {
     "/api/feedback": Route(api_feedback, FEEDBACK, "PHR state feedback: K, poles, levels, closed-loop responses",
                            EXAMPLE + "&ph_zeta_min=0.5", heavy=True),
     "/api/envelope": Route(api_envelope, ENVELOPE, "Status, damping and level maps over altitude x Mach, and the real speed boundary (M_MO, V_MO)",
-                           "aircraft=A320&static_margin=0.2&mass_coeff=0.5", heavy=True),
+                           "aircraft=A320&static_margin=0.2&mass_coeff=0.5", heavy=True,
+                           check=check_envelope_size),
     "/api/turn": Route(api_turn, TURN, "Coordinated level turn, rules of thumb, seed tables (flightdyn turn --json)",
                        "speed=180kt&bank=27", post=False),
 }
@@ -257,10 +268,20 @@ SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default
           "lang": "fr or en (default fr)", "format": "pptx or pdf (default pptx)"}
 
 
+def _printable(name: str):
+    """A parser of a text without control characters (a NUL reached the file system as a 500)."""
+    def parse(text: str) -> str:
+        if any(ord(c) < 32 or ord(c) == 127 for c in text):
+            raise InputError(f"{name} {text[:40]!r} holds control characters: expected {SLIDES[name]}")
+        return text
+
+    return parse
+
+
 def api_slides(raw: Mapping) -> FileAnswer:
     """The deck of ``flightdyn slides`` as a file (:func:`flightdyn.slides.deck_file`)."""
     p = Params(raw, SLIDES, "/api/slides")
-    name, story, lang, fmt = [p.get(key, str, default=default) for key, default in
+    name, story, lang, fmt = [p.get(key, _printable(key), default=default) for key, default in
                               (("aircraft", "A320"), ("story", "overview"), ("lang", "fr"), ("format", "pptx"))]
     ac = builtin_aircraft(name)  # a name only: never a path (the server's files come from its command line)
     return FileAnswer(*deck_file(ac, story, lang, fmt, fleet=served_aircraft()))
@@ -296,6 +317,8 @@ def heavy_task(path: str, raw: dict) -> tuple[str, bytes | str]:
 async def _compute(request: Request, path: str, route: Route, raw: dict):
     """The answer of ``route`` for ``raw``: light routes in a server thread, heavy ones in a worker."""
     heavy = request.app.state.heavy
+    if route.check is not None:  # cheap checks here, before the request waits for a worker or a thread
+        route.check(raw)
     if route.heavy and heavy.count > 0:
         kind, payload = await heavy.run(path, raw, disconnected=request.is_disconnected)
         if kind == "ok":
@@ -336,6 +359,10 @@ def _endpoint(path: str, route: Route, post: bool):
             return error_response(503, str(exc))
         except ClientGone:
             return error_response(499, "the client closed the request; its computation was stopped")
+        except ClientDisconnect:  # gone mid-body: nothing to answer, one line in the log (no traceback)
+            client = request.client.host if request.client else "a client"
+            log.warning("%s closed the connection before sending the whole body of POST %s", client, path)
+            return error_response(499, "the client closed the connection before sending the whole body")
 
     return endpoint
 

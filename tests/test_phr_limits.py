@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -10,6 +12,7 @@ from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.core.errors import InputError
 from flightdyn.qualities.phr_limits import A320_THS_LIMITS, PhrLimits, simulate_phr_limited
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
+from flightdyn.simulation.trims import concat_trims
 
 
 @pytest.fixture(scope="module")
@@ -56,3 +59,47 @@ def test_bad_step_refused(point):
     tr, k = point
     with pytest.raises(InputError, match="dt"):
         simulate_phr_limited(tr, feedback=k, initial_deviation=np.zeros(6), dt=0.1)
+
+
+# --- regression: the outputs recorded from the numpy integrator of before issue 23 ------------------
+
+RECORDED = Path(__file__).parent / "data" / "phr_limited_numpy.npz"
+CASES = ("q5", "saturating", "q6", "fleet")
+
+
+@pytest.fixture(scope="module")
+def recorded():
+    with np.load(RECORDED) as data:
+        return {key: data[key] for key in data.files}
+
+
+def _case(recorded, name):
+    return {key.split("/", 1)[1]: value for key, value in recorded.items() if key.startswith(name + "/")}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_equals_the_recorded_numpy_integrator(recorded, name):
+    """A regression test, not a verification: the compiled flight equals, to 1e-9 relative, the numpy
+    RK4 it replaced (recorded by ``tests/data/record_phr_limited.py`` before that one was deleted)."""
+    case = _case(recorded, name)
+    runs = [fd.trim(str(a), altitude=p[0], mach=p[1], static_margin=p[2], mass_coeff=p[3])
+            for a, p in zip(case["aircraft"], case["points"])]
+    tr = runs[0] if len(runs) == 1 else concat_trims(*runs)
+    np.testing.assert_allclose(np.reshape(tr.state, (-1, 6)), case["trim_state"], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(np.reshape(tr.control, (-1, 2)), case["trim_control"], rtol=1e-12, atol=1e-15)
+    duration, dt, store_every = case["options"]
+    lo, hi, rate, tau = case["limits"]
+    run = simulate_phr_limited(tr, feedback=case["feedback"], initial_deviation=case["initial_deviation"],
+                               duration=float(duration), dt=float(dt), store_every=int(store_every),
+                               limits=PhrLimits(lo, hi, rate, tau, "recorded"))
+    np.testing.assert_allclose(run.time, case["time"], rtol=1e-12)
+    for field in ("trim_outside_travel", "travel_saturated", "rate_saturated", "left_domain"):
+        np.testing.assert_array_equal(getattr(run, field), case[field], err_msg=field)
+    np.testing.assert_allclose(run.time_at_rate_limit, case["time_at_rate_limit"], rtol=1e-9, atol=1e-9 * duration)
+    for field in ("states", "dphr", "final_ratio"):
+        got, ref = getattr(run, field), case[field]
+        np.testing.assert_array_equal(np.isnan(got), np.isnan(ref), err_msg=field)
+        # 1e-9 of each quantity's own scale (the largest |value| of each state component over the case)
+        scale = np.nanmax(np.abs(ref), axis=tuple(range(ref.ndim - 1))) if field == "states" else np.nanmax(np.abs(ref))
+        error = np.nan_to_num(np.abs(got - ref)) / scale
+        assert error.max() <= 1e-9, f"{field}: largest error {error.max():.3g} of the quantity's scale"

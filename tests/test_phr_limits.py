@@ -1,4 +1,4 @@
-"""The PHR feedback with travel and rate limits (phr_limits.py)."""
+"""The PHR feedback with travel and rate limits (qualities/phr_limits.py, simulation/limited.py)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ import pytest
 import flightdyn as fd
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.core.errors import InputError
-from flightdyn.qualities.phr_limits import A320_THS_LIMITS, PhrLimits, simulate_phr_limited
+from flightdyn.qualities.phr_limits import A320_THS_LIMITS, PhrLimits
+from flightdyn.simulation.limited import simulate_phr_limited
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.simulation.trims import concat_trims
 
@@ -80,7 +81,7 @@ def _case(recorded, name):
 @pytest.mark.parametrize("name", CASES)
 def test_equals_the_recorded_numpy_integrator(recorded, name):
     """A regression test, not a verification: the compiled flight equals, to 1e-9 relative, the numpy
-    RK4 it replaced (recorded by ``tests/data/record_phr_limited.py`` before that one was deleted)."""
+    RK4 it replaced (recorded by ``tests/data/record_phr_limited.py`` of commit 5fc3abc, deleted with it)."""
     case = _case(recorded, name)
     runs = [fd.trim(str(a), altitude=p[0], mach=p[1], static_margin=p[2], mass_coeff=p[3])
             for a, p in zip(case["aircraft"], case["points"])]

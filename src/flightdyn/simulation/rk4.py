@@ -15,6 +15,10 @@ Nothing of the model is written here: the right-hand side is
    successive steps (:func:`_update`, :func:`_refine`);
 4. the samples stored every ``store_every`` steps.
 
+:func:`fly_limited` is the same RK4 with a saturating actuator: the PHR deflection a seventh state,
+moved by a servo whose command is clipped to the stabiliser's travel and whose speed to its rate
+(:func:`flightdyn.simulation.limited.simulate_phr_limited`).
+
 The controls and the load factor at the frozen states need the input at the exit instants, which
 compiled code cannot call: :class:`_Integrator` evaluates them after the loop (:func:`exit_values`).
 A Python input signal is evaluated on the time grid beforehand, per step and half step, in blocks
@@ -402,6 +406,97 @@ def exit_values(P, FROZEN, rows, DPHR, DTH):
         x = FROZEN[i]
         FROZEN[i, 6], FROZEN[i, 7] = DPHR[k], DTH[k]
         FROZEN[i, 8] = _rhs_nz(P[i], x[:6], DPHR[k], DTH[k], out)
+
+
+# --- the saturating actuator: the PHR's travel and rate limits ------------------------------------
+
+@_inline
+def _clip(v, lo, hi):
+    """v clipped to [lo, hi]; NaN stays NaN (as ``np.clip``)."""
+    if v < lo:
+        return lo
+    if v > hi:
+        return hi
+    return v
+
+
+@_inline
+def _servo(x, d, u0, g, e, lo, hi, rate, tau):
+    """dδ/dt = clip((clip(δ_PHRe − K (x4 − x4e), lo, hi) − δ) / τ, −ṙ, ṙ) of the servo at (x, δ)."""
+    return _clip((_clip(_dphr_t(u0, g, x, e, True), lo, hi) - d) / tau, -rate, rate)
+
+
+@_jit
+def _fly_limited_run(i, n_steps, h, store_every, P, X, UE, X4E, GAINS, lo, hi, rate, tau, TRAVEL, RATE, RATE_TIME,
+                     LEFT, STATES, DPHR):
+    """Run ``i`` of :func:`fly_limited`: the state (x, δ) in registers, the samples and flags into its rows."""
+    p = P[i].copy()
+    x = (X[i, 0], X[i, 1], X[i, 2], X[i, 3], X[i, 4], X[i, 5])
+    g = (GAINS[i, 0], GAINS[i, 1], GAINS[i, 2], GAINS[i, 3])
+    e = (X4E[i, 0], X4E[i, 1], X4E[i, 2], X4E[i, 3])
+    u0, u1 = UE[i, 0], UE[i, 1]
+    d = u0
+    hh, h6 = 0.5 * h, h / 6.0
+    travel, at_rate, rate_time = False, False, 0.0
+    for j in range(6):
+        STATES[0, i, j] = x[j]
+    DPHR[0, i] = d
+    sample = 1
+    for step in range(1, n_steps + 1):
+        raw = _dphr_t(u0, g, x, e, True)
+        if raw < lo or raw > hi:
+            travel = True
+        if abs(_clip(raw, lo, hi) - d) / tau > rate * (1 + 1e-9):
+            at_rate = True
+            rate_time += h
+        k1, s1 = _f(p, x, d, u1), _servo(x, d, u0, g, e, lo, hi, rate, tau)
+        xs, ds = _axpy(x, hh, k1), d + hh * s1
+        k2, s2 = _f(p, xs, ds, u1), _servo(xs, ds, u0, g, e, lo, hi, rate, tau)
+        xs, ds = _axpy(x, hh, k2), d + hh * s2
+        k3, s3 = _f(p, xs, ds, u1), _servo(xs, ds, u0, g, e, lo, hi, rate, tau)
+        xs, ds = _axpy(x, h, k3), d + h * s3
+        k4, s4 = _f(p, xs, ds, u1), _servo(xs, ds, u0, g, e, lo, hi, rate, tau)
+        x_new = (x[0] + h6 * (((k1[0] + 2.0 * k2[0]) + 2.0 * k3[0]) + k4[0]),
+                 x[1] + h6 * (((k1[1] + 2.0 * k2[1]) + 2.0 * k3[1]) + k4[1]),
+                 x[2] + h6 * (((k1[2] + 2.0 * k2[2]) + 2.0 * k3[2]) + k4[2]),
+                 x[3] + h6 * (((k1[3] + 2.0 * k2[3]) + 2.0 * k3[3]) + k4[3]),
+                 x[4] + h6 * (((k1[4] + 2.0 * k2[4]) + 2.0 * k3[4]) + k4[4]),
+                 x[5] + h6 * (((k1[5] + 2.0 * k2[5]) + 2.0 * k3[5]) + k4[5]))
+        d_new = d + h6 * (((s1 + 2.0 * s2) + 2.0 * s3) + s4)
+        if _violated(x_new) or not np.isfinite(x_new[0] + d_new):
+            LEFT[i] = True
+            break
+        x, d = x_new, d_new
+        if step % store_every == 0 or step == n_steps:
+            for j in range(6):
+                STATES[sample, i, j] = x[j]
+            DPHR[sample, i] = d
+            sample += 1
+    for s in range(sample, STATES.shape[0]):  # frozen at the last state inside the domain
+        for j in range(6):
+            STATES[s, i, j] = x[j]
+        DPHR[s, i] = d
+    TRAVEL[i], RATE[i], RATE_TIME[i] = travel, at_rate, rate_time
+
+
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def fly_limited(n_steps, h, store_every, P, X, UE, X4E, GAINS, lo, hi, rate, tau, LIVE, TRAVEL, RATE, RATE_TIME, LEFT,
+                STATES, DPHR):
+    """Steps 1 … ``n_steps`` of every run with the PHR moved by a saturating servo, the runs shared between the threads.
+
+    The state of run i is (x, δ): x = X[i] (6,) at t = 0, δ the actual PHR deflection starting at
+    UE[i, 0] = δ_PHRe, moved by dδ/dt = clip((δ_c − δ)/τ, −``rate``, ``rate``) toward the command
+    δ_c = clip(δ_PHRe − GAINS[i] (x4 − X4E[i]), ``lo``, ``hi``), each RK4 stage; δ_th = UE[i, 1] is held.
+    Per run and step, before the step: TRAVEL[i] when the command was clipped, RATE[i] and RATE_TIME[i]
+    (+= h) when the servo speed is at its limit. A run whose new state leaves the domain (as
+    :func:`_violated`) or is not finite is frozen at its last state inside (LEFT[i]). STATES
+    (n_t, n, 6) and DPHR (n_t, n) receive t = 0 and every ``store_every``-th step and the last one;
+    runs not LIVE are not flown (their rows are left as given).
+    """
+    for i in numba.prange(X.shape[0]):
+        if LIVE[i]:
+            _fly_limited_run(i, n_steps, h, store_every, P, X, UE, X4E, GAINS, lo, hi, rate, tau, TRAVEL, RATE,
+                             RATE_TIME, LEFT, STATES, DPHR)
 
 
 # --- the batch --------------------------------------------------------------------------------------

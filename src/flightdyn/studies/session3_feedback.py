@@ -14,7 +14,8 @@ from flightdyn.model.registry import get_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.i18n import pick, text
 from flightdyn.analysis.linear import linearize
-from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY, simulate_phr_limited
+from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY
+from flightdyn.simulation.limited import simulate_phr_limited
 from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedule, grid_levels, level_counts
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim

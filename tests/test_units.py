@@ -1,9 +1,13 @@
 """Parsing of quantities typed by a person (SPEC decision 13)."""
 
 import math
+import subprocess
+import sys
 
+import numpy as np
 import pytest
 
+from flightdyn.core import units
 from flightdyn.core.errors import InputError
 from flightdyn.core.units import parse_altitude, parse_angle, parse_length, parse_mach, parse_rate, parse_speed
 
@@ -58,3 +62,19 @@ def test_wrong_dimension_named():
 def test_parser_exceptions_become_input_errors(bad):
     with pytest.raises(InputError):
         parse_altitude(bad)
+
+
+@pytest.mark.parametrize("default_unit, target", sorted(units._BARE_CONVERSIONS))
+def test_bare_numbers_without_pint_are_pints(default_unit, target):
+    """A bare number skips pint (issue 23, item 4): the value is the one pint gives, to the bit."""
+    ureg = units._registry()
+    rng = np.random.default_rng(23)
+    for value in [0.0, -0.0, 1.0, 27.0, 8000.0, 1e300, *rng.uniform(-1e4, 1e4, 500), *rng.uniform(-1, 1, 500)]:
+        expected = float(ureg.Quantity(float(value), default_unit).to(target).magnitude)
+        assert units._BARE_CONVERSIONS[default_unit, target](float(value)) == expected
+
+
+def test_a_bare_altitude_does_not_import_pint():
+    code = "import sys; from flightdyn.core.units import parse_altitude; parse_altitude('8000'); print('pint' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"

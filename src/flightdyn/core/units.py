@@ -37,10 +37,14 @@ def _registry():
     return ureg
 
 
+#: Bare numbers converted without pint (importing pint and building its registry costs about 0.5 s,
+#: most of a cold ``flightdyn trim``): (default unit, target) -> conversion, each exactly pint's
+#: (``tests/test_units.py`` checks it).
+_BARE_CONVERSIONS = {("m", "m"): float, ("second", "second"): float, ("degree", "radian"): math.radians}
+
+
 def _quantity(text: str, what: str, default_unit: str, target: str, examples: str) -> float:
     """Parse ``text`` as a quantity convertible to ``target``; a bare number takes ``default_unit``."""
-    import pint
-
     raw = str(text).strip()
     if not raw:
         raise InputError(f"empty {what}: give a value such as {examples}")
@@ -52,11 +56,24 @@ def _quantity(text: str, what: str, default_unit: str, target: str, examples: st
     if ":" in raw or "," in raw:
         raise InputError(f"malformed {what} {raw!r}: expected one value such as {examples} (where a list is allowed, "
                          "give several values or a range START:STOP:STEP)")
-    ureg = _registry()
     try:
         number = float(raw)
     except ValueError:
         number = None
+    if number is not None and (default_unit, target) in _BARE_CONVERSIONS:
+        si = _BARE_CONVERSIONS[default_unit, target](number)
+    else:
+        si = _with_pint(raw, number, what, default_unit, target, examples)
+    if not math.isfinite(si):
+        raise InputError(f"{what} {raw!r} is too large: it is not a finite number in SI units")
+    return si
+
+
+def _with_pint(raw: str, number: float | None, what: str, default_unit: str, target: str, examples: str) -> float:
+    """:func:`_quantity` by pint: ``raw`` (``number`` if it is a bare number) in ``target`` units."""
+    import pint
+
+    ureg = _registry()
     if number is not None:
         value = ureg.Quantity(number, default_unit)
     elif not re.match(r"^[-+]?(\d|\.\d)", raw):
@@ -71,7 +88,7 @@ def _quantity(text: str, what: str, default_unit: str, target: str, examples: st
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)  # an overflow is refused below, by name
-            si = float(value.to(target).magnitude)
+            return float(value.to(target).magnitude)
     except pint.errors.DimensionalityError:
         unit = f"{value.units:~}"
         if not unit:
@@ -79,9 +96,6 @@ def _quantity(text: str, what: str, default_unit: str, target: str, examples: st
         raise InputError(f"{what} {raw!r} has units of {unit}, not of {what}: use e.g. {examples}") from None
     except Exception:  # noqa: BLE001 - e.g. offset units or complex magnitudes
         raise InputError(f"malformed {what} {raw!r}: expected a number with a unit such as {examples}") from None
-    if not math.isfinite(si):
-        raise InputError(f"{what} {raw!r} is too large: it is not a finite number in SI units")
-    return si
 
 
 def parse_altitude(text: str | float) -> float:

@@ -61,10 +61,13 @@ def _batch_simulation(out: str) -> None:
 
 
 def _report_time(out: str) -> None:
-    seq, par, ratio = map(float, re.search(rf"sequential\s+{NUMBER} s\s+parallel \(\d+ processes\)\s+{NUMBER} s\s+"
-                                           rf"ratio {NUMBER}x", out).groups())
-    # the ratio is the quotient of the two printed times (each rounded to 0.05 s, the ratio to 0.005)
-    assert (seq - 0.05) / (par + 0.05) - 0.005 <= ratio <= (seq + 0.05) / (par - 0.05) + 0.005
+    rows = re.findall(rf"^(session1 \(en\)|sum of the sections, one process each)\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}x$", out,
+                      flags=re.M)
+    assert [r[0] for r in rows] == ["session1 (en)", "sum of the sections, one process each"]
+    for _, base, this, ratio in rows:
+        base, this, ratio = float(base), float(this), float(ratio)
+        # the ratio is the quotient of the two printed times (each rounded to 0.005 s, the ratio to 0.005)
+        assert (base - 0.005) / (this + 0.005) - 0.005 <= ratio <= (base + 0.005) / (this - 0.005) + 0.005
 
 
 def _web_load(out: str) -> None:

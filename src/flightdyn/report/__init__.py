@@ -8,6 +8,7 @@ at the end; nothing outside ``DIR/<aircraft>/`` is left behind. Output is determ
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
 from collections.abc import Callable
@@ -37,11 +38,23 @@ SECTIONS = (
 )
 
 
-def _builders() -> dict[str, Callable]:
-    from flightdyn.studies import envelope, session1, session2, session3, turns, validity
+#: The study function of each section: (module of :mod:`flightdyn.studies`, function), imported on use.
+_BUILDERS = {"session1": ("session1", "session1"), "session2": ("session2", "session2"),
+             "session3": ("session3", "session3"), "turn": ("turns", "turn_studies"),
+             "envelope": ("envelope", "envelope_studies"), "validity": ("validity", "validity_studies")}
 
-    return {"session1": session1.session1, "session2": session2.session2, "session3": session3.session3,
-            "turn": turns.turn_studies, "envelope": envelope.envelope_studies, "validity": validity.validity_studies}
+
+def _builder(name: str) -> Callable:
+    """The study function of section ``name``; imports only its module (a worker imports what its section needs)."""
+    module, function = _BUILDERS[name]
+    return getattr(importlib.import_module(f"flightdyn.studies.{module}"), function)
+
+
+def _builders() -> dict[str, Callable]:
+    """Every section's study function (imports every study module)."""
+    from flightdyn.studies import envelope, session1, session2, session3, turns, validity  # noqa: F401 (the layers)
+
+    return {name: _builder(name) for name in _BUILDERS}
 
 
 def _write_data(study, folder: Path) -> str | None:
@@ -64,7 +77,7 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple
     from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
-    for study in _builders()[name](ac):
+    for study in _builder(name)(ac):
         fig = study.plot(lang=lang)
         save(fig, work / "figures" / study.key)
         fig.clear()

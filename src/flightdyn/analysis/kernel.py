@@ -649,6 +649,9 @@ def parameter_table(cfg, shape) -> np.ndarray:
     return out
 
 
+#: Seconds of the first compile (issue 23, measured on a fresh clone, quiet 2-core machine): the
+#: one-thread kernel with the functions it shares (True key: the parallel kernel once those are cached).
+COMPILE_SECONDS = {False: 10.0, True: 2.0}
 #: Below this many points the grid runs on one thread: starting the threads costs more than it saves.
 PARALLEL_MIN_POINTS = 20_000
 
@@ -671,6 +674,8 @@ def run_grid(ptab, altitudes, machs, gamma: float, *, parallel: bool | None = No
     if parallel is None:
         parallel = n >= PARALLEL_MIN_POINTS
     kernel = grid_kernel if parallel else grid_kernel_serial
+    compiled.announce_compile(kernel, "the parallel grid kernel" if parallel else "the grid kernel",
+                              COMPILE_SECONDS[parallel and not compiled.cache_is_cold(grid_kernel_serial)])
     ptab = np.ascontiguousarray(ptab, dtype=float)
     tables = configuration_tables(ptab)
     altitudes = altitude_table(np.ascontiguousarray(altitudes, dtype=float))

@@ -22,6 +22,7 @@ from __future__ import annotations
 import hashlib
 import inspect
 import os
+import sys
 from pathlib import Path
 
 from numba.core import caching
@@ -94,3 +95,30 @@ def cache_keyed_on_model(module_file) -> tuple[Path, ...]:
     sources = (Path(module_file), *MODEL_SOURCES)
     _KEYED[os.path.abspath(module_file)] = sources
     return sources
+
+
+def cache_is_cold(dispatcher) -> bool:
+    """Whether calling ``dispatcher`` (a ``numba.njit(cache=True)`` function) now compiles it.
+
+    True when it is not compiled in this process yet and its disk cache has no entry for the
+    current sources (no index file, another numba, or a stale stamp): one small file read, no
+    compilation. False when numba's cache cannot be inspected (its private layout changed).
+    """
+    if dispatcher.overloads:
+        return False
+    try:
+        return not dispatcher._cache._cache_file._load_index()
+    except Exception:  # noqa: BLE001 - numba's private cache API: never fail for want of a progress line
+        return False
+
+
+def announce_compile(dispatcher, what: str, seconds: float) -> bool:
+    """Print ``flightdyn: compiling <what>, once: ~<seconds> s`` on stderr if ``dispatcher``'s cache is cold.
+
+    The first use after an install compiles the kernels (cached on disk afterwards, keyed on the
+    model's sources): a user should know why that call takes seconds. Returns whether it printed.
+    """
+    if not cache_is_cold(dispatcher):
+        return False
+    print(f"flightdyn: compiling {what}, once: ~{seconds:.0f} s", file=sys.stderr, flush=True)
+    return True

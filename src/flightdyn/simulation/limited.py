@@ -139,7 +139,10 @@ def simulate_phr_limited(trim_result, *, feedback, initial_deviation, duration: 
                          f"{exc}") from None
     if not (np.isfinite(k).all() and np.isfinite(dev).all() and np.isfinite(x_e).all()):
         raise InputError("feedback, initial_deviation and the trims must be finite (no point without equilibrium)")
-    from flightdyn.simulation.rk4 import fly_limited  # lazy: numba and the compiled loop
+    from flightdyn.model import compiled
+    from flightdyn.simulation.rk4 import COMPILE_SECONDS, fly_limited  # lazy: numba and the compiled loop
+
+    compiled.announce_compile(fly_limited, "the PHR-limited RK4", COMPILE_SECONDS["fly_limited"])
 
     lo, hi, rate, tau = limits.travel_min, limits.travel_max, limits.rate_max, limits.servo_time_constant
     outside_trim = (u_e[:, 0] < lo) | (u_e[:, 0] > hi)

@@ -62,6 +62,9 @@ _ALT_LOW, _ALT_HIGH = ALTITUDE_MIN - ALTITUDE_MARGIN, ALTITUDE_MAX + ALTITUDE_MA
 _ALPHA_LOW, _ALPHA_HIGH = ALPHA_MIN - ALPHA_MARGIN, ALPHA_MAX + ALPHA_MARGIN
 #: Scan points of the crossing search on [0, 1], then bisection steps.
 _SCAN, _BISECTIONS = 33, 60
+#: Seconds of the first compile of :func:`fly` (with :func:`start`) and of :func:`fly_limited` (issue 23,
+#: measured on a fresh clone, 2-core machine), announced on stderr when their cache is cold.
+COMPILE_SECONDS = {"fly": 15.0, "fly_limited": 9.0}
 #: Most input values (steps x runs) evaluated beforehand per block of steps.
 BLOCK_VALUES = 1 << 21
 
@@ -544,6 +547,7 @@ class _Integrator:
         sample_steps = np.ascontiguousarray(sample_steps, dtype=np.int64)
         samples = np.full((9, n, sample_steps.size), np.nan)
         common = (self.ptab, x, k1, self.x4e, self.alpha_e, self.dphr_e)
+        compiled.announce_compile(fly, "the batched RK4", COMPILE_SECONDS["fly"])
         start(*common, np.ascontiguousarray(u_in0, dtype=float), self.gains, self.has_gain, m, hist, count, high, low,
               live, exit_time, exit_reason, frozen, samples, bool(sample_steps.size and sample_steps[0] == 0),
               last_sample)

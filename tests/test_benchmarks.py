@@ -70,6 +70,17 @@ def _report_time(out: str) -> None:
         assert (base - 0.005) / (this + 0.005) - 0.005 <= ratio <= (base + 0.005) / (this - 0.005) + 0.005
 
 
+def _figure_save(out: str) -> None:
+    rows = re.findall(r"^(\S+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)$", out, flags=re.M)
+    assert [r[0] for r in rows][-1] == "total" and len(rows) == 2  # the smoke run: one figure and the total
+    figure, total = ([int(v) for v in r[1:]] for r in rows)
+    assert figure == total
+    before, saved = total[0], total[1]
+    ratio = float(re.search(rf"ratio before / save\(\): {NUMBER}x", out).group(1))
+    # each total is printed to 0.5 ms, the ratio to 0.005
+    assert (before - 0.5) / (saved + 0.5) - 0.005 <= ratio <= (before + 0.5) / max(saved - 0.5, 1e-9) + 0.005
+
+
 def _web_load(out: str) -> None:
     counts = [int(n) for n in re.findall(r"n=\s*(\d+)", out)]
     errors = [int(e) for e in re.findall(r"errors (\d+)", out)]
@@ -90,7 +101,7 @@ def _kernel_scale(out: str) -> None:
 
 
 CHECKS = {"seed_grid.py": _seed_grid, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
-          "report_time.py": _report_time, "web_load.py": _web_load}
+          "report_time.py": _report_time, "figure_save.py": _figure_save, "web_load.py": _web_load}
 
 
 def test_every_benchmark_is_checked():

@@ -76,16 +76,30 @@ def _grid_in(ax, nrows, ncols):
 
 
 def save(fig, stem, *, formats=("png", "svg")) -> list:
-    """Save ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``; deterministic metadata."""
+    """Save ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``; deterministic metadata.
+
+    The layout engine (constrained layout) runs once, for the first format; the others are written
+    with that layout frozen, then the engine is put back. The PNG is the one laid out alone (the
+    same pixels as before); the SVG takes the PNG's layout (text positions within a few points of
+    its own). Issue 23, item 3: the second run of the engine was about a quarter of the SVG's cost
+    (``benchmarks/figure_save.py``).
+    """
     from pathlib import Path
 
     stem = Path(stem)
     paths = []
-    for fmt in formats:
-        path = stem.with_suffix(f".{fmt}")
-        metadata = {"Date": None} if fmt == "svg" else {"Software": None}
-        fig.savefig(path, dpi=DPI, format=fmt, metadata=metadata)
-        paths.append(path)
+    engine = fig.get_layout_engine()
+    try:
+        for fmt in formats:
+            path = stem.with_suffix(f".{fmt}")
+            metadata = {"Date": None} if fmt == "svg" else {"Software": None}
+            fig.savefig(path, dpi=DPI, format=fmt, metadata=metadata)
+            paths.append(path)
+            if engine is not None:
+                fig.set_layout_engine("none")  # keep the positions just computed
+    finally:
+        if engine is not None:
+            fig.set_layout_engine(engine)
     return paths
 
 

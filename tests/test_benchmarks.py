@@ -81,6 +81,16 @@ def _figure_save(out: str) -> None:
     assert (before - 0.5) / (saved + 0.5) - 0.005 <= ratio <= (before + 0.5) / max(saved - 0.5, 1e-9) + 0.005
 
 
+def _import_time(out: str) -> None:
+    for label in ("import flightdyn", "flightdyn trim"):
+        assert re.search(rf"^{label} \(this\): imports \d+ ms, top 10 packages", out, flags=re.M), label
+        base, this, ratio = map(float, re.search(rf"{label}, wall of a fresh process: baseline {NUMBER} s, this "
+                                                 rf"{NUMBER} s, ratio {NUMBER}x", out).groups())
+        # each time is printed to 0.0005 s, the ratio to 0.005
+        assert (base - 5e-4) / (this + 5e-4) - 0.005 <= ratio <= (base + 5e-4) / (this - 5e-4) + 0.005
+    assert "pint" not in re.search(r"flightdyn trim \(this\).*\n(.*)", out).group(1)  # a bare number needs no pint
+
+
 def _web_load(out: str) -> None:
     counts = [int(n) for n in re.findall(r"n=\s*(\d+)", out)]
     errors = [int(e) for e in re.findall(r"errors (\d+)", out)]
@@ -101,7 +111,7 @@ def _kernel_scale(out: str) -> None:
 
 
 CHECKS = {"seed_grid.py": _seed_grid, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
-          "report_time.py": _report_time, "figure_save.py": _figure_save, "web_load.py": _web_load}
+          "report_time.py": _report_time, "figure_save.py": _figure_save, "import_time.py": _import_time, "web_load.py": _web_load}
 
 
 def test_every_benchmark_is_checked():

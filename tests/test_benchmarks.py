@@ -61,10 +61,34 @@ def _batch_simulation(out: str) -> None:
 
 
 def _report_time(out: str) -> None:
-    seq, par, ratio = map(float, re.search(rf"sequential\s+{NUMBER} s\s+parallel \(\d+ processes\)\s+{NUMBER} s\s+"
-                                           rf"ratio {NUMBER}x", out).groups())
-    # the ratio is the quotient of the two printed times (each rounded to 0.05 s, the ratio to 0.005)
-    assert (seq - 0.05) / (par + 0.05) - 0.005 <= ratio <= (seq + 0.05) / (par - 0.05) + 0.005
+    rows = re.findall(rf"^(session1 \(en\)|sum of the sections, one process each)\s+{NUMBER}\s+{NUMBER}\s+{NUMBER}x$", out,
+                      flags=re.M)
+    assert [r[0] for r in rows] == ["session1 (en)", "sum of the sections, one process each"]
+    for _, base, this, ratio in rows:
+        base, this, ratio = float(base), float(this), float(ratio)
+        # the ratio is the quotient of the two printed times (each rounded to 0.005 s, the ratio to 0.005)
+        assert (base - 0.005) / (this + 0.005) - 0.005 <= ratio <= (base + 0.005) / (this - 0.005) + 0.005
+
+
+def _figure_save(out: str) -> None:
+    rows = re.findall(r"^(\S+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)$", out, flags=re.M)
+    assert [r[0] for r in rows][-1] == "total" and len(rows) == 2  # the smoke run: one figure and the total
+    figure, total = ([int(v) for v in r[1:]] for r in rows)
+    assert figure == total
+    before, saved = total[0], total[1]
+    ratio = float(re.search(rf"ratio before / save\(\): {NUMBER}x", out).group(1))
+    # each total is printed to 0.5 ms, the ratio to 0.005
+    assert (before - 0.5) / (saved + 0.5) - 0.005 <= ratio <= (before + 0.5) / max(saved - 0.5, 1e-9) + 0.005
+
+
+def _import_time(out: str) -> None:
+    for label in ("import flightdyn", "flightdyn trim"):
+        assert re.search(rf"^{label} \(this\): imports \d+ ms, top 10 packages", out, flags=re.M), label
+        base, this, ratio = map(float, re.search(rf"{label}, wall of a fresh process: baseline {NUMBER} s, this "
+                                                 rf"{NUMBER} s, ratio {NUMBER}x", out).groups())
+        # each time is printed to 0.0005 s, the ratio to 0.005
+        assert (base - 5e-4) / (this + 5e-4) - 0.005 <= ratio <= (base + 5e-4) / (this - 5e-4) + 0.005
+    assert "pint" not in re.search(r"flightdyn trim \(this\).*\n(.*)", out).group(1)  # a bare number needs no pint
 
 
 def _web_load(out: str) -> None:
@@ -87,7 +111,7 @@ def _kernel_scale(out: str) -> None:
 
 
 CHECKS = {"seed_grid.py": _seed_grid, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
-          "report_time.py": _report_time, "web_load.py": _web_load}
+          "report_time.py": _report_time, "figure_save.py": _figure_save, "import_time.py": _import_time, "web_load.py": _web_load}
 
 
 def test_every_benchmark_is_checked():

@@ -8,6 +8,7 @@ at the end; nothing outside ``DIR/<aircraft>/`` is left behind. Output is determ
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
 from collections.abc import Callable
@@ -38,11 +39,23 @@ SECTIONS = (
 )
 
 
-def _builders() -> dict[str, Callable]:
-    from flightdyn.studies import envelope, session1, session2, session3, turns, validity
+#: The study function of each section: (module of :mod:`flightdyn.studies`, function), imported on use.
+_BUILDERS = {"session1": ("session1", "session1"), "session2": ("session2", "session2"),
+             "session3": ("session3", "session3"), "turn": ("turns", "turn_studies"),
+             "envelope": ("envelope", "envelope_studies"), "validity": ("validity", "validity_studies")}
 
-    return {"session1": session1.session1, "session2": session2.session2, "session3": session3.session3,
-            "turn": turns.turn_studies, "envelope": envelope.envelope_studies, "validity": validity.validity_studies}
+
+def _builder(name: str) -> Callable:
+    """The study function of section ``name``; imports only its module (a worker imports what its section needs)."""
+    module, function = _BUILDERS[name]
+    return getattr(importlib.import_module(f"flightdyn.studies.{module}"), function)
+
+
+def _builders() -> dict[str, Callable]:
+    """Every section's study function (imports every study module)."""
+    from flightdyn.studies import envelope, session1, session2, session3, turns, validity  # noqa: F401 (the layers)
+
+    return {name: _builder(name) for name in _BUILDERS}
 
 
 def _write_data(study, folder: Path) -> str | None:
@@ -86,7 +99,7 @@ def _section_studies(name: str, ac) -> list:
     from flightdyn.core.errors import NoEquilibriumError
 
     try:
-        return _builders()[name](ac)
+        return _builder(name)(ac)
     except NoEquilibriumError as exc:
         from flightdyn.studies.base import Study
         from flightdyn.studies.prose import texts

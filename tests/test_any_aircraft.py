@@ -400,3 +400,16 @@ def test_slides_fleet_mixes_files_and_names(tmp_path, copy_file):
     proc = subprocess.run([sys.executable, "-m", "flightdyn", "slides", "--aircraft", str(copy_file), "A320",
                            "--no-pdf", "--out", str(tmp_path)], capture_output=True, text=True)
     assert proc.returncode == 2 and "several only with --story fleet" in proc.stderr
+
+
+def test_a_posted_record_may_not_take_a_builtin_name():
+    from flightdyn.web.app import api_aircraft
+
+    record = api_aircraft({})["aircraft"][0] | {"wing_area_m2": 140.0}  # the A320's name, other data
+    with _client() as client:
+        r = client.post("/api/trim", json={"aircraft": record, "altitude": 8000, "mach": 0.7, "static_margin": 0.2,
+                                          "mass_coeff": 0.5})
+        assert r.status_code == 422 and "built-in A320's; rename it" in r.json()["error"]
+        r = client.post("/api/trim", json={"aircraft": record | {"name": "A320-big"}, "altitude": 8000, "mach": 0.7,
+                                          "static_margin": 0.2, "mass_coeff": 0.5})
+        assert r.status_code == 200 and r.json()["aircraft"] == "A320-big"

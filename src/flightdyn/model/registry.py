@@ -212,15 +212,27 @@ def load_aircraft_file(path: str | Path) -> tuple[Aircraft, ...]:
                                 "[[aircraft]] tables of numbers and text") from None
     found = parse_aircraft_document(document, source=str(path))
     for ac in found:
-        clash = _index().get(_key(ac.name))
-        if clash is not None:
-            raise AircraftDataError(f"aircraft file {shown}: name {ac.name!r} is the built-in {clash.name}'s; "
-                                    f"rename it (e.g. name = \"{ac.name}-mod\") so that its data are not taken for "
-                                    f"the {clash.full_name}'s")
+        check_not_builtin(ac, f"aircraft file {shown}")
     names = [ac.name for ac in found]
     if len(set(map(_key, names))) != len(names):
         raise AircraftDataError(f"aircraft file {shown}: two aircraft share a name in {names}: name each once")
     return found
+
+
+def check_not_builtin(aircraft: Aircraft, where: str) -> Aircraft:
+    """Refuse a user's aircraft whose name is a built-in's in any accepted spelling (SPEC decision 17).
+
+    Raises
+    ------
+    AircraftDataError
+        Asking to rename it, so that its data are never taken for the built-in's.
+    """
+    clash = _index().get(_key(aircraft.name))
+    if clash is not None:
+        raise AircraftDataError(f"{where}: name {aircraft.name!r} is the built-in {clash.name}'s; rename it "
+                                f"(e.g. name = \"{aircraft.name}-mod\") so that its data are not taken for the "
+                                f"{clash.full_name}'s")
+    return aircraft
 
 
 @lru_cache(maxsize=1)

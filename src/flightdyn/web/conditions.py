@@ -17,7 +17,7 @@ from flightdyn.core.errors import AircraftDataError, InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY
 from flightdyn.model.registry import builtin_aircraft as registry_builtin
-from flightdyn.model.registry import list_aircraft, parse_aircraft_document
+from flightdyn.model.registry import check_not_builtin, list_aircraft, parse_aircraft_document
 from flightdyn.qualities.handling import criteria
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import describe_type as _describe_type
@@ -162,7 +162,7 @@ def request_aircraft(p: Params):
         found = parse_aircraft_document(document, source="request body")
         if len(found) != 1:
             raise AircraftDataError(f"request body: holds {len(found)} aircraft; send one aircraft record")
-        return found[0]
+        return check_not_builtin(found[0], "request body")
     if not isinstance(value, str):
         raise InputError(f"parameter 'aircraft' must be a name or an aircraft record, got {_describe_type(value)}")
     return builtin_aircraft(value)

@@ -1,9 +1,11 @@
 """Worker processes that never outlive their parent, and SIGTERM handled like Ctrl-C.
 
-:func:`worker_pool` gives a :class:`multiprocessing.pool.Pool` whose workers ignore Ctrl-C and
-die at once on SIGTERM: the parent alone decides, and on any exception (an error, Ctrl-C,
-SIGTERM) it terminates them and waits for them before its own clean-up runs, so no worker is
-left writing into a folder being removed. :func:`terminate_like_interrupt` makes SIGTERM raise
+:func:`worker_pool` gives a pool of worker processes that ignore Ctrl-C and die at once on
+SIGTERM: the parent alone decides, and on any exception (an error, Ctrl-C, SIGTERM) it terminates
+them and waits for them before its own clean-up runs, so no worker is left writing into a folder
+being removed. A worker that dies on its own (killed, out of memory, a crash in a compiled
+library) fails its job with :class:`WorkerDied` instead of leaving the parent waiting forever (as
+a :class:`multiprocessing.pool.Pool` does: it replaces the worker and loses the job). :func:`terminate_like_interrupt` makes SIGTERM raise
 :class:`Terminated`, a ``KeyboardInterrupt``, so that every ``finally`` block runs on ``kill``.
 """
 
@@ -12,7 +14,15 @@ from __future__ import annotations
 import multiprocessing
 import signal
 from collections.abc import Iterator
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
+
+from flightdyn.core.errors import FlightdynError
+
+
+class WorkerDied(FlightdynError):
+    """A worker process ended without an answer (killed, out of memory, a crash): its job is lost."""
 
 
 class Terminated(KeyboardInterrupt):
@@ -38,8 +48,49 @@ def _worker_signals() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+class Job:
+    """One submitted call: :meth:`get` returns its value or raises its error."""
+
+    def __init__(self, future: Future):
+        self._future = future
+
+    def get(self):
+        """The call's value (its exception re-raised); :class:`WorkerDied` if its worker ended without one."""
+        try:
+            return self._future.result()
+        except BrokenProcessPool:
+            raise WorkerDied("a worker process ended without an answer (killed, out of memory or crashed): "
+                             "run again with --workers 1 to see its error") from None
+
+
+class Pool:
+    """Worker processes (:class:`concurrent.futures.ProcessPoolExecutor`) with ``apply_async``."""
+
+    def __init__(self, processes: int):
+        self._executor = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context(),
+                                             initializer=_worker_signals)
+
+    def apply_async(self, func, args=(), kwds=None) -> Job:
+        """Submit ``func(*args, **kwds)``; collect with ``.get()``."""
+        return Job(self._executor.submit(func, *args, **(kwds or {})))
+
+    def close(self) -> None:
+        """Let the submitted jobs finish, then stop the workers."""
+        self._executor.shutdown(wait=True)
+
+    def terminate(self) -> None:
+        """Stop every worker now (SIGTERM) and drop the jobs not started."""
+        processes = list((getattr(self._executor, "_processes", None) or {}).values())
+        for process in processes:
+            if process.is_alive():
+                process.terminate()
+        self._executor.shutdown(wait=True, cancel_futures=True)
+        for process in processes:
+            process.join()
+
+
 @contextmanager
-def worker_pool(processes: int) -> Iterator[multiprocessing.pool.Pool]:
+def worker_pool(processes: int) -> Iterator[Pool]:
     """A process pool terminated (not drained) when the block raises.
 
     Parameters
@@ -49,8 +100,8 @@ def worker_pool(processes: int) -> Iterator[multiprocessing.pool.Pool]:
 
     Yields
     ------
-    multiprocessing.pool.Pool
-        Submit with ``apply_async``; collect with ``.get()``.
+    Pool
+        Submit with ``apply_async``; collect with ``.get()`` (:class:`WorkerDied` if the worker died).
 
     Examples
     --------
@@ -58,12 +109,10 @@ def worker_pool(processes: int) -> Iterator[multiprocessing.pool.Pool]:
     ...     pool.apply_async(abs, (-2,)).get()
     2
     """
-    pool = multiprocessing.get_context().Pool(processes, initializer=_worker_signals)
+    pool = Pool(processes)
     try:
         yield pool
         pool.close()
     except BaseException:
         pool.terminate()
         raise
-    finally:
-        pool.join()

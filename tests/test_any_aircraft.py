@@ -413,3 +413,10 @@ def test_a_posted_record_may_not_take_a_builtin_name():
         r = client.post("/api/trim", json={"aircraft": record | {"name": "A320-big"}, "altitude": 8000, "mach": 0.7,
                                           "static_margin": 0.2, "mass_coeff": 0.5})
         assert r.status_code == 200 and r.json()["aircraft"] == "A320-big"
+
+
+def test_reality_deck_of_a_file_without_references_is_refused_in_one_line(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", "slides", "--story", "reality", "--aircraft",
+                           str(_no_limits(tmp_path)), "--no-pdf", "--out", str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert "gives no real limits nor an OpenAP type nor a JSBSim model" in proc.stderr

@@ -79,6 +79,10 @@ def build_deck(aircraft=None, *, story: str = "overview", lang: str = "fr", flee
     ac = require_aircraft(list_aircraft()[0] if aircraft is None else aircraft)
     spec = STORIES[check_story(story)]
     lang = check_lang(lang)
+    if story == "reality":
+        from flightdyn.slides.reality_slides import check_references
+
+        check_references(ac)  # before the studies: a file without references is refused at once
     if spec.fleet:
         found = [facts(ac)] + [facts(other, FLEET_KEYS) for other in _fleet(ac, fleet)[1:]]
     else:

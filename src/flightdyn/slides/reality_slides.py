@@ -11,15 +11,36 @@ from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, say, text_slide
 
 
+def check_references(aircraft) -> None:
+    """Refuse, before any work, an aircraft whose file gives none of what the storyline compares with.
+
+    Raises
+    ------
+    InputError
+        Naming what is missing (real limits, an OpenAP type, a JSBSim model) and where to add it.
+    """
+    from flightdyn.validation import missing_references
+
+    missing = missing_references(aircraft)
+    if missing:
+        what = {"limits": "real limits", "limits_partial": "all of its real limits", "openap": "an OpenAP type",
+                "jsbsim": "a JSBSim model"}
+        raise InputError(f"the reality storyline sets {aircraft.name} against its real limits, OpenAP and JSBSim, and "
+                         f"its file gives no {' nor '.join(what[m] for m in missing)}: add them (flightdyn aircraft "
+                         "--template shows the fields) or choose another storyline")
+
+
 @lru_cache(maxsize=8)
 def validity(aircraft) -> dict:
-    """The validity studies of the report, by key (``v1`` … ``v4``); JSBSim's (``v3``) is required."""
+    """The validity studies of the report, by key (``v1`` … ``v4``); each is required."""
     from flightdyn.studies.validity import validity_studies
 
+    check_references(aircraft)
     found = {s.key: s for s in validity_studies(aircraft)}
-    if "v3" not in found:
-        raise InputError("the reality storyline compares the modes with JSBSim, which could not run here: "
-                         "install jsbsim (pip) or choose another storyline")
+    if not {"v1", "v2", "v3", "v4"} <= set(found):
+        raise InputError(f"the reality storyline needs every comparison of the report's validity section, and "
+                         f"{aircraft.name} has no trimmed point for some of them (or JSBSim could not run here): "
+                         "choose another storyline")
     return found
 
 

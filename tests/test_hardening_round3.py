@@ -772,3 +772,37 @@ def test_montecarlo_bad_parameter_named_exit_2(capsys, extra, names):
         assert "duration 'nan'" not in err and "integration step" in err  # --dt is not called "duration"
     if "lognormal(0,1e3)" in extra:
         assert "mu below" not in err  # sigma is the culprit, not mu
+
+
+# --- item 17: stand-alone figures are reproducible byte for byte ---------------------------------
+
+
+@pytest.mark.parametrize("argv", [["turn", "--error-map", "{}.svg"], ["turn", "--error-map", "{}.pdf"],
+                                  ["turn", "--error-map", "{}.png"],
+                                  ["turn", "--aircraft", "A320", "--chart", "{}.svg"]],
+                         ids=lambda a: " ".join(a[1:3:]) + a[-1][-4:])
+def test_standalone_figures_are_reproducible(tmp_path, argv):
+    outputs = []
+    for run in range(2):
+        target = str(tmp_path / f"run{run}")
+        proc = subprocess.run([sys.executable, "-m", "flightdyn", *[a.format(target) for a in argv]],
+                              capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr[-300:]
+        outputs.append((tmp_path / f"run{run}{argv[-1][-4:]}").read_bytes())
+        if run == 0:
+            time.sleep(1.1)  # a date to the second would differ
+    assert outputs[0] == outputs[1]
+
+
+@pytest.mark.parametrize("suffix", [".svg", ".pdf"])
+def test_montecarlo_figure_is_reproducible(tmp_path, small_monte_carlo, suffix):
+    from flightdyn.plotting.montecarlo import monte_carlo_figure
+
+    blobs = []
+    for run in range(2):
+        path = tmp_path / f"mc{run}{suffix}"
+        monte_carlo_figure(small_monte_carlo, path=path)
+        blobs.append(path.read_bytes())
+        if run == 0:
+            time.sleep(1.1)
+    assert blobs[0] == blobs[1]

@@ -19,8 +19,9 @@ import sys
 import numpy as np
 
 from flightdyn.core.constants import FOOT, G0, KNOT, NAUTICAL_MILE
-from flightdyn.core.errors import InputError
-from flightdyn.core.files import check_output_file, save_figure
+from flightdyn.core.errors import FlightdynError, InputError
+from flightdyn.core.files import check_output_file
+from flightdyn.plotting.style import save_figure
 from flightdyn.core.units import (
     parse_altitude,
     parse_angle,
@@ -370,8 +371,10 @@ def _span(pair, unit: str) -> str:
 def _save(fig, path: str) -> None:
     try:
         save_figure(fig, path, dpi=120)
-    except (OSError, ValueError) as exc:
+    except ValueError as exc:
         raise InputError(f"cannot write the figure to {path!r}: {exc}") from None
+    except OSError as exc:  # checked before the work: a failure now (a full disk) is not the input's fault
+        raise FlightdynError(f"cannot write the figure to {path!r}: {exc.strerror or exc}") from None
 
 
 # --- aircraft limits --------------------------------------------------------------------------

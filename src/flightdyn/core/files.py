@@ -483,33 +483,3 @@ def atomic_folder(folder, name: str) -> Iterator[Path]:
         _remove(old)
         if work is not None:
             _remove(work)  # the unfinished folder, or the previous one after an exchange
-
-
-def save_figure(fig, path, **savefig_kwargs) -> Path:
-    """Save a matplotlib figure to ``path`` whole or not at all (format from the suffix).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure.
-    path : str or Path
-        ``.png``, ``.svg`` or ``.pdf``.
-    **savefig_kwargs
-        Passed to ``fig.savefig`` (e.g. ``dpi``).
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Examples
-    --------
-    >>> import tempfile, os, matplotlib.figure
-    >>> out = save_figure(matplotlib.figure.Figure(), os.path.join(tempfile.mkdtemp(), "f.svg"))
-    >>> out.stat().st_size > 0
-    True
-    """
-    target = Path(path)
-    with atomic_output(target) as tmp:
-        fig.savefig(tmp, format=target.suffix.lstrip(".").lower(), **savefig_kwargs)
-    return target

@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.core.errors import InputError
-from flightdyn.core.files import save_figure
-from flightdyn.plotting.style import COLORS, axes, new_figure
+from flightdyn.plotting.style import COLORS, axes, new_figure, save_figure
 from flightdyn.simulation.montecarlo import MonteCarloResult
 
 

@@ -115,6 +115,55 @@ def save(fig, stem, *, formats=("png", "svg")) -> list:
     return paths
 
 
+#: Metadata that would make two runs differ (dates, the software's name), removed from every figure file.
+REPRODUCIBLE_METADATA = {"svg": {"Date": None}, "pdf": {"CreationDate": None, "ModDate": None},
+                         "png": {"Software": None}}
+
+
+def save_figure(fig, path, **savefig_kwargs):
+    """Save ``fig`` to ``path`` whole or not at all (format from the suffix), byte-reproducible.
+
+    Written through :func:`flightdyn.core.files.atomic_output`; no creation date or software stamp
+    (:data:`REPRODUCIBLE_METADATA`), SVG ids salted with a constant, no missing-glyph warning:
+    the same figure gives the same bytes on every run.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        ``.png``, ``.svg`` or ``.pdf``.
+    **savefig_kwargs
+        Passed to ``fig.savefig`` (e.g. ``dpi``).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os, matplotlib.figure
+    >>> out = save_figure(matplotlib.figure.Figure(), os.path.join(tempfile.mkdtemp(), "f.svg"))
+    >>> out.stat().st_size > 0
+    True
+    """
+    import warnings
+    from pathlib import Path
+
+    from matplotlib import rc_context
+
+    from flightdyn.core.files import atomic_output
+
+    target = Path(path)
+    fmt = target.suffix.lstrip(".").lower()
+    savefig_kwargs.setdefault("metadata", REPRODUCIBLE_METADATA.get(fmt))
+    with atomic_output(target) as tmp, rc_context({"svg.hashsalt": "flightdyn"}), warnings.catch_warnings():
+        quiet_glyphs()
+        fig.savefig(tmp, format=fmt, **savefig_kwargs)
+    return target
+
+
 def _comma_formatter(inner):
     from matplotlib.ticker import Formatter
 

@@ -489,6 +489,8 @@ FULL_DISK_COMMANDS = {
                    ["mc.nc", "mc.png"]),
     "report": (["report", "--aircraft", "A320", "--out", "."], ["A320"]),
     "validate": (["validate", "--aircraft", "A320", "--no-jsbsim", "--out", "."], ["validation.json"]),
+    "slides": (["slides", "--aircraft", "A320", "--no-pdf", "--out", "."], ["A320-overview.pptx"]),
+    "turn-figure": (["turn", "--error-map", "e.png"], ["e.png"]),
 }
 
 

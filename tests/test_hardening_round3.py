@@ -694,7 +694,7 @@ def test_full_name_shown_literally_in_figures(full_name, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("lang", ["en", "fr"])
+@pytest.mark.parametrize("lang", ["fr"])  # French: localize() rewrites every text too; English: the test above
 def test_every_report_figure_with_hostile_full_name(tmp_path, lang):
     import dataclasses
 
@@ -779,10 +779,11 @@ def test_montecarlo_bad_parameter_named_exit_2(capsys, extra, names):
 # --- item 17: stand-alone figures are reproducible byte for byte ---------------------------------
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv", [["turn", "--error-map", "{}.svg"], ["turn", "--error-map", "{}.pdf"],
                                   ["turn", "--error-map", "{}.png"],
                                   ["turn", "--aircraft", "A320", "--chart", "{}.svg"]],
-                         ids=lambda a: " ".join(a[1:3:]) + a[-1][-4:])
+                         ids=["error-map-svg", "error-map-pdf", "error-map-png", "chart-svg"])
 def test_standalone_figures_are_reproducible(tmp_path, argv):
     outputs = []
     for run in range(2):

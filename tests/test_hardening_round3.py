@@ -419,6 +419,20 @@ def test_validate_out_replaced_whole_or_not_at_all(tmp_path, monkeypatch, capsys
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # nothing mixed, nothing left over
 
 
+def test_validate_out_leaves_no_file_of_an_older_run(tmp_path, monkeypatch):
+    from flightdyn.cli import main
+
+    _fake_validation(monkeypatch)
+    out = tmp_path / "validation"
+    out.mkdir()
+    older = ["jsbsim_points.csv", "poles_jsbsim.png", "poles_jsbsim.svg"]  # a run with JSBSim wrote these
+    for name in older + ["notes.txt"]:
+        (out / name).write_text("older")
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 0
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["drag_vs_mach.png", "drag_vs_mach.svg", "notes.txt", "openap_points.csv", "validation.json"]
+
+
 @pytest.fixture(scope="module")
 def small_monte_carlo():
     from flightdyn.simulation.montecarlo import monte_carlo

@@ -55,7 +55,7 @@ def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
     import pandas as pd
 
     from flightdyn.plotting.style import save
-    from flightdyn.studies.validity import validity_figures
+    from flightdyn.studies.validity import VALIDITY_FIGURE_NAMES, validity_figures
 
     out = check_output_dir(out)
     writers = {"validation.json": lambda tmp: tmp.write_text(
@@ -72,7 +72,9 @@ def write_outputs(doc: dict, out: Path, *, lang: str = "en") -> list[Path]:
         for fmt_ in ("png", "svg"):
             writers[f"{key}.{fmt_}"] = lambda tmp, fig=fig, fmt_=fmt_: save(fig, tmp, formats=(fmt_,))
     written = [out / name for name in writers]
-    with atomic_outputs(written) as tmps:
+    every = ["jsbsim_points.csv"] + [f"{n}.{f}" for n in VALIDITY_FIGURE_NAMES.values() for f in ("png", "svg")]
+    stale = [out / name for name in every if name not in writers]  # e.g. the JSBSim files of a run with JSBSim
+    with atomic_outputs(written, stale=stale) as tmps:
         for write, tmp in zip(writers.values(), tmps):
             write(tmp)
     return written

@@ -251,7 +251,7 @@ def _signals_held() -> Iterator[None]:
 
 
 @contextmanager
-def atomic_outputs(paths) -> Iterator[list[Path]]:
+def atomic_outputs(paths, *, stale=()) -> Iterator[list[Path]]:
     """Write several files as one set: yield temporary paths; rename them all onto ``paths`` at the end.
 
     Each temporary file is in its target's folder (so each rename is atomic) and has its suffix.
@@ -264,6 +264,9 @@ def atomic_outputs(paths) -> Iterator[list[Path]]:
     ----------
     paths : sequence of str or Path
         The final files, all different.
+    stale : sequence of str or Path, optional
+        Files of a previous run that this one does not make (e.g. a comparison skipped now):
+        removed with the same renames, so that no old file is left beside the new set.
 
     Yields
     ------
@@ -301,6 +304,9 @@ def atomic_outputs(paths) -> Iterator[list[Path]]:
         with _signals_held():
             for tmp, target in zip(tmps, targets):
                 os.replace(tmp, target)
+            for old in stale:
+                if Path(old) not in targets:
+                    Path(old).unlink(missing_ok=True)
     finally:
         for tmp in tmps:
             if tmp.exists():

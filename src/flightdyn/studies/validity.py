@@ -276,9 +276,12 @@ def validity_studies(aircraft, *, jsbsim: bool = True) -> list[Study]:
     return [s for s in studies if s is not None]
 
 
+#: File names (without suffix) of the section's figures, by study key.
+VALIDITY_FIGURE_NAMES = {"v1": "real_envelope", "v2": "drag_vs_mach", "v3": "poles_jsbsim", "v4": "approximations"}
+
+
 def validity_figures(doc: dict, *, lang: str = "en") -> dict:
-    """The section's figures from a :func:`~flightdyn.validation.validate` document, by study key."""
+    """The section's figures from a :func:`~flightdyn.validation.validate` document, by file name."""
     ac = get_aircraft(doc["aircraft"])
     studies = [limits_study(ac, doc), drag_study(ac, doc), modes_study(ac, doc), approximations_study(ac, doc)]
-    names = {"v1": "real_envelope", "v2": "drag_vs_mach", "v3": "poles_jsbsim", "v4": "approximations"}
-    return {names[s.key]: s.plot(lang=lang) for s in studies if s is not None}
+    return {VALIDITY_FIGURE_NAMES[s.key]: s.plot(lang=lang) for s in studies if s is not None}

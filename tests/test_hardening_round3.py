@@ -330,6 +330,7 @@ def test_slowloris_with_a_small_descriptor_limit(tmp_path):
         proc.wait(10)
     text = (tmp_path / "serve.log").read_text()
     assert "Traceback" not in text and len(text) < 5000, text[:2000]
+    assert "Too many open files" not in text  # the accept burst stays within the descriptors the cap leaves
 
 
 # --- item 7: atomic_folder under concurrency -------------------------------------------------------

@@ -49,6 +49,17 @@ def connection_cap(fd_limit: int) -> int:
     return max(8, min(MAX_CONNECTIONS, (int(fd_limit) - FD_RESERVE) // 2))
 
 
+def accept_burst(cap: int) -> int:
+    """Connections accepted in a row (the listen backlog) for a cap of ``cap`` connections.
+
+    Examples
+    --------
+    >>> accept_burst(480), accept_burst(96), accept_burst(8)
+    (128, 48, 16)
+    """
+    return max(16, min(128, cap // 2))
+
+
 def descriptor_limit() -> int:
     """This process's soft limit of open file descriptors (``RLIMIT_NOFILE``)."""
     soft, _ = resource.getrlimit(resource.RLIMIT_NOFILE)
@@ -203,9 +214,12 @@ def server_config(app, *, log_level: str = "warning", access_log: bool = False, 
 
     cap = connection_cap(descriptor_limit()) if max_connections is None else int(max_connections)
     protocol = protocol_class(max_connections=cap, header_timeout_s=header_timeout_s, body_timeout_s=body_timeout_s)
+    # asyncio accepts up to ``backlog`` connections in a row before any is closed: kept small, the
+    # burst stays within the descriptors the cap leaves
     return uvicorn.Config(app, http=protocol, log_level=log_level, access_log=access_log,
                           timeout_keep_alive=KEEP_ALIVE_S, timeout_graceful_shutdown=graceful_shutdown_s,
-                          h11_max_incomplete_event_size=16 * 1024, limit_concurrency=cap + 1)
+                          h11_max_incomplete_event_size=16 * 1024, limit_concurrency=cap + 1,
+                          backlog=accept_burst(cap))
 
 
 def make_server(config):

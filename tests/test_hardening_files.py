@@ -1,4 +1,5 @@
-"""Issue 9, items 1-3 and 10-13: no input can destroy a file, and every refusal is one clear line.
+"""Issue 9, items 1-3 and 10-13, and issue 22, items 4-7: no input, interruption, concurrent writer or
+full disk can destroy a file, and every refusal is one clear line.
 
 The interrupt tests send a real signal to a real ``flightdyn`` process while it writes.
 """
@@ -379,3 +380,197 @@ def test_cli_signal_handler_is_restored():
     before = signal.getsignal(signal.SIGTERM)
     main(["aircraft", "--json"])
     assert signal.getsignal(signal.SIGTERM) is before
+
+
+# === issue 22 (hardening, round 3), items 4-7: outputs under concurrency, interruption and a full disk ===
+
+
+# --- item 7: atomic_folder under concurrency -------------------------------------------------------
+
+SWAPPER = """
+import sys
+from pathlib import Path
+from flightdyn.core.files import atomic_folder
+root, me, count = Path(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+for k in range(count):
+    with atomic_folder(root, "A320") as work:
+        (work / "a.txt").write_text(f"{me} {k}")
+        (work / "b.txt").write_text(f"{me} {k}")
+"""
+
+
+@pytest.mark.parametrize("mode", ["exchange", "lock"])
+def test_atomic_folder_concurrent_swaps(tmp_path, mode):
+    env = dict(__import__("os").environ, FLIGHTDYN_NO_RENAME_EXCHANGE="1" if mode == "lock" else "")
+    procs = [subprocess.Popen([sys.executable, "-c", SWAPPER, str(tmp_path), f"p{i}", "300"], env=env,
+                              stderr=subprocess.PIPE, text=True) for i in range(4)]
+    errors = [p.communicate(timeout=120)[1] for p in procs]
+    assert all(p.returncode == 0 for p in procs), [e[-300:] for e in errors]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # no hidden folder, no lock file left
+    final = tmp_path / "A320"
+    a, b = (final / "a.txt").read_text(), (final / "b.txt").read_text()
+    assert a == b and a.endswith(" 299")  # one whole folder, from the last swap of one process
+    assert sorted(p.name for p in final.iterdir()) == ["a.txt", "b.txt"]
+
+
+# --- items 4 and 6: outputs of one command swapped in together, checked before the work -----------
+
+
+def _leftovers(folder) -> list[str]:
+    return sorted(p.name for p in folder.iterdir() if p.name.startswith("."))
+
+
+def test_validate_out_checked_before_the_work(tmp_path, monkeypatch, capsys):
+    from flightdyn import validation
+    from flightdyn.cli import main
+
+    monkeypatch.setattr(validation, "validate", lambda *a, **k: pytest.fail("validated before --out was checked"))
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["validate", "--no-jsbsim", "--out", str(blocker)]) == 2
+    assert main(["validate", "--no-jsbsim", "--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 2 and "--out" in err
+
+
+def _fake_validation(monkeypatch):
+    """validate() -> a small document, and one figure for it (the writing is what is tested)."""
+    import matplotlib.figure
+
+    from flightdyn import validation
+    from flightdyn.studies import validity
+
+    doc = {"aircraft": "A320", "openap": {"points": [{"altitude_m": 1.0, "mach": 0.5}]}, "jsbsim": None}
+    monkeypatch.setattr(validation, "validate", lambda *a, **k: doc)
+    monkeypatch.setattr(validity, "validity_figures", lambda d, lang="en": {"drag_vs_mach": matplotlib.figure.Figure()})
+    monkeypatch.setattr("flightdyn.cli.validate.text_report", lambda d: ["report"])
+    return doc
+
+
+def test_validate_out_replaced_whole_or_not_at_all(tmp_path, monkeypatch, capsys):
+    import errno
+
+    import pandas as pd
+
+    from flightdyn.cli import main
+
+    doc = _fake_validation(monkeypatch)
+    out = tmp_path / "validation"
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert set(before) == {"validation.json", "openap_points.csv", "drag_vs_mach.png", "drag_vs_mach.svg"}
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    doc["aircraft"] = "A320, second run"
+    monkeypatch.setattr(pd.DataFrame, "to_csv", full)  # the disk fills after validation.json was written
+    capsys.readouterr()
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no space left" in err.lower()
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # nothing mixed, nothing left over
+
+
+def test_validate_out_leaves_no_file_of_an_older_run(tmp_path, monkeypatch):
+    from flightdyn.cli import main
+
+    _fake_validation(monkeypatch)
+    out = tmp_path / "validation"
+    out.mkdir()
+    older = ["jsbsim_points.csv", "poles_jsbsim.png", "poles_jsbsim.svg"]  # a run with JSBSim wrote these
+    for name in older + ["notes.txt"]:
+        (out / name).write_text("older")
+    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 0
+    names = sorted(p.name for p in out.iterdir())
+    assert names == ["drag_vs_mach.png", "drag_vs_mach.svg", "notes.txt", "openap_points.csv", "validation.json"]
+
+
+@pytest.mark.parametrize("interruption", [KeyboardInterrupt, OSError])
+def test_montecarlo_outputs_swapped_in_together(tmp_path, monkeypatch, capsys, small_monte_carlo, interruption):
+    from flightdyn.cli import main
+    from flightdyn.plotting import montecarlo as mc_plot
+    from flightdyn.simulation import montecarlo as mc_sim
+
+    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
+    nc, png = tmp_path / "mc.nc", tmp_path / "mc.png"
+    nc.write_bytes(b"old netcdf")
+    png.write_bytes(b"old figure")
+    argv = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "3", "--quiet",
+            "--out", str(nc), "--figure", str(png)]
+
+    def stopped(*args, **kwargs):  # the signal, or a full disk, between the two writes
+        raise interruption(28, "No space left on device") if interruption is OSError else interruption()
+
+    monkeypatch.setattr(mc_plot, "monte_carlo_figure", stopped)
+    assert main(argv) == (130 if interruption is KeyboardInterrupt else 1)
+    assert nc.read_bytes() == b"old netcdf" and png.read_bytes() == b"old figure"
+    assert _leftovers(tmp_path) == []
+    monkeypatch.undo()
+    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
+    assert main(argv) == 0
+    assert nc.read_bytes()[:4] == b"\x89HDF" and png.read_bytes()[:4] == b"\x89PNG"
+    assert _leftovers(tmp_path) == []
+
+
+# --- item 5: a full disk: one line, exit 1, the previous output intact, no partial file -----------
+
+
+@pytest.fixture
+def tiny_disk(tmp_path):
+    """A 300 kB tmpfs mounted on ``tmp_path/disk`` (skipped where mounting is not allowed)."""
+    disk = tmp_path / "disk"
+    disk.mkdir()
+    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=300k", "tmpfs", str(disk)], capture_output=True,
+                             text=True)
+    if mounted.returncode != 0:
+        pytest.skip(f"cannot mount a tmpfs here (needs root or CAP_SYS_ADMIN): {mounted.stderr.strip()[:100]}")
+    try:
+        yield disk
+    finally:
+        subprocess.run(["umount", "-l", str(disk)], capture_output=True)
+
+
+def _fill(disk, *, leave: int) -> None:
+    """Fill ``disk`` with a file until about ``leave`` bytes are free."""
+    import os
+
+    free = os.statvfs(disk).f_bavail * os.statvfs(disk).f_frsize
+    (disk / "filler").write_bytes(b"\0" * max(0, free - leave))
+
+
+FULL_DISK_COMMANDS = {
+    "sweep": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out", "g.nc"],
+              ["g.nc"]),
+    "sweep-csv": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out",
+                   "g.csv"], ["g.csv"]),
+    "montecarlo": (["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "200",
+                    "--duration", "5", "--feedback", "off", "--quiet", "--out", "mc.nc", "--figure", "mc.png"],
+                   ["mc.nc", "mc.png"]),
+    "report": (["report", "--aircraft", "A320", "--out", "."], ["A320"]),
+    "validate": (["validate", "--aircraft", "A320", "--no-jsbsim", "--out", "."], ["validation.json"]),
+    "slides": (["slides", "--aircraft", "A320", "--no-pdf", "--out", "."], ["A320-overview.pptx"]),
+    "turn-figure": (["turn", "--error-map", "e.png"], ["e.png"]),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", list(FULL_DISK_COMMANDS))
+def test_full_disk_is_one_line_exit_1_previous_kept(tiny_disk, command):
+    argv, outputs = FULL_DISK_COMMANDS[command]
+    for name in outputs:  # the previous outputs, to be kept
+        if name == "A320":
+            (tiny_disk / name).mkdir()
+            (tiny_disk / name / "index.html").write_text("previous")
+        else:
+            (tiny_disk / name).write_text("previous")
+    _fill(tiny_disk, leave=24 * 1024)
+    proc = subprocess.run([sys.executable, "-m", "flightdyn", *argv], cwd=tiny_disk, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 1, (proc.returncode, proc.stderr[-500:])  # was 139 (segmentation fault)
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr, proc.stderr[-800:]
+    assert "no space left" in proc.stderr.lower()
+    for name in outputs:
+        kept = tiny_disk / name / "index.html" if name == "A320" else tiny_disk / name
+        assert kept.read_text() == "previous"
+    assert _leftovers(tiny_disk) == [], _leftovers(tiny_disk)

@@ -184,10 +184,12 @@ class _Worker:
 
     def close(self, timeout: float = 2.0) -> None:
         self.kill()
+        if self.process.pid is not None:
+            # again, before the join reaps the worker: until then its pid (the session's id) cannot be
+            # given to another process, so this kills only what the worker started in its last instant
+            kill_session(self.process.pid)
         self.process.join(timeout)
         self.conn.close()
-        if self.process.pid is not None:
-            kill_session(self.process.pid)  # a process its last instant started
         shutil.rmtree(self.tmp, ignore_errors=True)
 
 

@@ -147,10 +147,16 @@ class _Worker:
     def __init__(self, context, task, warm_up):
         ours, theirs = context.Pipe(duplex=True)
         self.tmp = tempfile.mkdtemp(prefix="flightdyn-worker-")
-        self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up, self.tmp),
-                                       daemon=True, name="flightdyn-heavy-worker")
-        self.process.start()
-        theirs.close()
+        try:
+            self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up, self.tmp),
+                                           daemon=True, name="flightdyn-heavy-worker")
+            self.process.start()
+        except BaseException:  # not started: nothing will remove its folder but this
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            ours.close()
+            raise
+        finally:
+            theirs.close()
         self.conn = ours
         self.ready = False
 

@@ -368,6 +368,13 @@ def _wait_for(predicate, timeout: float, step: float = 0.2):
     return predicate()
 
 
+def _office_pipes() -> set[str]:
+    """LibreOffice's single-instance sockets in /tmp (it makes them there whatever TMPDIR says)."""
+    import glob
+
+    return set(glob.glob("/tmp/OSL_PIPE_*"))
+
+
 needs_soffice = pytest.mark.skipif(__import__("shutil").which("soffice") is None,
                                    reason="LibreOffice (soffice) is not installed: apt-get install libreoffice-impress")
 
@@ -381,6 +388,7 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
 
     temp = tmp_path / "tmp"
     temp.mkdir()
+    pipes = _office_pipes()
     env = dict(os.environ, TMPDIR=str(temp))
     proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "slides", "--aircraft", "A320", "--out",
                              str(tmp_path / "out")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
@@ -398,6 +406,7 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
     _wait_for(lambda: not _processes_mentioning(str(temp)), 10)
     assert _processes_mentioning(str(temp)) == [], "soffice outlived the command"
     assert sorted(p.name for p in temp.iterdir()) == [], "temporary files were left"
+    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
 
 
 def _temp_leftovers(temp) -> list[str]:
@@ -419,6 +428,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
 
     temp = tmp_path / "tmp"
     temp.mkdir()
+    pipes = _office_pipes()
     log = open(tmp_path / "serve.log", "w")
     proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "serve", "--port", "0", "--heavy-workers", "1"],
                             env=dict(os.environ, TMPDIR=str(temp)), stdout=subprocess.PIPE, stderr=log, text=True)
@@ -446,6 +456,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
             proc.wait(10)
     if interruption == "SIGTERM":
         assert sorted(p.name for p in temp.iterdir()) == []
+    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
     assert "Traceback" not in (tmp_path / "serve.log").read_text()
 
 

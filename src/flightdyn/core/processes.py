@@ -10,6 +10,7 @@ left writing into a folder being removed. :func:`terminate_like_interrupt` makes
 from __future__ import annotations
 
 import multiprocessing
+import os
 import signal
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -67,3 +68,59 @@ def worker_pool(processes: int) -> Iterator[multiprocessing.pool.Pool]:
         raise
     finally:
         pool.join()
+
+
+def _stat_fields(pid: int) -> list[str] | None:
+    """The fields of ``/proc/<pid>/stat`` after the command name (state, ppid, pgrp, session, ...)."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return None
+
+
+def processes_where(field: int, value: int) -> list[int]:
+    """Processes whose stat ``field`` (1 ppid, 2 process group, 3 session) is ``value`` (Linux; [] elsewhere)."""
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return []
+    found = []
+    for entry in entries:
+        if entry.isdigit():
+            fields = _stat_fields(int(entry))
+            if fields is not None and len(fields) > field and int(fields[field]) == value:
+                found.append(int(entry))
+    return found
+
+
+def unix_socket_paths(pids) -> list[str]:
+    """Paths of the named Unix sockets that processes ``pids`` hold open (Linux ``/proc``; [] elsewhere).
+
+    Examples
+    --------
+    >>> unix_socket_paths([]) == []
+    True
+    """
+    inodes = set()
+    for pid in pids:
+        try:
+            fds = os.listdir(f"/proc/{pid}/fd")
+        except OSError:
+            continue
+        for fd in fds:
+            try:
+                target = os.readlink(f"/proc/{pid}/fd/{fd}")
+            except OSError:
+                continue
+            if target.startswith("socket:["):
+                inodes.add(target[len("socket:["):-1])
+    if not inodes:
+        return []
+    try:
+        with open("/proc/net/unix") as f:
+            lines = f.read().splitlines()[1:]
+    except OSError:
+        return []
+    return sorted({fields[7] for fields in (line.split() for line in lines) if len(fields) >= 8 and fields[6] in inodes})
+

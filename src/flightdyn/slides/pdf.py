@@ -8,12 +8,14 @@ import os
 import re
 import shutil
 import signal
+import stat
 import subprocess
 import tempfile
 import time
 from pathlib import Path
 
 from flightdyn.core.errors import FlightdynError
+from flightdyn.core.processes import processes_where, unix_socket_paths
 
 #: Debian's package that provides ``soffice`` with Impress.
 DEBIAN_PACKAGE = "libreoffice-impress"
@@ -63,12 +65,32 @@ def _group_alive(pgid: int) -> bool:
     return True
 
 
+def office_pipes(pids) -> list[Path]:
+    """LibreOffice's single-instance pipes (``/tmp/OSL_PIPE_*``) that processes ``pids`` hold.
+
+    LibreOffice makes that socket in ``/tmp`` whatever ``TMPDIR`` says and removes it only when it
+    exits by itself: a killed LibreOffice leaves it behind unless it is removed with it.
+    """
+    return [Path(p) for p in unix_socket_paths(pids) if Path(p).name.startswith("OSL_PIPE_")]
+
+
+def remove_pipes(paths) -> None:
+    """Remove the sockets ``paths`` (those already gone are skipped)."""
+    for path in paths:
+        try:
+            if stat.S_ISSOCK(os.lstat(path).st_mode):
+                os.unlink(path)
+        except OSError:
+            pass
+
+
 def end_group(proc: subprocess.Popen) -> None:
     """Kill ``proc``'s process group (LibreOffice and the ``soffice.bin`` it starts) and wait for it.
 
     A no-op for a group already gone; waits at most :data:`KILL_WAIT_S` for the processes to
-    leave, so that their folders can be removed after.
+    leave, so that their folders can be removed after, and removes the pipe LibreOffice made.
     """
+    pipes = office_pipes(processes_where(2, proc.pid))
     try:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):
@@ -80,6 +102,7 @@ def end_group(proc: subprocess.Popen) -> None:
     end = time.monotonic() + KILL_WAIT_S
     while _group_alive(proc.pid) and time.monotonic() < end:
         time.sleep(0.05)
+    remove_pipes(pipes)
 
 
 def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:

@@ -26,6 +26,9 @@ import threading
 import time
 from collections.abc import Awaitable, Callable
 
+from flightdyn.core.processes import processes_where
+from flightdyn.slides.pdf import office_pipes, remove_pipes
+
 _TICKS = os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
 
 #: Longest computation of one heavy request, s of the worker's CPU (the worker runs niced, so its
@@ -60,22 +63,7 @@ class ClientGone(Exception):
 
 def session_members(session: int) -> list[int]:
     """Processes of ``session`` (Linux ``/proc``; empty elsewhere), zombies included."""
-    members = []
-    try:
-        entries = os.listdir("/proc")
-    except OSError:
-        return members
-    for entry in entries:
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-        except OSError:  # gone meanwhile
-            continue
-        if len(fields) > 3 and int(fields[3]) == session:
-            members.append(int(entry))
-    return members
+    return processes_where(3, session)
 
 
 def kill_session(session: int, *, spare: int | None = None) -> None:
@@ -138,7 +126,9 @@ def worker_main(conn, parent: int, task: Callable[[str, dict], tuple], warm_up: 
 
 def _leave(tmp: str | None) -> None:
     """What a worker does on its way out: the other processes of its session killed, its folder removed."""
+    pipes = office_pipes(session_members(os.getpid()))
     kill_session(os.getpid(), spare=os.getpid())
+    remove_pipes(pipes)
     if tmp is not None:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -147,6 +137,7 @@ class _Worker:
     def __init__(self, context, task, warm_up):
         ours, theirs = context.Pipe(duplex=True)
         self.tmp = tempfile.mkdtemp(prefix="flightdyn-worker-")
+        self.pipes: set = set()
         try:
             self.process = context.Process(target=worker_main, args=(theirs, os.getpid(), task, warm_up, self.tmp),
                                            daemon=True, name="flightdyn-heavy-worker")
@@ -179,8 +170,13 @@ class _Worker:
             return None
 
     def kill(self) -> None:
-        """SIGKILL the worker and every process of its session (safe in a signal handler)."""
+        """SIGKILL the worker and every process of its session (safe in a signal handler).
+
+        LibreOffice's pipes in ``/tmp`` held by the session are noted first; :meth:`close` removes them.
+        """
         pid = self.process.pid
+        if pid is not None:
+            self.pipes.update(office_pipes(session_members(pid)))
         try:
             self.process.kill()
         except (OSError, ValueError):  # already reaped or closed
@@ -197,6 +193,7 @@ class _Worker:
         self.process.join(timeout)
         self.conn.close()
         shutil.rmtree(self.tmp, ignore_errors=True)
+        remove_pipes(self.pipes)
 
 
 class _Ticket:

@@ -1,5 +1,7 @@
 """Hardening, round 3 (issue 22): each test is named after the attack it holds against.
 
+Items 4-7 (outputs swapped in whole, concurrent swaps, a full disk) are in ``test_hardening_files.py``.
+
 The items are numbered as in the issue. Where a reproduction needs a real process (a server, a
 signal, a full disk), the test runs ``flightdyn`` as one and checks what the system reports
 (``/proc``, the files left), not what the program says about itself.
@@ -330,188 +332,7 @@ def test_slowloris_with_a_small_descriptor_limit(tmp_path):
         proc.wait(10)
     text = (tmp_path / "serve.log").read_text()
     assert "Traceback" not in text and len(text) < 5000, text[:2000]
-
-
-# --- item 7: atomic_folder under concurrency -------------------------------------------------------
-
-SWAPPER = """
-import sys
-from pathlib import Path
-from flightdyn.core.files import atomic_folder
-root, me, count = Path(sys.argv[1]), sys.argv[2], int(sys.argv[3])
-for k in range(count):
-    with atomic_folder(root, "A320") as work:
-        (work / "a.txt").write_text(f"{me} {k}")
-        (work / "b.txt").write_text(f"{me} {k}")
-"""
-
-
-@pytest.mark.parametrize("mode", ["exchange", "lock"])
-def test_atomic_folder_concurrent_swaps(tmp_path, mode):
-    env = dict(__import__("os").environ, FLIGHTDYN_NO_RENAME_EXCHANGE="1" if mode == "lock" else "")
-    procs = [subprocess.Popen([sys.executable, "-c", SWAPPER, str(tmp_path), f"p{i}", "300"], env=env,
-                              stderr=subprocess.PIPE, text=True) for i in range(4)]
-    errors = [p.communicate(timeout=120)[1] for p in procs]
-    assert all(p.returncode == 0 for p in procs), [e[-300:] for e in errors]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # no hidden folder, no lock file left
-    final = tmp_path / "A320"
-    a, b = (final / "a.txt").read_text(), (final / "b.txt").read_text()
-    assert a == b and a.endswith(" 299")  # one whole folder, from the last swap of one process
-    assert sorted(p.name for p in final.iterdir()) == ["a.txt", "b.txt"]
-
-
-# --- items 4 and 6: outputs of one command swapped in together, checked before the work -----------
-
-
-def _leftovers(folder) -> list[str]:
-    return sorted(p.name for p in folder.iterdir() if p.name.startswith("."))
-
-
-def test_validate_out_checked_before_the_work(tmp_path, monkeypatch, capsys):
-    from flightdyn import validation
-    from flightdyn.cli import main
-
-    monkeypatch.setattr(validation, "validate", lambda *a, **k: pytest.fail("validated before --out was checked"))
-    blocker = tmp_path / "file"
-    blocker.write_text("x")
-    assert main(["validate", "--no-jsbsim", "--out", str(blocker)]) == 2
-    assert main(["validate", "--no-jsbsim", "--out", str(blocker / "sub")]) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 2 and "--out" in err
-
-
-def _fake_validation(monkeypatch):
-    """validate() -> a small document, and one figure for it (the writing is what is tested)."""
-    import matplotlib.figure
-
-    from flightdyn import validation
-    from flightdyn.studies import validity
-
-    doc = {"aircraft": "A320", "openap": {"points": [{"altitude_m": 1.0, "mach": 0.5}]}, "jsbsim": None}
-    monkeypatch.setattr(validation, "validate", lambda *a, **k: doc)
-    monkeypatch.setattr(validity, "validity_figures", lambda d, lang="en": {"drag_vs_mach": matplotlib.figure.Figure()})
-    monkeypatch.setattr("flightdyn.cli.validate.text_report", lambda d: ["report"])
-    return doc
-
-
-def test_validate_out_replaced_whole_or_not_at_all(tmp_path, monkeypatch, capsys):
-    import errno
-
-    import pandas as pd
-
-    from flightdyn.cli import main
-
-    doc = _fake_validation(monkeypatch)
-    out = tmp_path / "validation"
-    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 0
-    before = {p.name: p.read_bytes() for p in out.iterdir()}
-    assert set(before) == {"validation.json", "openap_points.csv", "drag_vs_mach.png", "drag_vs_mach.svg"}
-
-    def full(*args, **kwargs):
-        raise OSError(errno.ENOSPC, "No space left on device")
-
-    doc["aircraft"] = "A320, second run"
-    monkeypatch.setattr(pd.DataFrame, "to_csv", full)  # the disk fills after validation.json was written
-    capsys.readouterr()
-    assert main(["validate", "--no-jsbsim", "--out", str(out)]) == 1
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "no space left" in err.lower()
-    assert {p.name: p.read_bytes() for p in out.iterdir()} == before  # nothing mixed, nothing left over
-
-
-@pytest.fixture(scope="module")
-def small_monte_carlo():
-    from flightdyn.simulation.montecarlo import monte_carlo
-
-    return monte_carlo("A320", altitude=8000, mach=0.7, n_runs=3, seed=1, feedback="off", duration=5.0)
-
-
-@pytest.mark.parametrize("interruption", [KeyboardInterrupt, OSError])
-def test_montecarlo_outputs_swapped_in_together(tmp_path, monkeypatch, capsys, small_monte_carlo, interruption):
-    from flightdyn.cli import main
-    from flightdyn.plotting import montecarlo as mc_plot
-    from flightdyn.simulation import montecarlo as mc_sim
-
-    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
-    nc, png = tmp_path / "mc.nc", tmp_path / "mc.png"
-    nc.write_bytes(b"old netcdf")
-    png.write_bytes(b"old figure")
-    argv = ["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "3", "--quiet",
-            "--out", str(nc), "--figure", str(png)]
-
-    def stopped(*args, **kwargs):  # the signal, or a full disk, between the two writes
-        raise interruption(28, "No space left on device") if interruption is OSError else interruption()
-
-    monkeypatch.setattr(mc_plot, "monte_carlo_figure", stopped)
-    assert main(argv) == (130 if interruption is KeyboardInterrupt else 1)
-    assert nc.read_bytes() == b"old netcdf" and png.read_bytes() == b"old figure"
-    assert _leftovers(tmp_path) == []
-    monkeypatch.undo()
-    monkeypatch.setattr(mc_sim, "monte_carlo", lambda *a, **k: small_monte_carlo)
-    assert main(argv) == 0
-    assert nc.read_bytes()[:4] == b"\x89HDF" and png.read_bytes()[:4] == b"\x89PNG"
-    assert _leftovers(tmp_path) == []
-
-
-# --- item 5: a full disk: one line, exit 1, the previous output intact, no partial file -----------
-
-
-@pytest.fixture
-def tiny_disk(tmp_path):
-    """A 300 kB tmpfs mounted on ``tmp_path/disk`` (skipped where mounting is not allowed)."""
-    disk = tmp_path / "disk"
-    disk.mkdir()
-    mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=300k", "tmpfs", str(disk)], capture_output=True,
-                             text=True)
-    if mounted.returncode != 0:
-        pytest.skip(f"cannot mount a tmpfs here (needs root or CAP_SYS_ADMIN): {mounted.stderr.strip()[:100]}")
-    try:
-        yield disk
-    finally:
-        subprocess.run(["umount", "-l", str(disk)], capture_output=True)
-
-
-def _fill(disk, *, leave: int) -> None:
-    """Fill ``disk`` with a file until about ``leave`` bytes are free."""
-    import os
-
-    free = os.statvfs(disk).f_bavail * os.statvfs(disk).f_frsize
-    (disk / "filler").write_bytes(b"\0" * max(0, free - leave))
-
-
-FULL_DISK_COMMANDS = {
-    "sweep": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out", "g.nc"],
-              ["g.nc"]),
-    "sweep-csv": (["sweep", "--aircraft", "A320", "--altitude", "0:11000:100", "--mach", "0.3:0.85:0.01", "--out",
-                   "g.csv"], ["g.csv"]),
-    "montecarlo": (["montecarlo", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--runs", "200",
-                    "--duration", "5", "--feedback", "off", "--quiet", "--out", "mc.nc", "--figure", "mc.png"],
-                   ["mc.nc", "mc.png"]),
-    "report": (["report", "--aircraft", "A320", "--out", "."], ["A320"]),
-    "validate": (["validate", "--aircraft", "A320", "--no-jsbsim", "--out", "."], ["validation.json"]),
-}
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("command", list(FULL_DISK_COMMANDS))
-def test_full_disk_is_one_line_exit_1_previous_kept(tiny_disk, command):
-    argv, outputs = FULL_DISK_COMMANDS[command]
-    for name in outputs:  # the previous outputs, to be kept
-        if name == "A320":
-            (tiny_disk / name).mkdir()
-            (tiny_disk / name / "index.html").write_text("previous")
-        else:
-            (tiny_disk / name).write_text("previous")
-    _fill(tiny_disk, leave=24 * 1024)
-    proc = subprocess.run([sys.executable, "-m", "flightdyn", *argv], cwd=tiny_disk, capture_output=True, text=True,
-                          timeout=300)
-    assert proc.returncode == 1, (proc.returncode, proc.stderr[-500:])  # was 139 (segmentation fault)
-    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr, proc.stderr[-800:]
-    assert "no space left" in proc.stderr.lower()
-    for name in outputs:
-        kept = tiny_disk / name / "index.html" if name == "A320" else tiny_disk / name
-        assert kept.read_text() == "previous"
-    assert _leftovers(tiny_disk) == [], _leftovers(tiny_disk)
+    assert "Too many open files" not in text  # the accept burst stays within the descriptors the cap leaves
 
 
 # --- item 8: LibreOffice never outlives an interruption; its temporary folders go with it ----------
@@ -547,6 +368,13 @@ def _wait_for(predicate, timeout: float, step: float = 0.2):
     return predicate()
 
 
+def _office_pipes() -> set[str]:
+    """LibreOffice's single-instance sockets in /tmp (it makes them there whatever TMPDIR says)."""
+    import glob
+
+    return set(glob.glob("/tmp/OSL_PIPE_*"))
+
+
 needs_soffice = pytest.mark.skipif(__import__("shutil").which("soffice") is None,
                                    reason="LibreOffice (soffice) is not installed: apt-get install libreoffice-impress")
 
@@ -560,6 +388,7 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
 
     temp = tmp_path / "tmp"
     temp.mkdir()
+    pipes = _office_pipes()
     env = dict(os.environ, TMPDIR=str(temp))
     proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "slides", "--aircraft", "A320", "--out",
                              str(tmp_path / "out")], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
@@ -577,6 +406,7 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
     _wait_for(lambda: not _processes_mentioning(str(temp)), 10)
     assert _processes_mentioning(str(temp)) == [], "soffice outlived the command"
     assert sorted(p.name for p in temp.iterdir()) == [], "temporary files were left"
+    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
 
 
 def _temp_leftovers(temp) -> list[str]:
@@ -598,6 +428,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
 
     temp = tmp_path / "tmp"
     temp.mkdir()
+    pipes = _office_pipes()
     log = open(tmp_path / "serve.log", "w")
     proc = subprocess.Popen([sys.executable, "-m", "flightdyn", "serve", "--port", "0", "--heavy-workers", "1"],
                             env=dict(os.environ, TMPDIR=str(temp)), stdout=subprocess.PIPE, stderr=log, text=True)
@@ -625,6 +456,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
             proc.wait(10)
     if interruption == "SIGTERM":
         assert sorted(p.name for p in temp.iterdir()) == []
+    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
     assert "Traceback" not in (tmp_path / "serve.log").read_text()
 
 
@@ -692,7 +524,7 @@ def test_full_name_shown_literally_in_figures(full_name, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("lang", ["en", "fr"])
+@pytest.mark.parametrize("lang", ["fr"])  # French: localize() rewrites every text too; English: the test above
 def test_every_report_figure_with_hostile_full_name(tmp_path, lang):
     import dataclasses
 
@@ -772,3 +604,38 @@ def test_montecarlo_bad_parameter_named_exit_2(capsys, extra, names):
         assert "duration 'nan'" not in err and "integration step" in err  # --dt is not called "duration"
     if "lognormal(0,1e3)" in extra:
         assert "mu below" not in err  # sigma is the culprit, not mu
+
+
+# --- item 17: stand-alone figures are reproducible byte for byte ---------------------------------
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("argv", [["turn", "--error-map", "{}.svg"], ["turn", "--error-map", "{}.pdf"],
+                                  ["turn", "--error-map", "{}.png"],
+                                  ["turn", "--aircraft", "A320", "--chart", "{}.svg"]],
+                         ids=["error-map-svg", "error-map-pdf", "error-map-png", "chart-svg"])
+def test_standalone_figures_are_reproducible(tmp_path, argv):
+    outputs = []
+    for run in range(2):
+        target = str(tmp_path / f"run{run}")
+        proc = subprocess.run([sys.executable, "-m", "flightdyn", *[a.format(target) for a in argv]],
+                              capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr[-300:]
+        outputs.append((tmp_path / f"run{run}{argv[-1][-4:]}").read_bytes())
+        if run == 0:
+            time.sleep(1.1)  # a date to the second would differ
+    assert outputs[0] == outputs[1]
+
+
+@pytest.mark.parametrize("suffix", [".svg", ".pdf"])
+def test_montecarlo_figure_is_reproducible(tmp_path, small_monte_carlo, suffix):
+    from flightdyn.plotting.montecarlo import monte_carlo_figure
+
+    blobs = []
+    for run in range(2):
+        path = tmp_path / f"mc{run}{suffix}"
+        monte_carlo_figure(small_monte_carlo, path=path)
+        blobs.append(path.read_bytes())
+        if run == 0:
+            time.sleep(1.1)
+    assert blobs[0] == blobs[1]

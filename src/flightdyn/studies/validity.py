@@ -308,8 +308,11 @@ def validity_studies(aircraft, *, jsbsim: bool = True) -> list[Study]:
     return _studies(ac, validate(ac, jsbsim=jsbsim))
 
 
+#: File names (without suffix) of the section's figures, by study key.
+VALIDITY_FIGURE_NAMES = {"v1": "real_envelope", "v2": "drag_vs_mach", "v3": "poles_jsbsim", "v4": "approximations"}
+
+
 def validity_figures(ac, doc: dict, *, lang: str = "en") -> dict:
-    """The section's figures from a :func:`~flightdyn.validation.validate` document of ``ac``, by study key."""
+    """The section's figures from a :func:`~flightdyn.validation.validate` document of ``ac``, by file name."""
     studies = [s for s in _studies(require_aircraft(ac), doc) if s.plotter is not None]
-    names = {"v1": "real_envelope", "v2": "drag_vs_mach", "v3": "poles_jsbsim", "v4": "approximations"}
-    return {names[s.key]: s.plot(lang=lang) for s in studies if s is not None}
+    return {VALIDITY_FIGURE_NAMES[s.key]: s.plot(lang=lang) for s in studies}

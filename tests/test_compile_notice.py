@@ -51,4 +51,4 @@ def test_the_limited_rk4_announces_its_compile(monkeypatch, capsys):
     tr = fd.trim("A320", altitude=8000, mach=0.7, static_margin=0.2, mass_coeff=1.0)
     monkeypatch.setattr(compiled, "cache_is_cold", lambda dispatcher: True)
     simulate_phr_limited(tr, feedback=np.zeros(4), initial_deviation=np.zeros(6), duration=0.1)
-    assert capsys.readouterr().err == "flightdyn: compiling the PHR-limited RK4, once: ~9 s\n"
+    assert capsys.readouterr().err == "flightdyn: compiling the PHR-limited RK4, once: ~5 s\n"

@@ -649,8 +649,9 @@ def parameter_table(cfg, shape) -> np.ndarray:
     return out
 
 
-#: Seconds of the first compile (issue 23, measured on a fresh clone, quiet 2-core machine): the
-#: one-thread kernel with the functions it shares (True key: the parallel kernel once those are cached).
+#: Seconds of the first compile, announced when the cache is cold: the one-thread kernel with the
+#: functions it shares (7.8 s on a fresh clone, quiet 2-core machine, BENCHMARKS.md), and (True key)
+#: the parallel kernel once those are cached (1.5 s); rounded up.
 COMPILE_SECONDS = {False: 10.0, True: 2.0}
 #: Below this many points the grid runs on one thread: starting the threads costs more than it saves.
 PARALLEL_MIN_POINTS = 20_000

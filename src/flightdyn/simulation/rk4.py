@@ -62,9 +62,10 @@ _ALT_LOW, _ALT_HIGH = ALTITUDE_MIN - ALTITUDE_MARGIN, ALTITUDE_MAX + ALTITUDE_MA
 _ALPHA_LOW, _ALPHA_HIGH = ALPHA_MIN - ALPHA_MARGIN, ALPHA_MAX + ALPHA_MARGIN
 #: Scan points of the crossing search on [0, 1], then bisection steps.
 _SCAN, _BISECTIONS = 33, 60
-#: Seconds of the first compile of :func:`fly` (with :func:`start`) and of :func:`fly_limited` (issue 23,
-#: measured on a fresh clone, 2-core machine), announced on stderr when their cache is cold.
-COMPILE_SECONDS = {"fly": 15.0, "fly_limited": 9.0}
+#: Seconds of the first compile of :func:`fly` (with :func:`start`) and of :func:`fly_limited`, announced on
+#: stderr when their cache is cold: 26 s and 10.5 s on a fresh clone with the 2 cores shared (load 3.7,
+#: BENCHMARKS.md, issue 23), where the grid kernel's 7.8 s took 23 s: scaled to a quiet machine, rounded up.
+COMPILE_SECONDS = {"fly": 10.0, "fly_limited": 5.0}
 #: Most input values (steps x runs) evaluated beforehand per block of steps.
 BLOCK_VALUES = 1 << 21
 

@@ -364,7 +364,9 @@ def test_no_route_opens_a_client_path(monkeypatch):
                 r = client.get(path, params={"aircraft": name, **cond})
                 assert r.status_code < 500, (path, name, r.status_code, r.text[:200])
                 if "aircraft" in route.params:
-                    assert r.status_code == 422 and "reads no files" in r.json()["error"], (path, name, r.text[:200])
+                    error = r.json()["error"]
+                    assert r.status_code == 422 and ("reads no files" in error or "control characters" in error), \
+                        (path, name, r.text[:200])
     assert opened == [] and loaded == []
 
 

@@ -69,7 +69,7 @@ def test_q5_trend_static_margin_against_two_trims():
 
 def test_session2_figures():
     for fn in (s2.q1_thrust_needed, s2.q2_trim_vs_altitude, s2.q3_small_alpha, s2.q5_eigenvalues):
-        st = fn("A319")
+        st = fn(fd.get_aircraft("A319"))
         fig = st.plot(lang="fr")
         assert len(fig.axes) >= 1 and st.finding("fr")
 

@@ -186,8 +186,10 @@ def load_aircraft_file(path: str | Path) -> tuple[Aircraft, ...]:
     AircraftDataError
         If the file is missing, unreadable or any field is invalid.
     """
-    path = Path(path)
     shown = _shown(str(path), 120)
+    if "\0" in str(path):
+        raise AircraftDataError(f"aircraft file {shown}: a file name cannot hold a NUL character")
+    path = Path(path)
     check_regular_file(path, AircraftDataError, unreadable=f"cannot read aircraft file {shown}",
                        not_regular=f"aircraft file {shown} is not a regular file (a folder, device or pipe)")
     try:

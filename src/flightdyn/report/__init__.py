@@ -101,12 +101,9 @@ def _section_studies(name: str, ac) -> list:
     try:
         return _builder(name)(ac)
     except NoEquilibriumError as exc:
-        from flightdyn.studies.base import Study
-        from flightdyn.studies.prose import texts
+        from flightdyn.studies.base import no_equilibrium_study
 
-        found = texts("report.no_equilibrium", name=ac.name, reason=str(exc).split(";")[0])
-        return [Study(f"{name}-none", {"en": "No equilibrium to study", "fr": "Pas d'équilibre à étudier"}, None,
-                      {"no_equilibrium": True}, found, None)]
+        return [no_equilibrium_study(name, ac, str(exc).split(";")[0])]
 
 
 def check_sections(sections) -> tuple[str, ...]:

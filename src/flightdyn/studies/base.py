@@ -62,3 +62,15 @@ class Study:
         from flightdyn.plotting.style import localize
 
         return localize(own if own is not None else fig, lang)
+
+
+def no_equilibrium_study(section: str, aircraft, reason: str) -> Study:
+    """A text-only block for a section whose questions need an equilibrium ``aircraft`` does not have.
+
+    ``reason`` is the English message of the :class:`~flightdyn.core.errors.NoEquilibriumError`
+    (quoted in the English text only).
+    """
+    from flightdyn.studies.prose import texts
+
+    return Study(f"{section}-none", {"en": "No equilibrium to study", "fr": "Pas d'équilibre à étudier"}, None,
+                 {"no_equilibrium": True}, texts("report.no_equilibrium", name=aircraft.name, reason=reason), None)

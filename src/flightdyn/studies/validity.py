@@ -277,11 +277,13 @@ def missing_study(ac, doc) -> Study | None:
     missing = doc.get("missing") or []
     if not missing:
         return None
+    said = {"limits": lambda: texts("validity.missing.limits"),
+            "limits_partial": lambda: texts("validity.missing.limits_partial", keys=", ".join(ac.limits.missing())),
+            "openap": lambda: texts("validity.missing.openap"), "jsbsim": lambda: texts("validity.missing.jsbsim"),
+            "no_points": lambda: texts("validity.missing.no_points")}
     items = []
     for key in missing:
-        values = {"keys": ", ".join(ac.limits.missing())} if key == "limits_partial" else {}
-        found = texts(f"validity.missing.{key}", **values)
-        items.append({lang: text[:1].upper() + text[1:] for lang, text in found.items()})
+        items.append({lang: text[:1].upper() + text[1:] for lang, text in said[key]().items()})
     joined = {lang: " ".join(item[lang] for item in items) for lang in ("en", "fr")}
     en, fr = both("validity.missing.finding", name=ac.name, items=joined)
     numbers = {"missing": list(missing)}

@@ -24,6 +24,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import flightdyn as fd
 from flightdyn.plotting.style import DPI, save
 from flightdyn.report import _builder
 
@@ -70,7 +71,8 @@ def main() -> None:
     args = parser.parse_args()
     if args.smoke:
         args.sections, args.repeat = ["session1"], 1
-    studies = [s for name in args.sections for s in _builder(name)(args.aircraft)]
+    aircraft = fd.get_aircraft(args.aircraft)  # the edge: the studies take the Aircraft
+    studies = [s for name in args.sections for s in _builder(name)(aircraft)]
     if args.smoke:
         studies = studies[:1]
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores (shared), python {platform.python_version()}; "

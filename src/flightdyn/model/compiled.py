@@ -180,9 +180,10 @@ def announce_compile(dispatcher, what: str, seconds: float) -> bool:
     """Print ``flightdyn: compiling <what>, once: ~<seconds> s`` on stderr if ``dispatcher``'s cache is cold.
 
     The first use after an install compiles the kernels (cached on disk afterwards, keyed on the
-    model's sources): a user should know why that call takes seconds. Returns whether it printed.
+    model's sources): a user should know why that call takes seconds. Returns whether it printed
+    (not when the cache fell back to a temporary folder: that note already says the first grid compiles).
     """
-    if not cache_is_cold(dispatcher):
+    if _FALLBACK or not cache_is_cold(dispatcher):  # the fallback's note has said it: one line, not two
         return False
     print(f"flightdyn: compiling {what}, once: ~{seconds:.0f} s", file=sys.stderr, flush=True)
     return True

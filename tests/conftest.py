@@ -43,4 +43,6 @@ def small_monte_carlo():
     """A Monte-Carlo study of 3 runs, 5 s, open loop (the writers of its files are what tests use it for)."""
     from flightdyn.simulation.montecarlo import monte_carlo
 
-    return monte_carlo("A320", altitude=8000, mach=0.7, n_runs=3, seed=1, feedback="off", duration=5.0)
+    import flightdyn as fd
+
+    return monte_carlo(fd.get_aircraft("A320"), altitude=8000, mach=0.7, n_runs=3, seed=1, feedback="off", duration=5.0)

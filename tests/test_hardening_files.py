@@ -442,7 +442,7 @@ def _fake_validation(monkeypatch):
 
     doc = {"aircraft": "A320", "openap": {"points": [{"altitude_m": 1.0, "mach": 0.5}]}, "jsbsim": None}
     monkeypatch.setattr(validation, "validate", lambda *a, **k: doc)
-    monkeypatch.setattr(validity, "validity_figures", lambda d, lang="en": {"drag_vs_mach": matplotlib.figure.Figure()})
+    monkeypatch.setattr(validity, "validity_figures", lambda ac, d, lang="en": {"drag_vs_mach": matplotlib.figure.Figure()})
     monkeypatch.setattr("flightdyn.cli.validate.text_report", lambda d: ["report"])
     return doc
 

@@ -21,7 +21,7 @@ def _slow(seconds):
 def test_a_dead_worker_fails_its_job_instead_of_hanging():
     """multiprocessing.Pool replaces a killed worker and waits forever for its job; ours says so."""
     start = time.monotonic()
-    with pytest.raises(WorkerDied, match="ended without an answer"):
+    with pytest.raises(WorkerDied, match="ended without an answer \\(signal SIGKILL\\)"):
         with worker_pool(1) as pool:
             pool.apply_async(_die, (0,)).get()
     assert time.monotonic() - start < 60

@@ -52,15 +52,18 @@ def _worker_signals() -> None:
 class Job:
     """One submitted call: :meth:`get` returns its value or raises its error."""
 
-    def __init__(self, future: Future):
+    def __init__(self, future: Future, pool: "Pool"):
         self._future = future
+        self._pool = pool
 
     def get(self):
         """The call's value (its exception re-raised); :class:`WorkerDied` if its worker ended without one."""
         try:
             return self._future.result()
         except BrokenProcessPool:
-            raise WorkerDied("a worker process ended without an answer (killed, out of memory or crashed): "
+            codes = sorted({p.exitcode for p in self._pool.processes() if p.exitcode not in (None, 0)})
+            how = ", ".join(f"signal {signal.Signals(-c).name}" if c < 0 else f"exit status {c}" for c in codes)
+            raise WorkerDied(f"a worker process ended without an answer ({how or 'killed or crashed'}): "
                              "run again with --workers 1 to see its error") from None
 
 
@@ -68,12 +71,18 @@ class Pool:
     """Worker processes (:class:`concurrent.futures.ProcessPoolExecutor`) with ``apply_async``."""
 
     def __init__(self, processes: int):
-        self._executor = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context(),
+        # forkserver: workers forked from a clean server process, not from this one (whose threads -
+        # numba's, a web server's, a test runner's - a fork would copy mid-state); Python 3.14's default
+        self._executor = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("forkserver"),
                                              initializer=_worker_signals)
+
+    def processes(self) -> list:
+        """The worker processes started so far."""
+        return list((getattr(self._executor, "_processes", None) or {}).values())
 
     def apply_async(self, func, args=(), kwds=None) -> Job:
         """Submit ``func(*args, **kwds)``; collect with ``.get()``."""
-        return Job(self._executor.submit(func, *args, **(kwds or {})))
+        return Job(self._executor.submit(func, *args, **(kwds or {})), self)
 
     def close(self) -> None:
         """Let the submitted jobs finish, then stop the workers."""
@@ -81,7 +90,7 @@ class Pool:
 
     def terminate(self) -> None:
         """Stop every worker now (SIGTERM) and drop the jobs not started."""
-        processes = list((getattr(self._executor, "_processes", None) or {}).values())
+        processes = self.processes()
         for process in processes:
             if process.is_alive():
                 process.terminate()

@@ -18,6 +18,7 @@ import scipy.linalg
 from scipy.integrate import cumulative_trapezoid
 
 import flightdyn as fd
+from conftest import AIRCRAFT_NAMES
 from flightdyn.model.dynamics import IDX4, STATE_NAMES, state_derivative
 from flightdyn.core.errors import InputError
 from flightdyn.simulation.trajectory import (
@@ -401,3 +402,18 @@ def test_airspeed_event_function_and_message():
     assert airspeed(0.0, np.array([0, 8000, 1.0, 0, 0, 0])) > 0 > airspeed(0.0, np.array([0, 8000, -1.0, 0, 0, 0]))
     text = _event_message(0, 12.5, np.array([0, 8000, -1e-12, 0, 0, 0]))
     assert text == "stopped at t = 12.5 s: airspeed V_a fell to 0.000 m/s (the model needs V_a > 0)"
+
+
+@pytest.mark.parametrize("name", AIRCRAFT_NAMES)
+def test_compiled_right_hand_side_equals_the_array_model(name):
+    """The right-hand side the adaptive solver calls (eq. (3) compiled) is the array model's, state by state."""
+    from flightdyn.simulation.pointwise import coefficient_row, derivative_at
+
+    tr = fd.trim(name, altitude=6000, mach=0.6, static_margin=0.1, mass_coeff=0.7)
+    rng = np.random.default_rng(3)
+    scale = np.array([100.0, 500.0, 30.0, 0.1, 0.1, 0.05])
+    states = np.asarray(tr.state) + scale * rng.uniform(-1, 1, size=(20, 6))
+    controls = np.asarray(tr.control) + np.array([0.05, 0.2]) * rng.uniform(-1, 1, size=(20, 2))
+    row = coefficient_row(tr.configuration)
+    compiled = np.array([derivative_at(row, x, u[0], u[1]) for x, u in zip(states, controls)])
+    np.testing.assert_allclose(compiled, state_derivative(states, controls, tr.configuration), rtol=1e-12, atol=1e-14)

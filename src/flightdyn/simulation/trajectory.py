@@ -34,7 +34,7 @@ from scipy.linalg import expm
 
 from flightdyn.core.checks import check_range
 from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
-from flightdyn.model.dynamics import IDX4, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS, forces, state_derivative
+from flightdyn.model.dynamics import IDX4, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS, forces
 from flightdyn.core.errors import InputError
 from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.trim import TrimResult
@@ -379,8 +379,15 @@ def simulate(
             u[0] -= gain @ (y[idx4] - x4_e)
         return u
 
-    def rhs(t, y):  # solve_ivp layout: y shape (6,)
-        return state_derivative(y, control_at(t, y), cfg)
+    from flightdyn.model.compiled import announce_compile
+    from flightdyn.simulation.pointwise import COMPILE_SECONDS, coefficient_row, derivative_at  # numba: on use
+
+    row = coefficient_row(cfg)
+    announce_compile(derivative_at, "the model for the solver", COMPILE_SECONDS)
+
+    def rhs(t, y):  # solve_ivp layout: y shape (6,); eq. (3) compiled (about 50 times the array model's speed)
+        u = control_at(t, y)
+        return derivative_at(row, y, u[0], u[1])
 
     sol = solve_ivp(rhs, (0.0, duration), x0, method=method, t_eval=times, dense_output=dense_output,
                     events=_events(), rtol=rtol, atol=atol)

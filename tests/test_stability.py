@@ -169,3 +169,15 @@ def test_analyze_stability_refuses_batches():
         analyze_stability(np.eye(4))
     with pytest.raises(InputError, match="rtol"):
         controllability(np.eye(2), [1.0, 0.0], rtol=2.0)
+
+
+def test_kalman_matrix_is_python_controls_ctrb():
+    """The Kalman matrix written with numpy equals python-control's ``ctrb`` (an independent implementation)."""
+    import control
+
+    from flightdyn.analysis.stability import kalman_matrix
+
+    rng = np.random.default_rng(7)
+    for n, m in ((4, 1), (5, 2), (3, 3)):
+        a, b = rng.normal(size=(n, n)), rng.normal(size=(n, m))
+        np.testing.assert_allclose(kalman_matrix(a, b), np.asarray(control.ctrb(a, b)), rtol=1e-13, atol=1e-13)

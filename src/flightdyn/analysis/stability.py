@@ -5,7 +5,7 @@
   A_modal = T⁻¹ A T, B_modal = T⁻¹ B.
 - :func:`stability`: all Re λ < 0, with margins (distance to the imaginary axis, slowest time to
   half amplitude, smallest damping ratio). Batched over any leading shape.
-- :func:`controllability`: Kalman rank of [B, AB, A²B, A³B] (``control.ctrb``), and per mode the
+- :func:`controllability`: Kalman rank of [B, AB, A²B, A³B] (:func:`kalman_matrix`), and per mode the
   Popov–Belevitch–Hautus test rank [λI − A, B] = n and the modal input gain |rows of T⁻¹ B|.
 - :func:`analyze_stability`: the three at one trim, controllability from δ_PHR alone (first
   column of B4) and from both inputs (δ_PHR, δ_th).
@@ -313,7 +313,7 @@ class Controllability:
     inputs : tuple of str
         Names of the columns of B used.
     matrix : ndarray, shape (n, n m)
-        Kalman matrix [B, AB, …, A^(n−1) B] (``control.ctrb``).
+        Kalman matrix [B, AB, …, A^(n−1) B] (:func:`kalman_matrix`).
     rank : int
         Its numerical rank.
     controllable : bool
@@ -357,6 +357,22 @@ class Controllability:
         return tuple(name for name, ok in zip(self.block_names, self.pbh_controllable) if not ok)
 
 
+def kalman_matrix(a, b) -> np.ndarray:
+    """The Kalman controllability matrix [B, AB, A²B, …, A^(n−1) B], shape (n, n m) (as ``control.ctrb``).
+
+    Examples
+    --------
+    >>> kalman_matrix(np.array([[0.0, 1.0], [0.0, 0.0]]), np.array([[0.0], [1.0]]))
+    array([[0., 1.],
+           [1., 0.]])
+    """
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float).reshape(len(a), -1)
+    blocks = [b]
+    for _ in range(len(a) - 1):
+        blocks.append(a @ blocks[-1])
+    return np.hstack(blocks)
+
+
 def controllability(a, b, *, inputs=None, rtol: float | None = None) -> Controllability:
     """Kalman rank and per-mode PBH test of (A, B) at one point.
 
@@ -393,8 +409,6 @@ def controllability(a, b, *, inputs=None, rtol: float | None = None) -> Controll
     >>> c.rank, c.controllable, c.uncontrollable_modes
     (2, False, ('mode 3',))
     """
-    import control
-
     a = _matrix(a, "A", square=True)
     n = a.shape[0]
     bm = _input_matrix(b, n)
@@ -403,7 +417,7 @@ def controllability(a, b, *, inputs=None, rtol: float | None = None) -> Controll
     names = tuple(f"u{k + 1}" for k in range(bm.shape[1])) if inputs is None else tuple(inputs)
     if len(names) != bm.shape[1]:
         raise InputError(f"inputs names {len(names)} columns, B has {bm.shape[1]}: give one name per column")
-    kalman = np.asarray(control.ctrb(a, bm), dtype=float)
+    kalman = kalman_matrix(a, bm)
     rank, s = _rank(kalman, rtol)
     mf = modal_form(a, bm)
     pbh_rank, pbh_margin, gains = [], [], []

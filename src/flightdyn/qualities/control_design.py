@@ -54,6 +54,7 @@ from flightdyn.qualities.handling import (
 )
 from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.modes import modes_from_eigenvalues
+from flightdyn.analysis.stability import kalman_matrix
 from flightdyn.analysis.trim import TrimResult
 from flightdyn.core.status import EQUILIBRIUM_STATUSES
 from flightdyn.qualities.pole_targets import (
@@ -256,12 +257,19 @@ def _resolve(system, n_alpha):
 
 
 def _place(a4, b, poles, method: str) -> np.ndarray:
-    import control
+    """K placing the eigenvalues of A4 − B K at ``poles``: ``scipy.signal.place_poles`` (the YT method,
+    what ``control.place`` calls) or python-control's Ackermann formula."""
+    from scipy.signal import place_poles
 
-    rank = int(np.linalg.matrix_rank(np.asarray(control.ctrb(a4, b))))
+    rank = int(np.linalg.matrix_rank(kalman_matrix(a4, b)))
     if rank < 4:
         raise DesignError(f"(A4, B4[:, :1]) has Kalman rank {rank} < 4: some mode cannot be moved by delta_PHR")
-    gain = control.place(a4, b, poles) if method == "place" else control.acker(a4, b, poles)
+    if method == "place":
+        gain = place_poles(a4, b, poles, method="YT").gain_matrix
+    else:
+        import control  # about 0.4 s more than scipy.signal: only for Ackermann's formula
+
+        gain = control.acker(a4, b, poles)
     k = np.asarray(gain, dtype=complex).reshape(4)
     if np.abs(k.imag).max() > 1e-9 * max(1.0, np.abs(k.real).max()) or not np.isfinite(k).all():
         raise DesignError(f"pole placement returned a non-real or non-finite gain {k.tolist()}")

@@ -38,3 +38,48 @@ def test_an_error_terminates_the_workers():
     for pid in pids:  # the workers are gone (terminated and joined, not left running the 30 s job)
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
+
+
+LEAK_SCRIPT = '''
+import time
+import numba
+import numpy as np
+from flightdyn.core.processes import worker_pool
+
+
+@numba.njit(parallel=True)
+def _total(x):
+    s = 0.0
+    for i in numba.prange(x.size):
+        s += x[i]
+    return s
+
+
+def busy(_):
+    _total(np.ones(1000))  # numba's parallel threads start: a lock is made in this worker
+    time.sleep(60)
+
+
+if __name__ == "__main__":
+    try:
+        with worker_pool(1) as pool:
+            pool.apply_async(busy, (0,))
+            time.sleep(8)  # the worker is in its sleep
+            raise RuntimeError("stop")
+    except RuntimeError:
+        print("stopped")
+'''
+
+
+def test_a_terminated_worker_leaves_no_leaked_semaphore_warning(tmp_path):
+    """A worker killed after a numba parallel kernel ran: nothing but the command's own output on stderr
+    (numba made a named lock there that the killed worker never unregistered; the resource tracker
+    warned "leaked semaphore objects" when the report stopped on a full disk)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "leak.py"
+    script.write_text(LEAK_SCRIPT)
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert proc.stdout.strip() == "stopped", proc.stderr[-800:]
+    assert "leaked" not in proc.stderr and proc.stderr.strip() == "", proc.stderr[-800:]

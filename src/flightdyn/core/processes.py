@@ -44,9 +44,17 @@ def terminate_like_interrupt() -> None:
     signal.signal(signal.SIGTERM, _raise_terminated)
 
 
-def _worker_signals() -> None:
+def _worker_setup() -> None:
+    """A worker ignores Ctrl-C, dies at once on SIGTERM, and would spawn (not fork) any process of its own.
+
+    The start method matters to numba: where it contains "fork", numba's parallel kernels make a
+    named multiprocessing lock at their first call, which a worker killed by :meth:`Pool.terminate`
+    never unregisters (Python's resource tracker then warns of a "leaked semaphore" on the
+    command's stderr when it exits). A worker forks nothing, so numba needs no such lock there.
+    """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    multiprocessing.set_start_method("spawn", force=True)
 
 
 class Job:
@@ -74,7 +82,7 @@ class Pool:
         # forkserver: workers forked from a clean server process, not from this one (whose threads -
         # numba's, a web server's, a test runner's - a fork would copy mid-state); Python 3.14's default
         self._executor = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("forkserver"),
-                                             initializer=_worker_signals)
+                                             initializer=_worker_setup)
 
     def processes(self) -> list:
         """The worker processes started so far."""

@@ -15,7 +15,7 @@ from test_golden import differences, recorded
 
 @pytest.mark.slow
 def test_report_builds_with_contract(tmp_path):
-    (path,) = build_report(fd.get_aircraft("A320"), tmp_path, lang="fr", workers=2)
+    (path,) = build_report(fd.get_aircraft("A320"), tmp_path, lang="fr", workers=2, svg=True)
     folder = path.parent
     assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # nothing else left behind
     summary = json.loads((folder / "summary.json").read_text())
@@ -41,10 +41,26 @@ def test_report_builds_with_contract(tmp_path):
     assert 'lang="fr"' in html and "Séance 3" in html
     for key in ("s1q1", "s1q6", "s1q7", "s2q1", "s2q5", "s3q1", "s3q5a", "s3q5b", "s3q5c", "s3q6", "t1", "t3", "t4", "t5"):
         assert (folder / "figures" / f"{key}.png").stat().st_size > 10000
-        assert (folder / "figures" / f"{key}.svg").exists()
-        assert f'id="{key}"' in html
+        assert (folder / "figures" / f"{key}.svg").read_text().startswith("<?xml")
+        assert f'href="figures/{key}.svg"' in html and f'id="{key}"' in html
     assert any((folder / "data").glob("*.csv")) and any((folder / "data").glob("*.nc"))
     assert "e+0" not in html  # numbers such as 10000 are never printed as 1e+04
+
+
+def test_report_writes_svg_only_when_asked(tmp_path):
+    """PNG only by default (the page shows the PNG); ``--svg`` adds the vector figures and their links."""
+    for flags, folder in (([], tmp_path / "png"), (["--svg"], tmp_path / "svg")):
+        proc = subprocess.run([sys.executable, "-m", "flightdyn", "report", "--sections", "envelope", "--quiet",
+                               "--out", str(folder), *flags], capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stderr
+        figures = sorted(p.name for p in (folder / "A320" / "figures").iterdir())
+        html = (folder / "A320" / "index.html").read_text()
+        pngs = [n for n in figures if n.endswith(".png")]
+        assert pngs and all(f'src="figures/{n}"' in html for n in pngs)
+        if flags:
+            assert figures == sorted(pngs + [n[:-4] + ".svg" for n in pngs]) and html.count('.svg">SVG</a>') == len(pngs)
+        else:
+            assert figures == pngs and ".svg" not in html
 
 
 def test_report_cli_bad_input(tmp_path):

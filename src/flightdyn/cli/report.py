@@ -21,7 +21,7 @@ def register(sub) -> None:
     p = sub.add_parser(
         "report", help="build the HTML report of sessions 1-3 (figures, data, findings, summary.json)",
         description="Answer every question of the seed's sessions 1-3 for an aircraft: DIR/<aircraft>/index.html, "
-        "figures (16:9 PNG at 150 dpi and SVG), data (CSV, NetCDF) and summary.json.",
+        "figures (16:9 PNG at 150 dpi; also SVG with --svg), data (CSV, NetCDF) and summary.json.",
         epilog="examples:\n  flightdyn report\n  flightdyn report --aircraft all --out report --lang fr",
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--aircraft", default="A320", type=typed(_aircraft_or_all, "aircraft"),
@@ -32,6 +32,8 @@ def register(sub) -> None:
                    metavar="NAME", help="only these sections: session1 session2 session3 turn envelope validity (default all)")
     p.add_argument("--workers", type=int, default=None, metavar="N",
                    help="parallel processes (default: the number of cores)")
+    p.add_argument("--svg", action="store_true",
+                   help="also write every figure as SVG (vector, for print; about 30%% more time per figure)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_report)
 
@@ -45,7 +47,7 @@ def cmd_report(args) -> int:
         raise InputError(f"--workers {args.workers}: give 1 or more processes")
     check_output_dir(args.out)
     paths = build_report(args.aircraft, args.out, lang=args.lang, progress=not args.quiet and sys.stderr.isatty(),
-                         workers=args.workers, sections=args.sections)
+                         workers=args.workers, sections=args.sections, svg=args.svg)
     for path in paths:
         print(path)
     print(f"{len(paths)} report(s) in {time.perf_counter() - start:.1f} s", file=sys.stderr)

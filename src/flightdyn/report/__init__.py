@@ -1,6 +1,6 @@
 """``flightdyn report``: every question of sessions 1–3 for an aircraft, as one HTML page.
 
-``DIR/<aircraft>/index.html`` with, for each question, a 16:9 figure (PNG at 150 dpi and SVG),
+``DIR/<aircraft>/index.html`` with, for each question, a 16:9 figure (PNG at 150 dpi; SVG too on request),
 its data (CSV or NetCDF), a table and a finding written from the numbers; ``summary.json`` with
 the keys of the public contract. The report is built in a temporary folder and moved into place
 at the end; nothing outside ``DIR/<aircraft>/`` is left behind. Output is deterministic.
@@ -73,8 +73,13 @@ def _write_data(study, folder: Path) -> str | None:
     return None
 
 
-def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple[list[str], dict]:
-    """Compute, draw and save one section's studies; returns their HTML blocks and numbers."""
+#: The sections from the longest to build to the shortest (seconds of one section alone, quiet machine,
+#: BENCHMARKS.md issue 23): handed to the workers in this order, so that the longest does not start last.
+LONGEST_FIRST = ("session3", "session2", "turn", "validity", "envelope", "session1")
+
+
+def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=("png",)) -> tuple[list[str], dict]:
+    """Compute, draw and save one section's studies (figures in ``formats``); returns their HTML blocks and numbers."""
     from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
@@ -82,11 +87,11 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None) -> tuple
         figure = None
         if study.plotter is not None:  # a study without a figure (what an aircraft file leaves out) is text only
             fig = study.plot(lang=lang)
-            save(fig, work / "figures" / study.key)
+            save(fig, work / "figures" / study.key, formats=formats)
             fig.clear()
             figure = f"figures/{study.key}"
         data_file = _write_data(study, work / "data")
-        blocks.append(page_html.block(study, figure, data_file and f"data/{data_file}", lang))
+        blocks.append(page_html.block(study, figure, data_file and f"data/{data_file}", lang, formats))
         numbers[study.key] = study.numbers
         if progress:
             progress(study.key)
@@ -117,12 +122,22 @@ def check_sections(sections) -> tuple[str, ...]:
     return tuple(sections)
 
 
+def figure_formats(svg: bool) -> tuple[str, ...]:
+    """The formats of the report's figures: the PNG the page shows, and the SVG (vector, for print) if asked for.
+
+    The SVG is not written by default: the page only links it, and it cost about 30 % of the time of
+    writing a figure (BENCHMARKS.md, issue 23, item 3).
+    """
+    return ("png", "svg") if svg else ("png",)
+
+
 def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None, workers: int = 1,
-                          sections=None) -> Path:
+                          sections=None, svg: bool = False) -> Path:
     """Build ``out_dir/<aircraft>/``; returns the path of its ``index.html``.
 
     With ``workers`` > 1 the sections are built in parallel processes; ``sections`` restricts the
-    report to some of ``session1``, ``session2``, ``session3``, ``turn``, ``envelope``. The report
+    report to some of ``session1``, ``session2``, ``session3``, ``turn``, ``envelope``; ``svg`` also
+    writes each figure as SVG. The report
     is built in a temporary folder inside ``out_dir`` and swapped into place only when complete:
     an interrupted build (error, Ctrl-C, SIGTERM) leaves the previous report and nothing else.
     """
@@ -131,11 +146,11 @@ def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None,
     wanted = check_sections(sections)
     out_dir = check_output_dir(out_dir)
     with atomic_folder(out_dir, ac.name) as work:
-        _build_into(ac, work, lang=lang, wanted=wanted, workers=workers, progress=progress)
+        _build_into(ac, work, lang=lang, wanted=wanted, workers=workers, progress=progress, formats=figure_formats(svg))
     return out_dir / ac.name / "index.html"
 
 
-def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress=None) -> None:
+def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress=None, formats=("png",)) -> None:
     """Every file of one aircraft's report, written into the folder ``work``."""
     (work / "figures").mkdir()
     (work / "data").mkdir()
@@ -144,14 +159,16 @@ def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress
     names = [(anchor, pick(en, fr, lang), name) for anchor, en, fr, name in SECTIONS if name in wanted]
     if workers > 1:
         with worker_pool(min(workers, len(names))) as pool:
-            pending = [pool.apply_async(_build_section, (name, ac, work, lang)) for _, _, name in names]
-            results = []
-            for job in pending:
-                results.append(job.get())
+            order = sorted((name for _, _, name in names), key=LONGEST_FIRST.index)
+            pending = {name: pool.apply_async(_build_section, (name, ac, work, lang, None, formats)) for name in order}
+            done = {}
+            for name in order:
+                done[name] = pending[name].get()
                 if progress:
                     progress(None)
+            results = [done[name] for _, _, name in names]
     else:
-        results = [_build_section(name, ac, work, lang, progress) for _, _, name in names]
+        results = [_build_section(name, ac, work, lang, progress, formats) for _, _, name in names]
     sections = [(anchor, heading, blocks) for (anchor, heading, _), (blocks, _) in zip(names, results)]
     numbers = {key: value for _, found in results for key, value in found.items()}
     summary = summarise(ac, numbers)
@@ -219,9 +236,9 @@ def _summary_html(summary: dict, lang: str) -> str:
 
 
 def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress: bool = False,
-                 workers: int | None = None, sections=None) -> list[Path]:
+                 workers: int | None = None, sections=None, svg: bool = False) -> list[Path]:
     """Build the report of one :class:`~flightdyn.Aircraft`, a list of them or ``"all"``; returns the
-    ``index.html`` paths.
+    ``index.html`` paths. The figures are PNG (150 dpi), and also SVG with ``svg=True``.
 
     Several aircraft are built in parallel processes (``workers``, default: the number of cores),
     each writing only its own ``out_dir/<aircraft>/``.
@@ -254,24 +271,24 @@ def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress:
     try:
         if len(fleet) == 1:
             n = max(1, min(workers or os.cpu_count() or 1, len(sections)))
-            return [build_aircraft_report(fleet[0], out_dir, lang=lang, workers=n, sections=sections,
+            return [build_aircraft_report(fleet[0], out_dir, lang=lang, workers=n, sections=sections, svg=svg,
                                           progress=(lambda _k: bar.update(1)) if bar else None)]
         n = max(1, min(workers or os.cpu_count() or 1, len(fleet)))
-        return _build_fleet(fleet, out_dir, lang=lang, sections=sections, workers=n,
+        return _build_fleet(fleet, out_dir, lang=lang, sections=sections, workers=n, formats=figure_formats(svg),
                             progress=(lambda: bar.update(1)) if bar else None)
     finally:
         if bar is not None:
             bar.close()
 
 
-def _build_fleet(fleet, out_dir: Path, *, lang: str, sections, workers: int, progress=None) -> list[Path]:
+def _build_fleet(fleet, out_dir: Path, *, lang: str, sections, workers: int, formats, progress=None) -> list[Path]:
     """Several aircraft in parallel processes; the parent owns every temporary folder and swaps each in."""
     from contextlib import ExitStack
 
     with ExitStack() as stack:
         works = [stack.enter_context(atomic_folder(out_dir, ac.name)) for ac in fleet]
         with worker_pool(workers) as pool:
-            pending = [pool.apply_async(_build_into, (ac, work), dict(lang=lang, wanted=sections))
+            pending = [pool.apply_async(_build_into, (ac, work), dict(lang=lang, wanted=sections, formats=formats))
                        for ac, work in zip(fleet, works)]
             for job in pending:
                 job.get()

@@ -46,9 +46,9 @@ def table_html(table, lang: str = "en") -> str:
     return shown.to_html(index=not isinstance(table.index, pd.RangeIndex), border=0, na_rep="-")
 
 
-def block(study, figure_stem: str | None, data_file: str | None, lang: str) -> str:
-    """One question: heading, figure (if any), finding, table, links to the files."""
-    links = [f'<a href="{figure_stem}.png">PNG</a>', f'<a href="{figure_stem}.svg">SVG</a>'] if figure_stem else []
+def block(study, figure_stem: str | None, data_file: str | None, lang: str, formats=("png",)) -> str:
+    """One question: heading, figure (if any), finding, table, links to the files (the figure in ``formats``)."""
+    links = [f'<a href="{figure_stem}.{fmt}">{fmt.upper()}</a>' for fmt in formats] if figure_stem else []
     if data_file:
         links.append(f'<a href="{data_file}">{pick("data", "données", lang)}</a>')
     figure = (f'<figure><img src="{figure_stem}.png" alt="{html.escape(study.heading(lang))}"></figure>'

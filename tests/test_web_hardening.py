@@ -35,7 +35,11 @@ from flightdyn.web import create_app, parsing
 
 COND = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
 POST_ROUTES = ["/api/trim", "/api/modes", "/api/handling", "/api/simulate", "/api/feedback", "/api/envelope"]
-SLOW_FEEDBACK = "0,0,0,-5"  # k_q = -5 s: a stable closed loop near the pole bound, ~6 s of CPU for 600 s
+#: A request that computes for seconds in a fresh worker: a deck (its studies are not part of the warm-up), for
+#: the A319 (no other test of this module asks for its deck). The simulation above became too quick for that
+#: (0.7 s since simulate's right-hand side is compiled).
+SLOW_PARAMS = {"aircraft": "A319", "story": "static-margin", "lang": "fr", "format": "pptx"}
+SLOW_QUERY = "/api/slides?" + "&".join(f"{k}={v}" for k, v in SLOW_PARAMS.items())
 
 
 #: Heavy workers of the test client (tests/conftest.py): 1 worker process, as served.
@@ -167,7 +171,7 @@ def test_heavy_deadline_is_504_and_worker_replaced():
         heavy = c.app.state.heavy
         assert c.get("/api/simulate", params=COND | {"duration": "2"}).status_code == 200
         before = heavy.pids
-        r = c.get("/api/simulate", params=COND | {"feedback": SLOW_FEEDBACK, "duration": "600", "models": "non-linear"})
+        r = c.get("/api/slides", params=SLOW_PARAMS)
         message = one_line_error(r, 504)
         assert "took more than 0.5 s of computation" in message and "it was stopped" in message
         assert not alive(before[0])  # the worker that computed it was ended ...
@@ -183,8 +187,7 @@ def test_light_routes_do_not_queue_behind_heavy(client):
     done = threading.Event()
 
     def slow():
-        client.get("/api/simulate", params=COND | {"feedback": SLOW_FEEDBACK, "duration": "600",
-                                                   "models": "non-linear"})
+        client.get("/api/slides", params=SLOW_PARAMS)
         done.set()
 
     thread = threading.Thread(target=slow, daemon=True)
@@ -263,8 +266,6 @@ def http_get(port: int, target: str, timeout: float = 60.0) -> tuple[int, str]:
     return (int(head.split()[1]) if head else 0), body.decode("utf-8", "replace")
 
 
-SLOW_QUERY = ("/api/simulate?aircraft=A320&altitude=8000&mach=0.7&static_margin=0.2&mass_coeff=0.5&duration=600"
-              f"&models=non-linear&feedback={SLOW_FEEDBACK}")
 
 
 @pytest.mark.slow

@@ -74,7 +74,25 @@ def test_bare_numbers_without_pint_are_pints(default_unit, target):
         assert units._BARE_CONVERSIONS[default_unit, target](float(value)) == expected
 
 
+@pytest.mark.parametrize("unit, target", sorted(units._COMMON_FACTORS))
+def test_common_units_without_pint_are_pints(unit, target):
+    """"180kt", "26000ft", "3deg/s" skip pint: the value is the one pint gives for that text, to the bit."""
+    ureg = units._registry()
+    rng = np.random.default_rng(24)
+    for value in [0.0, 1.0, 27.0, 180.0, 26000.0, 0.5, *rng.uniform(0, 1e4, 200).round(3), *rng.uniform(-1, 1, 50)]:
+        text = f"{float(value)!r}{unit}"
+        expected = float(ureg.Quantity(text).to(target).magnitude)
+        assert units._common_unit(text, target) == expected, text
+
+
+def test_a_unit_outside_the_table_still_goes_to_pint():
+    assert units._common_unit("3 yd", "m") is None and units._common_unit("180kt", "m") is None
+    assert parse_length("1 yd", default_unit="m") == pytest.approx(0.9144, rel=1e-15)
+
+
 def test_a_bare_altitude_does_not_import_pint():
-    code = "import sys; from flightdyn.core.units import parse_altitude; parse_altitude('8000'); print('pint' in sys.modules)"
+    code = ("import sys; from flightdyn.core.units import parse_altitude, parse_speed, parse_angle; parse_altitude('8000'); "
+            "parse_altitude('26000ft'); parse_speed('180kt'); parse_speed('180'); parse_angle('27deg'); "
+            "print('pint' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"

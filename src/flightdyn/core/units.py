@@ -40,7 +40,35 @@ def _registry():
 #: Bare numbers converted without pint (importing pint and building its registry costs about 0.5 s,
 #: most of a cold ``flightdyn trim``): (default unit, target) -> conversion, each exactly pint's
 #: (``tests/test_units.py`` checks it).
-_BARE_CONVERSIONS = {("m", "m"): float, ("second", "second"): float, ("degree", "radian"): math.radians}
+_BARE_CONVERSIONS = {("m", "m"): float, ("second", "second"): float, ("degree", "radian"): math.radians,
+                     ("knot", "m/s"): lambda v: v * 0.5144444444444445, ("NM", "m"): lambda v: v * 1852.0,
+                     ("degree/minute", "radian/second"): lambda v: v * 0.0002908882086657216}
+#: The units people type most, converted without pint: (unit as typed, target) -> pint's factor, the
+#: float pint multiplies by (so the value is pint's to the bit, ``tests/test_units.py``); any other
+#: unit, or another spelling, goes to pint.
+_COMMON_FACTORS = {
+    **{(u, "m"): 1.0 for u in ("m", "meter", "meters", "metre", "metres")},
+    **{(u, "m"): 0.30479999999999996 for u in ("ft", "feet", "foot")},
+    **{(u, "m"): 1852.0 for u in ("NM", "nm", "Nm")},
+    ("km", "m"): 1000.0,
+    **{(u, "m/s"): 0.5144444444444445 for u in ("kt", "kts", "knot", "knots")},
+    ("m/s", "m/s"): 1.0, ("km/h", "m/s"): 0.2777777777777778,
+    **{(u, "radian"): 0.017453292519943295 for u in ("deg", "degree", "degrees")},
+    **{(u, "radian"): 1.0 for u in ("rad", "radian", "radians")},
+    ("deg/s", "radian/second"): 0.017453292519943295, ("deg/min", "radian/second"): 0.0002908882086657216,
+    ("rad/s", "radian/second"): 1.0,
+    **{(u, "second"): 1.0 for u in ("s", "sec", "second", "seconds")},
+    **{(u, "second"): 60.0 for u in ("min", "minute", "minutes")},
+    ("h", "second"): 3600.0,
+}
+_NUMBER_UNIT = re.compile(r"^([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([A-Za-z/]+)$")
+
+
+def _common_unit(raw: str, target: str) -> float | None:
+    """``raw`` in ``target`` units if it is a number and a unit of :data:`_COMMON_FACTORS`, else None."""
+    match = _NUMBER_UNIT.match(raw)
+    factor = match and _COMMON_FACTORS.get((match.group(2), target))
+    return None if factor is None else float(match.group(1)) * factor
 
 
 def _quantity(text: str, what: str, default_unit: str, target: str, examples: str) -> float:
@@ -62,6 +90,8 @@ def _quantity(text: str, what: str, default_unit: str, target: str, examples: st
         number = None
     if number is not None and (default_unit, target) in _BARE_CONVERSIONS:
         si = _BARE_CONVERSIONS[default_unit, target](number)
+    elif number is None and (common := _common_unit(raw, target)) is not None:
+        si = common
     else:
         si = _with_pint(raw, number, what, default_unit, target, examples)
     if math.isnan(si):

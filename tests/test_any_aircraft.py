@@ -246,16 +246,8 @@ def _renamed(value, old=COPY, new="A320"):
     return json.loads(json.dumps(to_jsonable_tree(value)).replace(old, new))
 
 
-@pytest.mark.slow
-def test_copy_report_equals_the_a320s(copy_file, tmp_path):
-    from test_golden import differences, recorded
-
-    (path,) = fd.report.build_report(fd.get_aircraft(str(copy_file)), tmp_path, lang="fr", workers=2)
-    assert path.parent.name == COPY
-    summary = json.loads((path.parent / "summary.json").read_text())
-    reference = recorded("report_A320_summary.json")
-    assert summary["full_name"] == reference["full_name"]
-    assert differences(_renamed(summary), reference) == []
+# The copy's report equals the A320's recorded one: tests/test_report.py::test_report_builds_with_contract
+# builds the report of this same copy (one full report for both checks).
 
 
 @pytest.mark.slow

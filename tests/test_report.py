@@ -8,6 +8,7 @@ import pytest
 
 import flightdyn as fd
 
+from flightdyn.model.aircraft_file import template
 from flightdyn.report import build_report
 
 from test_golden import differences, recorded
@@ -15,10 +16,16 @@ from test_golden import differences, recorded
 
 @pytest.mark.slow
 def test_report_builds_with_contract(tmp_path):
-    (path,) = build_report(fd.get_aircraft("A320"), tmp_path, lang="fr", workers=2, svg=True)
+    """The whole report, in French and with the SVG, of the A320 given as a user's file (its template,
+    renamed A320X): the contract's keys, and every number of the A320's recorded report. Nothing below
+    the edge looks a name up (issue 21), so the copy's report is the A320's but for the name: one
+    report proves both (it was two, 35 s each)."""
+    copy = tmp_path / "a320x.toml"
+    copy.write_text(template(fd.get_aircraft("A320"), name="A320X"), encoding="utf-8")
+    (path,) = build_report(fd.get_aircraft(str(copy)), tmp_path / "out", lang="fr", workers=2, svg=True)
     folder = path.parent
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]  # nothing else left behind
-    summary = json.loads((folder / "summary.json").read_text())
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["A320X"]  # nothing else left behind
+    summary = json.loads((folder / "summary.json").read_text().replace("A320X", "A320"))
     # recorded before issue 11's restructuring; floats to 1e-12 relative since issue 12 (test_golden.differences)
     assert differences(summary, recorded("report_A320_summary.json")) == []
     assert {"max_lift_to_drag", "trim_counts", "chosen_trim", "phugoid", "feedback"} <= set(summary)
@@ -47,20 +54,27 @@ def test_report_builds_with_contract(tmp_path):
     assert "e+0" not in html  # numbers such as 10000 are never printed as 1e+04
 
 
-def test_report_writes_svg_only_when_asked(tmp_path):
-    """PNG only by default (the page shows the PNG); ``--svg`` adds the vector figures and their links."""
-    for flags, folder in (([], tmp_path / "png"), (["--svg"], tmp_path / "svg")):
-        proc = subprocess.run([sys.executable, "-m", "flightdyn", "report", "--sections", "envelope", "--quiet",
-                               "--out", str(folder), *flags], capture_output=True, text=True)
-        assert proc.returncode == 0, proc.stderr
-        figures = sorted(p.name for p in (folder / "A320" / "figures").iterdir())
-        html = (folder / "A320" / "index.html").read_text()
-        pngs = [n for n in figures if n.endswith(".png")]
-        assert pngs and all(f'src="figures/{n}"' in html for n in pngs)
-        if flags:
-            assert figures == sorted(pngs + [n[:-4] + ".svg" for n in pngs]) and html.count('.svg">SVG</a>') == len(pngs)
-        else:
-            assert figures == pngs and ".svg" not in html
+def test_report_writes_png_only_by_default(tmp_path):
+    """The page shows the PNG; the SVG only with ``--svg`` (the contract test above writes and links it)."""
+    from flightdyn.cli import main
+
+    assert main(["report", "--sections", "session1", "--workers", "1", "--quiet", "--out", str(tmp_path)]) == 0
+    figures = sorted(p.name for p in (tmp_path / "A320" / "figures").iterdir())
+    html = (tmp_path / "A320" / "index.html").read_text()
+    assert figures and all(n.endswith(".png") and f'src="figures/{n}"' in html for n in figures)
+    assert ".svg" not in html
+
+
+def test_report_svg_flag_reaches_the_builder(monkeypatch, tmp_path):
+    import flightdyn.report
+
+    seen = []
+    monkeypatch.setattr(flightdyn.report, "build_report", lambda *a, **k: seen.append(k["svg"]) or [])
+    from flightdyn.cli import main
+
+    assert main(["report", "--svg", "--quiet", "--out", str(tmp_path)]) == 0
+    assert main(["report", "--quiet", "--out", str(tmp_path)]) == 0
+    assert seen == [True, False]
 
 
 def test_report_cli_bad_input(tmp_path):

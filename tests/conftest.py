@@ -9,6 +9,19 @@ import flightdyn as fd
 AIRCRAFT_NAMES = ["A320", "B737-800", "A319", "A321", "B737-700", "B737-300"]
 
 
+@pytest.fixture(scope="session", autouse=True)
+def study_cache(tmp_path_factory):
+    """The kept studies of the commands run by the tests (``flightdyn report`` and ``slides`` keep them) go
+    to one folder of this test session, shared by the xdist workers, never to the user's cache."""
+    import os
+
+    from flightdyn.studies.store import ENV_DIR
+
+    folder = tmp_path_factory.getbasetemp().parent / "flightdyn-cache"
+    os.environ[ENV_DIR] = str(folder)
+    return folder
+
+
 @pytest.fixture(params=AIRCRAFT_NAMES, ids=AIRCRAFT_NAMES)
 def aircraft(request):
     return fd.get_aircraft(request.param)

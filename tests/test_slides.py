@@ -268,7 +268,7 @@ def test_fd_slides_is_callable_and_cli_refuses_bad_input(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_pdf_same_pages_and_identical_twice(tmp_path, capsys):
+def test_pdf_same_pages_and_identical_twice(tmp_path, capsys, monkeypatch):
     from flightdyn.slides.pdf import page_count, soffice
 
     if soffice() is None:
@@ -281,8 +281,24 @@ def test_pdf_same_pages_and_identical_twice(tmp_path, capsys):
     first = tmp_path / "a" / "A320-overview.pdf"
     n_slides = len(pptx.Presentation(str(tmp_path / "a" / "A320-overview.pptx")).slides)
     assert page_count(first) == n_slides
-    result = fd.slides(fd.get_aircraft("A320"), out_dir=tmp_path / "b")
-    assert result.pdf.read_bytes() == first.read_bytes()
+    # again, with a second deck in the same command: one LibreOffice renders both (issue 23, item 5)
+    from flightdyn.slides import pdf
+
+    started = []
+    popen = pdf.subprocess.Popen
+
+    def counted(cmd, **kwargs):
+        started.append(cmd)
+        return popen(cmd, **kwargs)
+
+    monkeypatch.setattr(pdf.subprocess, "Popen", counted)
+    assert main(["slides", "--story", "overview", "static-margin", "overview", "--out", str(tmp_path / "b")]) == 0
+    assert len(started) == 1 and sum(str(a).endswith(".pptx") for a in started[0]) == 2
+    assert (tmp_path / "b" / "A320-overview.pdf").read_bytes() == first.read_bytes()
+    margin = tmp_path / "b" / "A320-static-margin"
+    assert page_count(margin.with_suffix(".pdf")) == len(pptx.Presentation(str(margin.with_suffix(".pptx"))).slides)
+    assert sorted(p.name for p in (tmp_path / "b").iterdir()) == ["A320-overview.pdf", "A320-overview.pptx",
+                                                                 "A320-static-margin.pdf", "A320-static-margin.pptx"]
 
 
 def test_web_download_of_the_deck():

@@ -34,6 +34,9 @@ def register(sub) -> None:
                    help="parallel processes (default: the number of cores)")
     p.add_argument("--svg", action="store_true",
                    help="also write every figure as SVG (vector, for print; about 30%% more time per figure)")
+    p.add_argument("--no-keep", dest="keep", action="store_false",
+                   help="do not keep the studies' results for 'flightdyn slides' (kept by default in the user's "
+                        "cache folder, or $FLIGHTDYN_CACHE_DIR)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_report)
 
@@ -47,7 +50,8 @@ def cmd_report(args) -> int:
         raise InputError(f"--workers {args.workers}: give 1 or more processes")
     check_output_dir(args.out)
     paths = build_report(args.aircraft, args.out, lang=args.lang, progress=not args.quiet and sys.stderr.isatty(),
-                         workers=args.workers, sections=args.sections, svg=args.svg)
+                         workers=args.workers, sections=args.sections, svg=args.svg,
+                         keep=args.keep)
     for path in paths:
         print(path)
     print(f"{len(paths)} report(s) in {time.perf_counter() - start:.1f} s", file=sys.stderr)

@@ -25,42 +25,52 @@ def register(sub) -> None:
     p.add_argument("--aircraft", nargs="+", default=None, type=typed(get_aircraft, "aircraft"), metavar="NAME|FILE",
                    help="an aircraft name or a .toml/.json aircraft file (default A320); with --story fleet, several: "
                         "the first is compared with the others (default: with the six of the seed's table)")
-    p.add_argument("--story", default="overview", choices=STORY_NAMES, metavar="AXIS",
-                   help="storyline: " + ", ".join(STORY_NAMES) + " (default overview)")
+    p.add_argument("--story", nargs="+", default=["overview"], choices=(*STORY_NAMES, "all"), metavar="AXIS",
+                   help="storyline(s): " + ", ".join(STORY_NAMES) + " or all (default overview); several decks are "
+                        "rendered to PDF by one LibreOffice")
     p.add_argument("--lang", default="fr", choices=("fr", "en"), help="language of the slides (default fr)")
     p.add_argument("--out", default="slides", metavar="DIR", help="output folder (default ./slides)")
     p.add_argument("--no-pdf", action="store_true", help="write the .pptx only")
-    p.add_argument("--json", action="store_true", help="print one JSON document")
+    p.add_argument("--no-keep", dest="keep", action="store_false",
+                   help="run the studies again instead of reading those kept by 'flightdyn report' (and keep none)")
+    p.add_argument("--json", action="store_true", help="print one JSON document (a list of them for several decks)")
     p.set_defaults(func=cmd_slides)
 
 
 def cmd_slides(args) -> int:
     """``flightdyn slides``."""
+    stories = deck_builder.check_stories(args.story)
     fleet = None
     if args.aircraft is None:
         aircraft = list_aircraft()[0]
     else:
         aircraft = args.aircraft[0]
         if len(args.aircraft) > 1:
-            if args.story != "fleet":
-                raise InputError(f"--aircraft takes one aircraft for the storyline {args.story!r} "
+            if stories != ("fleet",):
+                raise InputError(f"--aircraft takes one aircraft for the storyline {' '.join(stories)!r} "
                                  f"(got {len(args.aircraft)}); several only with --story fleet")
             fleet = args.aircraft[1:]
-    result = deck_builder.slides(aircraft, story=args.story, lang=args.lang, out_dir=args.out, pdf=not args.no_pdf,
-                                 fleet=fleet)
-    deck = result.deck
+    results = deck_builder.write_decks(aircraft, stories=stories, lang=args.lang, out_dir=args.out,
+                                       pdf=not args.no_pdf, fleet=fleet, keep=args.keep)
     if args.json:
-        doc = {"aircraft": deck.aircraft, "story": deck.story, "lang": deck.lang, "pptx": str(result.pptx),
-               "pdf": str(result.pdf) if result.pdf else None, "talk_time_s": round(deck.talk_seconds, 1),
-               "slides": [{"kind": s.kind, "title": s.title, "notes_s": round(reading_seconds(s.notes), 1)}
-                          for s in deck.slides]}
-        print(json.dumps(doc, ensure_ascii=False, indent=2))
+        docs = [_json(result) for result in results]
+        print(json.dumps(docs[0] if len(docs) == 1 else docs, ensure_ascii=False, indent=2))
         return 0
-    print(result.pptx)
-    if result.pdf:
-        print(result.pdf)
-    main = deck.main
-    minutes, seconds = divmod(round(deck.talk_seconds), 60)
-    print(f"{len(deck.slides)} slides ({len(main)} main, {len(deck.slides) - len(main)} backup); talk time of the main "
-          f"slides' notes at 130 words/min: {minutes} min {seconds:02d} s", file=sys.stderr)
+    for result in results:
+        print(result.pptx)
+        if result.pdf:
+            print(result.pdf)
+        deck = result.deck
+        minutes, seconds = divmod(round(deck.talk_seconds), 60)
+        print(f"{deck.story}: {len(deck.slides)} slides ({len(deck.main)} main, {len(deck.slides) - len(deck.main)} "
+              f"backup); talk time of the main slides' notes at 130 words/min: {minutes} min {seconds:02d} s",
+              file=sys.stderr)
     return 0
+
+
+def _json(result) -> dict:
+    deck = result.deck
+    return {"aircraft": deck.aircraft, "story": deck.story, "lang": deck.lang, "pptx": str(result.pptx),
+            "pdf": str(result.pdf) if result.pdf else None, "talk_time_s": round(deck.talk_seconds, 1),
+            "slides": [{"kind": s.kind, "title": s.title, "notes_s": round(reading_seconds(s.notes), 1)}
+                       for s in deck.slides]}

@@ -145,8 +145,12 @@ def _stat_fields(pid: int) -> list[str] | None:
         return None
 
 
-def processes_where(field: int, value: int) -> list[int]:
-    """Processes whose stat ``field`` (1 ppid, 2 process group, 3 session) is ``value`` (Linux; [] elsewhere)."""
+def processes_where(field: int, value: int, *, zombies: bool = True) -> list[int]:
+    """Processes whose stat ``field`` (1 ppid, 2 process group, 3 session) is ``value`` (Linux; [] elsewhere).
+
+    ``zombies=False`` leaves out the processes that have exited and wait for their parent to reap
+    them (state Z): they hold no file, no memory and no lock any more.
+    """
     try:
         entries = os.listdir("/proc")
     except OSError:
@@ -155,7 +159,8 @@ def processes_where(field: int, value: int) -> list[int]:
     for entry in entries:
         if entry.isdigit():
             fields = _stat_fields(int(entry))
-            if fields is not None and len(fields) > field and int(fields[field]) == value:
+            if fields is not None and len(fields) > field and int(fields[field]) == value \
+                    and (zombies or fields[0] != "Z"):
                 found.append(int(entry))
     return found
 

@@ -78,12 +78,18 @@ def _write_data(study, folder: Path) -> str | None:
 LONGEST_FIRST = ("session3", "session2", "turn", "validity", "envelope", "session1")
 
 
-def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=("png",)) -> tuple[list[str], dict]:
-    """Compute, draw and save one section's studies (figures in ``formats``); returns their HTML blocks and numbers."""
+def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=("png",),
+                   keep: bool = False) -> tuple[list[str], dict]:
+    """Compute, draw and save one section's studies (figures in ``formats``); returns their HTML blocks and
+    numbers. ``keep``: also keep each study's results for the decks (:mod:`flightdyn.studies.store`)."""
     from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
     for study in _section_studies(name, ac):
+        if keep:
+            from flightdyn.studies import store
+
+            store.save(ac, study)
         figure = None
         if study.plotter is not None:  # a study without a figure (what an aircraft file leaves out) is text only
             fig = study.plot(lang=lang)
@@ -132,12 +138,13 @@ def figure_formats(svg: bool) -> tuple[str, ...]:
 
 
 def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None, workers: int = 1,
-                          sections=None, svg: bool = False) -> Path:
+                          sections=None, svg: bool = False, keep: bool = False) -> Path:
     """Build ``out_dir/<aircraft>/``; returns the path of its ``index.html``.
 
     With ``workers`` > 1 the sections are built in parallel processes; ``sections`` restricts the
     report to some of ``session1``, ``session2``, ``session3``, ``turn``, ``envelope``; ``svg`` also
-    writes each figure as SVG. The report
+    writes each figure as SVG; ``keep`` keeps the studies' results for the decks
+    (:mod:`flightdyn.studies.store`). The report
     is built in a temporary folder inside ``out_dir`` and swapped into place only when complete:
     an interrupted build (error, Ctrl-C, SIGTERM) leaves the previous report and nothing else.
     """
@@ -146,11 +153,13 @@ def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None,
     wanted = check_sections(sections)
     out_dir = check_output_dir(out_dir)
     with atomic_folder(out_dir, ac.name) as work:
-        _build_into(ac, work, lang=lang, wanted=wanted, workers=workers, progress=progress, formats=figure_formats(svg))
+        _build_into(ac, work, lang=lang, wanted=wanted, workers=workers, progress=progress, formats=figure_formats(svg),
+                    keep=keep)
     return out_dir / ac.name / "index.html"
 
 
-def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress=None, formats=("png",)) -> None:
+def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress=None, formats=("png",),
+                keep: bool = False) -> None:
     """Every file of one aircraft's report, written into the folder ``work``."""
     (work / "figures").mkdir()
     (work / "data").mkdir()
@@ -160,7 +169,8 @@ def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress
     if workers > 1:
         with worker_pool(min(workers, len(names))) as pool:
             order = sorted((name for _, _, name in names), key=LONGEST_FIRST.index)
-            pending = {name: pool.apply_async(_build_section, (name, ac, work, lang, None, formats)) for name in order}
+            pending = {name: pool.apply_async(_build_section, (name, ac, work, lang, None, formats, keep))
+                       for name in order}
             done = {}
             for name in order:
                 done[name] = pending[name].get()
@@ -168,7 +178,7 @@ def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress
                     progress(None)
             results = [done[name] for _, _, name in names]
     else:
-        results = [_build_section(name, ac, work, lang, progress, formats) for _, _, name in names]
+        results = [_build_section(name, ac, work, lang, progress, formats, keep) for _, _, name in names]
     sections = [(anchor, heading, blocks) for (anchor, heading, _), (blocks, _) in zip(names, results)]
     numbers = {key: value for _, found in results for key, value in found.items()}
     summary = summarise(ac, numbers)
@@ -236,9 +246,10 @@ def _summary_html(summary: dict, lang: str) -> str:
 
 
 def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress: bool = False,
-                 workers: int | None = None, sections=None, svg: bool = False) -> list[Path]:
+                 workers: int | None = None, sections=None, svg: bool = False, keep: bool = False) -> list[Path]:
     """Build the report of one :class:`~flightdyn.Aircraft`, a list of them or ``"all"``; returns the
-    ``index.html`` paths. The figures are PNG (150 dpi), and also SVG with ``svg=True``.
+    ``index.html`` paths. The figures are PNG (150 dpi), and also SVG with ``svg=True``; ``keep=True``
+    keeps the studies' results on disk for the decks (``flightdyn report`` does).
 
     Several aircraft are built in parallel processes (``workers``, default: the number of cores),
     each writing only its own ``out_dir/<aircraft>/``.
@@ -272,23 +283,24 @@ def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress:
         if len(fleet) == 1:
             n = max(1, min(workers or os.cpu_count() or 1, len(sections)))
             return [build_aircraft_report(fleet[0], out_dir, lang=lang, workers=n, sections=sections, svg=svg,
-                                          progress=(lambda _k: bar.update(1)) if bar else None)]
+                                          keep=keep, progress=(lambda _k: bar.update(1)) if bar else None)]
         n = max(1, min(workers or os.cpu_count() or 1, len(fleet)))
         return _build_fleet(fleet, out_dir, lang=lang, sections=sections, workers=n, formats=figure_formats(svg),
-                            progress=(lambda: bar.update(1)) if bar else None)
+                            keep=keep, progress=(lambda: bar.update(1)) if bar else None)
     finally:
         if bar is not None:
             bar.close()
 
 
-def _build_fleet(fleet, out_dir: Path, *, lang: str, sections, workers: int, formats, progress=None) -> list[Path]:
+def _build_fleet(fleet, out_dir: Path, *, lang: str, sections, workers: int, formats, keep: bool = False,
+                 progress=None) -> list[Path]:
     """Several aircraft in parallel processes; the parent owns every temporary folder and swaps each in."""
     from contextlib import ExitStack
 
     with ExitStack() as stack:
         works = [stack.enter_context(atomic_folder(out_dir, ac.name)) for ac in fleet]
         with worker_pool(workers) as pool:
-            pending = [pool.apply_async(_build_into, (ac, work), dict(lang=lang, wanted=sections, formats=formats))
+            pending = [pool.apply_async(_build_into, (ac, work), dict(lang=lang, wanted=sections, formats=formats, keep=keep))
                        for ac, work in zip(fleet, works)]
             for job in pending:
                 job.get()

@@ -67,10 +67,12 @@ def _fleet(ac, fleet):
     return out
 
 
-def build_deck(aircraft=None, *, story: str = "overview", lang: str = "fr", fleet=None) -> Deck:
+def build_deck(aircraft=None, *, story: str = "overview", lang: str = "fr", fleet=None, keep: bool = False) -> Deck:
     """The slides of ``story`` for ``aircraft`` (an :class:`~flightdyn.Aircraft`; default the A320) in
     ``lang`` (nothing written). ``fleet``: the aircraft the ``fleet`` storyline compares it with
-    (default the six of the seed's table)."""
+    (default the six of the seed's table). ``keep``: read the studies kept by ``flightdyn report``
+    (or an earlier deck) instead of running them again, and keep those run here
+    (:mod:`flightdyn.studies.store`)."""
     from flightdyn.model.aircraft import require_aircraft
     from flightdyn.model.registry import list_aircraft
     from flightdyn.slides.facts import FLEET_KEYS, facts
@@ -84,14 +86,23 @@ def build_deck(aircraft=None, *, story: str = "overview", lang: str = "fr", flee
 
         check_references(ac)  # before the studies: a file without references is refused at once
     if spec.fleet:
-        found = [facts(ac)] + [facts(other, FLEET_KEYS) for other in _fleet(ac, fleet)[1:]]
+        found = [facts(ac, keep=keep)] + [facts(other, FLEET_KEYS, keep) for other in _fleet(ac, fleet)[1:]]
     else:
-        found = facts(ac)
+        found = facts(ac, keep=keep)
     return Deck(ac.name, story, lang, tuple(build(found, spec, lang)))
 
 
+def check_stories(stories) -> tuple[str, ...]:
+    """Storylines, each once and in the order given; ``"all"`` is every storyline (:data:`STORY_NAMES`)."""
+    names = [stories] if isinstance(stories, str) else list(stories)
+    if not names:
+        raise InputError(f"no storyline given: choose among {', '.join(STORY_NAMES)} or all")
+    expanded = [n for name in names for n in (STORY_NAMES if name == "all" else (name,))]
+    return tuple(dict.fromkeys(check_story(n) for n in expanded))
+
+
 def slides(aircraft=None, *, story: str = "overview", lang: str = "fr", out_dir="slides", pdf: bool = True,
-           fleet=None) -> SlidesResult:
+           fleet=None, keep: bool = False) -> SlidesResult:
     """Write the deck of ``story`` for ``aircraft``: ``out_dir/NAME-STORY.pptx`` and ``.pdf``.
 
     Parameters
@@ -110,6 +121,9 @@ def slides(aircraft=None, *, story: str = "overview", lang: str = "fr", out_dir=
         cannot; the PPTX is written first).
     fleet : sequence of Aircraft, optional
         The aircraft the ``fleet`` storyline compares ``aircraft`` with (default the seed's six).
+    keep : bool
+        Read the studies kept by ``flightdyn report`` instead of running them again, and keep
+        those run here (``flightdyn slides`` does; :mod:`flightdyn.studies.store`).
 
     Returns
     -------
@@ -122,28 +136,46 @@ def slides(aircraft=None, *, story: str = "overview", lang: str = "fr", out_dir=
     >>> result.pptx.name  # doctest: +SKIP
     'A320-overview.pptx'
     """
+    check_story(story)
+    return write_decks(aircraft, stories=(story,), lang=lang, out_dir=out_dir, pdf=pdf, fleet=fleet, keep=keep)[0]
+
+
+def write_decks(aircraft=None, *, stories=("overview",), lang: str = "fr", out_dir="slides", pdf: bool = True,
+                fleet=None, keep: bool = False) -> list[SlidesResult]:
+    """Write the decks of several ``stories`` (or ``"all"``) for ``aircraft``, as :func:`slides` writes one.
+
+    The studies run once for all the decks, and one LibreOffice process renders every PDF (its start
+    is most of a deck's PDF time). The PPTX files are written first, each whole; the PDFs are
+    written only if every one was rendered.
+    """
+    from contextlib import ExitStack
+
     from flightdyn.core.files import atomic_output, check_output_dir, safe_name
     from flightdyn.model.aircraft import require_aircraft
     from flightdyn.model.registry import list_aircraft
     from flightdyn.slides.builder import write_pptx
 
-    check_story(story)
+    names = check_stories(stories)
     check_lang(lang)
     ac = require_aircraft(list_aircraft()[0] if aircraft is None else aircraft)
     name = safe_name(ac.name)
     out = check_output_dir(out_dir)  # refused before any work
-    deck = build_deck(ac, story=story, lang=lang, fleet=fleet)
-    pptx = out / f"{name}-{deck.story}.pptx"
-    with atomic_output(pptx) as tmp:
-        write_pptx(deck, tmp)
-    pdf_path = None
+    decks = [build_deck(ac, story=story, lang=lang, fleet=fleet, keep=keep) for story in names]
+    pptxs = []
+    for deck in decks:
+        pptx = out / f"{name}-{deck.story}.pptx"
+        with atomic_output(pptx) as tmp:
+            write_pptx(deck, tmp)
+        pptxs.append(pptx)
+    pdfs = [None] * len(decks)
     if pdf:
-        from flightdyn.slides.pdf import convert
+        from flightdyn.slides.pdf import convert_all
 
-        pdf_path = pptx.with_suffix(".pdf")
-        with atomic_output(pdf_path) as tmp:
-            convert(pptx, tmp)
-    return SlidesResult(deck, pptx, pdf_path)
+        pdfs = [p.with_suffix(".pdf") for p in pptxs]
+        with ExitStack() as stack:
+            temporaries = [stack.enter_context(atomic_output(p)) for p in pdfs]
+            convert_all(list(zip(pptxs, temporaries)))
+    return [SlidesResult(deck, pptx, pdf_path) for deck, pptx, pdf_path in zip(decks, pptxs, pdfs)]
 
 
 def deck_file(aircraft, story: str, lang: str, fmt: str, fleet=None) -> tuple[str, str, bytes]:
@@ -171,4 +203,5 @@ class _CallableModule(types.ModuleType):
 
 sys.modules[__name__].__class__ = _CallableModule
 
-__all__ = ["Deck", "Slide", "SlidesResult", "STORY_NAMES", "build_deck", "check_story", "deck_file", "reading_seconds", "slides"]
+__all__ = ["Deck", "Slide", "SlidesResult", "STORY_NAMES", "build_deck", "check_stories", "check_story", "deck_file",
+           "reading_seconds", "slides", "write_decks"]

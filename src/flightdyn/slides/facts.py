@@ -39,6 +39,8 @@ class Facts:
     aircraft: object
     studies: dict
     summary: dict
+    #: Whether the studies were read from (and kept in) :mod:`flightdyn.studies.store`: the deck's other studies are too.
+    keep: bool = False
 
     def numbers(self, key: str) -> dict:
         """The ``numbers`` of study ``key``."""
@@ -60,18 +62,32 @@ class Facts:
 
 
 @lru_cache(maxsize=16)
-def facts(aircraft, keys: tuple[str, ...] = SESSION_KEYS) -> Facts:
-    """Run the studies ``keys`` for ``aircraft`` (an Aircraft; cached by aircraft and keys)."""
+def facts(aircraft, keys: tuple[str, ...] = SESSION_KEYS, keep: bool = False) -> Facts:
+    """Run the studies ``keys`` for ``aircraft`` (an Aircraft; cached by aircraft and keys).
+
+    ``keep``: read the studies kept by an earlier command (``flightdyn report``, another deck) instead
+    of running them, and keep those run here (:mod:`flightdyn.studies.store`).
+    """
     from flightdyn.report import summarise
 
     ac = require_aircraft(aircraft)
-    functions = _functions()
-    studies = {key: functions[key](ac) for key in keys}
-    return Facts(ac, studies, summarise(ac, {k: s.numbers for k, s in studies.items()}))
+    if keep:
+        from flightdyn.studies import store
+
+        found = {key: store.load(ac, key) for key in keys}
+    else:
+        found = dict.fromkeys(keys)
+    functions = _functions() if None in found.values() else {}  # the study modules cost about 1 s to import
+    studies = {key: study if study is not None else functions[key](ac) for key, study in found.items()}
+    if keep:
+        for key in keys:
+            if found[key] is None:
+                store.save(ac, studies[key])
+    return Facts(ac, studies, summarise(ac, {k: s.numbers for k, s in studies.items()}), keep)
 
 
 @lru_cache(maxsize=8)
-def margin_facts(aircraft) -> dict:
+def margin_facts(aircraft, keep: bool = False) -> dict:
     """Session 3 at the chosen point with the other static margin of the seed grid.
 
     Returns ``{static_margin: {"s3q1": Study, "s3q2": Study, "s3q5b": Study}}`` for both margins.
@@ -79,19 +95,22 @@ def margin_facts(aircraft) -> dict:
     from flightdyn.analysis.grid import SEED_STATIC_MARGINS
     from flightdyn.studies import session3 as s3
 
-    base = facts(aircraft)
+    from flightdyn.studies import store
+
+    base = facts(aircraft, keep=keep)
+    functions = {"s3q1": s3.q1_phugoid, "s3q2": s3.q2_short_period, "s3q5b": s3.q5_feedback}
     out = {}
     for ms in SEED_STATIC_MARGINS:
         if ms == base.point["static_margin"]:
-            out[float(ms)] = {k: base.studies[k] for k in ("s3q1", "s3q2", "s3q5b")}
+            out[float(ms)] = {k: base.studies[k] for k in functions}
         else:
             point = dict(base.point, static_margin=float(ms))
-            out[float(ms)] = {"s3q1": s3.q1_phugoid(base.aircraft, point=point),
-                              "s3q2": s3.q2_short_period(base.aircraft, point=point),
-                              "s3q5b": s3.q5_feedback(base.aircraft, point=point)}
+            variant = repr(sorted(point.items()))
+            out[float(ms)] = {k: (store.fetch(base.aircraft, k, lambda f=f: f(base.aircraft, point=point), variant)
+                                  if keep else f(base.aircraft, point=point)) for k, f in functions.items()}
     return out
 
 
-def fleet_facts(fleet) -> list[Facts]:
+def fleet_facts(fleet, keep: bool = False) -> list[Facts]:
     """:func:`facts` (:data:`FLEET_KEYS`) of each aircraft of ``fleet`` (Aircraft), in its order."""
-    return [facts(require_aircraft(ac), FLEET_KEYS) for ac in fleet]
+    return [facts(require_aircraft(ac), FLEET_KEYS, keep) for ac in fleet]

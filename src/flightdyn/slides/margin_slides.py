@@ -59,7 +59,7 @@ def short_period(F, lang):
 
 def modes(F, lang):
     """Both modes at the chosen point for each static margin (session 3 studies at that point)."""
-    mf = margin_facts(F.aircraft)
+    mf = margin_facts(F.aircraft, F.keep)
     lo, hi = sorted(mf)
     sp = {ms: mf[ms]["s3q2"].numbers for ms in (lo, hi)}
     ph = {ms: mf[ms]["s3q1"].numbers for ms in (lo, hi)}
@@ -106,7 +106,7 @@ def handling(F, lang):
 
 def feedback(F, lang):
     """The PHR feedback at the chosen point for each static margin."""
-    mf = margin_facts(F.aircraft)
+    mf = margin_facts(F.aircraft, F.keep)
     lo, hi = sorted(mf)
     n = {ms: mf[ms]["s3q5b"].numbers for ms in (lo, hi)}
     rows = tuple((g(ms, lang), str(n[ms]["levels_before"]), str(n[ms]["levels_after"]), num(n[ms]["K"][1], 3, lang),

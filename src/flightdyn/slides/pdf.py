@@ -56,13 +56,16 @@ KILL_WAIT_S = 5.0
 
 
 def _group_alive(pgid: int) -> bool:
+    """Whether a process of group ``pgid`` still runs. A killed process that its parent has not reaped
+    yet (a zombie: LibreOffice's helpers are reparented to init, which can take a second) holds no
+    file any more and does not count, where ``/proc`` tells."""
     try:
         os.killpg(pgid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:  # a process of the group we may not signal: it exists
         return True
-    return True
+    return not os.path.isdir("/proc") or bool(processes_where(2, pgid, zombies=False))
 
 
 def office_pipes(pids) -> list[Path]:
@@ -108,20 +111,34 @@ def end_group(proc: subprocess.Popen) -> None:
 def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:
     """Render ``pptx_path`` to ``pdf_path`` with LibreOffice; raises :class:`PdfUnavailable`.
 
-    LibreOffice runs in a process group of its own, with its profile and temporary files in one
+    One deck: :func:`convert_all` with one pair.
+    """
+    return convert_all([(pptx_path, pdf_path)], timeout=timeout)[0]
+
+
+def convert_all(pairs, *, timeout: float = 300.0) -> list[Path]:
+    """Render each ``(pptx_path, pdf_path)`` of ``pairs`` with one LibreOffice process; raises :class:`PdfUnavailable`.
+
+    LibreOffice starts once (about 2 s of the 3 s of one deck) and converts every file given on its
+    command line. It runs in a process group of its own, with its profile and temporary files in one
     temporary folder; on every way out of this function (success, failure, timeout, Ctrl-C,
-    SIGTERM) the group is killed and the folder removed, so no ``soffice.bin`` outlives it.
+    SIGTERM) the group is killed and the folder removed, so no ``soffice.bin`` outlives it. The
+    PDFs are written only once all are made (each by the caller's ``pdf_path``; their dates and
+    document IDs fixed).
     """
     exe = soffice()
     if exe is None:
         raise PdfUnavailable(f"no PDF: LibreOffice is not installed (Debian: apt-get install {DEBIAN_PACKAGE}); "
                              "the .pptx is written, or use --no-pdf")
-    pptx_path, pdf_path = Path(pptx_path), Path(pdf_path)
+    pairs = [(Path(a), Path(b)) for a, b in pairs]
+    stems = [a.stem for a, _ in pairs]
+    if len(set(stems)) != len(stems):
+        raise ValueError(f"two decks of one conversion share a file name: {sorted(stems)}")
     with tempfile.TemporaryDirectory(prefix="flightdyn-soffice-") as tmp:
         profile, scratch = Path(tmp) / "profile", Path(tmp) / "tmp"
         scratch.mkdir()
         cmd = [exe, f"-env:UserInstallation={profile.as_uri()}", "--headless", "--norestore", "--nolockcheck",
-               "--convert-to", "pdf", "--outdir", tmp, str(pptx_path)]
+               "--convert-to", "pdf", "--outdir", tmp, *(str(a) for a, _ in pairs)]
         env = dict(os.environ, TMPDIR=str(scratch), TMP=str(scratch), TEMP=str(scratch))
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
                                 text=True, env=env, process_group=0)
@@ -131,12 +148,16 @@ def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:
             raise PdfUnavailable(f"no PDF: LibreOffice did not finish within {timeout:.0f} s") from exc
         finally:
             end_group(proc)
-        out = Path(tmp) / (pptx_path.stem + ".pdf")
-        if proc.returncode != 0 or not out.exists():
+        made = [Path(tmp) / (a.stem + ".pdf") for a, _ in pairs]
+        missing = [a.name for (a, _), out in zip(pairs, made) if not out.exists()]
+        if proc.returncode != 0 or missing:
             why = (stderr or stdout).strip().splitlines()
-            raise PdfUnavailable(f"no PDF: LibreOffice failed (status {proc.returncode}: {why[-1] if why else 'no message'})")
-        pdf_path.write_bytes(fix_metadata(out.read_bytes()))
-    return pdf_path
+            what = f"; not converted: {', '.join(missing)}" if missing and len(pairs) > 1 else ""
+            raise PdfUnavailable(f"no PDF: LibreOffice failed (status {proc.returncode}: "
+                                 f"{why[-1] if why else 'no message'}){what}")
+        for out, (_, pdf_path) in zip(made, pairs):
+            pdf_path.write_bytes(fix_metadata(out.read_bytes()))
+    return [pdf_path for _, pdf_path in pairs]
 
 
 def page_count(pdf_path) -> int:

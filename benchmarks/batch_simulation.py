@@ -171,15 +171,17 @@ def response_error(states: np.ndarray, ref: np.ndarray, x_e: np.ndarray, times: 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--smoke", action="store_true", help="tiny N and sample (CI: keeps it from rotting)")
+    parser.add_argument("--smoke", action="store_true", help="tiny N and sample, once (CI: keeps it from rotting)")
     parser.add_argument("--repeat", type=int, default=3,
                         help="interleaved repetitions of the batched, numpy and bare runs (best is kept)")
     parser.add_argument("--runs", type=int, default=None, help="number of runs N (default 10000; smoke 60)")
-    parser.add_argument("--sample", type=int, default=None, help="runs of the solve_ivp sample (default 20; smoke 3)")
+    parser.add_argument("--sample", type=int, default=None, help="runs of the solve_ivp sample (default 20; smoke 1)")
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
+    if args.smoke:
+        args.repeat = 1
     n = args.runs or (60 if args.smoke else 10_000)
-    s = min(n, args.sample or (3 if args.smoke else 20))
+    s = min(n, args.sample or (1 if args.smoke else 20))
 
     t0 = time.perf_counter()
     tr, dx = draw(n, args.seed)

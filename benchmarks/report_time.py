@@ -62,6 +62,8 @@ def main() -> None:
     if not (base / "src" / "flightdyn").is_dir():
         raise SystemExit(f"--baseline {base}: not a flightdyn checkout (no src/flightdyn)")
     trees = {"baseline": base, "this": HERE}
+    if args.smoke and base == HERE:
+        trees = {"this": HERE}  # the smoke run checks that the script works: one run, not the same one twice
     cases = []
     for lang in args.lang:
         cases += [(f"{s} ({lang})", ["--aircraft", args.aircraft, "--lang", lang, "--sections", s, "--workers", "1"])
@@ -82,12 +84,15 @@ def main() -> None:
         for label, report_args in cases:
             for name, tree in trees.items():
                 best[label, name] = min(best[label, name], run_report(tree, report_args))
+    if "baseline" not in trees:  # smoke, against itself: the one run stands for both columns
+        best.update({(label, "baseline"): best[label, "this"] for label, _ in cases})
     print(f"best of {args.repeat}, interleaved; load average at end {os.getloadavg()[0]:.1f}")
     print(f"{'report':38s} {'baseline (s)':>12s} {'this (s)':>9s} {'ratio':>7s}")
     for label, _ in cases:
         b, t = best[label, "baseline"], best[label, "this"]
         print(f"{label:38s} {b:12.2f} {t:9.2f} {b / t:6.2f}x")
-    sums = {name: sum(best[f"{s} ({lang})", name] for s in args.sections for lang in args.lang) for name in trees}
+    sums = {name: sum(best[f"{s} ({lang})", name] for s in args.sections for lang in args.lang)
+            for name in ("baseline", "this")}
     print(f"{'sum of the sections, one process each':38s} {sums['baseline']:12.2f} {sums['this']:9.2f} "
           f"{sums['baseline'] / sums['this']:6.2f}x")
     print(f"ratio baseline / this, sum of the sections: {sums['baseline'] / sums['this']:.2f}x")

@@ -76,6 +76,7 @@ def stubs(monkeypatch, tmp_path):
     monkeypatch.setattr(flightdyn.report, "build_report", lambda *a, **k: [])
     monkeypatch.setattr(flightdyn.validation, "validate", _stub)
     monkeypatch.setattr(flightdyn.slides, "slides", _stub)
+    monkeypatch.setattr(flightdyn.slides, "write_decks", _stub)
     try:
         import uvicorn
     except ImportError:  # pragma: no cover - uvicorn is a dependency

@@ -55,16 +55,22 @@ def _total(x):
     return s
 
 
-def busy(_):
+def busy(marker):
     _total(np.ones(1000))  # numba's parallel threads start: a lock is made in this worker
+    open(marker, "w").close()
     time.sleep(60)
 
 
 if __name__ == "__main__":
+    import os
+
     try:
         with worker_pool(1) as pool:
-            pool.apply_async(busy, (0,))
-            time.sleep(8)  # the worker is in its sleep
+            pool.apply_async(busy, ("started",))
+            for _ in range(600):  # until the worker has run the kernel and sleeps
+                if os.path.exists("started"):
+                    break
+                time.sleep(0.1)
             raise RuntimeError("stop")
     except RuntimeError:
         print("stopped")

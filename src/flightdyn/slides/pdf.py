@@ -119,8 +119,8 @@ def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:
 def convert_all(pairs, *, timeout: float = 300.0) -> list[Path]:
     """Render each ``(pptx_path, pdf_path)`` of ``pairs`` with one LibreOffice process; raises :class:`PdfUnavailable`.
 
-    LibreOffice starts once (about 2 s of the 3 s of one deck) and converts every file given on its
-    command line. It runs in a process group of its own, with its profile and temporary files in one
+    LibreOffice starts once (most of the 2.5 s one deck's PDF takes) and converts every file given on
+    its command line. It runs in a process group of its own, with its profile and temporary files in one
     temporary folder; on every way out of this function (success, failure, timeout, Ctrl-C,
     SIGTERM) the group is killed and the folder removed, so no ``soffice.bin`` outlives it. The
     PDFs are written only once all are made (each by the caller's ``pdf_path``; their dates and
@@ -132,7 +132,7 @@ def convert_all(pairs, *, timeout: float = 300.0) -> list[Path]:
                              "the .pptx is written, or use --no-pdf")
     pairs = [(Path(a), Path(b)) for a, b in pairs]
     stems = [a.stem for a, _ in pairs]
-    if len(set(stems)) != len(stems):
+    if len(set(stems)) != len(stems):  # LibreOffice names each PDF by its deck: one would overwrite another
         raise ValueError(f"two decks of one conversion share a file name: {sorted(stems)}")
     with tempfile.TemporaryDirectory(prefix="flightdyn-soffice-") as tmp:
         profile, scratch = Path(tmp) / "profile", Path(tmp) / "tmp"

@@ -1,4 +1,4 @@
-"""Benchmark: what ``import flightdyn`` and a cold ``flightdyn trim`` load, this checkout against another.
+"""Benchmark: what ``import flightdyn``, a cold ``flightdyn trim`` and ``turn`` load, this checkout against another.
 
 For each checkout (this one and ``--baseline DIR``, another checkout of flightdyn; ``PYTHONPATH=DIR/src``,
 the same Python), interleaved, best of ``--repeat`` fresh processes, with bytecode caches:
@@ -7,7 +7,8 @@ the same Python), interleaved, best of ``--repeat`` fresh processes, with byteco
   (self times of their modules summed);
 - the same for ``flightdyn trim --aircraft A320 --altitude 8000 --mach 0.7 --static-margin 0.2
   --mass-coeff 0.5`` (imports done while parsing and answering included);
-- the wall time of that cold ``flightdyn trim`` without ``-X importtime``.
+- the same for ``flightdyn turn --speed 180kt --bank 27`` (a quantity with a unit);
+- the wall time of each without ``-X importtime``.
 
 Usage: ``python benchmarks/import_time.py [--baseline DIR] [--repeat 7]`` (``--smoke``: 1 run).
 """
@@ -26,8 +27,10 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent.parent
 TRIM = ["trim", "--aircraft", "A320", "--altitude", "8000", "--mach", "0.7", "--static-margin", "0.2",
         "--mass-coeff", "0.5"]
+TURN = ["turn", "--speed", "180kt", "--bank", "27"]
 CODE = {"import flightdyn": "import flightdyn",
-        "flightdyn trim": f"import sys; from flightdyn.cli import main; sys.exit(main({TRIM!r}))"}
+        "flightdyn trim": f"import sys; from flightdyn.cli import main; sys.exit(main({TRIM!r}))",
+        "flightdyn turn": f"import sys; from flightdyn.cli import main; sys.exit(main({TURN!r}))"}
 
 
 def _env(tree: Path) -> dict:

@@ -82,13 +82,14 @@ def _figure_save(out: str) -> None:
 
 
 def _import_time(out: str) -> None:
-    for label in ("import flightdyn", "flightdyn trim"):
+    for label in ("import flightdyn", "flightdyn trim", "flightdyn turn"):
         assert re.search(rf"^{label} \(this\): imports \d+ ms, top 10 packages", out, flags=re.M), label
         base, this, ratio = map(float, re.search(rf"{label}, wall of a fresh process: baseline {NUMBER} s, this "
                                                  rf"{NUMBER} s, ratio {NUMBER}x", out).groups())
         # each time is printed to 0.0005 s, the ratio to 0.005
         assert (base - 5e-4) / (this + 5e-4) - 0.005 <= ratio <= (base + 5e-4) / (this - 5e-4) + 0.005
     assert "pint" not in re.search(r"flightdyn trim \(this\).*\n(.*)", out).group(1)  # a bare number needs no pint
+    assert "pint" not in re.search(r"flightdyn turn \(this\).*\n(.*)", out).group(1)  # nor 180kt
 
 
 def _web_load(out: str) -> None:

@@ -168,6 +168,7 @@ def test_modified_aircraft_trims_by_hand_balance(tmp_path):
     assert md.short_period.wn > md.phugoid.wn > 0
 
 
+@pytest.mark.slow
 def test_modified_aircraft_through_the_commands(tmp_path):
     path = _modified(tmp_path)
     runs = {

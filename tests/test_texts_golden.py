@@ -123,6 +123,7 @@ def rendered(used_ids):
         prose.templates = real
 
 
+@pytest.mark.slow
 def test_decks_render_the_recorded_texts_exactly(recorded, rendered):
     assert rendered["decks"].keys() == recorded["decks"].keys()
     for name, slides in recorded["decks"].items():
@@ -136,6 +137,7 @@ def test_round_off_numbers_are_masked_and_nothing_else():
     assert _same(text) == "drift <round-off> m, <round-off> m/s, residual <round-off>; kept: 1.5e-03, 2 × 10⁻³, 12.5, 1e-5"
 
 
+@pytest.mark.slow
 def test_studies_write_the_recorded_findings_exactly(recorded, rendered):
     assert rendered["studies"].keys() == recorded["studies"].keys()
     for key, want in recorded["studies"].items():

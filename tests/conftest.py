@@ -9,13 +9,6 @@ import flightdyn as fd
 AIRCRAFT_NAMES = ["A320", "B737-800", "A319", "A321", "B737-700", "B737-300"]
 
 
-def pytest_collection_modifyitems(config, items):
-    """The modules with slow tests run first, each module's tests kept together (its fixtures are made once):
-    with ``-n 2`` the long tests start early and the short ones fill both workers at the end."""
-    heavy = {item.module.__name__ for item in items if item.get_closest_marker("slow") is not None}
-    items.sort(key=lambda item: getattr(item, "module", None) is None or item.module.__name__ not in heavy)
-
-
 @pytest.fixture(scope="session", autouse=True)
 def study_cache(tmp_path_factory):
     """The kept studies of the commands run by the tests (``flightdyn report`` and ``slides`` keep them) go

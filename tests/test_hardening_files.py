@@ -141,12 +141,17 @@ def test_interrupted_sweep_keeps_previous_file(tmp_path, suffix, sig):
     if before is None:
         target.write_text("previous,csv\n1,2\n")
         before = target.read_bytes()
-    proc = flightdyn_process("sweep", "--aircraft", "A320", "--altitude", "0:11000:200", "--mach", "0.3:0.85:0.01",
-                             "--static-margin", "0.2", "1", "--mass-coeff", "0.1:1:0.3", "--out", target, cwd=tmp_path)
-    writing = wait_for(lambda: any(p.name.startswith(".grid-") for p in tmp_path.iterdir()), proc)
-    assert writing, f"the sweep ended before writing: {proc.stderr.read()}"
-    proc.send_signal(sig)
-    proc.wait(timeout=60)
+    for step in ("0.3", "0.15", "0.05"):  # a file written before the signal landed: again, with a longer file
+        proc = flightdyn_process("sweep", "--aircraft", "A320", "--altitude", "0:11000:200", "--mach", "0.3:0.85:0.01",
+                                 "--static-margin", "0.2", "1", "--mass-coeff", f"0.1:1:{step}", "--out", target,
+                                 cwd=tmp_path)
+        writing = wait_for(lambda: any(p.name.startswith(".grid-") for p in tmp_path.iterdir()), proc)
+        assert writing, f"the sweep ended before writing: {proc.stderr.read()}"
+        proc.send_signal(sig)
+        proc.wait(timeout=60)
+        if proc.returncode != 0:
+            break
+        target.write_bytes(before)  # the run finished first: the test did not happen; the previous file back
     assert proc.returncode == (143 if sig == signal.SIGTERM else 130), proc.stderr.read()
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == [target.name]

@@ -89,3 +89,28 @@ def test_a_terminated_worker_leaves_no_leaked_semaphore_warning(tmp_path):
     proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert proc.stdout.strip() == "stopped", proc.stderr[-800:]
     assert "leaked" not in proc.stderr and proc.stderr.strip() == "", proc.stderr[-800:]
+
+
+def _claim(name):
+    import os
+    import time
+
+    from flightdyn.core.processes import POOL_FOLDER_ENV, first_in_pool
+
+    time.sleep(0.3)  # both workers hold a job at once
+    return first_in_pool(name), os.environ[POOL_FOLDER_ENV]
+
+
+def test_one_worker_of_a_pool_claims_a_name():
+    """The first compile is announced by one worker of a command, not by each (issue 23, item 6)."""
+    from flightdyn.core.processes import first_in_pool
+
+    with worker_pool(2) as pool:
+        jobs = [pool.apply_async(_claim, ("compiling the grid kernel",)) for _ in range(4)]
+        results = [job.get() for job in jobs]
+        other = pool.apply_async(_claim, ("compiling the batched RK4",)).get()
+    assert sorted(first for first, _ in results) == [False, False, False, True]
+    assert other[0] is True  # another name: claimed again
+    folders = {folder for _, folder in results}
+    assert len(folders) == 1 and not os.path.exists(folders.pop())  # the pool's folder went with it
+    assert first_in_pool("compiling the grid kernel")  # outside a pool, always

@@ -44,7 +44,38 @@ def terminate_like_interrupt() -> None:
     signal.signal(signal.SIGTERM, _raise_terminated)
 
 
-def _worker_setup() -> None:
+#: Environment variable naming a folder shared by the workers of one pool (:func:`first_in_pool`).
+POOL_FOLDER_ENV = "FLIGHTDYN_POOL_FOLDER"
+
+
+def first_in_pool(name: str) -> bool:
+    """Whether this process is the first worker of its pool to claim ``name`` (True outside a pool).
+
+    For what should happen once per command, not once per worker: the first compile of a kernel
+    is announced by the first worker that starts it, not by each of them. The claim is a file
+    created exclusively in the pool's folder, which goes with the pool.
+
+    Examples
+    --------
+    >>> first_in_pool("announce the grid kernel")  # not in a pool
+    True
+    """
+    import hashlib
+
+    folder = os.environ.get(POOL_FOLDER_ENV)
+    if not folder:
+        return True
+    try:
+        os.close(os.open(os.path.join(folder, hashlib.sha256(name.encode()).hexdigest()[:32]),
+                         os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    except OSError:  # the folder is gone or not writable: say it rather than stay silent
+        return True
+    return True
+
+
+def _worker_setup(folder: str) -> None:
     """A worker ignores Ctrl-C, dies at once on SIGTERM, and would spawn (not fork) any process of its own.
 
     The start method matters to numba: where it contains "fork", numba's parallel kernels make a
@@ -55,6 +86,7 @@ def _worker_setup() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     multiprocessing.set_start_method("spawn", force=True)
+    os.environ[POOL_FOLDER_ENV] = folder  # this worker's pool (first_in_pool)
 
 
 class Job:
@@ -81,8 +113,11 @@ class Pool:
     def __init__(self, processes: int):
         # forkserver: workers forked from a clean server process, not from this one (whose threads -
         # numba's, a web server's, a test runner's - a fork would copy mid-state); Python 3.14's default
+        import tempfile
+
+        self._folder = tempfile.mkdtemp(prefix="flightdyn-pool-")
         self._executor = ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("forkserver"),
-                                             initializer=_worker_setup)
+                                             initializer=_worker_setup, initargs=(self._folder,))
 
     def processes(self) -> list:
         """The worker processes started so far."""
@@ -95,6 +130,12 @@ class Pool:
     def close(self) -> None:
         """Let the submitted jobs finish, then stop the workers."""
         self._executor.shutdown(wait=True)
+        self._remove_folder()
+
+    def _remove_folder(self) -> None:
+        import shutil
+
+        shutil.rmtree(self._folder, ignore_errors=True)
 
     def terminate(self) -> None:
         """Stop every worker now (SIGTERM) and drop the jobs not started."""
@@ -105,6 +146,7 @@ class Pool:
         self._executor.shutdown(wait=True, cancel_futures=True)
         for process in processes:
             process.join()
+        self._remove_folder()
 
 
 @contextmanager

@@ -181,9 +181,14 @@ def announce_compile(dispatcher, what: str, seconds: float) -> bool:
 
     The first use after an install compiles the kernels (cached on disk afterwards, keyed on the
     model's sources): a user should know why that call takes seconds. Returns whether it printed
-    (not when the cache fell back to a temporary folder: that note already says the first grid compiles).
+    (not when the cache fell back to a temporary folder: that note already says the first grid compiles;
+    nor in a worker when another worker of the same pool has announced the same compile).
     """
     if _FALLBACK or not cache_is_cold(dispatcher):  # the fallback's note has said it: one line, not two
+        return False
+    from flightdyn.core.processes import first_in_pool
+
+    if not first_in_pool(f"compiling {what}"):  # another worker of this command compiles it too, and said so
         return False
     print(f"flightdyn: compiling {what}, once: ~{seconds:.0f} s", file=sys.stderr, flush=True)
     return True

@@ -32,6 +32,17 @@ def seed_grid():
     return fd.trim_grid("all")
 
 
+@pytest.fixture(scope="session")
+def a320_report_studies():
+    """The A320's studies of the report's sections 1-3, the turns and the envelope (computed once per worker:
+    the figure-geometry and the language checks read the same ones)."""
+    from flightdyn.report import _builders
+
+    builders = _builders()
+    return [study for section in ("session1", "session2", "session3", "turn", "envelope")
+            for study in builders[section](fd.get_aircraft("A320"))]
+
+
 @pytest.fixture(scope="module")
 def client(request):
     """A started test client of the web explorer, one per test module.

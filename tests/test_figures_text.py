@@ -8,10 +8,7 @@ import re
 
 import pytest
 
-from flightdyn.model.registry import get_aircraft
-from flightdyn.report import _builders
 
-SECTIONS = ("session1", "session2", "session3", "turn", "envelope")
 
 
 def _texts(fig):
@@ -42,11 +39,12 @@ def _same_group(a, b):
     return a.axes is not None and a.axes is b.axes and getattr(a, "_is_tick", False) and getattr(b, "_is_tick", False)
 
 
-def figure_problems(fig, name):
-    """Every overlap, overflow and offset/scientific axis of ``fig`` as readable lines."""
+def figure_problems(fig, name, texts=None):
+    """Every overlap, overflow and offset/scientific axis of ``fig`` as readable lines (``texts``: its
+    :func:`_texts`, if already drawn)."""
     problems = []
     width, height = fig.bbox.width, fig.bbox.height
-    texts = _texts(fig)
+    texts = _texts(fig) if texts is None else texts
     for artist, box in texts:
         if box.x0 < -1 or box.y0 < -1 or box.x1 > width + 1 or box.y1 > height + 1:
             problems.append(f"{name}: text {artist.get_text()!r} leaves the figure")
@@ -71,21 +69,19 @@ def figure_problems(fig, name):
     return problems
 
 
-@pytest.fixture(scope="module")
-def studies():
-    out = []
-    for section in SECTIONS:
-        out += list(_builders()[section](get_aircraft("A320")))
-    return out
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("lang", ["en", "fr"])
-def test_every_figure_is_readable(studies, lang):
+def test_every_figure_is_readable(a320_report_studies, lang):
+    """Each figure drawn once: its geometry, and its texts in one language (SPEC decision 16)."""
+    from test_report_language import language_problems
+
     problems = []
-    for study in studies:
+    for study in a320_report_studies:
         fig = study.plot(lang=lang)
-        problems += figure_problems(fig, f"{study.key} ({lang})")
+        drawn = _texts(fig)
+        problems += figure_problems(fig, f"{study.key} ({lang})", drawn)
+        problems += [f"{study.key} ({lang}): {p}" for p in language_problems([a.get_text() for a, _ in drawn], lang)]
+        fig.clear()
     assert not problems, "\n".join(problems[:60])
 
 

@@ -10,7 +10,7 @@ import re
 import pytest
 
 from flightdyn.model.registry import get_aircraft
-from flightdyn.report import SECTIONS, _builders, _summary_html, summarise
+from flightdyn.report import SECTIONS, _summary_html, summarise
 from flightdyn.report.html import table_html
 
 #: Words that only English has (in this product's vocabulary).
@@ -27,25 +27,10 @@ WORD = re.compile(r"\w+")  # symbols such as C_Le, m_s, A4 are whole tokens and 
 
 
 def _visible_strings(study, lang):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.text import Text
-
+    """The heading, finding and table of ``study`` (its figure's texts: tests/test_figures_text.py)."""
     yield study.heading(lang)
     yield study.finding(lang)
     yield re.sub(r"<[^>]+>", " ", html_lib.unescape(table_html(study.table, lang)))
-    fig = study.plot(lang=lang)
-    FigureCanvasAgg(fig).draw()
-    for artist in fig.findobj(Text):
-        if artist.get_visible() and artist.get_text().strip():
-            yield artist.get_text()
-
-
-@pytest.fixture(scope="module")
-def studies():
-    out = []
-    for section in ("session1", "session2", "session3", "turn", "envelope"):
-        out += list(_builders()[section](get_aircraft("A320")))
-    return out
 
 
 def _bad_words(strings, forbidden):
@@ -59,22 +44,32 @@ def _bad_words(strings, forbidden):
     return found
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("lang,forbidden", [("fr", ENGLISH), ("en", FRENCH)], ids=["fr", "en"])
-def test_report_is_in_one_language(studies, lang, forbidden):
-    strings = []
-    for study in studies:
-        strings += list(_visible_strings(study, lang))
-    ac = get_aircraft("A320")
-    strings += [_summary_html(summarise(ac, {s.key: s.numbers for s in studies}), lang)]
-    strings += [fr if lang == "fr" else en for _, en, fr, _ in SECTIONS]
-    bad = _bad_words(strings, forbidden)
-    assert not bad, "\n".join(f"{w!r} in: {ctx}" for w, ctx in sorted(bad.items()))
+def language_problems(strings, lang) -> list[str]:
+    """Words of the other language in ``strings`` and, in French, a decimal point or an e-notation."""
+    bad = _bad_words(strings, ENGLISH if lang == "fr" else FRENCH)
+    problems = [f"{w!r} in: {ctx}" for w, ctx in sorted(bad.items())]
     if lang == "fr":
         text = "\n".join(strings)
-        assert not re.search(r"\d\.\d", re.sub(r"§\s?\d+(\.\d+)+|https?://\S+|\$[^$]*\$", "", text)), \
-            re.search(r".{40}\d\.\d.{40}", text)
-        assert "e+0" not in text and "e-0" not in text
+        point = re.search(r".{0,40}\d\.\d.{0,40}", re.sub(r"§\s?\d+(\.\d+)+|https?://\S+|\$[^$]*\$", "", text))
+        if point:
+            problems.append(f"decimal point in: {point.group(0)}")
+        if "e+0" in text or "e-0" in text:
+            problems.append("e-notation in the French text")
+    return problems
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("lang", ["fr", "en"])
+def test_report_is_in_one_language(a320_report_studies, lang):
+    """Headings, findings, tables, the summary and the section titles (the figures: test_figures_text.py)."""
+    strings = []
+    for study in a320_report_studies:
+        strings += list(_visible_strings(study, lang))
+    ac = get_aircraft("A320")
+    strings += [_summary_html(summarise(ac, {s.key: s.numbers for s in a320_report_studies}), lang)]
+    strings += [fr if lang == "fr" else en for _, en, fr, _ in SECTIONS]
+    problems = language_problems(strings, lang)
+    assert not problems, "\n".join(problems)
 
 
 def test_word_check_catches_both_languages():

@@ -54,6 +54,38 @@ def test_report_builds_with_contract(tmp_path):
     assert "e+0" not in html  # numbers such as 10000 are never printed as 1e+04
 
 
+@pytest.mark.slow
+def test_fleet_report_shares_the_common_turn_studies(tmp_path):
+    """In a fleet, the turn studies that do not depend on the aircraft are drawn once and copied: an
+    aircraft's folder is byte for byte the one it gets alone."""
+    build_report([fd.get_aircraft("A319"), fd.get_aircraft("B737-800")], tmp_path / "fleet", lang="fr",
+                 sections=["turn"], workers=2)
+    build_report(fd.get_aircraft("B737-800"), tmp_path / "alone", lang="fr", sections=["turn"], workers=2)
+    assert sorted(p.name for p in (tmp_path / "fleet").iterdir()) == ["A319", "B737-800"]  # no scratch left
+
+    def files(folder):
+        return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+    fleet, alone = files(tmp_path / "fleet" / "B737-800"), files(tmp_path / "alone" / "B737-800")
+    assert sorted(fleet) == sorted(alone) and fleet == alone
+    a319 = files(tmp_path / "fleet" / "A319")
+    assert {f"figures/t{i}.png" for i in range(1, 6)} <= set(a319)
+    assert all(a319[f"figures/t{i}.png"] == fleet[f"figures/t{i}.png"] for i in (1, 2, 4, 5))
+    assert a319["figures/t3.png"] != fleet["figures/t3.png"]  # the aircraft's own turn limits
+
+
+def test_a_fleets_section_without_equilibrium_is_its_text_alone():
+    """The common part is added to a split section, except when the aircraft's part says it has no
+    equilibrium: that text stands alone, as when the whole section is built for the aircraft alone."""
+    from flightdyn.report import _with_common
+
+    common = (["<t1>", "<t2>"], {"t1": {"a": 1}, "t2": {}})
+    assert _with_common(common, (["<t3>"], {"t3": {"b": 2}})) == (["<t1>", "<t2>", "<t3>"],
+                                                                  {"t1": {"a": 1}, "t2": {}, "t3": {"b": 2}})
+    none = (["<no equilibrium>"], {"turn-none": {"no_equilibrium": True}})
+    assert _with_common(common, none) == none
+
+
 def test_report_writes_png_only_by_default(tmp_path):
     """The page shows the PNG; the SVG only with ``--svg`` (the contract test above writes and links it)."""
     from flightdyn.cli import main

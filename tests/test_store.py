@@ -35,7 +35,7 @@ def test_the_reports_studies_are_read_back_by_a_deck(cache, tmp_path, monkeypatc
     work = tmp_path / "work"
     (work / "figures").mkdir(parents=True)
     (work / "data").mkdir()
-    _build_section("session1", ac, work, "en", keep=True)
+    _build_section("session1", ac, work, "en", keep_for=(ac,))
     kept = sorted(p.name for p in cache.iterdir())
     assert len(kept) == 7  # s1q1 ... s1q7, one file each
     computed = session1.q1_max_thrust(ac)

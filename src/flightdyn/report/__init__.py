@@ -45,9 +45,18 @@ _BUILDERS = {"session1": ("session1", "session1"), "session2": ("session2", "ses
              "envelope": ("envelope", "envelope_studies"), "validity": ("validity", "validity_studies")}
 
 
-def _builder(name: str) -> Callable:
-    """The study function of section ``name``; imports only its module (a worker imports what its section needs)."""
+#: Sections whose studies are partly independent of the aircraft: (module, the common part, the aircraft's
+#: part). A fleet's report computes and draws the common part once and copies its files to every aircraft.
+_SPLIT = {"turn": ("turns", "common_turn_studies", "aircraft_turn_studies")}
+
+
+def _builder(name: str, part: str = "whole") -> Callable:
+    """The study function of section ``name`` (``part``: ``"whole"``, or ``"common"`` / ``"own"`` of a
+    section of :data:`_SPLIT`); imports only its module (a worker imports what its section needs)."""
     module, function = _BUILDERS[name]
+    if part != "whole":
+        module, common, own = _SPLIT[name]
+        function = common if part == "common" else own
     return getattr(importlib.import_module(f"flightdyn.studies.{module}"), function)
 
 
@@ -79,17 +88,18 @@ LONGEST_FIRST = ("session3", "session2", "turn", "validity", "envelope", "sessio
 
 
 def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=("png",),
-                   keep: bool = False) -> tuple[list[str], dict]:
+                   keep_for: tuple = (), part: str = "whole") -> tuple[list[str], dict]:
     """Compute, draw and save one section's studies (figures in ``formats``); returns their HTML blocks and
-    numbers. ``keep``: also keep each study's results for the decks (:mod:`flightdyn.studies.store`)."""
+    numbers. ``keep_for``: the aircraft for which each study's results are kept for the decks
+    (:mod:`flightdyn.studies.store`); ``part``: as for :func:`_builder` (``ac`` is None for ``"common"``)."""
     from flightdyn.plotting.style import save
 
     blocks, numbers = [], {}
-    for study in _section_studies(name, ac):
-        if keep:
+    for study in _section_studies(name, ac, part):
+        for owner in keep_for:
             from flightdyn.studies import store
 
-            store.save(ac, study)
+            store.save(owner, study)
         figure = None
         if study.plotter is not None:  # a study without a figure (what an aircraft file leaves out) is text only
             fig = study.plot(lang=lang)
@@ -104,13 +114,13 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=
     return blocks, numbers
 
 
-def _section_studies(name: str, ac) -> list:
-    """The studies of section ``name``, or one text block saying that they need an equilibrium the
-    aircraft does not have (an aircraft of a user's file that cannot fly level there)."""
+def _section_studies(name: str, ac, part: str = "whole") -> list:
+    """The studies of section ``name`` (or of its ``part``), or one text block saying that they need an
+    equilibrium the aircraft does not have (an aircraft of a user's file that cannot fly level there)."""
     from flightdyn.core.errors import NoEquilibriumError
 
     try:
-        return _builder(name)(ac)
+        return _builder(name, part)() if part == "common" else _builder(name, part)(ac)
     except NoEquilibriumError as exc:
         from flightdyn.studies.base import no_equilibrium_study
 
@@ -161,26 +171,37 @@ def build_aircraft_report(aircraft, out_dir, *, lang: str = "en", progress=None,
 def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress=None, formats=("png",),
                 keep: bool = False) -> None:
     """Every file of one aircraft's report, written into the folder ``work``."""
-    (work / "figures").mkdir()
-    (work / "data").mkdir()
+    _make_folders(work)
     # every section has a builder now (they were optional when session 3 and the turns could be
     # missing): only the sections asked for are built, in the order of SECTIONS
-    names = [(anchor, pick(en, fr, lang), name) for anchor, en, fr, name in SECTIONS if name in wanted]
+    names = [name for *_, name in SECTIONS if name in wanted]
+    keep_for = (ac,) if keep else ()
     if workers > 1:
         with worker_pool(min(workers, len(names))) as pool:
-            order = sorted((name for _, _, name in names), key=LONGEST_FIRST.index)
-            pending = {name: pool.apply_async(_build_section, (name, ac, work, lang, None, formats, keep))
+            order = sorted(names, key=LONGEST_FIRST.index)
+            pending = {name: pool.apply_async(_build_section, (name, ac, work, lang, None, formats, keep_for))
                        for name in order}
             done = {}
             for name in order:
                 done[name] = pending[name].get()
                 if progress:
                     progress(None)
-            results = [done[name] for _, _, name in names]
+            results = {name: done[name] for name in names}
     else:
-        results = [_build_section(name, ac, work, lang, progress, formats, keep) for _, _, name in names]
-    sections = [(anchor, heading, blocks) for (anchor, heading, _), (blocks, _) in zip(names, results)]
-    numbers = {key: value for _, found in results for key, value in found.items()}
+        results = {name: _build_section(name, ac, work, lang, progress, formats, keep_for) for name in names}
+    _write_page(ac, work, lang, results)
+
+
+def _make_folders(work: Path) -> None:
+    (work / "figures").mkdir()
+    (work / "data").mkdir()
+
+
+def _write_page(ac, work: Path, lang: str, results: dict) -> None:
+    """``index.html`` and ``summary.json`` of one aircraft from its sections' (blocks, numbers), in the order
+    of :data:`SECTIONS`."""
+    sections = [(anchor, pick(en, fr, lang), results[name][0]) for anchor, en, fr, name in SECTIONS if name in results]
+    numbers = {key: value for _, found in results.values() for key, value in found.items()}
     summary = summarise(ac, numbers)
     (work / "summary.json").write_text(json.dumps(to_jsonable_tree(summary), indent=2, allow_nan=False) + "\n",
                                        encoding="utf-8")
@@ -294,19 +315,68 @@ def build_report(aircraft=None, out_dir="report", *, lang: str = "en", progress:
 
 def _build_fleet(fleet, out_dir: Path, *, lang: str, sections, workers: int, formats, keep: bool = False,
                  progress=None) -> list[Path]:
-    """Several aircraft in parallel processes; the parent owns every temporary folder and swaps each in."""
+    """Several aircraft in parallel processes; the parent owns every temporary folder and swaps each in.
+
+    The common part of a section of :data:`_SPLIT` (the turn section's seed tables, rules, rate-one
+    table and worked examples) is computed and drawn once, into a scratch folder of ``out_dir`` removed at
+    the end, and its files copied to each aircraft's folder (BENCHMARKS.md, issue 23).
+    """
+    import secrets
+    import shutil
     from contextlib import ExitStack
 
+    split = [name for name in sections if name in _SPLIT]
     with ExitStack() as stack:
         works = [stack.enter_context(atomic_folder(out_dir, ac.name)) for ac in fleet]
+        scratch = out_dir / f".common-{secrets.token_hex(8)}"
+        stack.callback(shutil.rmtree, scratch, ignore_errors=True)  # bound before it exists: nothing is left
+        scratch.mkdir()
+        for work in (scratch, *works):
+            _make_folders(work)
         with worker_pool(workers) as pool:
-            pending = [pool.apply_async(_build_into, (ac, work), dict(lang=lang, wanted=sections, formats=formats, keep=keep))
-                       for ac, work in zip(fleet, works)]
-            for job in pending:
-                job.get()
+            keep_for = tuple(fleet) if keep else ()
+            common_jobs = {name: pool.apply_async(_build_section, (name, None, scratch, lang, None, formats, keep_for),
+                                                  dict(part="common")) for name in split}
+            pending = [pool.apply_async(_fleet_sections, (ac, work, lang, sections, formats, keep)) for ac, work in
+                       zip(fleet, works)]
+            common = {name: job.get() for name, job in common_jobs.items()}
+            for ac, work, job in zip(fleet, works, pending):
+                results = job.get()
+                for name, part in common.items():
+                    own, results[name] = results[name], _with_common(part, results[name])
+                    if results[name] is not own:
+                        _copy_files(scratch, work, part[1])
+                _write_page(ac, work, lang, results)
                 if progress:
                     progress()
     return [out_dir / ac.name / "index.html" for ac in fleet]
+
+
+def _fleet_sections(ac, work: Path, lang: str, sections, formats, keep: bool) -> dict:
+    """One aircraft's sections in a fleet (only its own part of a section of :data:`_SPLIT`)."""
+    keep_for = (ac,) if keep else ()
+    return {name: _build_section(name, ac, work, lang, None, formats, keep_for, "own" if name in _SPLIT else "whole")
+            for *_, name in SECTIONS if name in sections}
+
+
+def _with_common(common: tuple[list[str], dict], own: tuple[list[str], dict]) -> tuple[list[str], dict]:
+    """A split section's (blocks, numbers): the common part's, then the aircraft's own; or the own part alone
+    when it says that the aircraft has no equilibrium (as the whole section says alone, in
+    :func:`_section_studies`)."""
+    (blocks, numbers), (own_blocks, own_numbers) = common, own
+    if any(key.endswith("-none") for key in own_numbers):
+        return own
+    return blocks + own_blocks, {**numbers, **own_numbers}
+
+
+def _copy_files(source: Path, target: Path, numbers: dict) -> None:
+    """Copy the figures and data files of the studies keyed in ``numbers`` from one report folder to another."""
+    import shutil
+
+    for key in numbers:
+        for folder in ("figures", "data"):
+            for path in (source / folder).glob(f"{key}.*"):
+                shutil.copyfile(path, target / folder / path.name)
 
 
 __all__ = ["build_aircraft_report", "build_report", "summarise", "InputError"]

@@ -234,6 +234,17 @@ def worked_examples() -> Study:
                  frame, numbers, {"en": en, "fr": fr}, plot, table.round(3))
 
 
+def common_turn_studies() -> list[Study]:
+    """The studies of the turn section that do not depend on the aircraft: seed tables, rules of thumb,
+    the rate-one table, the worked examples (a fleet's report computes and draws them once)."""
+    return [seed_tables(), rules_of_thumb(), rate_one_table(), worked_examples()]
+
+
+def aircraft_turn_studies(aircraft) -> list[Study]:
+    """The studies of the turn section that depend on the aircraft: its turn limits."""
+    return [turn_limits_study(aircraft)]
+
+
 def turn_studies(aircraft) -> list[Study]:
-    """The turn section: seed tables, rules of thumb, the rate-one table, the worked examples, the aircraft's limits."""
-    return [seed_tables(), rules_of_thumb(), rate_one_table(), worked_examples(), turn_limits_study(aircraft)]
+    """The turn section: :func:`common_turn_studies`, then :func:`aircraft_turn_studies`."""
+    return common_turn_studies() + aircraft_turn_studies(aircraft)

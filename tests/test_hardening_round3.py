@@ -386,6 +386,8 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
     import os
     import signal
 
+    from flightdyn.slides.pdf import office_pipe
+
     temp = tmp_path / "tmp"
     temp.mkdir()
     pipes = _office_pipes()
@@ -397,6 +399,7 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
         assert _wait_for(lambda: [p for p in _processes_mentioning(str(temp)) if p != proc.pid], 120), \
             "LibreOffice never started"
         time.sleep(1.0)
+        profiles = {p for p in _running_profiles() if str(p).startswith(str(temp))}
         proc.send_signal(getattr(signal, sig))
         proc.wait(30)
     finally:
@@ -406,7 +409,43 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
     _wait_for(lambda: not _processes_mentioning(str(temp)), 10)
     assert _processes_mentioning(str(temp)) == [], "soffice outlived the command"
     assert sorted(p.name for p in temp.iterdir()) == [], "temporary files were left"
-    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
+    # its own pipe (named by its profile): another test's LibreOffice may be running beside it
+    assert not any(office_pipe(profile).exists() for profile in profiles), "LibreOffice's pipe was left in /tmp"
+    assert _office_pipes() - pipes <= {str(office_pipe(p)) for p in _running_profiles()}
+
+
+def _running_profiles() -> set:
+    """The profile folders of the LibreOffice processes running now (their ``-env:UserInstallation``)."""
+    import os
+    from pathlib import Path
+    from urllib.parse import unquote, urlparse
+
+    found = set()
+    for entry in os.listdir("/proc"):
+        try:
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                args = f.read().decode("utf-8", "replace").split("\0")
+        except OSError:
+            continue
+        found |= {Path(unquote(urlparse(a.split("=", 1)[1]).path)) for a in args if a.startswith("-env:UserInstallation=")}
+    return found
+
+
+INTERRUPTED_IN_EXEC = """
+import sys
+import flightdyn.cli as cli
+cli._run = lambda argv: exec("raise KeyboardInterrupt")  # as when Ctrl-C lands while a dataclass is made
+sys.exit(cli.main())
+"""
+
+
+def test_ctrl_c_during_an_exec_still_exits_130_under_python_m(tmp_path):
+    """Ctrl-C that lands in an ``exec`` of a string (a dataclass being made) is one line and status 130
+    under ``python -m``, as anywhere else: CPython would otherwise end the process by SIGINT (-2)."""
+    (tmp_path / "interrupted_in_exec.py").write_text(INTERRUPTED_IN_EXEC, encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "interrupted_in_exec"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=60)
+    assert (proc.returncode, proc.stderr) == (130, "flightdyn: interrupted\n")
 
 
 def _temp_leftovers(temp) -> list[str]:
@@ -426,6 +465,8 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
     import os
     import signal
 
+    from flightdyn.slides.pdf import office_pipe
+
     temp = tmp_path / "tmp"
     temp.mkdir()
     pipes = _office_pipes()
@@ -439,6 +480,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
         assert _wait_for(lambda: [p for p in _processes_mentioning("soffice") if p in _processes_mentioning(str(temp))],
                          180), "LibreOffice never started"
         time.sleep(1.0)
+        profiles = {p for p in _running_profiles() if str(p).startswith(str(temp))}
         if interruption == "disconnect":
             client.close()
             _wait_for(lambda: not _processes_mentioning(str(temp) + "/flightdyn-soffice"), 15)
@@ -456,7 +498,9 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
             proc.wait(10)
     if interruption == "SIGTERM":
         assert sorted(p.name for p in temp.iterdir()) == []
-    assert _office_pipes() - pipes == set(), "LibreOffice's pipe was left in /tmp"
+    assert not any(office_pipe(profile).exists() for profile in profiles), "LibreOffice's pipe was left in /tmp"
+    # another test's LibreOffice may be running beside it
+    assert _office_pipes() - pipes <= {str(office_pipe(p)) for p in _running_profiles()}
     assert "Traceback" not in (tmp_path / "serve.log").read_text()
 
 

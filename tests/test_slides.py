@@ -281,7 +281,8 @@ def test_pdf_same_pages_and_identical_twice(tmp_path, capsys, monkeypatch):
     first = tmp_path / "a" / "A320-overview.pdf"
     n_slides = len(pptx.Presentation(str(tmp_path / "a" / "A320-overview.pptx")).slides)
     assert page_count(first) == n_slides
-    # again, with a second deck in the same command: one LibreOffice renders both (issue 23, item 5)
+    # again, with a second deck in the same command: one LibreOffice, started before the decks are
+    # written, renders both; the second command only hands them to it (issue 23, item 5)
     from flightdyn.slides import pdf
 
     started = []
@@ -293,12 +294,30 @@ def test_pdf_same_pages_and_identical_twice(tmp_path, capsys, monkeypatch):
 
     monkeypatch.setattr(pdf.subprocess, "Popen", counted)
     assert main(["slides", "--story", "overview", "static-margin", "overview", "--out", str(tmp_path / "b")]) == 0
-    assert len(started) == 1 and sum(str(a).endswith(".pptx") for a in started[0]) == 2
+    assert len(started) == 2 and "--nodefault" in started[0] and not any(str(a).endswith(".pptx") for a in started[0])
+    assert sum(str(a).endswith(".pptx") for a in started[1]) == 2 and started[1][1] == started[0][1]  # its profile
     assert (tmp_path / "b" / "A320-overview.pdf").read_bytes() == first.read_bytes()
     margin = tmp_path / "b" / "A320-static-margin"
     assert page_count(margin.with_suffix(".pdf")) == len(pptx.Presentation(str(margin.with_suffix(".pptx"))).slides)
     assert sorted(p.name for p in (tmp_path / "b").iterdir()) == ["A320-overview.pdf", "A320-overview.pptx",
                                                                  "A320-static-margin.pdf", "A320-static-margin.pptx"]
+
+
+@pytest.mark.slow
+def test_office_started_ahead_listens_on_the_pipe_it_is_named_by_and_leaves_nothing():
+    """The LibreOffice started before the decks are written listens on the pipe :func:`office_pipe` names
+    (the name the cleanup removes, however LibreOffice ends), and is gone with its folder after."""
+    from flightdyn.slides.pdf import _group_alive, office_pipe, soffice, started_office
+
+    if soffice() is None:
+        pytest.skip("LibreOffice (Debian: libreoffice-impress) not installed")
+    with started_office() as office:
+        office.wait_ready(60)
+        pipe = office_pipe(office.profile)
+        assert pipe.is_socket(), sorted(p.name for p in pipe.parent.glob("OSL_PIPE_*"))
+        folder, pid = office.folder, office.primary.pid
+    assert not pipe.exists() and not folder.exists()
+    assert not _group_alive(pid)  # (its helpers may stay zombies until init reaps them)
 
 
 def test_web_download_of_the_deck():

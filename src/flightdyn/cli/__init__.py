@@ -59,10 +59,21 @@ def main(argv: list[str] | None = None) -> int:
     except Terminated:
         return _exit("terminated", 143)
     except KeyboardInterrupt:
+        _forget_interrupt()
         return _exit("interrupted", 130)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _forget_interrupt() -> None:
+    """Let ``python -m flightdyn`` end with the status :func:`main` returns after Ctrl-C.
+
+    CPython (3.11, 3.12) marks a KeyboardInterrupt that leaves an ``exec`` of a string (a dataclass
+    being made when Ctrl-C lands, for one) and, under ``-m``, ends the process by SIGINT at exit
+    whatever caught it. Each ``exec`` of a string clears that mark first: an empty one does.
+    """
+    exec("pass")  # noqa: S102 - a constant string, for the side effect above
 
 
 def _run(argv) -> int:

@@ -160,21 +160,24 @@ def write_decks(aircraft=None, *, stories=("overview",), lang: str = "fr", out_d
     ac = require_aircraft(list_aircraft()[0] if aircraft is None else aircraft)
     name = safe_name(ac.name)
     out = check_output_dir(out_dir)  # refused before any work
-    decks = [build_deck(ac, story=story, lang=lang, fleet=fleet, keep=keep) for story in names]
-    pptxs = []
-    for deck in decks:
-        pptx = out / f"{name}-{deck.story}.pptx"
-        with atomic_output(pptx) as tmp:
-            write_pptx(deck, tmp)
-        pptxs.append(pptx)
-    pdfs = [None] * len(decks)
-    if pdf:
-        from flightdyn.slides.pdf import convert_all
+    with ExitStack() as stack:
+        office = None
+        if pdf:  # LibreOffice starts now, beside the decks' writing (most of its time is its start)
+            from flightdyn.slides.pdf import convert_all, started_office
 
-        pdfs = [p.with_suffix(".pdf") for p in pptxs]
-        with ExitStack() as stack:
+            office = stack.enter_context(started_office())
+        decks = [build_deck(ac, story=story, lang=lang, fleet=fleet, keep=keep) for story in names]
+        pptxs = []
+        for deck in decks:
+            pptx = out / f"{name}-{deck.story}.pptx"
+            with atomic_output(pptx) as tmp:
+                write_pptx(deck, tmp)
+            pptxs.append(pptx)
+        pdfs = [None] * len(decks)
+        if pdf:
+            pdfs = [p.with_suffix(".pdf") for p in pptxs]
             temporaries = [stack.enter_context(atomic_output(p)) for p in pdfs]
-            convert_all(list(zip(pptxs, temporaries)))
+            convert_all(list(zip(pptxs, temporaries)), office=office)
     return [SlidesResult(deck, pptx, pdf_path) for deck, pptx, pdf_path in zip(decks, pptxs, pdfs)]
 
 

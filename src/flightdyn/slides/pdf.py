@@ -12,6 +12,9 @@ import stat
 import subprocess
 import tempfile
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 from flightdyn.core.errors import FlightdynError
@@ -77,6 +80,19 @@ def office_pipes(pids) -> list[Path]:
     return [Path(p) for p in unix_socket_paths(pids) if Path(p).name.startswith("OSL_PIPE_")]
 
 
+def office_pipe(profile: Path) -> Path:
+    """The single-instance pipe LibreOffice makes for the profile folder ``profile``.
+
+    ``/tmp/OSL_PIPE_<uid>_SingleOfficeIPC_<digest>``, the digest being the MD5 of the profile's URL
+    in UTF-16-LE, each byte in hex without its leading zero (as LibreOffice 7 names it; checked
+    against a running LibreOffice by ``tests/test_slides.py``).
+    """
+    import hashlib
+
+    digest = hashlib.md5(profile.as_uri().encode("utf-16-le"), usedforsecurity=False).digest()
+    return Path("/tmp") / f"OSL_PIPE_{os.getuid()}_SingleOfficeIPC_{''.join(f'{b:x}' for b in digest)}"
+
+
 def remove_pipes(paths) -> None:
     """Remove the sockets ``paths`` (those already gone are skipped)."""
     for path in paths:
@@ -116,47 +132,116 @@ def convert(pptx_path, pdf_path, *, timeout: float = 300.0) -> Path:
     return convert_all([(pptx_path, pdf_path)], timeout=timeout)[0]
 
 
-def convert_all(pairs, *, timeout: float = 300.0) -> list[Path]:
+@dataclass
+class Office:
+    """A LibreOffice of our own: its profile, temporary files and outputs in ``folder``.
+
+    ``primary`` is the instance started ahead by :func:`started_office`, idle until a conversion is
+    handed to it (None: the conversion starts LibreOffice itself).
+    """
+
+    exe: str
+    folder: Path
+    primary: subprocess.Popen | None = None
+
+    @property
+    def profile(self) -> Path:
+        return self.folder / "profile"
+
+    def spawn(self, *args: str) -> subprocess.Popen:
+        """``soffice`` with this profile and ``args``, in a process group of its own."""
+        scratch = self.folder / "tmp"
+        scratch.mkdir(exist_ok=True)
+        cmd = [self.exe, f"-env:UserInstallation={self.profile.as_uri()}", "--headless", "--norestore",
+               "--nolockcheck", *args]
+        env = dict(os.environ, TMPDIR=str(scratch), TMP=str(scratch), TEMP=str(scratch))
+        return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
+                                text=True, env=env, process_group=0)
+
+    def wait_ready(self, timeout: float) -> None:
+        """Wait until the primary instance listens on its pipe (a conversion started earlier would
+        start a second LibreOffice on the same profile), has exited, or ``timeout`` s have passed."""
+        end = time.monotonic() + timeout
+        while self.primary is not None and self.primary.poll() is None and time.monotonic() < end:
+            if office_pipes(processes_where(2, self.primary.pid)):
+                return
+            time.sleep(0.05)
+
+    def end(self, proc: subprocess.Popen) -> None:
+        """Kill ``proc``'s group (:func:`end_group`) and remove this profile's pipe, even one made by a
+        LibreOffice killed while it started (after :func:`end_group` looked for its pipes)."""
+        end_group(proc)
+        remove_pipes([office_pipe(self.profile)])
+
+
+@contextmanager
+def started_office() -> Iterator[Office | None]:
+    """A LibreOffice started now, in the background, for the conversions to come (None if it is not
+    installed: :func:`convert_all` then says so).
+
+    Its start (about 1.4 s of the 2.3 s one deck's PDF takes alone) runs beside the writing of the
+    PPTX; :func:`convert_all` then hands the decks to it through its pipe (BENCHMARKS.md, issue 23).
+    On every way out (success, error, Ctrl-C, SIGTERM) its group is killed and its folder removed.
+    """
+    exe = soffice()
+    if exe is None:
+        yield None
+        return
+    with tempfile.TemporaryDirectory(prefix="flightdyn-soffice-") as tmp:
+        office = Office(exe, Path(tmp))
+        office.primary = office.spawn("--nologo", "--nodefault")
+        try:
+            yield office
+        finally:
+            office.end(office.primary)
+
+
+def convert_all(pairs, *, timeout: float = 300.0, office: Office | None = None) -> list[Path]:
     """Render each ``(pptx_path, pdf_path)`` of ``pairs`` with one LibreOffice process; raises :class:`PdfUnavailable`.
 
-    LibreOffice starts once (most of the 2.5 s one deck's PDF takes) and converts every file given on
-    its command line. It runs in a process group of its own, with its profile and temporary files in one
+    LibreOffice starts once (most of the 2.3 s one deck's PDF takes) and converts every file given on
+    its command line; with ``office`` (from :func:`started_office`) the files go to the LibreOffice
+    already started. It runs in a process group of its own, with its profile and temporary files in one
     temporary folder; on every way out of this function (success, failure, timeout, Ctrl-C,
     SIGTERM) the group is killed and the folder removed, so no ``soffice.bin`` outlives it. The
     PDFs are written only once all are made (each by the caller's ``pdf_path``; their dates and
     document IDs fixed).
     """
-    exe = soffice()
-    if exe is None:
-        raise PdfUnavailable(f"no PDF: LibreOffice is not installed (Debian: apt-get install {DEBIAN_PACKAGE}); "
-                             "the .pptx is written, or use --no-pdf")
     pairs = [(Path(a), Path(b)) for a, b in pairs]
     stems = [a.stem for a, _ in pairs]
     if len(set(stems)) != len(stems):  # LibreOffice names each PDF by its deck: one would overwrite another
         raise ValueError(f"two decks of one conversion share a file name: {sorted(stems)}")
+    if office is not None:
+        return _convert(office, pairs, timeout)
+    exe = soffice()
+    if exe is None:
+        raise PdfUnavailable(f"no PDF: LibreOffice is not installed (Debian: apt-get install {DEBIAN_PACKAGE}); "
+                             "the .pptx is written, or use --no-pdf")
     with tempfile.TemporaryDirectory(prefix="flightdyn-soffice-") as tmp:
-        profile, scratch = Path(tmp) / "profile", Path(tmp) / "tmp"
-        scratch.mkdir()
-        cmd = [exe, f"-env:UserInstallation={profile.as_uri()}", "--headless", "--norestore", "--nolockcheck",
-               "--convert-to", "pdf", "--outdir", tmp, *(str(a) for a, _ in pairs)]
-        env = dict(os.environ, TMPDIR=str(scratch), TMP=str(scratch), TEMP=str(scratch))
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL,
-                                text=True, env=env, process_group=0)
-        try:
-            stdout, stderr = proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired as exc:
-            raise PdfUnavailable(f"no PDF: LibreOffice did not finish within {timeout:.0f} s") from exc
-        finally:
-            end_group(proc)
-        made = [Path(tmp) / (a.stem + ".pdf") for a, _ in pairs]
-        missing = [a.name for (a, _), out in zip(pairs, made) if not out.exists()]
-        if proc.returncode != 0 or missing:
-            why = (stderr or stdout).strip().splitlines()
-            what = f"; not converted: {', '.join(missing)}" if missing and len(pairs) > 1 else ""
-            raise PdfUnavailable(f"no PDF: LibreOffice failed (status {proc.returncode}: "
-                                 f"{why[-1] if why else 'no message'}){what}")
-        for out, (_, pdf_path) in zip(made, pairs):
-            pdf_path.write_bytes(fix_metadata(out.read_bytes()))
+        return _convert(Office(exe, Path(tmp)), pairs, timeout)
+
+
+def _convert(office: Office, pairs: list[tuple[Path, Path]], timeout: float) -> list[Path]:
+    start = time.monotonic()
+    office.wait_ready(timeout)
+    out = office.folder / "out"
+    out.mkdir(exist_ok=True)
+    proc = office.spawn("--convert-to", "pdf", "--outdir", str(out), *(str(a) for a, _ in pairs))
+    try:
+        stdout, stderr = proc.communicate(timeout=max(1.0, timeout - (time.monotonic() - start)))
+    except subprocess.TimeoutExpired as exc:
+        raise PdfUnavailable(f"no PDF: LibreOffice did not finish within {timeout:.0f} s") from exc
+    finally:  # the pipe is the primary's while it lives: removed with it
+        office.end(proc) if office.primary is None else end_group(proc)
+    made = [out / (a.stem + ".pdf") for a, _ in pairs]
+    missing = [a.name for (a, _), pdf in zip(pairs, made) if not pdf.exists()]
+    if proc.returncode != 0 or missing:
+        why = (stderr or stdout).strip().splitlines()
+        what = f"; not converted: {', '.join(missing)}" if missing and len(pairs) > 1 else ""
+        raise PdfUnavailable(f"no PDF: LibreOffice failed (status {proc.returncode}: "
+                             f"{why[-1] if why else 'no message'}){what}")
+    for pdf, (_, pdf_path) in zip(made, pairs):
+        pdf_path.write_bytes(fix_metadata(pdf.read_bytes()))
     return [pdf_path for _, pdf_path in pairs]
 
 

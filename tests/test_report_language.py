@@ -48,14 +48,25 @@ def language_problems(strings, lang) -> list[str]:
     """Words of the other language in ``strings`` and, in French, a decimal point or an e-notation."""
     bad = _bad_words(strings, ENGLISH if lang == "fr" else FRENCH)
     problems = [f"{w!r} in: {ctx}" for w, ctx in sorted(bad.items())]
+    text = "\n".join(strings)
     if lang == "fr":
-        text = "\n".join(strings)
-        point = re.search(r".{0,40}\d\.\d.{0,40}", re.sub(r"§\s?\d+(\.\d+)+|https?://\S+|\$[^$]*\$", "", text))
+        point = re.search(r".{0,40}\d\.\d.{0,40}", re.sub(IDENTIFIERS, "", text))
         if point:
             problems.append(f"decimal point in: {point.group(0)}")
-        if "e+0" in text or "e-0" in text:
-            problems.append("e-notation in the French text")
+    for name, pattern in NEVER.items():
+        found = re.search(pattern, text)
+        if found:
+            problems.append(f"{name}: {text[max(0, found.start() - 40):found.end() + 40]}")
     return problems
+
+
+#: What a decimal point may stand in, in French: section numbers, URLs, TeX, regulations (CS-25.337),
+#: versions (2.6.2).
+IDENTIFIERS = r"§\s?\d+(\.\d+)+|https?://\S+|\$[^$]*\$|\b[A-Z]{2,}-\d+(?:\.\d+)+|\b\d+\.\d+\.\d+\b"
+#: What no visible text holds, in either language (issue 24).
+NEVER = {"e-notation": r"\d[eE][-+−]?\d",
+         "a decimal comma inside a regulation (CS-25,337)": r"\b[A-Z]{2,}-\d+,\d",
+         "a decimal comma inside a version (2,6.2)": r"\b\d+,\d+\.\d+\b"}
 
 
 @pytest.mark.slow
@@ -70,6 +81,14 @@ def test_report_is_in_one_language(a320_report_studies, lang):
     strings += [fr if lang == "fr" else en for _, en, fr, _ in SECTIONS]
     problems = language_problems(strings, lang)
     assert not problems, "\n".join(problems)
+
+
+def test_number_checks_catch_what_issue_24_found():
+    """The checks above fail on the French defects issue 24 lists, and pass identifiers."""
+    assert language_problems(["limite CS-25.337, OpenAP 2.6.2, voir §3.2.1"], "fr") == []
+    for bad in ("CS-25,337", "OpenAP 2,6.2", "1,45e-05", "1e−15", "ζ = 0.185"):
+        assert language_problems([f"la marge {bad}"], "fr"), bad
+    assert language_problems(["ratio 1.2e-05"], "en")
 
 
 def test_word_check_catches_both_languages():

@@ -178,16 +178,20 @@ def save_figure(fig, path, **savefig_kwargs):
     return target
 
 
-def _comma_formatter(inner):
+def locale_formatter(inner, lang: str):
+    """Matplotlib's own tick formatter ``inner`` (its choice of ticks, decimals and offset kept), its
+    labels and offset written by the language's :class:`~flightdyn.i18n.Locale` (``0,5``,
+    ``−1,5 × 10⁻⁵``, ``10 000``); a label that is not a number (a category) translated (French)."""
     from matplotlib.ticker import Formatter
 
-    class Comma(Formatter):
-        """The axis's own formatter with a decimal comma (French figures)."""
+    from flightdyn.i18n import locale, translate_fr
 
+    loc = locale(lang)
+
+    class LocaleFormatter(Formatter):
         def __call__(self, x, pos=None):
-            from flightdyn.i18n import translate_fr, typography
-
-            return typography(translate_fr(inner(x, pos)), "fr")
+            label = loc.numeral(inner(x, pos))
+            return translate_fr(label) if lang == "fr" else label
 
         def set_axis(self, axis):
             super().set_axis(axis)
@@ -197,30 +201,35 @@ def _comma_formatter(inner):
             inner.set_locs(locs)
 
         def get_offset(self):
-            return inner.get_offset().replace(".", ",")
+            return loc.numeral(inner.get_offset())
 
-    return Comma()
+    return LocaleFormatter()
 
 
 def localize(fig, lang: str):
-    """A figure's text in ``lang``: for French, the phrases of :data:`flightdyn.i18n.FR_PHRASES`
-    drawn by language-neutral library charts are translated, French typography is applied to
-    every text and the tick labels get a decimal comma. English figures are returned as they are."""
-    if lang != "fr":
-        return fig
+    """A figure's texts in ``lang``, drawn: every tick label and offset written by the language's
+    :class:`~flightdyn.i18n.Locale` (:func:`locale_formatter`, linear axes); for French, the phrases of
+    :data:`flightdyn.i18n.FR_PHRASES` drawn by language-neutral library charts translated, and the
+    numbers those texts hold written by the locale (:meth:`~flightdyn.i18n.Locale.numerals_in`,
+    identifiers left alone) with French punctuation."""
     from matplotlib.text import Text
 
-    from flightdyn.i18n import translate_fr, typography
+    from flightdyn.i18n import locale, translate_fr
 
-    for artist in fig.findobj(Text):
-        value = artist.get_text()
-        if value and not value.startswith("$"):
-            artist.set_text(typography(translate_fr(value), "fr"))
+    loc = locale(lang)
+    if lang == "fr":
+        for artist in fig.findobj(Text):
+            value = artist.get_text()
+            if value and not value.startswith("$"):
+                artist.set_text(loc.punctuate(loc.numerals_in(translate_fr(value))))
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
-            if axis.get_scale() == "linear":
-                axis.set_major_formatter(_comma_formatter(axis.get_major_formatter()))
+            if axis.get_scale() == "linear" and not getattr(axis.get_major_formatter(), "localized", False):
+                formatter = locale_formatter(axis.get_major_formatter(), lang)
+                formatter.localized = True
+                axis.set_major_formatter(formatter)
     return fig
+
 
 def hatch_categories(ax, x, y, codes, hatches) -> None:
     """Hatch each category of a map drawn with ``pcolormesh(..., shading="nearest")``.

@@ -41,16 +41,6 @@ class PhrLimits:
     servo_time_constant: float
     source: str
 
-    def describe(self, lang: str = "en") -> str:
-        """One line: the limits in degrees and their source."""
-        lo, hi, r = np.rad2deg(self.travel_min), np.rad2deg(self.travel_max), np.rad2deg(self.rate_max)
-        tau = self.servo_time_constant
-        if lang == "fr":
-            travel = f"débattement [{lo:.1f}° ; {hi:+.1f}°]" if np.isfinite(lo) else "débattement non limité"
-            return f"{travel}, vitesse {r:.1f}°/s, servo τ = {tau:g} s ({self.source})"
-        travel = f"travel [{lo:.1f}°, {hi:+.1f}°]" if np.isfinite(lo) else "travel not limited"
-        return f"{travel}, rate {r:.1f}°/s, servo τ = {tau:g} s ({self.source})"
-
 
 #: The A320 THS: 13.5° nose up (−) to 4° nose down (+), 0.3°/s clean (FCOM DSC-27-10, DSC-27-20).
 A320_THS_LIMITS = PhrLimits(travel_min=float(np.deg2rad(-13.5)), travel_max=float(np.deg2rad(4.0)),

@@ -22,7 +22,7 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.registry import list_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
-from flightdyn.i18n import check_lang, pick, translate_fr, typography
+from flightdyn.i18n import check_lang, locale, pick, translate_fr
 from flightdyn.core.processes import worker_pool
 from flightdyn.core.status import Status
 from flightdyn.core.jsonable import to_jsonable_tree
@@ -225,10 +225,12 @@ def summarise(ac, numbers: dict) -> dict:
 
 
 def _summary_html(summary: dict, lang: str) -> str:
+    loc = locale(lang)
+    f = loc.format
     items = []
     if "max_lift_to_drag" in summary:
         items.append(pick("Maximum lift-to-drag ratio", "Finesse maximale", lang) + ": " + ", ".join(
-            f"{e['value']:.2f} (m_s = {e['static_margin']:g}, α = {np.rad2deg(e['alpha_rad']):.2f}°)"
+            f"{f(e['value'], '.2f')} (m_s = {f(e['static_margin'], 'g')}, α = {f(np.rad2deg(e['alpha_rad']), '.2f')}°)"
             for e in summary["max_lift_to_drag"]))
     if "trim_counts" in summary:
         items.append(pick("Trim statuses on the seed grid", "Statuts de trim sur la grille", lang) + ": " + ", ".join(
@@ -245,24 +247,22 @@ def _summary_html(summary: dict, lang: str) -> str:
     if "phugoid" in summary:
         p = summary["phugoid"]
         items.append(pick("Phugoid period", "Période de la phugoïde", lang)
-                     + f": A4 {p['period_a4_s']:.1f} s, A5 {p['period_a5_s']:.1f} s, "
-                     + pick("non-linear simulation", "simulation non linéaire", lang) + f" {p['period_sim_s']:.1f} s")
+                     + f": A4 {loc.unit(p['period_a4_s'], 1, 's')}, A5 {loc.unit(p['period_a5_s'], 1, 's')}, "
+                     + pick("non-linear simulation", "simulation non linéaire", lang) + f" {loc.unit(p['period_sim_s'], 1, 's')}")
     if "feedback" in summary:
         k = summary["feedback"]["K"]
-        items.append(pick("PHR feedback gain K", "Gain du retour d'état K", lang) + " = [" + ", ".join(f"{v:.4g}" for v in k) + "]")
+        items.append(pick("PHR feedback gain K", "Gain du retour d'état K", lang) + " = [" + ("; " if lang == "fr" else ", ").join(f(v, ".4g") for v in k) + "]")
     if "validity" in summary and summary["validity"].get("drag_ratio_median") is not None \
             and summary["validity"].get("grid_outside") is not None:
         v = summary["validity"]
-        fr = lang == "fr"
-        num = (lambda x, d: f"{x:.{d}f}".replace(".", ",")) if fr else (lambda x, d: f"{x:.{d}f}")
+        drag, thrust = f(v["drag_ratio_median"], ".2f"), f(v["thrust_ratio_cruise_median"], ".2f")
+        seed, openap = f(v["ld_max"]["seed"], ".1f"), f(v["ld_max"]["openap"], ".1f")
         items.append(pick("Against the real aircraft: ", "Face à l'avion réel : ", lang) + pick(
-            f"drag {num(v['drag_ratio_median'], 2)}x OpenAP's, maximum thrust {num(v['thrust_ratio_cruise_median'], 2)}x, "
-            f"L/D max {num(v['ld_max']['seed'], 1)} against {num(v['ld_max']['openap'], 1)}; "
+            f"drag {drag}x OpenAP's, maximum thrust {thrust}x, L/D max {seed} against {openap}; "
             f"{v['grid_outside']} of {v['grid_points']} grid points outside the real envelope",
-            f"traînée {num(v['drag_ratio_median'], 2)} fois celle d'OpenAP, poussée maximale {num(v['thrust_ratio_cruise_median'], 2)} fois, "
-            f"finesse maximale {num(v['ld_max']['seed'], 1)} contre {num(v['ld_max']['openap'], 1)} ; "
-            f"{v['grid_outside']} des {v['grid_points']} points de la grille hors du domaine réel", lang))
-    lis = "".join(f"<li>{page_html.html.escape(typography(i, lang))}</li>" for i in items)
+            f"traînée {drag} fois celle d'OpenAP, poussée maximale {thrust} fois, finesse maximale {seed} contre "
+            f"{openap} ; {v['grid_outside']} des {v['grid_points']} points de la grille hors du domaine réel", lang))
+    lis = "".join(f"<li>{page_html.html.escape(loc.punctuate(i))}</li>" for i in items)
     return f"<ul>{lis}</ul>" if lis else ""
 
 

@@ -45,12 +45,11 @@ def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, l
     ax.tick_params(labelsize=MIN_FONT_PT)
     if legend:
         ax.legend(fontsize=MIN_FONT_PT, loc=loc)
-    if lang == "fr":  # decimal comma on the axes
-        from matplotlib.ticker import FuncFormatter
+    from flightdyn.plotting.style import locale_formatter
 
-        for axis in (ax.xaxis, ax.yaxis) if numeric_x else (ax.yaxis,):
-            if axis.get_scale() == "linear":
-                axis.set_major_formatter(FuncFormatter(lambda v, _p: f"{v:g}".replace(".", ",").replace("-", "−")))
+    for axis in (ax.xaxis, ax.yaxis) if numeric_x else (ax.yaxis,):  # tick labels written by the locale
+        if axis.get_scale() == "linear":
+            axis.set_major_formatter(locale_formatter(axis.get_major_formatter(), lang))
     return fig
 
 

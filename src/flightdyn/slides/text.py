@@ -1,59 +1,44 @@
-"""The oral's words: numbers written the way each language writes them (decimal comma and a
-non-breaking space before units, ``%`` and thousands in French; a decimal point in English), and
-the texts of ``slides/texts.toml`` filled with them (:func:`say`, :func:`text_slide`)."""
+"""The oral's words: the texts of ``slides/texts.toml`` filled with their values (:func:`say`,
+:func:`text_slide`); the numbers written by the language's :class:`~flightdyn.i18n.Locale` (these
+helpers only name its methods the way the slides call them)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.i18n import check_lang
+from flightdyn.i18n import NBSP, check_lang, locale
 from flightdyn.slides.deck import Slide
 from flightdyn.studies.prose import du, fill, le, templates
 
 __all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
 
-#: The non-breaking space French puts before units, ``%`` and ``:``, and between thousands.
-NBSP = "\u00a0"
-
 
 def num(value: float, digits: int = 1, lang: str = "en") -> str:
-    """``value`` with ``digits`` decimals, grouped by thousands (``12,345.6`` / ``12 345,6``).
+    """``value`` with ``digits`` decimals (:meth:`Locale.number <flightdyn.i18n.Locale.number>`).
 
     Examples
     --------
-    >>> num(12345.67, 1, "fr") == "12\u00a0345,7"
+    >>> num(12345.67, 1, "fr") == "12\u202f345,7"
     True
     >>> num(0.4856, 2, "en")
     '0.49'
     """
-    check_lang(lang)
-    value = float(value)
-    if not np.isfinite(value):
-        return "–"
-    text = f"{value:,.{digits}f}"
-    if abs(value) < 10000:
-        text = text.replace(",", "")
-    if text in ("-0", "-0.0", "-0.00", "-0.000"):
-        text = text[1:]
-    text = text.replace("-", "−")
-    if lang == "fr":
-        text = text.replace(",", NBSP).replace(".", ",")
-    return text
+    return locale(lang).number(value, digits)
 
 
 def pct(fraction: float, digits: int = 0, lang: str = "en") -> str:
     """A fraction as a percentage: ``13%`` / ``13 %``."""
-    return num(100.0 * fraction, digits, lang) + (NBSP + "%" if lang == "fr" else "%")
+    return locale(lang).percent(fraction, digits)
 
 
 def unit(value: float, digits: int, name: str, lang: str = "en") -> str:
     """A number with its unit, separated by a non-breaking space (``98.2 s``)."""
-    return f"{num(value, digits, lang)}{NBSP}{name}"
+    return locale(lang).unit(value, digits, name)
 
 
 def deg(angle_rad: float, digits: int = 1, lang: str = "en") -> str:
     """An angle given in radians, written in degrees (``16.9°``)."""
-    return num(np.rad2deg(angle_rad), digits, lang) + "°"
+    return locale(lang).angle(np.rad2deg(angle_rad), digits)
 
 
 def tr(lang: str):
@@ -62,18 +47,14 @@ def tr(lang: str):
     return (lambda en, fr: fr) if lang == "fr" else (lambda en, fr: en)
 
 
-_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
-
-
 def sci(value: float, digits: int = 1, lang: str = "en") -> str:
     """A small or large number as ``1.2 × 10⁻¹⁰`` (``1,2 × 10⁻¹⁰`` in French)."""
-    mantissa, exponent = f"{float(value):.{digits}e}".split("e")
-    return f"{num(float(mantissa), digits, lang)} × 10{str(int(exponent)).translate(_SUPERSCRIPT)}"
+    return locale(lang).sci(value, digits)
 
 
 def g(value: float, lang: str = "en") -> str:
     """A parameter value in its shortest form (``0.2`` / ``0,2``)."""
-    return f"{float(value):g}".replace(".", "," if lang == "fr" else ".").replace("-", "−")
+    return locale(lang).shortest(value)
 
 
 def say(text_id: str, lang: str, /, **values) -> str:

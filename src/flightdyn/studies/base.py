@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from flightdyn.i18n import check_lang, typography
+from flightdyn.i18n import check_lang, locale
 
 
 @dataclass(frozen=True)
@@ -46,12 +46,13 @@ class Study:
     table: Any = None
 
     def finding(self, lang: str = "en") -> str:
-        """The written answer in ``lang``."""
-        return typography(self.findings[check_lang(lang)], lang)
+        """The written answer in ``lang`` (its numbers written by the language's locale when it was filled;
+        French punctuation set here)."""
+        return locale(lang).punctuate(self.findings[check_lang(lang)])
 
     def heading(self, lang: str = "en") -> str:
         """The question's title in ``lang``."""
-        return typography(self.title[check_lang(lang)], lang)
+        return locale(lang).punctuate(self.title[check_lang(lang)])
 
     def plot(self, ax=None, *, lang: str = "en"):
         """Draw the figure and return it (a new 16:9 figure unless ``ax`` is given)."""

@@ -10,7 +10,6 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.limits import limits_known, real_limits
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import both, listed, texts
-from flightdyn.studies.validity import decimal
 from flightdyn.core.status import Status
 
 
@@ -50,7 +49,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
         i = np.unravel_index(np.nanargmax(model_bank), model_bank.shape)
         best = {"altitude_m": float(ds.altitude.values[i[0]]), "mach": float(ds.mach.values[i[1]]),
                 "bank_deg": float(model_bank[i]), "load_factor": float(1 / np.cos(np.deg2rad(model_bank[i])))}
-        model_values = dict(altitude_m=best["altitude_m"], **decimal(trim_zeros=True, bank_deg=best["bank_deg"],
+        model_values = dict(altitude_m=best["altitude_m"], **dict(bank_deg=best["bank_deg"],
                                                                      load_factor=best["load_factor"], mach=best["mach"]))
         inside = ds.inside_envelope.values
         real_bank = np.where(inside, np.rad2deg(ds.max_bank.values), np.nan)
@@ -62,7 +61,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
             outside_feasible = float((feasible & ~inside).sum()) / total
             turns = texts("envelope.real", outside_pct=100 * outside_feasible, real_altitude_m=real_best["altitude_m"],
                           limited_by=_limited_by(real_best["limited_by"]), **model_values,
-                          **decimal(trim_zeros=True, real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"],
+                          **dict(real_bank_deg=real_best["bank_deg"], real_mach=real_best["mach"],
                                     n_limit=real_limits(ac).load_factor_limit))
         else:
             real_best, outside_feasible = None, None

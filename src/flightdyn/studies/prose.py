@@ -8,7 +8,8 @@ by a stable dotted id, with an ``en`` and an ``fr`` string naming the same ``{pl
     fr = "C_L est maximal pour α = {stall_deg:.2f}°"
 
 The code computes each value once and calls :func:`fill`. A placeholder may carry a Python
-format spec (``{x:.2f}``) or, before an aircraft name, a French article: ``{name:le}`` (``l'A320``,
+format spec (``{x:.2f}``), applied to a number by the language's :class:`~flightdyn.i18n.Locale`
+(``0.25`` / ``0,25``, ``1.5 × 10⁻³``), or, before an aircraft name, a French article: ``{name:le}`` (``l'A320``,
 ``le B737-800``), ``{name:Le}`` (capitalised) or ``{name:du}`` (``de l'A320``, ``du B737-800``).
 An unknown id, a missing value or templates whose two languages name different placeholders
 raise :class:`TemplateError`.
@@ -16,12 +17,13 @@ raise :class:`TemplateError`.
 
 from __future__ import annotations
 
+import numbers
 import string
 import tomllib
 from functools import lru_cache
 from importlib import resources
 
-from flightdyn.i18n import check_lang
+from flightdyn.i18n import check_lang, locale
 
 LANGS = ("en", "fr")
 
@@ -53,13 +55,24 @@ ARTICLES = {"le": le, "Le": lambda name: le(name, capital=True), "du": du}
 
 
 class _Formatter(string.Formatter):
+    """Fills a template in one language: a number is written by the language's
+    :class:`~flightdyn.i18n.Locale` (its spec, ``.2f``, ``g`` …, kept); a string as it is."""
+
+    def __init__(self, lang: str):
+        super().__init__()
+        self.locale = locale(lang)
+
     def format_field(self, value, format_spec):
         if format_spec in ARTICLES:
             return ARTICLES[format_spec](str(value))
+        if getattr(value, "ndim", None) == 0:  # a 0-d array (a point of batched code): its number
+            value = value.item()
+        if isinstance(value, numbers.Real) and not isinstance(value, bool):
+            return self.locale.format(value, format_spec)
         return super().format_field(value, format_spec)
 
 
-_FORMATTER = _Formatter()
+_FORMATTERS = {lang: _Formatter(lang) for lang in LANGS}
 
 
 def placeholders(template: str) -> frozenset[str]:
@@ -123,12 +136,24 @@ def fill(package: str, text_id: str, lang: str, /, **values) -> str:
     missing = placeholders(template) - set(values)
     if missing:
         raise TemplateError(f"text [{text_id}] needs the values {sorted(missing)}")
-    return _FORMATTER.vformat(template, (), values)
+    return _FORMATTERS[lang].vformat(template, (), values)
 
 
 def say(text_id: str, lang: str, /, **values) -> str:
     """:func:`fill` for the texts of the studies (``studies/texts.toml``)."""
     return fill(__package__, text_id, lang, **values)
+
+
+def in_languages(write) -> dict[str, str]:
+    """``{"en": write(locale("en")), "fr": write(locale("fr"))}``: a value the code writes itself (a list
+    of numbers, say), once per language with its :class:`~flightdyn.i18n.Locale`, for :func:`texts`.
+
+    Examples
+    --------
+    >>> in_languages(lambda loc: loc.join(loc.format(v, ".2f") for v in (0.5, -1.25)))["fr"]
+    '0,50\u202f; −1,25'
+    """
+    return {lang: write(locale(lang)) for lang in LANGS}
 
 
 def _in(value, lang):

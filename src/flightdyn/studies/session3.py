@@ -24,7 +24,7 @@ from flightdyn.records import trim_record
 from flightdyn.simulation.period import oscillation_period
 from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.prose import both, in_languages, listed, texts
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes, label_axes, literal
@@ -372,7 +372,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
                "dphr_peak_rad": float(np.max(np.abs(dphr_dev))), "linear_vs_nonlinear": lin_err,
                "levels_before": int(np.asarray(design.levels_before.overall)), "levels_after": int(np.asarray(design.levels_after.overall)),
                "summary": summary, "reason": design.targets.reason, "levels_both": lvl}
-    kstr = ", ".join(f"{v:.4g}" for v in k)
+    kstr = in_languages(lambda loc: loc.join(loc.format(v, ".4g") for v in k))
     en, fr = both("session3.q5_feedback.finding", gains=kstr, targets=reason_text(design.targets), placement=placement,
                   a4_open=lvl["a4"]["open"], a4_closed=lvl["a4"]["closed"], a5_open=lvl["a5"]["open"],
                   a5_closed=lvl["a5"]["closed"], category=category, va_pct=100 * decay["V_a"],
@@ -400,7 +400,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
             if i // 2 == 1:
                 a.set_xlabel(text("time_s", lang))
         grid[0, 0].legend(fontsize=12)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\nK = [{kstr}]")
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\nK = [{kstr[lang]}]")
 
     return Study("s3q5b", {"en": "PHR state feedback: the closed loop on the non-linear model",
                            "fr": "Retour d'état sur le PHR : la boucle fermée sur le modèle non linéaire"},

@@ -20,7 +20,7 @@ from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedul
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
-from flightdyn.studies.prose import LANGS, both, texts
+from flightdyn.studies.prose import both, in_languages, texts
 from flightdyn.plotting.style import COLORS, axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
@@ -33,6 +33,13 @@ SCHEDULE_ALTITUDES = (3000.0, 6000.0, 8000.0, 10000.0)
 SCHEDULE_MACHS = (0.4, 0.6, 0.8)
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
 
+
+
+def describe_limits(limits) -> dict[str, str]:
+    """The PHR's limits in one line per language: travel and rate in degrees, servo, source."""
+    lo, hi, rate = np.rad2deg(limits.travel_min), np.rad2deg(limits.travel_max), np.rad2deg(limits.rate_max)
+    text_id = "session3_feedback.limits.travel" if np.isfinite(lo) else "session3_feedback.limits.travel_free"
+    return texts(text_id, lo=lo, hi=hi, rate=rate, tau=limits.servo_time_constant, source=limits.source)
 
 def both_models(ds, aircraft, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.
@@ -134,9 +141,10 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
                "rate_saturated": bool(limited.rate_saturated[0]), "time_at_rate_limit_s": float(limited.time_at_rate_limit[0]),
                "dphr_peak_deg": float(np.rad2deg(np.max(np.abs(closed_nl["dphr"].values - tr.dphr)))),
                "summary": summary}
-    kstr = ", ".join(f"{v:.4g}" for v in k)
+    kstr = in_languages(lambda loc: loc.join(loc.format(v, ".4g") for v in k))
     p = point
-    poles4 = ", ".join(f"{e.real:.4f} {e.imag:+.4f}j" for e in e4 if e.imag >= 0)
+    poles4 = in_languages(lambda loc: loc.join(f"{loc.format(e.real, '.4f')} {loc.format(e.imag, '+.4f')}j"
+                                               for e in e4 if e.imag >= 0))
     rate_deg = np.rad2deg(A320_THS_LIMITS.rate_max)
     travel = texts("session3_feedback.q5_failing_point.outside_travel" if outside else
                    "session3_feedback.q5_failing_point.inside_travel", rate_deg=rate_deg)
@@ -162,7 +170,7 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
         _response_panels(fig, ax, runs, labels, ("-", "-", "--"), lang,
                          f"{literal(ac.full_name)} — {study.heading(lang)}\n"
                          f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} ; "
-                         f"K = [{kstr}]")
+                         f"K = [{kstr[lang]}]")
 
     return Study("s3q5c", {"en": "PHR feedback at a point that fails Level 1",
                            "fr": "Retour d'état sur le PHR en un point qui n'est pas de niveau 1"},
@@ -216,7 +224,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     numbers = {"point": point, "K_single": k_single, "schedule_nodes": {"altitude_m": list(SCHEDULE_ALTITUDES),
                "mach": list(SCHEDULE_MACHS)}, "schedule_filled_nodes": int(sched.filled.sum()), "counts": counts,
                "level_1_both": {c: int(v.sum()) for c, v in both_l1.items()}, "saturation": sat,
-               "limits": A320_THS_LIMITS.describe("en"), "summary": summary}
+               "limits": describe_limits(A320_THS_LIMITS)["en"], "summary": summary}
     data = xr.Dataset({f"level_{c}_{mdl}": (dims, np.asarray(lv.overall)) for c, v in levels.items() for mdl, lv in v.items()},
                       coords={d: ds[d].values for d in dims})
     data["scheduled_K"] = (dims + ("gain",), k_sched)
@@ -224,15 +232,15 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     outside[ok] = run.trim_outside_travel[:n_ok]
     data["trim_outside_phr_travel"] = (dims, outside)
     s1, s2 = sat["single"], sat["schedule"]
-    ks = ", ".join(f"{v:.4g}" for v in k_single)
-    lim = {lang: A320_THS_LIMITS.describe(lang) for lang in LANGS}
+    ks = in_languages(lambda loc: loc.join(loc.format(v, ".4g") for v in k_single))
+    lim = describe_limits(A320_THS_LIMITS)
     counted = {f"{c}_{mdl}": texts("session3_feedback.counts", **counts[c][mdl]) for c in cases for mdl in ("a4", "a5")}
     shares = {"one_remaining_pct": 100 * s1["largest_remaining"], "sched_remaining_pct": 100 * s2["largest_remaining"]}
     en, fr = both("session3_feedback.q6_robustness.finding", gains=ks, altitude=point["altitude"], mach=point["mach"],
                   static_margin=point["static_margin"], mass_coeff=point["mass_coeff"], n_ok=n_ok, **counted,
                   single_level_1=both_l1["single"].sum(), schedule_level_1=both_l1["schedule"].sum(),
-                  node_altitudes=", ".join(f"{a:.0f}" for a in SCHEDULE_ALTITUDES),
-                  node_machs=", ".join(f"{x:g}" for x in SCHEDULE_MACHS), filled=sched.filled.sum(), limits=lim,
+                  node_altitudes=in_languages(lambda loc: loc.join(loc.format(a, ".0f") for a in SCHEDULE_ALTITUDES)),
+                  node_machs=in_languages(lambda loc: loc.join(loc.format(x, "g") for x in SCHEDULE_MACHS)), filled=sched.filled.sum(), limits=lim,
                   **{f"one_{k}": v for k, v in s1.items()}, **{f"sched_{k}": v for k, v in s2.items()}, **shares)
     rows = []
     for c in cases:

@@ -10,7 +10,6 @@ import pandas as pd
 from flightdyn.core.constants import NAUTICAL_MILE
 from flightdyn.i18n import pick, translate_fr
 from flightdyn.studies.prose import both, listed, texts
-from flightdyn.studies.validity import decimal
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -129,7 +128,7 @@ def turn_limits_study(aircraft) -> Study:
         source = ac.limits.source.get("load_factor_limit", "") if ac.limits is not None else ""
         chart = (texts("turns.turn_limits_study.chart", capped=capped, size_limited_by_grid=grid.limited_by.size,
                        n_source="CS-25.337" if "CS-25" in source else (source[:60] or "CS-25.337"),
-                       **decimal(n_limit=n_limit, n_bank_deg=float(np.rad2deg(np.arccos(1.0 / n_limit)))))
+                       **dict(n_limit=n_limit, n_bank_deg=float(np.rad2deg(np.arccos(1.0 / n_limit)))))
                  if np.isfinite(n_limit) else texts("turns.turn_limits_study.chart_no_limit"))
         en, fr = both("turns.turn_limits_study.finding", max_bank_lim=np.rad2deg(lim.max_bank),
                       max_load_factor=lim.max_load_factor, what=what, min_radius_nm=lim.min_radius / NAUTICAL_MILE,

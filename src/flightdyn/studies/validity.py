@@ -11,46 +11,10 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.model.aircraft import require_aircraft
-from flightdyn.i18n import pick, text
+from flightdyn.i18n import locale, pick, text
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import both, listed, texts
 from flightdyn.plotting.style import axes, label_axes
-
-
-def _n(x, digits: int = 2, lang: str = "en") -> str:
-    """A number with a decimal point (en) or a decimal comma (fr)."""
-    s = f"{x:.{digits}f}"
-    return s.replace(".", ",") if lang == "fr" else s
-
-
-class DecimalComma(float):
-    """A number that a format spec writes with a decimal comma, its trailing decimal zeros dropped
-    if ``trim_zeros``: ``f"{DecimalComma(0.82):.2f}"`` is ``0,82``.
-
-    Examples
-    --------
-    >>> f"{DecimalComma(0.825):.3f} {DecimalComma(2.5):g} {DecimalComma(0.8, trim_zeros=True):.4f}"
-    '0,825 2,5 0,8'
-    >>> f"{DecimalComma(66.04, trim_zeros=True):.1f} {DecimalComma(2.0, trim_zeros=True):.2f}"
-    '66 2'
-    """
-
-    def __new__(cls, value: float, trim_zeros: bool = False):
-        number = super().__new__(cls, value)
-        number.trim_zeros = trim_zeros
-        return number
-
-    def __format__(self, spec: str) -> str:
-        text = format(float(self), spec)
-        if self.trim_zeros and "." in text:
-            text = text.rstrip("0").rstrip(".")
-        return text.replace(".", ",")
-
-
-def decimal(*, trim_zeros: bool = False, **values: float) -> dict[str, dict]:
-    """Each value as ``{"en": value, "fr": DecimalComma(value, trim_zeros)}``: one number, written with a
-    decimal point in the English text and a decimal comma in the French one (the template holds the format)."""
-    return {name: {"en": value, "fr": DecimalComma(value, trim_zeros)} for name, value in values.items()}
 
 
 def _envelope_figure(ac, fig, lang):
@@ -73,7 +37,7 @@ def _envelope_figure(ac, fig, lang):
     lim = real_limits(ac)
     a.plot(max_operating_mach(ac, alt), alt, "k-", lw=2.5,
            label=pick(f"real limit: V_MO {lim.vmo_kt:g} kt CAS, M_MO {lim.mmo:g}",
-                      f"limite réelle : V_MO {lim.vmo_kt:g} kt CAS, M_MO {_n(lim.mmo, 2, 'fr')}", lang))
+                      f"limite réelle : V_MO {lim.vmo_kt:g} kt CAS, M_MO {locale('fr').format(lim.mmo, '.2f')}", lang))
     hh, mm = np.meshgrid(SEED_ALTITUDES, SEED_MACHS, indexing="ij")
     from flightdyn.model.limits import inside_envelope
 
@@ -98,7 +62,7 @@ def limits_study(ac, doc) -> Study:
                                                 for k, v in by.items()], empty="validity.limits.no_reason")
     en, fr = both("validity.limits.finding", name=ac.name, vmo_kt=lim["vmo_kt"], ceiling_m=lim["ceiling_m"],
                   openap_type=lim["openap_type"], outside=g["outside"], points=g["points"], reasons=reasons,
-                  **decimal(mmo=lim["mmo"], n_limit=lim["load_factor_limit"],
+                  **dict(mmo=lim["mmo"], n_limit=lim["load_factor_limit"],
                             max_bank_deg=np.rad2deg(np.arccos(1 / lim["load_factor_limit"]))))
     table = pd.DataFrame({"limit": ["M_MO", "V_MO (kt CAS)", "ceiling (m)", "MTOW (kg)", "OEW (kg)", "n limit"],
                           "value": [lim["mmo"], lim["vmo_kt"], lim["ceiling_m"], lim["mtow_kg"], lim["oew_kg"],
@@ -132,7 +96,7 @@ def drag_study(ac, doc) -> Study:
     en, fr = both("validity.drag.finding", points=len(oa["points"]), openap_note=note,
                   climb_roc_ftmin=oa["climb_roc_ftmin"],
                   trend=texts("validity.drag.grows" if t_hi > t_lo else "validity.drag.falls"),
-                  **decimal(static_margin=oa["static_margin"], mass_coeff=oa["mass_coeff"], drag_median=d["median"],
+                  **dict(static_margin=oa["static_margin"], mass_coeff=oa["mass_coeff"], drag_median=d["median"],
                             drag_min=d["min"], drag_max=d["max"], thrust_median=t["median"],
                             climb_median=r["thrust_ratio_climb"]["median"], ld_seed=ld["seed"], cl_seed=ld["cl_seed"],
                             ld_openap=ld["openap"], cl_openap=ld["cl_openap"], seed_cd0=pol["seed_cd0"],
@@ -155,7 +119,7 @@ def drag_study(ac, doc) -> Study:
         a.set_xlabel(text("mach", lang))
         a.set_ylabel(pick("drag in level flight (kN)", "traînée en palier (kN)", lang))
         a.set_title(pick(f"{ac.name}: drag at trim, m = {curves['mass'] / 1000:.1f} t (shaded: above V_MO)",
-                         f"{ac.name} : traînée à l'équilibre, m = {_n(curves['mass'] / 1000, 1, 'fr')} t (grisé : au-delà de V_MO)",
+                         f"{ac.name} : traînée à l'équilibre, m = {locale('fr').number(curves['mass'] / 1000, 1)} t (grisé : au-delà de V_MO)",
                          lang))
         a.legend()
 
@@ -197,7 +161,7 @@ def modes_study(ac, doc) -> Study | None:
     weak = texts("validity.modes.weak_a320") if js["model"] == "A320" else ""
     en, fr = both("validity.modes.finding", model=js["model"], altitude_m=first["altitude_m"], closer=closer,
                   damped=damped, longer=longer, weak=weak, drop_lo=drop_lo, drop_hi=drop_hi,
-                  **decimal(mach=first["mach"], mass_t=first["mass_kg"] / 1000, js_sp_wn=j["sp_wn_radps"],
+                  **dict(mach=first["mach"], mass_t=first["mass_kg"] / 1000, js_sp_wn=j["sp_wn_radps"],
                             js_sp_zeta=j["sp_zeta"], js_ph_period=j["ph_period_s"], js_ph5_period=j["ph5_period_s"],
                             pulse_period=pulse.get("period_s", float("nan")), seed_sp_wn=s0["sp_wn_radps"],
                             seed_sp_zeta=s0["sp_zeta"], seed_ph_period=s0["ph_period_s"],
@@ -211,10 +175,10 @@ def modes_study(ac, doc) -> Study | None:
         for p in js["points"]:
             colour = f"C{altitudes.index(p['altitude_m'])}"
             entries = [(p["seed"], "s" if p["matched"] else "o",
-                        pick("seed", "cours", lang) + f", {p['altitude_m']:g} m, m_s {_n(p['static_margin'], 2, lang)}")]
+                        pick("seed", "cours", lang) + f", {p['altitude_m']:g} m, m_s {locale(lang).number(p['static_margin'], 2)}")]
             if not p["matched"]:
                 entries.append((p["jsbsim"], "X", f"JSBSim {js['model']}, {p['altitude_m']:g} m, m_s "
-                                                  f"{_n(p['jsbsim_static_margin'], 2, lang)}"))
+                                                  f"{locale(lang).number(p['jsbsim_static_margin'], 2)}"))
             for src, marker, label in entries:
                 if src.get("sp_zeta") is None:
                     continue
@@ -241,7 +205,7 @@ def approximations_study(ac, doc) -> Study:
     s = doc["approximations"]["summary"]
     la4, la5, ld5 = s["lanchester_vs_a4"], s["lanchester_vs_a5"], s["lanchester_density_vs_a5"]
     en, fr = both("validity.approximations.finding", longer_pct=100 * (1 / la4["median"] - 1),
-                  **decimal(la4_median=la4["median"], la4_min=la4["min"], la4_max=la4["max"], la5_median=la5["median"],
+                  **dict(la4_median=la4["median"], la4_min=la4["min"], la4_max=la4["max"], la5_median=la5["median"],
                             ld5_median=ld5["median"], zeta_ratio=s["lanchester_zeta_vs_a4"]["median"],
                             wn_error_pct=100 * abs(1 - s["sp_wn_2state"]["median"]),
                             zeta_error_pct=100 * abs(1 - s["sp_zeta_2state"]["median"])))

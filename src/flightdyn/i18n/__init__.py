@@ -8,6 +8,10 @@ from __future__ import annotations
 
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import Status
+from flightdyn.i18n.locales import MINUS, NBSP, NNBSP, Locale, locale
+
+__all__ = ["LANGUAGES", "LABELS", "FR_PHRASES", "Locale", "MINUS", "NBSP", "NNBSP", "check_lang", "locale", "pick",
+           "text", "translate_fr"]
 
 LANGUAGES = ("en", "fr")
 
@@ -63,71 +67,6 @@ def text(key: str, lang: str = "en") -> str:
 def pick(en: str, fr: str, lang: str) -> str:
     """``en`` or ``fr`` by language."""
     return fr if check_lang(lang) == "fr" else en
-
-
-# --------------------------------------------------------------------------- typography
-import re as _re
-
-_SECTION = _re.compile(r"§\s?\d+(?:\.\d+)+")
-_DOUBLE = _re.compile(r"(?<=\S)(?<!\s)([:;!?])(?=\s|$)")
-
-
-_EXPONENT = _re.compile(r"(\d(?:,\d+)?)e([+-]?)(\d+)\b")
-_SUPERSCRIPT = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺")
-
-
-def _superscript(digits: str) -> str:
-    return digits.replace("+", "").translate(_SUPERSCRIPT)
-
-
-def typography(value: str, lang: str) -> str:
-    """French typography for ``lang == "fr"``: decimal comma, a space before ``: ; ! ?``.
-
-    Numbers such as ``1.5e-03`` become ``1,5·10⁻³``. Section numbers (``§3.2.1.2``), times (``12:30``), URLs and identifiers such as ``DSC-27-10``
-    are left alone; English text is returned unchanged.
-
-    Examples
-    --------
-    >>> typography("ζ = 0.185 : voir §3.2.2.1.2; T = 98.2 s, 1.5e-03 s, K = [-0.5]", "fr")
-    'ζ = 0,185 : voir §3.2.2.1.2 ; T = 98,2 s, 1,5·10⁻³ s, K = [−0,5]'
-    """
-    if check_lang(lang) != "fr" or not value:
-        return value
-    protected = {}
-
-    def keep(match):
-        key = f"\x00{len(protected)}\x00"
-        protected[key] = match.group(0)
-        return key
-
-    out = _SECTION.sub(keep, value)
-    out = _re.sub(r"https?://\S+", keep, out)
-    out = _re.sub(r"(?<![\w.])(-?\d+)\.(\d+)", r"\1,\2", out)
-    out = _re.sub(r"(?<![\w)\]])-(?=\d)", "−", out)  # a minus sign, not a hyphen
-    out = _EXPONENT.sub(lambda m: f"{m.group(1)}·10{_superscript(m.group(2) + str(int(m.group(3))))}", out)
-    out = _DOUBLE.sub(lambda m: " " + m.group(1), out)
-    for key, original in protected.items():
-        out = out.replace(key, original)
-    return out
-
-
-def number(value: float, digits: int = 4) -> str:
-    """A number with ``digits`` significant digits, never in scientific notation between 1e-4
-    and 1e9 (``10000``, not ``1e+04``).
-
-    Examples
-    --------
-    >>> number(10000.0), number(0.0012345), number(27.3249)
-    ('10000', '0.001234', '27.32')
-    """
-    v = float(value)
-    if v != v:
-        return "-"
-    if v == 0 or not (1e-4 <= abs(v) < 1e9):
-        return f"{v:.{digits}g}"
-    decimals = max(0, digits - 1 - int(__import__("math").floor(__import__("math").log10(abs(v)))))
-    out = f"{v:.{decimals}f}"
-    return out.rstrip("0").rstrip(".") if "." in out else out
 
 
 #: English phrases drawn by language-neutral library charts (turn, turn_performance, envelope,

@@ -86,9 +86,8 @@ def test_every_id_the_code_names_is_in_its_file():
 def test_fill_formats_values_specs_and_french_articles():
     values = dict(a=0.25, name="A320", other="B737-800")
     template = {"en": "{a:.1f} for the {name}", "fr": "{a:.1f} pour {name:le}, {other:Le}, {other:du}, {name:du}"}
-    formatter = prose._FORMATTER
-    assert formatter.vformat(template["en"], (), values) == "0.2 for the A320"  # 0.25 rounds half to even
-    assert formatter.vformat(template["fr"], (), values) == "0.2 pour l'A320, Le B737-800, du B737-800, de l'A320"
+    assert prose._FORMATTERS["en"].vformat(template["en"], (), values) == "0.2 for the A320"  # 0.25 rounds half to even
+    assert prose._FORMATTERS["fr"].vformat(template["fr"], (), values) == "0,2 pour l'A320, Le B737-800, du B737-800, de l'A320"
 
 
 def test_unknown_id_and_missing_value_are_clear_errors():
@@ -127,6 +126,6 @@ def test_both_texts_and_listed_take_per_language_values(tmp_path, monkeypatch):
                        '[row]\nen = "{w} at M {m:g}"\nfr = "{w} à M {m:g}"\n[none]\nen = "nothing"\nfr = "rien"\n')
     monkeypatch.setattr(prose, "say", lambda text_id, lang, /, **values: fill(package, text_id, lang, **values))
     rows = [{"w": {"en": "grows", "fr": "augmente"}, "m": 0.4}, {"w": {"en": "falls", "fr": "diminue"}, "m": 0.8}]
-    assert prose.listed("row", rows) == {"en": "grows at M 0.4, falls at M 0.8", "fr": "augmente à M 0.4, diminue à M 0.8"}
+    assert prose.listed("row", rows) == {"en": "grows at M 0.4, falls at M 0.8", "fr": "augmente à M 0,4, diminue à M 0,8"}
     assert prose.listed("row", [], empty="none") == {"en": "nothing", "fr": "rien"}
-    assert prose.both("row", w="x", m=1.5) == ("x at M 1.5", "x à M 1.5")
+    assert prose.both("row", w="x", m=1.5) == ("x at M 1.5", "x à M 1,5")

@@ -84,7 +84,8 @@ class Locale:
         if v == 0:
             return "0"
         if not self.sci_below <= abs(v) < self.sci_from:
-            return self.sci(v, digits - 1)
+            mantissa, exponent = f"{v:.{digits - 1}e}".split("e")
+            return self.numeral((mantissa.rstrip("0").rstrip(".") if "." in mantissa else mantissa) + "e" + exponent)
         decimals = max(0, digits - 1 - math.floor(math.log10(abs(v))))
         text = f"{v:.{decimals}f}"
         return self.numeral(text.rstrip("0").rstrip(".") if "." in text else text)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.i18n import pick, text
+from flightdyn.i18n import locale, pick, text
 from flightdyn.plotting.style import COLORS
 
 #: Figure size (in) = picture size on the slide.
@@ -78,7 +78,7 @@ def lift(study, lang: str):
     alpha = np.rad2deg(d.alpha.values)
     stall = study.numbers["stall_alpha_deg"]
     for i, dphr in enumerate(np.rad2deg(d.dphr.values)):
-        ax.plot(alpha, d.cl.values[i], color=COLORS[i], label=f"δ_PHR = {dphr:g}°".replace("-", "−"))
+        ax.plot(alpha, d.cl.values[i], color=COLORS[i], label=f"δ_PHR = {locale(lang).shortest(dphr)}°")
     ax.axvline(stall, ls="--", color="0.35", lw=2)
     ax.annotate(text("stall", lang), (stall, 0.02), xycoords=("data", "axes fraction"), xytext=(-10, 0),
                 textcoords="offset points", ha="right", fontsize=MIN_FONT_PT)

@@ -38,8 +38,8 @@ LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
 def describe_limits(limits) -> dict[str, str]:
     """The PHR's limits in one line per language: travel and rate in degrees, servo, source."""
     lo, hi, rate = np.rad2deg(limits.travel_min), np.rad2deg(limits.travel_max), np.rad2deg(limits.rate_max)
-    text_id = "session3_feedback.limits.travel" if np.isfinite(lo) else "session3_feedback.limits.travel_free"
-    return texts(text_id, lo=lo, hi=hi, rate=rate, tau=limits.servo_time_constant, source=limits.source)
+    return texts("session3_feedback.limits.travel" if np.isfinite(lo) else "session3_feedback.limits.travel_free",
+                 lo=lo, hi=hi, rate=rate, tau=limits.servo_time_constant, source=limits.source)
 
 def both_models(ds, aircraft, *, category: str = DEFAULT_CATEGORY, ph_zeta_min: float = PH_ZETA_MIN) -> dict:
     """Open-loop levels on A4 and on the 5-state model, and a per-point design wherever either fails.

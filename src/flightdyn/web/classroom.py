@@ -6,6 +6,8 @@ Each handler takes the raw parameters and returns one JSON-ready document, as th
 :data:`CLASSROOM_ROUTES` is merged into the application's ``ROUTES``. Texts stay language-neutral (keys and numbers): the page translates.
 
 - ``GET /api/palette`` — :func:`flightdyn.core.palette.palette_record`;
+- ``GET /api/locale`` — how each language writes its numbers (:meth:`flightdyn.i18n.Locale.to_json`):
+  the page writes every number by these rules, not by rules of its own;
 - ``GET|POST /api/handling_table`` — every MIL-F-8785C criterion with its Level 1/2/3 bands
   and, side by side, its value and level in open loop and (``closed_loop=true``) closed by
   the PHR feedback of ``/api/feedback``, each on A4 and on the 5-state model (SPEC decision 14);
@@ -25,6 +27,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.palette import palette_record
 from flightdyn.core.status import DEFAULT_CATEGORY
+from flightdyn.i18n import LANGUAGES, locale
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_eigenvalues,
                                           n_per_alpha_from_trim)
@@ -50,6 +53,12 @@ def api_palette(raw: Mapping) -> dict:
     """The status and level colours (Okabe–Ito), one home with the report's figures."""
     Params(raw, {}, "/api/palette")
     return palette_record()
+
+
+def api_locale(raw: Mapping) -> dict:
+    """The rules of :class:`~flightdyn.i18n.Locale` for each language (one home with the report and slides)."""
+    Params(raw, {}, "/api/locale")
+    return {lang: locale(lang).to_json() for lang in LANGUAGES}
 
 
 def _bands(category: str) -> list[dict]:
@@ -141,6 +150,8 @@ def api_rule_domains(raw: Mapping) -> dict:
 #: The classroom routes, merged into :data:`flightdyn.web.app.ROUTES`.
 CLASSROOM_ROUTES = {
     "/api/palette": Route(api_palette, {}, "Colour-blind-safe colours of the status and level maps", post=False),
+    "/api/locale": Route(api_locale, {}, "How each language writes its numbers (decimal mark, thousands, minus, "
+                         "powers of ten)", post=False),
     "/api/handling_table": Route(
         api_handling_table,
         {**CONDITION, **CATEGORY, **DESIGN, "closed_loop": "true: also the loop closed by the PHR feedback"},

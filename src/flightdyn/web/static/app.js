@@ -259,6 +259,14 @@
     });
   }
 
+  async function loadLocales() {
+    try {
+      I18N.setLocales(await api("locale", "/api/locale", {}));
+    } catch (err) {
+      showError(`/api/locale: ${err.message}`);
+    }
+  }
+
   async function loadPalette() {
     try {
       palette = await api("palette", "/api/palette", {});
@@ -702,6 +710,7 @@
     const lang = q.get("lang") === "fr" || q.get("lang") === "en" ? q.get("lang") : I.browserLang();
     I.setLang(lang);
     $("lang").value = I.lang;
+    await loadLocales();  // before any number is written
     setupSliders();
     setupTabs();
     setupFeedback();

@@ -332,33 +332,42 @@
     return String(html).replace(/<sub>(.*?)<\/sub>/g, "_$1").replace(/<[^>]+>/g, "");
   }
 
-  /* ---------- numbers ---------- */
-  const SUPERSCRIPT = {"-": "⁻", "0": "⁰", "1": "¹", "2": "²", "3": "³", "4": "⁴", "5": "⁵", "6": "⁶", "7": "⁷", "8": "⁸", "9": "⁹"};
+  /* ---------- numbers ----------
+     Written by the rules of flightdyn.i18n.Locale, served by /api/locale (the report's and the slides'
+     rules: one home), loaded before anything is shown. Should that fail, numbers are shown plain. */
+  const PLAIN = {decimal: ".", thousands: "", minus: "-", percent_space: "", group_from: Infinity, sci_below: 0,
+                 sci_from: Infinity, missing: "–", times_ten: "e", superscripts: "0123456789-"};
+  let LOCALES = null;
+  const rules = () => (LOCALES ? LOCALES[lang === "fr" ? "fr" : "en"] : PLAIN);
   const finite = (v) => typeof v === "number" && Number.isFinite(v);
 
+  function setLocales(served) {
+    if (served && served.en && served.fr) LOCALES = served;
+  }
+
   function localise(s) {
-    // s: a plain JavaScript number string ("-1234.5"); typographic minus, language's decimal mark and grouping.
+    // s: a plain JavaScript number string ("-1234.5"): the locale's minus, decimal mark and grouping.
+    const r = rules();
     let neg = s.startsWith("-");
     if (neg) s = s.slice(1);
     let [int, frac] = s.split(".");
-    if (lang === "fr" && int.length > 4) int = int.replace(/\B(?=(\d{3})+(?!\d))/g, NNB);
-    const dec = lang === "fr" ? "," : ".";
-    const out = frac !== undefined ? int + dec + frac : int;
-    if (neg && /[1-9]/.test(out)) return MINUS + out;
+    if (Number(int) >= r.group_from) int = int.replace(/\B(?=(\d{3})+(?!\d))/g, r.thousands);
+    const out = frac !== undefined ? int + r.decimal + frac : int;
+    if (neg && /[1-9]/.test(out)) return r.minus + out;
     return out;
   }
 
   /** `v` with `d` decimals. */
   function fixed(v, d) {
-    return finite(v) ? localise(v.toFixed(d)) : "–";
+    return finite(v) ? localise(v.toFixed(d)) : rules().missing;
   }
 
-  /** `v` with `sig` significant digits: fixed notation between 1e-3 and 1e6, else a × 10ⁿ. */
+  /** `v` with `sig` significant digits; a × 10ⁿ outside the locale's range. */
   function sig(v, digits = 4) {
-    if (!finite(v)) return "–";
+    if (!finite(v)) return rules().missing;
     if (v === 0) return "0";
     const a = Math.abs(v);
-    if (a < 1e-3 || a >= 1e6) return sci(v, digits);
+    if (a < rules().sci_below || a >= rules().sci_from) return sci(v, digits);
     const e = Math.floor(Math.log10(a));
     const d = Math.max(0, digits - 1 - e);
     return localise(v.toFixed(d));
@@ -366,11 +375,12 @@
 
   /** Scientific notation a × 10ⁿ with `digits` significant digits. */
   function sci(v, digits = 3) {
-    if (!finite(v)) return "–";
+    const r = rules();
+    if (!finite(v)) return r.missing;
     if (v === 0) return "0";
     const [m, e] = v.toExponential(digits - 1).split("e");
-    const exp = String(Number(e)).split("").map((c) => SUPERSCRIPT[c]).join("");
-    return `${localise(m)} × 10${exp}`;
+    const exp = String(Number(e)).split("").map((c) => (c === "-" ? r.superscripts[10] : r.superscripts[Number(c)])).join("");
+    return `${localise(m)}${r.times_ten}${exp}`;
   }
 
   /** A complex pair as one text: "−0.0274 ± 0.0475j"; a real value alone. */
@@ -410,6 +420,6 @@
     return "en";
   }
 
-  window.I18N = {t, has, plain, fixed, sig, sci, complexPair, parse, setLang, browserLang,
+  window.I18N = {t, has, plain, fixed, sig, sci, complexPair, parse, setLang, setLocales, browserLang,
                  get lang() { return lang; }, MINUS, NB, NNB};
 })();

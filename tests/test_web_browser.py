@@ -126,9 +126,9 @@ def text(page, selector: str) -> str:
 
 
 def shown(page, selector: str) -> float:
-    """The number as the page writes it (French or English), read back."""
+    """The number as the page writes it (French: 70 534,5; English: 70,534.5), read back."""
     s = text(page, selector).replace("\u202f", "").replace("\u00a0", "").replace(" ", "").replace("\u2212", "-")
-    return float(s.replace(",", "."))
+    return float(s.replace(",", ".") if page.evaluate("I18N.lang") == "fr" else s.replace(",", ""))
 
 
 def idle(page):

@@ -10,8 +10,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.status import Status
 from flightdyn.i18n.locales import MINUS, NBSP, NNBSP, Locale, locale
 
-__all__ = ["LANGUAGES", "LABELS", "FR_PHRASES", "Locale", "MINUS", "NBSP", "NNBSP", "check_lang", "locale", "pick",
-           "text", "translate_fr"]
+__all__ = ["Locale", "check_lang", "locale", "pick", "text", "translate_fr"]
 
 LANGUAGES = ("en", "fr")
 

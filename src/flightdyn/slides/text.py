@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.i18n import NBSP, check_lang, locale
+from flightdyn.i18n import check_lang, locale
 from flightdyn.slides.deck import Slide
 from flightdyn.studies.prose import du, fill, le, templates
 
-__all__ = ["NBSP", "deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
+__all__ = ["deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
 
 
 def num(value: float, digits: int = 1, lang: str = "en") -> str:

@@ -392,7 +392,9 @@
 
   /** Number read back from a text of this page (for checks and CSV): French or English. */
   function parse(text) {
-    return Number(String(text).replace(/[\u202f\u00a0 ]/g, "").replace(MINUS, "-").replace(",", "."));
+    const r = rules();
+    let s = String(text).replace(/[\u202f\u00a0 ]/g, "").split(r.thousands || "\u0000").join("");
+    return Number(s.replace(r.minus, "-").replace(MINUS, "-").replace(r.decimal, "."));
   }
 
   function setLang(value) {

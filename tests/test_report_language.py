@@ -65,6 +65,8 @@ def language_problems(strings, lang) -> list[str]:
 IDENTIFIERS = r"§\s?\d+(\.\d+)+|https?://\S+|\$[^$]*\$|\b[A-Z]{2,}-\d+(?:\.\d+)+|\b\d+\.\d+\.\d+\b"
 #: What no visible text holds, in either language (issue 24).
 NEVER = {"e-notation": r"\d[eE][-+−]?\d",
+         "a data identifier shown as words": r"(?<![\w/.])[a-z]{2,}(?:_[a-z0-9]+)+(?![\w/.(])",
+         "a plural written (s)": r"\w\(s\)",
          "a decimal comma inside a regulation (CS-25,337)": r"\b[A-Z]{2,}-\d+,\d",
          "a decimal comma inside a version (2,6.2)": r"\b\d+,\d+\.\d+\b"}
 
@@ -85,8 +87,8 @@ def test_report_is_in_one_language(a320_report_studies, lang):
 
 def test_number_checks_catch_what_issue_24_found():
     """The checks above fail on the French defects issue 24 lists, and pass identifiers."""
-    assert language_problems(["limite CS-25.337, OpenAP 2.6.2, voir §3.2.1"], "fr") == []
-    for bad in ("CS-25,337", "OpenAP 2,6.2", "1,45e-05", "1e−15", "ζ = 0.185"):
+    assert language_problems(["limite CS-25.337, OpenAP 2.6.2, voir §3.2.1, m_s, k_m, ω_sp, C_Lq"], "fr") == []
+    for bad in ("CS-25,337", "OpenAP 2,6.2", "1,45e-05", "1e−15", "ζ = 0.185", "ph_period_a4_s", "4 case(s)"):
         assert language_problems([f"la marge {bad}"], "fr"), bad
     assert language_problems(["ratio 1.2e-05"], "en")
 

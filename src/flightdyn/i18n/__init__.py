@@ -8,9 +8,11 @@ from __future__ import annotations
 
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import Status
-from flightdyn.i18n.locales import MINUS, NBSP, NNBSP, Locale, locale
+from flightdyn.i18n.locales import Locale, locale
+from flightdyn.i18n.catalogue import CatalogueError, column, has_message, message
 
-__all__ = ["Locale", "check_lang", "locale", "pick", "text", "translate_fr"]
+__all__ = ["CatalogueError", "Locale", "check_lang", "column", "has_message", "locale", "message", "pick", "text",
+           "translate_fr"]
 
 LANGUAGES = ("en", "fr")
 

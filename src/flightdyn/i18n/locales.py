@@ -1,7 +1,7 @@
 """One locale per language: every number a person reads is written here (issue 24).
 
 A :class:`Locale` writes a number the way its language does: the decimal mark, the thousands
-(from 10 000 up, in both languages: ``12,345`` / ``12 345`` with a narrow no-break space), the
+(from 10 000 up, in both languages, by a narrow no-break space: ``12 345``, the SI's rule), the
 minus sign (``−``), one scientific notation (``1.5 × 10⁻³``, never ``1.5e-03``), a unit after a
 no-break space, a percentage, an angle. It writes numbers and nothing else: a string passes
 through untouched, so identifiers (``CS-25.337``, ``2.6.2``, ``A320-200``, file names) never
@@ -12,6 +12,7 @@ explorer (:meth:`Locale.to_json`, served by the web) all write their numbers wit
 from __future__ import annotations
 
 import math
+import numbers
 import re
 from dataclasses import dataclass
 
@@ -49,7 +50,7 @@ class Locale:
     --------
     >>> fr, en = locale("fr"), locale("en")
     >>> fr.number(-12345.678, 1), en.number(-12345.678, 1)
-    ('−12\u202f345,7', '−12,345.7')
+    ('−12\u202f345,7', '−12\u202f345.7')
     >>> fr.significant(0.0012345), en.sci(1.45e-05, 2), fr.percent(0.125, 1), en.unit(98.24, 1, "s")
     ('0,001234', '1.45 × 10⁻⁵', '12,5\u00a0%', '98.2\u00a0s')
     >>> fr.format(2.5, ".3f"), fr.format(1e-15, ".0e"), fr.format(10000.0, "g"), fr.format(0.105, "+.3f")
@@ -69,7 +70,7 @@ class Locale:
 
     # ------------------------------------------------------------------ numbers
     def number(self, value, decimals: int = 1) -> str:
-        """``value`` with ``decimals`` decimals (``12,345.7`` / ``12 345,7``; ``−0`` is ``0``)."""
+        """``value`` with ``decimals`` decimals (``12 345.7`` / ``12 345,7``; ``−0`` is ``0``)."""
         v = float(value)
         if not math.isfinite(v):
             return MISSING
@@ -132,6 +133,15 @@ class Locale:
             text = {"<": text.ljust, "^": text.center}.get(align, text.rjust)(width, fill)
         return text
 
+    def fill_field(self, value, spec: str) -> str:
+        """A template's field (``str.format``): a number (a 0-d array too) written by :meth:`format`;
+        anything else, a string above all, as Python writes it."""
+        if getattr(value, "ndim", None) == 0:  # a point of batched code
+            value = value.item()
+        if isinstance(value, numbers.Real) and not isinstance(value, bool):
+            return self.format(value, spec)
+        return format(value, spec)
+
     def numeral(self, text: str) -> str:
         """A number written as Python or matplotlib writes it (``-1234.5``, ``12,345``, ``1.5e-05``,
         ``−0.25``, ``12.5%``) in this locale; any other text is returned unchanged.
@@ -139,7 +149,7 @@ class Locale:
         Examples
         --------
         >>> locale("fr").numeral("-1.5e-05"), locale("fr").numeral("CS-25.337"), locale("en").numeral("15000")
-        ('−1,5 × 10⁻⁵', 'CS-25.337', '15,000')
+        ('−1,5 × 10⁻⁵', 'CS-25.337', '15\u202f000')
         """
         found = _NUMERAL.fullmatch(text.strip())
         if found is None or not (found["int"] or found["frac"]):
@@ -203,7 +213,9 @@ class Locale:
                 "times_ten": " × 10", "superscripts": "⁰¹²³⁴⁵⁶⁷⁸⁹⁻"}
 
 
-LOCALES = {"en": Locale("en", ".", ",", "", ", "), "fr": Locale("fr", ",", NNBSP, NBSP, NNBSP + "; ")}
+#: English groups its thousands as French does, by a narrow no-break space (the SI's rule, ISO 80000-1):
+#: a comma would be read as a list's separator in "3000, 6000, 10,000 m".
+LOCALES = {"en": Locale("en", ".", NNBSP, "", ", "), "fr": Locale("fr", ",", NNBSP, NBSP, NNBSP + "; ")}
 
 
 def locale(lang: str) -> Locale:

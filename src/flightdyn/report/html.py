@@ -7,7 +7,7 @@ import html
 import numpy as np
 import pandas as pd
 
-from flightdyn.i18n import locale, pick, translate_fr
+from flightdyn.i18n import column, has_message, locale, pick, translate_fr
 
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#1b1b1b;line-height:1.45}
@@ -20,12 +20,15 @@ nav a{margin-right:1em}.files{font-size:.85em;color:#555}
 
 
 def _cell(value, lang: str):
-    """A table cell as the reader sees it: a number with 4 significant digits, by the locale; a text
-    translated (French)."""
+    """A table cell or header as the reader sees it: a number with 4 significant digits, by the
+    locale; a data identifier (``ph_period_a4_s``, ``level_1``) by its words in the catalogue
+    (:func:`~flightdyn.i18n.column`); another text translated (French)."""
     if isinstance(value, (float, np.floating)):
         return locale(lang).significant(value)
     if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
         return locale(lang).format(value, "d")
+    if isinstance(value, str) and has_message(f"columns.{value}", lang):
+        return column(value, lang)
     if isinstance(value, str) and lang == "fr":
         return locale(lang).punctuate(locale(lang).numerals_in(translate_fr(value)))
     return value
@@ -33,7 +36,7 @@ def _cell(value, lang: str):
 
 def table_html(table, lang: str = "en") -> str:
     """A pandas table as HTML: numbers with 4 significant digits, written by the language's locale
-    (``10,000`` / ``10 000``, never ``1e+04``); in French, headers and text cells translated."""
+    (``10 000``, never ``1e+04``); headers of data identifiers in words, French text cells translated."""
     if table is None:
         return ""
     if isinstance(table, (list, tuple)):

@@ -107,14 +107,14 @@ def short_period(F, lang):
     pts = _jsbsim_points(F)
     p0, p1 = pts[0], pts[1]
     model = validity(F.aircraft)["v3"].title["en"].split("JSBSim's ")[-1]
-    v = dict(p1_m_s=g(round(p1['m_s'], 2), lang), p1_sp_wn_seed=num(p1['sp_wn seed'], 2, lang),
-             p1_sp_wn_JSBSim=num(p1['sp_wn JSBSim'], 2, lang), model=model,
+    v = dict(p1_m_s=g(round(p1['m_s'], 2), lang), p1_sp_wn_seed=num(p1['sp_wn_seed_radps'], 2, lang),
+             p1_sp_wn_JSBSim=num(p1['sp_wn_jsbsim_radps'], 2, lang), model=model,
              p0_altitude_m=num(p0['altitude_m'], 0, lang), p0_mach=g(p0['mach'], lang), p0_m_s=g(p0['m_s'], lang),
-             p0_sp_wn_seed=num(p0['sp_wn seed'], 2, lang), p0_sp_wn_JSBSim=num(p0['sp_wn JSBSim'], 2, lang),
-             p1_m_s_2=num(p1['m_s'], 2, lang), p1_sp_zeta_seed=num(p1['sp_zeta seed'], 2, lang),
-             p1_sp_zeta_JSBSim=num(p1['sp_zeta JSBSim'], 2, lang), p0_mass_kg=num(p0['mass_kg'] / 1000, 1, lang))
-    rows = tuple((g(round(p["m_s"], 2), lang), num(p["sp_wn seed"], 2, lang), num(p["sp_wn JSBSim"], 2, lang),
-                  num(p["sp_zeta seed"], 2, lang), num(p["sp_zeta JSBSim"], 2, lang)) for p in (p0, p1))
+             p0_sp_wn_seed=num(p0['sp_wn_seed_radps'], 2, lang), p0_sp_wn_JSBSim=num(p0['sp_wn_jsbsim_radps'], 2, lang),
+             p1_m_s_2=num(p1['m_s'], 2, lang), p1_sp_zeta_seed=num(p1['sp_zeta_seed'], 2, lang),
+             p1_sp_zeta_JSBSim=num(p1['sp_zeta_jsbsim'], 2, lang), p0_mass_kg=num(p0['mass_kg'] / 1000, 1, lang))
+    rows = tuple((g(round(p["m_s"], 2), lang), num(p["sp_wn_seed_radps"], 2, lang), num(p["sp_wn_jsbsim_radps"], 2, lang),
+                  num(p["sp_zeta_seed"], 2, lang), num(p["sp_zeta_jsbsim"], 2, lang)) for p in (p0, p1))
     table = Table(("m_s", say("reality_slides.short_period.omega_sp_model", lang), "ω_sp JSBSim", say("reality_slides.short_period.zeta_sp_model", lang), "ζ_sp JSBSim"), rows)
     return text_slide("content", "reality_slides.short_period", lang, v, table=table)
 
@@ -122,7 +122,7 @@ def short_period(F, lang):
 def phugoid(F, lang):
     """v3: the phugoid periods of both models, with and without altitude, and JSBSim's pulse fit."""
     p0 = _jsbsim_points(F)[0]
-    a4, a5, j4, j5, fit = (p0[k] for k in ("T_ph seed (A4)", "T_ph seed (A5)", "T_ph JSBSim (4)", "T_ph JSBSim (5)", "T_ph pulse fit"))
+    a4, a5, j4, j5, fit = (p0[k] for k in ("ph_period_seed_a4_s", "ph_period_seed_a5_s", "ph_period_jsbsim_a4_s", "ph_period_jsbsim_a5_s", "ph_period_pulse_s"))
     v = dict(j4=num(j4, 0, lang), j5=num(j5, 0, lang), a4=num(a4, 0, lang), a5=num(a5, 0, lang),
              j4_2=num(j4, 1, lang), j5_2=num(j5, 1, lang), fit=num(fit, 1, lang), j5_j4=pct(j5 / j4 - 1, 0, lang),
              a5_a4=pct(a5 / a4 - 1, 0, lang), a5_j5=pct(a5 / j5 - 1, 0, lang), a5_2=num(a5, 1, lang),

@@ -17,7 +17,6 @@ raise :class:`TemplateError`.
 
 from __future__ import annotations
 
-import numbers
 import string
 import tomllib
 from functools import lru_cache
@@ -65,11 +64,7 @@ class _Formatter(string.Formatter):
     def format_field(self, value, format_spec):
         if format_spec in ARTICLES:
             return ARTICLES[format_spec](str(value))
-        if getattr(value, "ndim", None) == 0:  # a 0-d array (a point of batched code): its number
-            value = value.item()
-        if isinstance(value, numbers.Real) and not isinstance(value, bool):
-            return self.locale.format(value, format_spec)
-        return super().format_field(value, format_spec)
+        return self.locale.fill_field(value, format_spec)
 
 
 _FORMATTERS = {lang: _Formatter(lang) for lang in LANGS}

@@ -203,7 +203,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     rows = []
     for k, (name, lam) in enumerate(zip(mf.block_names, mf.block_eigenvalues)):
         rows.append({"mode": name, "eigenvalue": f"{lam.real:.5f} ± {abs(lam.imag):.5f}j" if lam.imag else f"{lam.real:.5f}",
-                     "PBH rank (δ_PHR)": int(an.phr.pbh_rank[k]), "PBH rank (δ_PHR, δ_th)": int(an.both.pbh_rank[k]),
+                     "pbh_rank_phr": int(an.phr.pbh_rank[k]), "pbh_rank_both": int(an.both.pbh_rank[k]),
                      "|T⁻¹B| δ_PHR": float(an.phr.modal_input_gain[k, 0]),
                      "|T⁻¹B| δ_th": float(an.both.modal_input_gain[k, 1])})
     table = pd.DataFrame(rows)

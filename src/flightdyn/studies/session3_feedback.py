@@ -12,7 +12,7 @@ from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
-from flightdyn.i18n import pick, text
+from flightdyn.i18n import message, pick, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY
 from flightdyn.simulation.limited import simulate_phr_limited
@@ -240,7 +240,8 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
                   static_margin=point["static_margin"], mass_coeff=point["mass_coeff"], n_ok=n_ok, **counted,
                   single_level_1=both_l1["single"].sum(), schedule_level_1=both_l1["schedule"].sum(),
                   node_altitudes=in_languages(lambda loc: loc.join(loc.format(a, ".0f") for a in SCHEDULE_ALTITUDES)),
-                  node_machs=in_languages(lambda loc: loc.join(loc.format(x, "g") for x in SCHEDULE_MACHS)), filled=sched.filled.sum(), limits=lim,
+                  node_machs=in_languages(lambda loc: loc.join(loc.format(x, "g") for x in SCHEDULE_MACHS)), filled=in_languages(lambda loc: message('feedback.filled_nodes', loc.lang, count=int(sched.filled.sum()))),
+                  limits=lim,
                   **{f"one_{k}": v for k, v in s1.items()}, **{f"sched_{k}": v for k, v in s2.items()}, **shares)
     rows = []
     for c in cases:

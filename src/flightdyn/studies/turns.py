@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.core.constants import NAUTICAL_MILE
-from flightdyn.i18n import pick, translate_fr
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.i18n import message, pick, translate_fr
+from flightdyn.studies.prose import both, in_languages, listed, texts
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -39,7 +39,8 @@ def seed_tables() -> Study:
     cells = listed("turns.seed_tables.cell", [{"kind": kinds.get(c.table, c.table), "speed": c.speed_kt, "bank": c.bank_deg,
                                               "printed": c.reference_value, "value": c.value} for c in changes],
                    sep={"en": "; ", "fr": " ; "}, empty="turns.seed_tables.no_cell")
-    en, fr = both("turns.seed_tables.finding", changes=len(changes), cells=cells)
+    counted = in_languages(lambda loc: message("turns.changed_cases", loc.lang, count=len(changes)))
+    en, fr = both("turns.seed_tables.finding", changes=counted, cells=cells)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 3, ax=ax)

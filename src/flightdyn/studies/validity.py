@@ -64,7 +64,7 @@ def limits_study(ac, doc) -> Study:
                   openap_type=lim["openap_type"], outside=g["outside"], points=g["points"], reasons=reasons,
                   **dict(mmo=lim["mmo"], n_limit=lim["load_factor_limit"],
                             max_bank_deg=np.rad2deg(np.arccos(1 / lim["load_factor_limit"]))))
-    table = pd.DataFrame({"limit": ["M_MO", "V_MO (kt CAS)", "ceiling (m)", "MTOW (kg)", "OEW (kg)", "n limit"],
+    table = pd.DataFrame({"limit": ["mmo", "vmo_kt", "ceiling_m", "mtow_kg", "oew_kg", "load_factor_limit"],
                           "value": [lim["mmo"], lim["vmo_kt"], lim["ceiling_m"], lim["mtow_kg"], lim["oew_kg"],
                                     lim["load_factor_limit"]],
                           "source": [lim["source"][k] for k in ("mmo", "vmo_kt", "ceiling_m", "mtow_kg", "oew_kg",
@@ -137,10 +137,10 @@ def modes_study(ac, doc) -> Study | None:
     for p in js["points"]:
         s, j, pu = p["seed"], p["jsbsim"], (p["jsbsim_pulse"] or {}).get("phugoid") or {}
         rows.append({"altitude_m": p["altitude_m"], "mach": p["mach"], "mass_kg": p["mass_kg"], "m_s": p["static_margin"],
-                     "sp_wn seed": s.get("sp_wn_radps"), "sp_wn JSBSim": j["sp_wn_radps"], "sp_zeta seed": s.get("sp_zeta"),
-                     "sp_zeta JSBSim": j["sp_zeta"], "T_ph seed (A4)": s.get("ph_period_s"), "T_ph JSBSim (4)": j["ph_period_s"],
-                     "T_ph seed (A5)": s.get("ph5_period_s"), "T_ph JSBSim (5)": j.get("ph5_period_s"),
-                     "T_ph pulse fit": pu.get("period_s")})
+                     "sp_wn_seed_radps": s.get("sp_wn_radps"), "sp_wn_jsbsim_radps": j["sp_wn_radps"], "sp_zeta_seed": s.get("sp_zeta"),
+                     "sp_zeta_jsbsim": j["sp_zeta"], "ph_period_seed_a4_s": s.get("ph_period_s"), "ph_period_jsbsim_a4_s": j["ph_period_s"],
+                     "ph_period_seed_a5_s": s.get("ph5_period_s"), "ph_period_jsbsim_a5_s": j.get("ph5_period_s"),
+                     "ph_period_pulse_s": pu.get("period_s")})
     table = pd.DataFrame(rows)
     first = js["points"][0]
     matched = js["points"][1]

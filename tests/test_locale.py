@@ -114,7 +114,7 @@ def test_the_explorer_gets_the_rules_as_json():
 
 SRC = Path(__file__).resolve().parent.parent / "src" / "flightdyn"
 #: Number formatting for people: the decimal mark swapped, or a thousands grouping written by hand.
-FORMATTING = re.compile(r"""\.replace\(\s*["']\.["']\s*,\s*["'],["']\s*\)|\.replace\(\s*["']-["']\s*,\s*["']−["']""")
+FORMATTING = re.compile(r"""\.replace\(\s*["']\.["']\s*,\s*["'],|\.replace\(\s*["']-["']\s*,\s*["']−["']""")
 
 
 def test_only_i18n_formats_numbers_for_people():
@@ -135,3 +135,4 @@ def test_only_i18n_formats_numbers_for_people():
 def test_the_formatting_check_catches_a_decimal_comma():
     assert FORMATTING.search('f"{x:.2f}".replace(".", ",")')
     assert FORMATTING.search("s.replace('-', '−')")
+    assert FORMATTING.search('f"{ms:g}".replace(".", "," if lang == "fr" else ".")')

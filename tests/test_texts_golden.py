@@ -165,3 +165,23 @@ if __name__ == "__main__":
     else:
         GOLDEN.write_bytes(gzip.compress(json.dumps(render(), ensure_ascii=False, indent=1, sort_keys=True).encode(), mtime=0))
         print("recorded", GOLDEN)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("lang", ["fr", "en"])
+def test_every_slide_text_is_in_its_language_and_locale(rendered, lang):
+    """Titles, bullets, tables and notes of every recorded deck (issue 24's check): no word of the other
+    language, no data identifier, no e-notation, no "(s)" plural; in French no decimal point and no
+    decimal comma inside an identifier (test_report_language.language_problems)."""
+    from test_report_language import language_problems
+
+    problems = []
+    for name, slides in rendered["decks"].items():
+        if not name.endswith(f"/{lang}"):
+            continue
+        for slide in slides:
+            strings = [slide["title"], slide["notes"], *slide["bullets"]]
+            if slide["table"]:
+                strings += [str(c) for c in slide["table"]["header"]] + [str(c) for r in slide["table"]["rows"] for c in r]
+            problems += [f"{name} {slide['id']}: {p}" for p in language_problems(strings, lang)]
+    assert not problems, "\n".join(problems[:30])

@@ -91,7 +91,7 @@ def pitch_moment(study, lang: str):
     d = study.data
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
-        ax.plot(alpha, d.cm.values[i], color=COLORS[i], label=f"m_s = {ms:g}".replace(".", "," if lang == "fr" else "."))
+        ax.plot(alpha, d.cm.values[i], color=COLORS[i], label=f"m_s = {locale(lang).shortest(ms)}")
     ax.axhline(0.0, color="0.3", lw=1.2)
     return _finish(fig, ax, lang, _label("alpha_deg", lang), "C_m (−)", loc="lower left")
 
@@ -103,7 +103,7 @@ def trim_dphr(study, lang: str):
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
         ax.plot(alpha, np.rad2deg(d.dphr.values[i]), color=COLORS[i],
-                label=f"m_s = {ms:g}".replace(".", "," if lang == "fr" else "."))
+                label=f"m_s = {locale(lang).shortest(ms)}")
     return _finish(fig, ax, lang, _label("alpha_e_deg", lang), "δ_PHRe (deg)", loc="lower left")
 
 
@@ -114,7 +114,7 @@ def trimmed_lift(study, lang: str):
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
         key = f"{ms:g}"
-        ax.plot(alpha, d.cle.values[i], color=COLORS[i], label=f"m_s = {key}".replace(".", "," if lang == "fr" else "."))
+        ax.plot(alpha, d.cle.values[i], color=COLORS[i], label=f"m_s = {locale(lang).shortest(ms)}")
         ax.plot(study.numbers["alpha_cle_max_deg"][key], study.numbers["cle_max"][key], "o", color=COLORS[i])
     return _finish(fig, ax, lang, _label("alpha_e_deg", lang), "C_Le (−)", loc="upper left")
 
@@ -128,7 +128,7 @@ def polar(study, lang: str):
         key = f"{ms:g}"
         cle, cde = d.cle.sel(static_margin=ms).values, d.cde.sel(static_margin=ms).values
         front = slice(0, int(np.argmax(cle)) + 1)
-        ax.plot(cde[front], cle[front], color=COLORS[i], label=f"m_s = {key}".replace(".", "," if lang == "fr" else "."))
+        ax.plot(cde[front], cle[front], color=COLORS[i], label=f"m_s = {locale(lang).shortest(ms)}")
         c = study.numbers["cl_at_max_ld"][key]
         ax.plot([0, 1.5 * c / entry["value"]], [0, 1.5 * c], ":", color=COLORS[i], lw=2)
         ax.plot(c / entry["value"], c, "o", color=COLORS[i])
@@ -143,7 +143,7 @@ def thrust_needed(study, lang: str, point: dict):
     d = study.data.sel(static_margin=point["static_margin"], mass_coeff=point["mass_coeff"])
     for j, alt in enumerate(d.altitude.values):
         sel = d.sel(altitude=alt)
-        h = f"{alt:.0f} m"
+        h = locale(lang).unit(alt, 0, "m")
         ax.plot(sel.mach, sel.thrust_needed / 1e3, color=COLORS[j], label=pick(f"needed, {h}", f"nécessaire, {h}", lang))
         ax.plot(sel.mach, sel.max_thrust / 1e3, "--", color=COLORS[j], lw=2.2, label=pick(f"maximum, {h}", f"maximale, {h}", lang))
     return _finish(fig, ax, lang, _label("mach", lang), _label("thrust_kn", lang), loc="upper left")
@@ -158,7 +158,7 @@ def short_period_eigenvalues(study, lang: str):
         lam = lam[np.isfinite(lam)]
         lam = np.concatenate([lam, np.conj(lam)])
         ax.plot(lam.real, lam.imag, "o", ms=8, color=COLORS[j], alpha=0.8,
-                label=f"m_s = {ms:g}".replace(".", "," if lang == "fr" else "."))
+                label=f"m_s = {locale(lang).shortest(ms)}")
     ax.axvline(0.0, color="0.3", lw=1.2)
     return _finish(fig, ax, lang, _label("real", lang), _label("imag", lang), loc="center left")
 

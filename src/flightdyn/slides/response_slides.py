@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from flightdyn.i18n import locale
 from flightdyn.slides import figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
@@ -91,7 +92,8 @@ def feedback(F, lang):
     n, n5a = s.numbers, F.numbers("s3q5a")
     k = F.summary["feedback"]["K"]
     fixed = min(n5a["brought_to_level1"].values())  # Level 1 on both models
-    gains = (" ; " if lang == "fr" else ", ").join(num(x, 3, lang) if abs(x) > 1e-3 else f"{x:.2e}".replace(".", "," if lang == "fr" else ".") for x in k)
+    loc = locale(lang)
+    gains = loc.join(loc.number(x, 3) if abs(x) > 1e-3 else loc.sci(x, 2) for x in k)
     v = dict(share=share_of(fixed, n5a["fail_level1"], lang), gains=gains, decay_closed=pct(n['decay_closed']['theta'], 2, lang),
              decay_open=pct(n['decay_open']['theta'], 0, lang),
              dphr_peak_deg=num(np.rad2deg(n['dphr_peak_rad']), 2, lang), fixed=fixed,

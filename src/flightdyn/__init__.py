@@ -17,7 +17,7 @@ imported at once; the names that pull in xarray, scipy or matplotlib are importe
 (PEP 562), so that the command line starts fast.
 """
 
-import importlib
+import importlib as _importlib
 
 from flightdyn.analysis.linear import LinearModel, jacobians, linearize
 from flightdyn.analysis.modes import Mode, ModeTable, modes
@@ -54,13 +54,14 @@ __all__ = [  # the names imported above, then those of _EXPORTS
 
 def __getattr__(name):
     if name in _EXPORTS:
-        value = getattr(importlib.import_module(f"flightdyn.{_EXPORTS[name]}"), name)
+        value = getattr(_importlib.import_module(f"flightdyn.{_EXPORTS[name]}"), name)
         globals()[name] = value
         return value
     if name in _PACKAGES:
-        return importlib.import_module(f"flightdyn.{name}")
+        return _importlib.import_module(f"flightdyn.{name}")
     raise AttributeError(f"module 'flightdyn' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_EXPORTS) | set(_PACKAGES))
+    """The public API (``__all__``), the packages, and the module's own dunder names."""
+    return sorted({n for n in globals() if n.startswith("__")} | set(__all__) | set(_PACKAGES))

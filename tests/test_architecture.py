@@ -54,3 +54,13 @@ def test_every_layer_of_the_contract_is_a_package_named_in_architecture_md():
     top = {p.name for p in SRC.iterdir() if p.is_dir() and (p / "__init__.py").exists()}
     top |= {p.stem for p in SRC.glob("*.py") if p.stem not in {"__init__", "__main__"}}
     assert top <= {d.removeprefix("flightdyn.") for d in layers}, "a top-level module is in no layer of the contract"
+
+
+def test_the_public_namespace_holds_the_api_only():
+    """``dir(flightdyn)`` lists the public API and the packages, nothing the module imports for itself
+    (it listed ``importlib``; issue 24, item 5)."""
+    import flightdyn as fd
+
+    public = {n for n in dir(fd) if not n.startswith("_")}
+    assert public == set(fd.__all__) | set(fd._PACKAGES)
+    assert "importlib" not in public

@@ -137,12 +137,3 @@ def test_the_formatting_check_catches_a_decimal_comma():
     assert FORMATTING.search("s.replace('-', '−')")
     assert FORMATTING.search('f"{ms:g}".replace(".", "," if lang == "fr" else ".")')
 
-
-def test_the_public_namespace_holds_the_api_only():
-    """``dir(flightdyn)`` lists the public API and the packages, nothing the module imports for itself
-    (it listed ``importlib``; issue 24, item 5)."""
-    import flightdyn as fd
-
-    public = {n for n in dir(fd) if not n.startswith("_")}
-    assert public == set(fd.__all__) | set(fd._PACKAGES)
-    assert "importlib" not in public

@@ -36,7 +36,7 @@ import tracemalloc
 
 import numba
 import numpy as np
-from baselines.numpy_batch import _Integrator as NumpyIntegrator
+from baselines.numpy_batch import Integrator as NumpyIntegrator
 from scipy.integrate import solve_ivp
 
 import flightdyn as fd

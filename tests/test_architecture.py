@@ -64,3 +64,17 @@ def test_the_public_namespace_holds_the_api_only():
     public = {n for n in dir(fd) if not n.startswith("_")}
     assert public == set(fd.__all__) | set(fd._PACKAGES)
     assert "importlib" not in public
+
+
+def test_no_module_imports_another_modules_private_name():
+    """What one module takes from another is public in it (issue 24, item 5: 35 private names were
+    imported across modules)."""
+    import ast
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent / "src" / "flightdyn"
+    found = [f"{path.relative_to(root)}: {alias.name} from {node.module}"
+             for path in root.rglob("*.py") for node in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+             if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("flightdyn")
+             for alias in node.names if alias.name.startswith("_") and not alias.name.startswith("__")]
+    assert not found, found

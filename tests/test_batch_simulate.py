@@ -111,7 +111,7 @@ def test_compiled_derivative_equals_state_derivative(name):
                          rng.uniform(-0.5, 1.0, n), rng.uniform(-1.5, 1.5, n), rng.uniform(-0.5, 0.5, n)])
     u = np.column_stack([rng.uniform(-0.3, 0.3, n), rng.uniform(0, 1.2, n)])
     expected = state_derivative(x, u, cfg)
-    ptab = rk4._Integrator(cfg, x, u, None, None, 0.1, n).ptab
+    ptab = rk4.Integrator(cfg, x, u, None, None, 0.1, n).ptab
     out = np.empty((n, 6))
     nz = np.array([rk4._rhs_nz(ptab[i], x[i], u[i, 0], u[i, 1], out[i]) for i in range(n)])
     scale = np.abs(expected).max(axis=0)

@@ -20,7 +20,7 @@ from flightdyn.core.constants import (
 from flightdyn.model.aircraft import Configuration
 from flightdyn.model.atmosphere import DENSITY_EXPONENT
 from flightdyn.model.dynamics import IDX4
-from flightdyn.simulation.rk4 import _input_values  # the input checks are the library's
+from flightdyn.simulation.rk4 import input_values  # the input checks are the library's
 from flightdyn.simulation.trajectory import AIRSPEED_MIN, ALPHA_MARGIN, ALPHA_MAX, ALPHA_MIN, ALTITUDE_MARGIN
 
 
@@ -224,7 +224,7 @@ _EVENTS = (
 _NON_FINITE = 4
 
 
-class _Integrator:
+class Integrator:
     """State of one batched RK4 integration (private: :func:`simulate_batch` is the interface)."""
 
     def __init__(self, cfg, state_e, control_e, gains, signal, h, n):
@@ -248,7 +248,7 @@ class _Integrator:
     def inputs(self, t, live):
         if self.signal is None:
             return self.u_e
-        value = _input_values(self.signal, t, self.n)
+        value = input_values(self.signal, t, self.n)
         return np.ascontiguousarray((value if live is None else value[live]).T)
 
     def _take(self, keep):
@@ -399,7 +399,7 @@ class _Integrator:
         else:
             u_in = np.empty((2, idx.size))
             for k, (tk, r) in enumerate(zip(t + tau * h, runs)):
-                u_in[:, k] = _input_values(self.signal, float(tk), self.n)[r]
+                u_in[:, k] = input_values(self.signal, float(tk), self.n)[r]
         if self.gains is None:
             dphr, dth = u_in[0], u_in[1]
         else:

@@ -17,7 +17,7 @@ from xarray.indexes import PandasIndex
 
 from flightdyn.model.aircraft import Aircraft, NUMERIC_FIELDS, check_mass_coeff, check_static_margin, configure_parameters
 from flightdyn.model.registry import get_aircraft, list_aircraft
-from flightdyn.model.atmosphere import _speed_of_sound
+from flightdyn.model.equations import speed_of_sound as unchecked_speed_of_sound
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import STATUSES
 from flightdyn.model.limits import envelope_code
@@ -121,7 +121,7 @@ def evaluate_grid(aircraft: list[Aircraft], axes: dict[str, np.ndarray], *, gamm
         mass_coeff=axes["mass_coeff"].reshape(1, 1, 1, 1, -1),
     )
     h = axes["altitude"].reshape(1, -1, 1, 1, 1)
-    va = axes["mach"].reshape(1, 1, -1, 1, 1) * _speed_of_sound(h)
+    va = axes["mach"].reshape(1, 1, -1, 1, 1) * unchecked_speed_of_sound(h)
     out = solve_trim(cfg, h, va, gamma=gamma)
     a_full, b_full = jacobians(out["state"], out["control"], out["configuration"])
     md = modes_from_eigenvalues(eigenvalues(a_full[..., 2:, 2:]))

@@ -45,7 +45,7 @@ from flightdyn.qualities.handling import (
     DEFAULT_CATEGORY,
     MIL_F_8785C_CLASS_III,
     HandlingLevels,
-    _levels_from_eigenvalues,
+    levels_from_eigenvalues,
     check_category,
     equivalent_second_order,
     grid_n_per_alpha,
@@ -63,7 +63,7 @@ from flightdyn.qualities.pole_targets import (
     PH_ZETA_MIN,
     SP_ZETA,
     WN_MARGIN,
-    _number,
+    check_number,
     check_rule_options,
     level1_rule,
     pole_pairs,
@@ -130,7 +130,7 @@ def pole_pair(wn: float, zeta: float) -> np.ndarray:
     >>> np.round(pole_pair(2.0, 0.6), 12)
     array([-1.2+1.6j, -1.2-1.6j])
     """
-    wn, zeta = _positive(wn, "target wn (rad/s)"), _number(zeta, "target zeta")
+    wn, zeta = _positive(wn, "target wn (rad/s)"), check_number(zeta, "target zeta")
     if zeta < 0:
         raise InputError(f"target zeta = {zeta:g} is not allowed: give zeta >= 0")
     if abs(zeta - 1.0) < 1e-9:
@@ -139,7 +139,7 @@ def pole_pair(wn: float, zeta: float) -> np.ndarray:
 
 
 def _positive(value, name: str) -> float:
-    x = _number(value, name)
+    x = check_number(value, name)
     if x <= 0:
         raise InputError(f"{name} = {x:g} is not allowed: it must be > 0")
     return x
@@ -159,7 +159,7 @@ def _parse_targets(targets):
                 wn, zeta = value
             except (TypeError, ValueError):
                 raise InputError(f"targets[{key!r}] = {value!r}: give a pair (wn rad/s, zeta)") from None
-            pairs[key] = (_positive(wn, f"targets[{key!r}] wn (rad/s)"), _number(zeta, f"targets[{key!r}] zeta"))
+            pairs[key] = (_positive(wn, f"targets[{key!r}] wn (rad/s)"), check_number(zeta, f"targets[{key!r}] zeta"))
         return None, pairs
     arr = np.asarray(targets)
     if arr.dtype.kind not in "fciub" or arr.shape != (4,):
@@ -465,8 +465,8 @@ def design_phr_feedback(system, *, category: str = DEFAULT_CATEGORY, targets=Non
     eig_cl = sort_eigenvalues(np.linalg.eigvals(a_cl))
     err = _check_placement(eig_cl, tgt.poles)
     return FeedbackDesign(K=k, targets=tgt, closed_loop_eigenvalues=eig_cl, open_loop_eigenvalues=eig_ol,
-                          closed_loop_matrix=a_cl, levels_before=_levels_from_eigenvalues(eig_ol, na, cat),
-                          levels_after=_levels_from_eigenvalues(eig_cl, na, cat), category=cat, n_alpha=na,
+                          closed_loop_matrix=a_cl, levels_before=levels_from_eigenvalues(eig_ol, na, cat),
+                          levels_after=levels_from_eigenvalues(eig_cl, na, cat), category=cat, n_alpha=na,
                           placement_error=err, method=method, state_trim=x4e, dphr_trim=dphr_e)
 
 
@@ -658,7 +658,7 @@ def design_grid_feedback(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None,
         gains[index], poles[index], eig_cl[index] = k, rule.poles[j], cl
     eig_after = np.where(designed[..., None], eig_cl, eig_all)
     assessed = np.isin(np.asarray(ds["status"].values), EQUILIBRIUM_STATUSES)
-    after = _levels_from_eigenvalues(eig_after, na, cat, assessed=assessed)
+    after = levels_from_eigenvalues(eig_after, na, cat, assessed=assessed)
     coords = {d: ds[d].values for d in dims if d in ds.coords}
     return GridFeedback(category=cat, dims=dims, coords=coords, candidate=candidate, designed=designed, K=gains,
                         target_poles=poles, closed_loop_eigenvalues=eig_cl, levels_before=before, levels_after=after,

@@ -37,7 +37,7 @@ from flightdyn.qualities.pole_targets import (
 )
 
 
-def _flat_configuration(cfg: Configuration, shape: tuple[int, ...]) -> Configuration:
+def flat_configuration(cfg: Configuration, shape: tuple[int, ...]) -> Configuration:
     """``cfg`` broadcast to ``shape`` and flattened to 1-d."""
     return Configuration(**{f.name: np.broadcast_to(getattr(cfg, f.name), shape).reshape(-1) for f in fields(cfg)})
 
@@ -210,7 +210,7 @@ def design_phr_feedback_batch(trim_result: TrimResult, *, category: str = DEFAUL
     n = int(np.prod(shape, dtype=int))
     state = np.asarray(trim_result.state, dtype=float).reshape(n, 6)
     control = np.asarray(trim_result.control, dtype=float).reshape(n, 2)
-    cfg = _flat_configuration(trim_result.configuration, shape)
+    cfg = flat_configuration(trim_result.configuration, shape)
     status = np.atleast_1d(np.asarray(trim_result.status)).reshape(n)
     with np.errstate(all="ignore"):
         a, bmat = jacobians(state, control, cfg)

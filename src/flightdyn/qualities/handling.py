@@ -48,7 +48,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from flightdyn.model.atmosphere import _density, check_altitude
+from flightdyn.model.atmosphere import check_altitude
+from flightdyn.model.equations import density as unchecked_density
 from flightdyn.core.constants import G0
 from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.analysis.linear import LinearModel, linearize
@@ -123,7 +124,7 @@ def n_per_alpha(*, va, altitude, wing_area, mass, cl_alpha):
     s = _array(wing_area, "wing area S (m2)", low=0.0, low_open=True)
     m = _array(mass, "mass m (kg)", low=0.0, low_open=True)
     cla = _array(cl_alpha, "lift slope C_L_alpha (1/rad)", low=0.0, low_open=True)
-    return np.asarray(0.5 * _density(h) * v * v * s * cla / (m * G0))
+    return np.asarray(0.5 * unchecked_density(h) * v * v * s * cla / (m * G0))
 
 
 def n_per_alpha_from_trim(trim_result: TrimResult):
@@ -413,7 +414,7 @@ def equivalent_second_order(pair):
     return wn, zeta, t_double
 
 
-def _levels_from_eigenvalues(eigs, n_alpha, category: str, assessed=None) -> HandlingLevels:
+def levels_from_eigenvalues(eigs, n_alpha, category: str, assessed=None) -> HandlingLevels:
     """Levels from the four eigenvalues of A4 (..., 4); rows with ``assessed`` False may be NaN."""
     eigs = np.asarray(eigs, dtype=complex)
     shape = eigs.shape[:-1]
@@ -472,7 +473,7 @@ def handling_from_eigenvalues(eigs, *, n_alpha, category: str = DEFAULT_CATEGORY
     except ValueError:
         raise InputError(f"n_alpha of shape {na.shape} does not broadcast with eigenvalues of shape "
                          f"{e.shape}") from None
-    return _levels_from_eigenvalues(e, na, cat)
+    return levels_from_eigenvalues(e, na, cat)
 
 
 def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_alpha=None) -> HandlingLevels:
@@ -530,7 +531,7 @@ def handling_from_trim(trim_or_linear, *, category: str = DEFAULT_CATEGORY, n_al
     assessed = np.isin(status, EQUILIBRIUM_STATUSES) & np.isfinite(a4).all(axis=(-2, -1))
     if np.ndim(a4) == 2 and not assessed:
         raise NoEquilibriumError("the linear model has no finite A4 (no equilibrium): nothing to assess")
-    return _levels_from_eigenvalues(_eigenvalues(a4), na, cat, assessed=assessed)
+    return levels_from_eigenvalues(_eigenvalues(a4), na, cat, assessed=assessed)
 
 
 def _dims_of(ds):
@@ -598,7 +599,7 @@ def grid_n_per_alpha(ds, *, aircraft=None) -> np.ndarray:
     else:
         s, cla = geometry[0]
     with np.errstate(invalid="ignore"):
-        rho = xr.apply_ufunc(_density, ds["altitude"])
+        rho = xr.apply_ufunc(unchecked_density, ds["altitude"])
         na = 0.5 * rho * ds["va"] ** 2 * s * cla / (ds["mass"] * G0)
     return np.asarray(na.broadcast_like(ds["status"]).transpose(*_dims_of(ds)).values, dtype=float)
 
@@ -639,7 +640,7 @@ def handling_from_grid(ds, *, category: str = DEFAULT_CATEGORY, aircraft=None) -
     dims = _dims_of(ds)
     eigs = np.asarray(ds["eigenvalues"].transpose(*dims, "eig").values, dtype=complex)
     assessed = np.isin(np.asarray(ds["status"].values), EQUILIBRIUM_STATUSES)
-    return _levels_from_eigenvalues(eigs, grid_n_per_alpha(ds, aircraft=aircraft), cat, assessed=assessed)
+    return levels_from_eigenvalues(eigs, grid_n_per_alpha(ds, aircraft=aircraft), cat, assessed=assessed)
 
 
 def handling_dataset(ds, *, categories=CATEGORIES, aircraft=None):

@@ -96,7 +96,7 @@ def pole_pairs(wn, zeta) -> np.ndarray:
     return np.stack([first, second], axis=-1)
 
 
-def _number(value, name: str) -> float:
+def check_number(value, name: str) -> float:
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -131,18 +131,18 @@ def check_rule_options(cat: str, sp_zeta, ph_zeta_min, cap_margin, wn_margin) ->
     (0.7, 0.1, 1.5, 1.1)
     """
     band = MIL_F_8785C_CLASS_III[cat]["sp_damping"][0]
-    z = _number(sp_zeta, "sp_zeta")
+    z = check_number(sp_zeta, "sp_zeta")
     if not (band.low <= z <= band.high) or abs(z - 1.0) < 1e-9:
         raise InputError(f"sp_zeta = {z:g} is not allowed: give a Level 1 value of category {cat}, "
                          f"{band.low:g} to {band.high:g}, other than 1")
-    zp = _number(ph_zeta_min, "ph_zeta_min")
+    zp = check_number(ph_zeta_min, "ph_zeta_min")
     lim = MIL_F_8785C_CLASS_III[cat]["phugoid"][0].zeta_min
     if not (lim <= zp <= PH_ZETA_MAX):
         raise InputError(f"ph_zeta_min = {zp:g} is not allowed: give {lim:g} to {PH_ZETA_MAX:g} (Level 1 phugoid)")
-    m = _number(cap_margin, "cap_margin")
+    m = check_number(cap_margin, "cap_margin")
     if not m >= 1.0:
         raise InputError(f"cap_margin = {m:g} is not allowed: give a factor >= 1")
-    w = _number(wn_margin, "wn_margin")
+    w = check_number(wn_margin, "wn_margin")
     if not w >= 1.0:
         raise InputError(f"wn_margin = {w:g} is not allowed: give a factor >= 1")
     return z, zp, m, w

@@ -35,7 +35,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.qualities.handling import (
     DEFAULT_CATEGORY,
     HandlingLevels,
-    _levels_from_eigenvalues,
+    levels_from_eigenvalues,
     check_category,
     grid_n_per_alpha,
 )
@@ -162,7 +162,7 @@ def grid_levels(ds, *, model: str = "a4", gains=None, category: str = DEFAULT_CA
     a, b = grid_matrices(ds, model)
     eigs = closed_loop_eigenvalues(a, b, gains, model)
     assessed = np.isin(np.asarray(ds["status"].values), EQUILIBRIUM_STATUSES)
-    return _levels_from_eigenvalues(_phugoid_eigenvalues(eigs, model), grid_n_per_alpha(ds, aircraft=aircraft), cat,
+    return levels_from_eigenvalues(_phugoid_eigenvalues(eigs, model), grid_n_per_alpha(ds, aircraft=aircraft), cat,
                                     assessed=assessed)
 
 

@@ -67,10 +67,10 @@ from flightdyn.core.errors import InputError, NoEquilibriumError
 from flightdyn.model.aircraft import Configuration
 from flightdyn.model.dynamics import IDX4
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
-from flightdyn.simulation.rk4 import InputSignal, _input_values, _Integrator
-from flightdyn.simulation.inputs import _check_dt, _check_duration
+from flightdyn.simulation.rk4 import InputSignal, input_values, Integrator
+from flightdyn.simulation.inputs import check_dt, check_duration
 from flightdyn.simulation.trajectory import LONG_NAMES, UNITS, VARIABLES
-from flightdyn.simulation.trims import _trim_shape
+from flightdyn.simulation.trims import trim_shape
 from flightdyn.simulation.trims import concat_trims, select_trims  # noqa: F401  (re-exported for scripts)
 
 #: Step rule of the automatic step: h = STEP_RULE / max |λ| (see the module docstring).
@@ -116,8 +116,8 @@ SUMMARY_LONG_NAMES = {
 def _check_trims(trim_result) -> TrimResult:
     if not isinstance(trim_result, TrimResult):
         raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
-    if len(_trim_shape(trim_result)) > 1:
-        raise InputError(f"trim_result has shape {_trim_shape(trim_result)}: give one point or a 1-d batch of runs "
+    if len(trim_shape(trim_result)) > 1:
+        raise InputError(f"trim_result has shape {trim_shape(trim_result)}: give one point or a 1-d batch of runs "
                          "(flatten a grid with concat_trims(tr))")
     status = np.atleast_1d(np.asarray(trim_result.status))
     state = np.asarray(trim_result.state, dtype=float).reshape(-1, 6)
@@ -152,9 +152,9 @@ def _n_runs(*leading: int | None) -> int:
     return n
 
 
-def _check_step(dt, duration: float) -> float:
+def check_step(dt, duration: float) -> float:
     """The integration step dt (s): positive, at most the duration and :data:`STEPS_MAX` steps."""
-    return _check_dt(dt, duration, count="steps", most=STEPS_MAX, what="the integration step")
+    return check_dt(dt, duration, count="steps", most=STEPS_MAX, what="the integration step")
 
 
 def choose_step(trim_result: TrimResult, *, feedback=None, configuration: Configuration | None = None) -> float:
@@ -379,7 +379,7 @@ def simulate_batch(
     array([0.5314, 0.5314])
     """
     tr = _check_trims(trim_result)
-    duration = _check_duration(duration)
+    duration = check_duration(duration)
     if isinstance(store_every, bool) or not isinstance(store_every, (int, np.integer)) or store_every < 1:
         raise InputError(f"store_every = {store_every!r} is not allowed: give a whole number of steps >= 1")
     if not isinstance(trajectories, (bool, np.bool_)):
@@ -400,11 +400,11 @@ def simulate_batch(
     x0 = state_e + (0.0 if deviation is None else deviation)
     if gains is not None:
         gains = np.broadcast_to(gains, (n, 4))
-    u_in0 = control_e if input is None else _input_values(input, 0.0, n)
+    u_in0 = control_e if input is None else input_values(input, 0.0, n)
     if not np.all(np.isfinite(u_in0)):
         raise InputError("input(t = 0 s) returned NaN or inf: give finite controls [dphr (rad), dth (1)]")
 
-    h = _auto_step(state_e, control_e, cfg, gains) if dt is None else _check_step(dt, duration)
+    h = _auto_step(state_e, control_e, cfg, gains) if dt is None else check_step(dt, duration)
     n_steps = max(1, int(np.ceil(duration / h * (1.0 - 1e-12))))
     h = duration / n_steps
     sample_steps = np.arange(0, n_steps + 1, store_every) if trajectories else np.empty(0, dtype=int)
@@ -418,7 +418,7 @@ def simulate_batch(
                          f"{need / 1e9:.2f} GB, more than {TRAJECTORY_BYTES_MAX / 1e9:.2f} GB: use store_every >= "
                          f"{int(np.ceil(store_every * need / TRAJECTORY_BYTES_MAX))} or trajectories=False")
 
-    run = _Integrator(cfg, state_e, control_e, gains, input, h, n)
+    run = Integrator(cfg, state_e, control_e, gains, input, h, n)
     out = run.fly(x0, u_in0, n_steps, sample_steps, progress)
     return _result(tr, cfg, state_e, control_e, gains, out, h, n_steps, store_every if trajectories else 0,
                    sample_steps, input is not None)

@@ -31,10 +31,10 @@ SAMPLES_MAX = 2_000_000
 ATOL_SCALE = np.array([1.0, 1.0, 1.0, 1e-3, 1e-3, 1e-3])
 
 #: State indices of the linear models of order 4, 5 and 6.
-_MODEL_INDICES = {4: IDX4, 5: IDX5, 6: tuple(range(6))}
+MODEL_INDICES = {4: IDX4, 5: IDX5, 6: tuple(range(6))}
 
 
-def _check_trim(trim_result) -> TrimResult:
+def check_trim(trim_result) -> TrimResult:
     if not isinstance(trim_result, TrimResult):
         raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
     if np.ndim(trim_result.status) != 0:
@@ -49,7 +49,7 @@ def _check_trim(trim_result) -> TrimResult:
     return trim_result
 
 
-def _check_linear_model(linear_model) -> LinearModel:
+def check_linear_model(linear_model) -> LinearModel:
     if not isinstance(linear_model, LinearModel):
         raise InputError(
             f"linear_model must be a LinearModel from flightdyn.linearize(), got {type(linear_model).__name__}"
@@ -67,7 +67,7 @@ def _check_linear_model(linear_model) -> LinearModel:
     return linear_model
 
 
-def _check_duration(duration) -> float:
+def check_duration(duration) -> float:
     if np.ndim(duration) != 0:
         raise InputError(f"duration must be one number of seconds, got shape {np.shape(duration)}")
     value = float(check_range(duration, "duration (s)", low=0.0, high=DURATION_MAX, low_open=True,
@@ -75,7 +75,7 @@ def _check_duration(duration) -> float:
     return value
 
 
-def _check_dt(dt, duration: float, *, count: str = "samples", most: int = SAMPLES_MAX,
+def check_dt(dt, duration: float, *, count: str = "samples", most: int = SAMPLES_MAX,
               what: str = "the sample step") -> float:
     """A step dt (s) in (0, duration] giving at most ``most`` ``count`` over ``duration``."""
     if np.ndim(dt) != 0:
@@ -91,23 +91,23 @@ def _check_dt(dt, duration: float, *, count: str = "samples", most: int = SAMPLE
 def _vector(value, name: str, size: int, what: str) -> np.ndarray:
     arr = np.asarray(value)
     if arr.dtype.kind not in "fiub" or arr.shape != (size,):
-        raise InputError(f"{name} must be {size} real numbers {what}, got {_describe(value)}")
+        raise InputError(f"{name} must be {size} real numbers {what}, got {describe_value(value)}")
     check_range(arr, name)
     return arr.astype(float)
 
 
-def _describe(value) -> str:
+def describe_value(value) -> str:
     arr = np.asarray(value)
     return f"shape {arr.shape} ({arr.dtype})" if arr.dtype.kind != "O" else repr(value)
 
 
-def _check_deviation(initial_deviation) -> np.ndarray:
+def check_deviation(initial_deviation) -> np.ndarray:
     if initial_deviation is None:
         return np.zeros(6)
     return _vector(initial_deviation, "initial_deviation", 6, "[dx_G (m), dh_G (m), dV_a (m/s), dalpha, dtheta (rad), dq (rad/s)]")
 
 
-def _check_gain(feedback) -> np.ndarray | None:
+def check_gain(feedback) -> np.ndarray | None:
     if feedback is None:
         return None
     arr = np.asarray(feedback)
@@ -116,13 +116,13 @@ def _check_gain(feedback) -> np.ndarray | None:
     return _vector(arr, "feedback gain K", 4, "[k_Va (rad s/m), k_alpha (1), k_theta (1), k_q (s)] on [V_a, alpha, theta, q]")
 
 
-def _check_order(order) -> int:
-    if isinstance(order, bool) or order not in _MODEL_INDICES:
+def check_order(order) -> int:
+    if isinstance(order, bool) or order not in MODEL_INDICES:
         raise InputError(f"order = {order!r} is not allowed: use 4 ([V_a, alpha, theta, q]), 5 (adds h_G) or 6 (full state)")
     return int(order)
 
 
-def _check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
+def check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
     if np.ndim(rtol) != 0:
         raise InputError(f"rtol must be one number, got shape {np.shape(rtol)}")
     rtol = float(check_range(rtol, "rtol", low=1e-14, high=1e-2, hint="relative tolerance of solve_ivp"))
@@ -134,14 +134,14 @@ def _check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
     return rtol, np.broadcast_to(atol, (6,)).copy()
 
 
-def _signal_value(signal: Callable, t: float, name: str, what: str) -> np.ndarray:
+def signal_value(signal: Callable, t: float, name: str, what: str) -> np.ndarray:
     value = np.asarray(signal(t))
     if value.dtype.kind not in "fiub" or value.shape != (2,) or not np.all(np.isfinite(value)):
-        raise InputError(f"{name}(t = {t:g} s) must return 2 finite numbers {what}, got {_describe(value)}: {value!r}")
+        raise InputError(f"{name}(t = {t:g} s) must return 2 finite numbers {what}, got {describe_value(value)}: {value!r}")
     return value.astype(float)
 
 
-def _time_grid(duration: float, dt: float) -> np.ndarray:
+def time_grid(duration: float, dt: float) -> np.ndarray:
     n = int(np.floor(duration / dt * (1.0 + 1e-12)))
     times = np.arange(n + 1) * dt
     if duration - times[-1] > 1e-9 * dt:

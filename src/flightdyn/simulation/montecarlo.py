@@ -55,8 +55,8 @@ import xarray as xr
 from flightdyn.model.aircraft import Aircraft
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.feedback_batch import design_phr_feedback_batch
-from flightdyn.simulation.batch import EXIT_REASONS, _check_step, simulate_batch
-from flightdyn.simulation.inputs import _check_duration
+from flightdyn.simulation.batch import EXIT_REASONS, check_step, simulate_batch
+from flightdyn.simulation.inputs import check_duration
 from flightdyn.simulation.trims import select_trims
 from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS
 from flightdyn.core.errors import InputError
@@ -524,9 +524,9 @@ def monte_carlo(
         raise InputError(f"feedback = {feedback!r} is not allowed: use 'both', 'on' or 'off'")
     cat = check_category(category)
     modes = ("off", "on") if feedback == "both" else (feedback,)
-    duration = _check_duration(duration)
+    duration = check_duration(duration)
     if dt is not None:
-        _check_step(dt, duration)
+        check_step(dt, duration)
 
     streams = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(3)]
     w = dists["w_h"].sample(streams[0], n)

@@ -20,7 +20,7 @@ moved by a servo whose command is clipped to the stabiliser's travel and whose s
 (:func:`flightdyn.simulation.limited.simulate_phr_limited`).
 
 The controls and the load factor at the frozen states need the input at the exit instants, which
-compiled code cannot call: :class:`_Integrator` evaluates them after the loop (:func:`exit_values`).
+compiled code cannot call: :class:`Integrator` evaluates them after the loop (:func:`exit_values`).
 A Python input signal is evaluated on the time grid beforehand, per step and half step, in blocks
 of steps (:data:`BLOCK_VALUES` values at most) between which the loop is resumed.
 
@@ -76,7 +76,7 @@ _jit = numba.njit(cache=True, error_model="numpy")
 _inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 
-def _input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
+def input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
     try:
         value = np.asarray(signal(t), dtype=float)
         return np.broadcast_to(value, (n_runs, 2))
@@ -505,7 +505,7 @@ def fly_limited(n_steps, h, store_every, P, X, UE, X4E, GAINS, lo, hi, rate, tau
 
 # --- the batch --------------------------------------------------------------------------------------
 
-class _Integrator:
+class Integrator:
     """State of one batched RK4 integration (private: :func:`simulate_batch` is the interface)."""
 
     def __init__(self, cfg, state_e, control_e, gains, signal, h, n):
@@ -527,8 +527,8 @@ class _Integrator:
         end = np.empty((s1 - s0, self.n, 2))
         for k, step in enumerate(range(s0, s1)):
             t = step * self.h
-            half[k] = _input_values(self.signal, t + 0.5 * self.h, self.n)
-            end[k] = _input_values(self.signal, t + self.h, self.n)
+            half[k] = input_values(self.signal, t + 0.5 * self.h, self.n)
+            end[k] = input_values(self.signal, t + self.h, self.n)
         return half, end
 
     def fly(self, x0, u_in0, n_steps, sample_steps, progress):
@@ -594,7 +594,7 @@ class _Integrator:
         if self.signal is None:
             u_in = self.u_e[rows]
         else:
-            u_in = np.array([_input_values(self.signal, float(exit_time[r]), self.n)[r] for r in rows])
+            u_in = np.array([input_values(self.signal, float(exit_time[r]), self.n)[r] for r in rows])
         dphr = u_in[:, 0].copy()
         if self.has_gain:
             dphr -= np.einsum("ij,ij->i", self.gains[rows], frozen[rows][:, list(IDX4)] - self.x4e[rows])

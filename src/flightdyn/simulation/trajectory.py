@@ -40,18 +40,18 @@ from flightdyn.analysis.linear import LinearModel, linearize
 from flightdyn.analysis.trim import TrimResult
 from flightdyn.simulation.inputs import (
     SAMPLES_MAX,
-    _check_deviation,
-    _check_dt,
-    _check_duration,
-    _check_gain,
-    _check_linear_model,
-    _check_order,
-    _check_tolerances,
-    _check_trim,
-    _describe,
-    _MODEL_INDICES,
-    _signal_value,
-    _time_grid,
+    check_deviation,
+    check_dt,
+    check_duration,
+    check_gain,
+    check_linear_model,
+    check_order,
+    check_tolerances,
+    check_trim,
+    describe_value,
+    MODEL_INDICES,
+    signal_value,
+    time_grid,
 )
 
 #: Output samples when neither ``dt`` nor ``t_eval`` is given: ``duration / DEFAULT_STEPS``.
@@ -341,26 +341,26 @@ def simulate(
     >>> bool(abs(res["V_a"][-1] - tr.va) < 1e-6)
     True
     """
-    tr = _check_trim(trim_result)
-    duration = _check_duration(duration)
+    tr = check_trim(trim_result)
+    duration = check_duration(duration)
     if dt is not None and t_eval is not None:
         raise InputError("give dt or t_eval, not both")
     if t_eval is None:
-        times = _time_grid(duration, _check_dt(duration / DEFAULT_STEPS if dt is None else dt, duration))
+        times = time_grid(duration, check_dt(duration / DEFAULT_STEPS if dt is None else dt, duration))
     else:
         times = np.asarray(check_range(t_eval, "t_eval (s)", low=0.0, high=duration,
                                        hint="output times must lie in [0, duration]"), dtype=float)
         if times.ndim != 1 or times.size == 0 or np.any(np.diff(times) <= 0):
-            raise InputError(f"t_eval must be a non-empty increasing 1-d array of times, got {_describe(t_eval)}")
+            raise InputError(f"t_eval must be a non-empty increasing 1-d array of times, got {describe_value(t_eval)}")
         if times.size > SAMPLES_MAX:
             raise InputError(f"t_eval has {times.size} samples; at most {SAMPLES_MAX} are allowed")
-    rtol, atol = _check_tolerances(rtol, atol)
-    deviation = _check_deviation(initial_deviation)
-    gain = _check_gain(feedback)
+    rtol, atol = check_tolerances(rtol, atol)
+    deviation = check_deviation(initial_deviation)
+    gain = check_gain(feedback)
     if isinstance(method, str) and method not in SOLVER_METHODS:
         raise InputError(f"method = {method!r} is not a solve_ivp method: use one of {', '.join(SOLVER_METHODS)}")
     if input is not None and not callable(input):
-        raise InputError(f"input must be a function t -> [dphr (rad), dth (1)] or None, got {_describe(input)}")
+        raise InputError(f"input must be a function t -> [dphr (rad), dth (1)] or None, got {describe_value(input)}")
 
     cfg = tr.configuration
     x_e = np.asarray(tr.state, dtype=float)
@@ -371,10 +371,10 @@ def simulate(
     _check_start(x0)
     what = "[dphr (rad), dth (1)]"
     if input is not None:
-        _signal_value(input, 0.0, "input", what)
+        signal_value(input, 0.0, "input", what)
 
     def control_at(t, y):
-        u = u_e.copy() if input is None else _signal_value(input, t, "input", what)
+        u = u_e.copy() if input is None else signal_value(input, t, "input", what)
         if gain is not None:
             u[0] -= gain @ (y[idx4] - x4_e)
         return u
@@ -519,32 +519,32 @@ def simulate_linear(
     >>> bool(abs(res["alpha"][0] - tr.alpha - np.arctan(2.0 / tr.va)) < 1e-15)
     True
     """
-    lin = _check_linear_model(linear_model)
-    duration = _check_duration(duration)
+    lin = check_linear_model(linear_model)
+    duration = check_duration(duration)
     if dt is None:
         raise InputError("dt (s) is required: the sample and hold step of the discretisation")
-    dt = _check_dt(dt, duration)
-    order = _check_order(order)
-    deviation = _check_deviation(initial_deviation)
-    gain = _check_gain(feedback)
-    times = _time_grid(duration, dt)
+    dt = check_dt(dt, duration)
+    order = check_order(order)
+    deviation = check_deviation(initial_deviation)
+    gain = check_gain(feedback)
+    times = time_grid(duration, dt)
     n_t = times.size
 
     if input_deviation is None:
         du = np.zeros((n_t, 2))
     elif callable(input_deviation):
-        du = np.array([_signal_value(input_deviation, t, "input_deviation", "[ddphr (rad), ddth (1)]")
+        du = np.array([signal_value(input_deviation, t, "input_deviation", "[ddphr (rad), ddth (1)]")
                        for t in times])
     else:
         du = np.asarray(input_deviation)
         if du.dtype.kind not in "fiub" or du.shape != (n_t, 2):
             raise InputError(f"input_deviation must be a function t -> (2,) or an array of shape "
-                             f"({n_t}, 2) (one row per sample), got {_describe(input_deviation)}")
+                             f"({n_t}, 2) (one row per sample), got {describe_value(input_deviation)}")
         du = np.asarray(check_range(du, "input_deviation"), dtype=float)
 
     a = np.array(lin.A, dtype=float)
     b = np.array(lin.B, dtype=float)
-    outside = [j for j in range(6) if j not in _MODEL_INDICES[order]]
+    outside = [j for j in range(6) if j not in MODEL_INDICES[order]]
     a[:, outside] = 0.0  # not fed back; their rows stay (kinematics)
     k_full = np.zeros((1, 6))
     if gain is not None:
@@ -572,7 +572,7 @@ def simulate_linear(
     n_z = np.cos(gamma_e) - np.sin(gamma_e) * dgamma + x_e[2] * dgammadot / G0
 
     attrs = _trim_attrs(x_e, u_e, lin.status, "") | {
-        "model": f"linear, order {order} ({', '.join(STATE_NAMES[i] for i in _MODEL_INDICES[order])}), "
+        "model": f"linear, order {order} ({', '.join(STATE_NAMES[i] for i in MODEL_INDICES[order])}), "
                  "exact zero-order-hold discretisation",
         "dt": dt,
         "input": "held at trim" if input_deviation is None else "trim + input_deviation",
@@ -686,8 +686,8 @@ def wind_shear(
     >>> bool(np.abs(nl["alpha"] - li["alpha"]).max() < 1e-4)
     True
     """
-    order = _check_order(order)
-    deviation = wind_shear_deviation(_check_trim(trim_result), w_h=w_h)
+    order = check_order(order)
+    deviation = wind_shear_deviation(check_trim(trim_result), w_h=w_h)
     if linear:
         return simulate_linear(linearize(trim_result), duration=duration, dt=dt, initial_deviation=deviation,
                                feedback=feedback, order=order)

@@ -18,16 +18,16 @@ import numpy as np
 from flightdyn.analysis.trim import TrimResult
 from flightdyn.core.errors import InputError
 from flightdyn.model.aircraft import Configuration
-from flightdyn.qualities.feedback_batch import _flat_configuration
+from flightdyn.qualities.feedback_batch import flat_configuration
 
 
 
-def _trim_shape(tr: TrimResult) -> tuple[int, ...]:
+def trim_shape(tr: TrimResult) -> tuple[int, ...]:
     return np.shape(tr.status)
 
 
 def _field_arrays(tr: TrimResult) -> dict:
-    shape = _trim_shape(tr)
+    shape = trim_shape(tr)
     out = {}
     for f in fields(tr):
         value = getattr(tr, f.name)
@@ -63,7 +63,7 @@ def select_trims(trim_result: TrimResult, index) -> TrimResult:
     """
     if not isinstance(trim_result, TrimResult):
         raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
-    if not _trim_shape(trim_result):
+    if not trim_shape(trim_result):
         raise InputError("trim_result is a single point: there is nothing to select")
     if not isinstance(index, slice):
         index = np.asarray(index)
@@ -73,7 +73,7 @@ def select_trims(trim_result: TrimResult, index) -> TrimResult:
     for name, arr in _field_arrays(trim_result).items():
         value = np.array(arr[index])
         values[name] = value.item() if value.ndim == 0 else value
-    cfg = trim_result.configuration.reshape(_trim_shape(trim_result))[index]
+    cfg = trim_result.configuration.reshape(trim_shape(trim_result))[index]
     return TrimResult(configuration=cfg, aircraft=trim_result.aircraft, **values)
 
 
@@ -104,11 +104,11 @@ def concat_trims(*trim_results: TrimResult) -> TrimResult:
     values: dict[str, list] = {}
     cfgs = []
     for t in trim_results:
-        shape = _trim_shape(t)
+        shape = trim_shape(t)
         size = int(np.prod(shape, dtype=int))
         for name, arr in _field_arrays(t).items():
             values.setdefault(name, []).append(arr.reshape((size,) + arr.shape[len(shape):]))
-        cfgs.append(_flat_configuration(t.configuration, shape))
+        cfgs.append(flat_configuration(t.configuration, shape))
     joined = {name: np.concatenate(parts, axis=0) for name, parts in values.items()}
     cfg = Configuration(**{f.name: np.concatenate([np.asarray(getattr(c, f.name)).reshape(-1) for c in cfgs])
                            for f in fields(Configuration)})

@@ -25,7 +25,7 @@ def _extremes(fleet, value):
     return (fleet[lo].aircraft.name, values[lo]), (fleet[hi].aircraft.name, values[hi])
 
 
-def _span(values, lang):
+def span(values, lang):
     """A range of fractions as text in ``lang``: "12% to 14%" ("de 12 % à 14 %"), or "13.1% each" when they agree."""
     lo, hi = pct(min(values), 1, lang), pct(max(values), 1, lang)
     return say("fleet_slides.span.each" if lo == hi else "fleet_slides.span.range", lang, lo=lo, hi=hi)
@@ -105,7 +105,7 @@ def phugoid(fleet, lang):
     rows = tuple((f.aircraft.name, num(per(f, "period_a4_s"), 1, lang), num(per(f, "period_a5_s"), 1, lang),
                   num(per(f, "period_sim_s"), 1, lang)) for f in fleet)
     a5 = [abs(per(f, "period_a5_s") / per(f, "period_sim_s") - 1) for f in fleet]
-    v = dict(a5=pct(max(a5), 1, lang), span=_span(over, lang))
+    v = dict(a5=pct(max(a5), 1, lang), span=span(over, lang))
     table = Table((say("words.aircraft", lang), "A4 (s)", "A5 (s)", say("fleet_slides.phugoid.simulation_s", lang)), rows)
     return text_slide("content", "fleet_slides.phugoid", lang, v, table=table)
 

@@ -120,9 +120,9 @@ def _overview_conclusion(F, lang):
 def _fleet_thesis(fleet, lang):
     names = ", ".join(f.aircraft.name for f in fleet)
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
-    from flightdyn.slides.fleet_slides import _span
+    from flightdyn.slides.fleet_slides import span
 
-    span = _span(over, lang)
+    span = span(over, lang)
     title = say("storylines.fleet_thesis.title", lang)
     v = dict(full_name_fleet=fleet[0].aircraft.full_name, names=names, span=span)
     notes = say("storylines.fleet_thesis.notes", lang, **v)
@@ -134,9 +134,9 @@ def _fleet_conclusion(fleet, lang):
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
     fails = sum(f.numbers("s3q5a")["fail_level1"] for f in fleet)
     fixed = sum(min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet)
-    from flightdyn.slides.fleet_slides import _span
+    from flightdyn.slides.fleet_slides import span
 
-    span = _span(over, lang)
+    span = span(over, lang)
     best = fleet[int(max(range(len(ld)), key=ld.__getitem__))].aircraft.name
     v = dict(fixed=fixed, fails=fails, best=best, ld=num(max(ld), 1, lang), span=span)
     return text_slide("conclusion", "storylines.fleet_conclusion", lang, v)

@@ -34,7 +34,7 @@ def _cfg(ac: Aircraft, static_margin=0.2, tail_volume_scale=1.0):
     return configure(ac, static_margin=static_margin, mass_coeff=0.5, tail_volume_scale=tail_volume_scale)
 
 
-def _alpha_axis(n: int = 601) -> np.ndarray:
+def alpha_axis(n: int = 601) -> np.ndarray:
     return np.deg2rad(np.linspace(*ALPHA_RANGE_DEG, n))
 
 
@@ -86,7 +86,7 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
     """Q2: C_L(α) for two PHR deflections, with the stall of eq. (59) located."""
     ac = require_aircraft(aircraft)
     cfg = _cfg(ac)
-    alpha = _alpha_axis()
+    alpha = alpha_axis()
     d = np.deg2rad(np.asarray(dphr_deg, dtype=float))
     cl = lift_coefficient(alpha[None, :], d[:, None], 0.0, _ANY_SPEED, cfg)
     a_stall = stall_alpha(ac)
@@ -121,7 +121,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
     """Q3: C_m(α) for several static margins at δ_PHR = 0, eq. (75), (77)."""
     ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
-    alpha = _alpha_axis()
+    alpha = alpha_axis()
     cfg = _cfg(ac, ms[:, None])
     cm = pitch_moment_coefficient(alpha[None, :], 0.0, 0.0, _ANY_SPEED, cfg)
     slope = -ms * float(cfg.cl_w_alpha.ravel()[0]) + 0.0  # + 0.0: no "-0" at m_s = 0
@@ -150,7 +150,7 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
     ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
     vt = np.asarray(tail_volume_scales, dtype=float)
-    alpha = _alpha_axis()
+    alpha = alpha_axis()
     cfg = _cfg(ac, ms[None, :, None], vt[:, None, None])
     d = trim_dphr(alpha[None, None, :], 0.0, _ANY_SPEED, cfg)
     slope = -cfg.cm_alpha / cfg.cm_dphr + 0.0  # dδ_PHRe/dα
@@ -198,7 +198,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     """Q5: trimmed lift C_Le(α_e) for two static margins."""
     ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
-    alpha = _alpha_axis()
+    alpha = alpha_axis()
     cle, _ = trimmed_coefficients(ac, alpha[None, :], ms[:, None])
     cfg = _cfg(ac, ms)
     slope = cfg.cl_alpha - cfg.cl_dphr * cfg.cm_alpha / cfg.cm_dphr
@@ -246,7 +246,7 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     """Q6: trimmed polar C_Le(C_De) for two static margins, max L/D and its α_e."""
     ac = require_aircraft(aircraft)
     ms = np.asarray(static_margins, dtype=float)
-    alpha = _alpha_axis()
+    alpha = alpha_axis()
     cle, cde = trimmed_coefficients(ac, alpha[None, :], ms[:, None])
     best = [max_lift_to_drag(ac, m) for m in ms]
     cl_best = [float(trimmed_coefficients(ac, a, m)[0]) for (_, a), m in zip(best, ms)]

@@ -15,7 +15,7 @@ from flightdyn.studies.prose import LANGS, both, listed, texts
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.studies.session1 import _alpha_axis, stall_alpha, trimmed_coefficients
+from flightdyn.studies.session1 import alpha_axis, stall_alpha, trimmed_coefficients
 from flightdyn.plotting.style import COLORS, axes, label_axes, literal
 from flightdyn.core.status import Status
 
@@ -203,7 +203,7 @@ def small_alpha_estimate(ac, altitude, mach, static_margin, mass_coeff):
     va = mach * speed_of_sound(altitude)
     qs = 0.5 * density(altitude) * va**2 * ac.wing_area
     cl = float(cfg.mass) * G0 / qs
-    alpha = _alpha_axis(3001)
+    alpha = alpha_axis(3001)
     cle, cde = trimmed_coefficients(ac, alpha, static_margin)
     front = alpha <= stall_alpha(ac, static_margin=static_margin, trimmed=True)
     if cl > cle[front].max():
@@ -258,7 +258,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2, ax=ax)
         a, b = grid[0, 0], grid[0, 1]
-        alpha = _alpha_axis()
+        alpha = alpha_axis()
         cle, _ = trimmed_coefficients(ac, alpha, point["static_margin"])
         a.plot(np.rad2deg(alpha), cle, label=f"C_Le(α), m_s = {point['static_margin']:g}")
         a.axhline(c.cl_small, color=COLORS[1], ls="--", lw=1.5, label=f"C_L = mg/(q̄S) = {c.cl_small:.3f}")

@@ -70,7 +70,7 @@ from flightdyn.slides import deck_file
 from flightdyn.web.classroom import CLASSROOM_ROUTES
 from flightdyn.web.conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
                          ENVELOPE_MACHS, ENVELOPE_MAX_POINTS, EXAMPLE, FEEDBACK, POLE_MAX_RADPS, SAMPLES_MAX, SIMULATE,
-                         SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, _matrix, _series, builtin_aircraft,
+                         SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, matrix_record, series_record, builtin_aircraft,
                          condition, levels_doc, request_aircraft, serve_aircraft, served_aircraft, trim_point,
                          verdict)
 from flightdyn.web.guard import LOOPBACK_HOSTS, SECURITY_HEADERS, Guard, is_loopback, parse_host  # noqa: F401 - public names
@@ -207,17 +207,17 @@ def api_envelope(raw: Mapping) -> dict:
     def plane(values):
         return np.asarray(values)[0, :, :, 0, 0]
 
-    doc = {"aircraft": ac.name, "dims": ["altitude", "mach"], "altitude_m": _series(axes["altitude"]),
-           "mach": _series(axes["mach"]), "static_margin": static_margin, "mass_coeff": mass_coeff,
+    doc = {"aircraft": ac.name, "dims": ["altitude", "mach"], "altitude_m": series_record(axes["altitude"]),
+           "mach": series_record(axes["mach"]), "static_margin": static_margin, "mass_coeff": mass_coeff,
            "gamma_rad": gamma, "category": category, "counts": status_counts(ds),
            "status": plane(ds["status"].values).tolist()}
     for name, var in (("alpha_rad", "alpha"), ("dphr_rad", "dphr"), ("dth", "dth"), ("va_mps", "va"),
                       ("sp_wn_radps", "sp_wn"), ("sp_zeta", "sp_zeta"), ("ph_zeta", "ph_zeta"),
                       ("ph_period_s", "ph_period")):
-        doc[name] = _matrix(plane(ds[var].values))
+        doc[name] = matrix_record(plane(ds[var].values))
     for name in ("overall", "phugoid", "sp_damping", "sp_frequency"):
         doc[f"level_{name}"] = plane(getattr(hl, name)).astype(int).tolist()
-    doc["cap"] = _matrix(plane(hl.cap))
+    doc["cap"] = matrix_record(plane(hl.cap))
     return doc | real_boundary(ac, axes["altitude"])
 
 
@@ -230,7 +230,7 @@ def real_boundary(ac, altitude) -> dict:
     if not limits_known(ac):
         return {"real_max_mach": None, "real_limits": None}
     lim = real_limits(ac).record()
-    return {"real_max_mach": _series(max_operating_mach(ac, np.asarray(altitude, dtype=float))),
+    return {"real_max_mach": series_record(max_operating_mach(ac, np.asarray(altitude, dtype=float))),
             "real_limits": {"mmo": lim["mmo"], "vmo_kt": lim["vmo_kt"], "ceiling_m": lim["ceiling_m"],
                             "source": {k: lim["source"][k] for k in ("mmo", "vmo_kt", "ceiling_m")}}}
 

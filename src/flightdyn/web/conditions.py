@@ -202,7 +202,7 @@ def trim_point(p: Params):
 # JSON helpers
 
 
-def _series(values) -> list:
+def series_record(values) -> list:
     """A 1-d array as a JSON list (NaN and inf as null)."""
     arr = np.asarray(values, dtype=float)
     if np.isfinite(arr).all():
@@ -210,9 +210,9 @@ def _series(values) -> list:
     return [v if math.isfinite(v) else None for v in arr.tolist()]
 
 
-def _matrix(values) -> list:
+def matrix_record(values) -> list:
     arr = np.asarray(values, dtype=float)
-    return [_series(row) for row in arr]
+    return [series_record(row) for row in arr]
 
 
 def levels_doc(hl) -> dict:

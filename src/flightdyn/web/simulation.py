@@ -20,7 +20,7 @@ from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS, design_ph
 from flightdyn.qualities.handling import check_category
 from flightdyn.records import eigen_list, trim_record
 from flightdyn.web.conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
-                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, _series, levels_doc,
+                         SAMPLES_MAX, SERIES, SIMULATE, SIMULATION_MODELS, WEB_RTOL, series_record, levels_doc,
                          trim_point, verdict)
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
@@ -122,8 +122,8 @@ def run_doc(res) -> dict:
     """One :class:`~flightdyn.simulation.trajectory.SimulationResult` as JSON lists (absolute values, SI)."""
     d = res.data
     return {"model": res.model, "success": bool(res.success), "message": res.message, "event": res.event,
-            "event_time_s": finite_or_none(res.event_time), "time_s": _series(d["time"].values),
-            **{name: _series(d[name].values) for name in SERIES}}
+            "event_time_s": finite_or_none(res.event_time), "time_s": series_record(d["time"].values),
+            **{name: series_record(d[name].values) for name in SERIES}}
 
 
 def check_closed_loop(lin, gain) -> None:
@@ -160,9 +160,9 @@ def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAUL
     """
     # lazy (here and below): the simulation imports scipy and xarray (about 0.7 s); these routes run
     # in the heavy workers, which import it in their warm-up, and the server process starts without it
-    from flightdyn.simulation.trajectory import _check_trim, simulate, simulate_linear, wind_shear_deviation
+    from flightdyn.simulation.trajectory import check_trim, simulate, simulate_linear, wind_shear_deviation
 
-    _check_trim(tr)
+    check_trim(tr)
     deviation = wind_shear_deviation(tr, w_h=w_h)
     runs = []
     lin = None
@@ -183,7 +183,7 @@ def wind_shear_runs(tr, *, w_h: float, duration: float, dt: float, models=DEFAUL
 
 def api_simulate(raw: Mapping) -> dict:
     """The wind-shear response (SPEC decision 7) at a trim, non-linear and linear, open or closed loop."""
-    from flightdyn.simulation.trajectory import _check_trim  # lazy: scipy (see wind_shear_runs)
+    from flightdyn.simulation.trajectory import check_trim  # lazy: scipy (see wind_shear_runs)
 
     p = Params(raw, SIMULATE, "/api/simulate")
     tr = trim_point(p)
@@ -197,7 +197,7 @@ def api_simulate(raw: Mapping) -> dict:
         if unused:
             raise InputError(f"{', '.join(unused)} apply to feedback=design only")
     elif mode.lower() == "design":
-        _check_trim(tr)
+        check_trim(tr)
         design = design_phr_feedback(tr, **design_options(p))
         gain = design.K
     else:
@@ -210,13 +210,13 @@ def api_simulate(raw: Mapping) -> dict:
 
 def api_feedback(raw: Mapping) -> dict:
     """The PHR state feedback at a trim (SPEC decision 11) and, by default, its closed-loop responses."""
-    from flightdyn.simulation.trajectory import _check_trim  # lazy: scipy (see wind_shear_runs)
+    from flightdyn.simulation.trajectory import check_trim  # lazy: scipy (see wind_shear_runs)
 
     p = Params(raw, FEEDBACK, "/api/feedback")
     tr = trim_point(p)
     opts = response_options(p)
     responses = p.get("responses", _flag("responses"), default=True)
-    _check_trim(tr)
+    check_trim(tr)
     design = design_phr_feedback(tr, **design_options(p))
     doc = {"trim": trim_record(tr), **design_doc(design)}
     if responses:

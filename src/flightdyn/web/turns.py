@@ -14,7 +14,7 @@ from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, pa
 from flightdyn.turns.relations import SEED_G, level_turn_aviation
 from flightdyn.turns.rules import RULES, rules_for_turn
 from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
-from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, _matrix
+from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, matrix_record
 from flightdyn.web.parsing import Params
 from flightdyn.web.parsing import choice_parser as _choice
 from flightdyn.web.parsing import float_parser as _float
@@ -99,6 +99,6 @@ def _turn_table(p: Params, kind: str, g: float) -> dict:
     changes = [c for c in gravity_changes(g=g) if c.table == kind] if seed_axes and g != SEED_G else []
     return {"table": tab.quantity, "unit": tab.unit, "decimals": tab.decimals, "g_mps2": tab.g,
             "speeds_kt": list(tab.speeds_kt), "banks_deg": list(tab.banks_deg), "values": values.tolist(),
-            "exact": _matrix(tab.exact),
+            "exact": matrix_record(tab.exact),
             "differs_from_seed": [{"speed_kt": c.speed_kt, "bank_deg": c.bank_deg, "seed_value": c.reference_value,
                                    "value": c.value} for c in changes]}

@@ -97,6 +97,7 @@ def pole_pairs(wn, zeta) -> np.ndarray:
 
 
 def check_number(value, name: str) -> float:
+    """``value`` as one finite float, else a clear error naming ``name``."""
     try:
         x = float(value)
     except (TypeError, ValueError):

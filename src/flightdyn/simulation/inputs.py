@@ -35,6 +35,7 @@ MODEL_INDICES = {4: IDX4, 5: IDX5, 6: tuple(range(6))}
 
 
 def check_trim(trim_result) -> TrimResult:
+    """``trim_result`` if it is a :class:`TrimResult` of one point with an equilibrium; else a clear error."""
     if not isinstance(trim_result, TrimResult):
         raise InputError(f"trim_result must be a TrimResult from flightdyn.analysis.trim(), got {type(trim_result).__name__}")
     if np.ndim(trim_result.status) != 0:
@@ -50,6 +51,7 @@ def check_trim(trim_result) -> TrimResult:
 
 
 def check_linear_model(linear_model) -> LinearModel:
+    """``linear_model`` if it is a :class:`LinearModel` of one point with an equilibrium; else a clear error."""
     if not isinstance(linear_model, LinearModel):
         raise InputError(
             f"linear_model must be a LinearModel from flightdyn.linearize(), got {type(linear_model).__name__}"
@@ -68,6 +70,7 @@ def check_linear_model(linear_model) -> LinearModel:
 
 
 def check_duration(duration) -> float:
+    """A simulated duration in seconds: one finite number within the allowed range."""
     if np.ndim(duration) != 0:
         raise InputError(f"duration must be one number of seconds, got shape {np.shape(duration)}")
     value = float(check_range(duration, "duration (s)", low=0.0, high=DURATION_MAX, low_open=True,
@@ -97,17 +100,20 @@ def _vector(value, name: str, size: int, what: str) -> np.ndarray:
 
 
 def describe_value(value) -> str:
+    """How a refused value is named in an error: its shape and dtype (an object: its repr)."""
     arr = np.asarray(value)
     return f"shape {arr.shape} ({arr.dtype})" if arr.dtype.kind != "O" else repr(value)
 
 
 def check_deviation(initial_deviation) -> np.ndarray:
+    """The initial deviation from the trim, 6 finite numbers (zeros when None)."""
     if initial_deviation is None:
         return np.zeros(6)
     return _vector(initial_deviation, "initial_deviation", 6, "[dx_G (m), dh_G (m), dV_a (m/s), dalpha, dtheta (rad), dq (rad/s)]")
 
 
 def check_gain(feedback) -> np.ndarray | None:
+    """The PHR state-feedback gain K, 4 finite numbers on [V_a, α, θ, q] (None: open loop)."""
     if feedback is None:
         return None
     arr = np.asarray(feedback)
@@ -117,12 +123,14 @@ def check_gain(feedback) -> np.ndarray | None:
 
 
 def check_order(order) -> int:
+    """The linear model's order: 4, 5 or 6 states."""
     if isinstance(order, bool) or order not in MODEL_INDICES:
         raise InputError(f"order = {order!r} is not allowed: use 4 ([V_a, alpha, theta, q]), 5 (adds h_G) or 6 (full state)")
     return int(order)
 
 
 def check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
+    """solve_ivp's relative tolerance (one number in [1e-14, 1e-2]) and absolute ones (one or six)."""
     if np.ndim(rtol) != 0:
         raise InputError(f"rtol must be one number, got shape {np.shape(rtol)}")
     rtol = float(check_range(rtol, "rtol", low=1e-14, high=1e-2, hint="relative tolerance of solve_ivp"))
@@ -135,6 +143,7 @@ def check_tolerances(rtol, atol) -> tuple[float, np.ndarray]:
 
 
 def signal_value(signal: Callable, t: float, name: str, what: str) -> np.ndarray:
+    """``signal(t)`` checked: two finite numbers (the controls' deviations), else a clear error."""
     value = np.asarray(signal(t))
     if value.dtype.kind not in "fiub" or value.shape != (2,) or not np.all(np.isfinite(value)):
         raise InputError(f"{name}(t = {t:g} s) must return 2 finite numbers {what}, got {describe_value(value)}: {value!r}")
@@ -142,6 +151,7 @@ def signal_value(signal: Callable, t: float, name: str, what: str) -> np.ndarray
 
 
 def time_grid(duration: float, dt: float) -> np.ndarray:
+    """The output times 0, dt, 2 dt, … and ``duration`` itself as the last one."""
     n = int(np.floor(duration / dt * (1.0 + 1e-12)))
     times = np.arange(n + 1) * dt
     if duration - times[-1] > 1e-9 * dt:

@@ -77,6 +77,7 @@ _inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 
 def input_values(signal: InputSignal, t: float, n_runs: int) -> np.ndarray:
+    """The controls' deviations ``signal(t)`` for every run, shape (n_runs, 2), checked finite."""
     try:
         value = np.asarray(signal(t), dtype=float)
         return np.broadcast_to(value, (n_runs, 2))

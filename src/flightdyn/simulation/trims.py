@@ -23,6 +23,7 @@ from flightdyn.qualities.feedback_batch import flat_configuration
 
 
 def trim_shape(tr: TrimResult) -> tuple[int, ...]:
+    """The shape of the points of a (batched) trim."""
     return np.shape(tr.status)
 
 

@@ -35,6 +35,7 @@ def _cfg(ac: Aircraft, static_margin=0.2, tail_volume_scale=1.0):
 
 
 def alpha_axis(n: int = 601) -> np.ndarray:
+    """The angles of attack of the session-1 curves, rad (``n`` points over :data:`ALPHA_RANGE_DEG`)."""
     return np.deg2rad(np.linspace(*ALPHA_RANGE_DEG, n))
 
 

@@ -211,6 +211,7 @@ def series_record(values) -> list:
 
 
 def matrix_record(values) -> list:
+    """A 2-d array as a JSON list of rows (NaN and inf as null)."""
     arr = np.asarray(values, dtype=float)
     return [series_record(row) for row in arr]
 

@@ -3,14 +3,21 @@ placeholders, plural forms chosen by each language's rule; the tables' identifie
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
-from flightdyn.i18n import LANGUAGES, CatalogueError, column, message
-from flightdyn.i18n.catalogue import PLURAL_FORMS, messages, placeholders, plural_form
+from flightdyn.core.errors import InputError
+from flightdyn.i18n import CatalogueError, column, languages, locale, message
+from flightdyn.i18n.catalogue import CATALOGUES_ENV, PLURAL_FORMS, messages, placeholders, plural_form
+
+SHIPPED = Path(__file__).resolve().parents[1] / "src" / "flightdyn" / "i18n"
 
 
 def test_every_language_has_every_message_with_the_same_placeholders():
-    ids = {lang: set(messages(lang)) for lang in LANGUAGES}
+    assert languages() == ("en", "fr")
+    ids = {lang: set(messages(lang)) for lang in languages()}
     assert ids["en"] == ids["fr"], {lang: sorted(found - ids["en"]) for lang, found in ids.items()}
     for text_id, en in messages("en").items():
         fr = messages("fr")[text_id]
@@ -44,3 +51,51 @@ def test_an_identifier_is_shown_by_its_words_and_unit():
     assert column("ph_period_a4_s", "fr") == "période de la phugoïde, A4 (s)"
     assert column("ph_period_a4_s", "en") == "phugoid period, A4 (s)"
     assert column("not an identifier", "fr") == "not an identifier"
+
+
+def _catalogue(folder: Path, lang: str, text: str) -> Path:
+    folder.mkdir(exist_ok=True)
+    (folder / f"{lang}.toml").write_text(text, encoding="utf-8")
+    return folder
+
+
+def test_a_language_is_one_file(tmp_path, monkeypatch):
+    """A catalogue dropped in a folder named by FLIGHTDYN_CATALOGUES is a language: its [locale] table
+    writes the numbers (a German-style decimal comma and a dot for the thousands here), its messages
+    the words."""
+    german = (SHIPPED / "en.toml").read_text(encoding="utf-8")
+    german = german.replace('decimal = "."', 'decimal = ","').replace('thousands = "\\u202f"', 'thousands = "."')
+    german = german.replace('one = "{count} printed cell changes"', 'one = "{count} gedruckte Zelle ändert sich"')
+    monkeypatch.setenv(CATALOGUES_ENV, str(_catalogue(tmp_path / "more", "de", german)))
+    assert languages() == ("en", "fr", "de")
+    assert locale("de").number(-12345.678, 2) == "−12.345,68"
+    assert message("turns.changed_cases", "de", count=1) == "1 gedruckte Zelle ändert sich"
+    assert message("studies.session1.q2_lift.outside", "de") == message("studies.session1.q2_lift.outside", "en")
+
+
+@pytest.mark.parametrize("change, error", [
+    (lambda t: t.replace('altitude_m = "altitude (m)"\n', ""), r"\[columns\.altitude_m\] missing"),
+    (lambda t: t + '\n[extra]\nword = "x"\n', r"\[extra\.word\] unknown"),
+    (lambda t: t.replace("{count} printed cells change", "{n} printed cells change"),
+     r"\[turns\.changed_cases\] placeholders \['n'\], not \['count'\]"),
+    (lambda t: t.replace('punctuation = "plain"\n', ""), r"its \[locale\] table needs punctuation"),
+    (lambda t: t.replace('plural = "english"', 'plural = "klingon"'), r"plural one of \('english', 'french'\)"),
+    (lambda t: t.replace("[columns]", "[columns"), r"xx\.toml cannot be read"),
+], ids=["missing", "unknown", "placeholder", "locale-field", "plural-rule", "not-toml"])
+def test_a_catalogue_that_does_not_fit_is_refused_naming_what(tmp_path, monkeypatch, change, error):
+    text = change((SHIPPED / "en.toml").read_text(encoding="utf-8"))
+    monkeypatch.setenv(CATALOGUES_ENV, str(_catalogue(tmp_path / "more", "xx", text)))
+    with pytest.raises(CatalogueError, match=error):
+        locale("xx").number(1.5) + message("labels.altitude_m", "xx")
+
+
+def test_a_catalogue_folder_or_name_that_is_wrong_is_an_input_error(tmp_path, monkeypatch):
+    monkeypatch.setenv(CATALOGUES_ENV, str(tmp_path / "nowhere"))
+    with pytest.raises(InputError, match=re.escape(f"{CATALOGUES_ENV}: '{tmp_path / 'nowhere'}' is not a folder")):
+        languages()
+    monkeypatch.setenv(CATALOGUES_ENV, str(_catalogue(tmp_path / "more", "German", "")))
+    with pytest.raises(InputError, match="name it by its language's code, such as 'de.toml'"):
+        languages()
+    monkeypatch.delenv(CATALOGUES_ENV)
+    with pytest.raises(InputError, match="language 'de' is not available: use 'en', 'fr'"):
+        message("labels.altitude_m", "de")

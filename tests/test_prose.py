@@ -1,8 +1,10 @@
-"""The texts kept out of the code (``slides/texts.toml``, ``studies/texts.toml``) and the one
-function that fills them (:mod:`flightdyn.studies.prose`).
+"""The texts of the studies and of the oral, messages ``studies.*`` and ``slides.*`` of the
+catalogue (``i18n/en.toml``, ``i18n/fr.toml``), and the function that fills them
+(:mod:`flightdyn.studies.prose`).
 
-The placeholder sets are read here with a regular expression, not with the module's own parser;
-that every text is used is checked in ``tests/test_texts_golden.py``, which renders them all.
+The placeholder sets are read here with a regular expression from the files themselves, not with the
+module's own parser; that every text is used is checked in ``tests/test_texts_golden.py``, which
+renders them all.
 """
 
 from __future__ import annotations
@@ -14,25 +16,28 @@ from pathlib import Path
 
 import pytest
 
+from flightdyn.core.errors import InputError
+from flightdyn.i18n.catalogue import fill_template
 from flightdyn.studies import prose
 from flightdyn.studies.prose import TemplateError, fill, templates
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "flightdyn"
-FILES = {"flightdyn.slides": SRC / "slides" / "texts.toml", "flightdyn.studies": SRC / "studies" / "texts.toml"}
+CATALOGUES = {lang: SRC / "i18n" / f"{lang}.toml" for lang in ("en", "fr")}
+PARTS = {"flightdyn.slides": "slides", "flightdyn.studies": "studies"}
 #: Functions whose first argument (``text_slide``: second; ``listed``: also ``empty``) is a text id.
 FILLERS = {"say", "both", "texts", "listed", "text_slide", "fill"}
 
 
-def _entries(path: Path):
-    """(dotted id, {"en", "fr"}) of a texts file, read on their own."""
+def _entries(lang: str, part: str) -> dict[str, str]:
+    """{dotted id under ``part``: template} of a catalogue file, read on its own."""
     def walk(table, prefix):
         for key, value in table.items():
             here = f"{prefix}.{key}" if prefix else key
-            if "en" in value or "fr" in value:
+            if isinstance(value, str):
                 yield here, value
             else:
                 yield from walk(value, here)
-    return list(walk(tomllib.loads(path.read_text(encoding="utf-8")), ""))
+    return dict(walk(tomllib.loads(CATALOGUES[lang].read_text(encoding="utf-8"))[part], ""))
 
 
 def _names(template: str) -> set[str]:
@@ -40,15 +45,15 @@ def _names(template: str) -> set[str]:
     return set(re.findall(r"\{([A-Za-z_]\w*)(?::[^{}]*)?\}", bare))
 
 
-@pytest.mark.parametrize("package", FILES, ids=list(FILES))
+@pytest.mark.parametrize("package", PARTS, ids=list(PARTS))
 def test_every_text_has_english_and_french_naming_the_same_placeholders(package):
-    entries = _entries(FILES[package])
-    assert len(entries) > 10
-    for text_id, entry in entries:
-        assert set(entry) == {"en", "fr"}, text_id
-        assert entry["en"].strip() and entry["fr"].strip(), text_id
-        assert _names(entry["en"]) == _names(entry["fr"]), text_id
-    assert {text_id for text_id, _ in entries} == set(templates(package))
+    en, fr = _entries("en", PARTS[package]), _entries("fr", PARTS[package])
+    assert len(en) > 100
+    assert en.keys() == fr.keys()
+    for text_id in en:
+        assert en[text_id].strip() and fr[text_id].strip(), text_id
+        assert _names(en[text_id]) == _names(fr[text_id]), text_id
+    assert templates(package) == {text_id: {"en": en[text_id], "fr": fr[text_id]} for text_id in en}
 
 
 def _literals(node):
@@ -62,7 +67,7 @@ def _literals(node):
 
 def _ids_in_sources() -> dict[str, set[str]]:
     """{package: ids named as string literals in the first argument of a filler, anywhere in its code}."""
-    found = {package: set() for package in FILES}
+    found = {package: set() for package in PARTS}
     for path in (SRC / "slides").glob("*.py"), (SRC / "studies").glob("*.py"):
         for file in path:
             for node in ast.walk(ast.parse(file.read_text(encoding="utf-8"))):
@@ -73,7 +78,7 @@ def _ids_in_sources() -> dict[str, set[str]]:
     return found
 
 
-def test_every_id_the_code_names_is_in_its_file():
+def test_every_id_the_code_names_is_in_the_catalogue():
     named = _ids_in_sources()
     assert len(named["flightdyn.slides"]) > 100 and len(named["flightdyn.studies"]) > 10
     for package, ids in named.items():
@@ -85,46 +90,25 @@ def test_every_id_the_code_names_is_in_its_file():
 
 def test_fill_formats_values_specs_and_french_articles():
     values = dict(a=0.25, name="A320", other="B737-800")
-    template = {"en": "{a:.1f} for the {name}", "fr": "{a:.1f} pour {name:le}, {other:Le}, {other:du}, {name:du}"}
-    assert prose._FORMATTERS["en"].vformat(template["en"], (), values) == "0.2 for the A320"  # 0.25 rounds half to even
-    assert prose._FORMATTERS["fr"].vformat(template["fr"], (), values) == "0,2 pour l'A320, Le B737-800, du B737-800, de l'A320"
+    assert fill_template("{a:.1f} for the {name}", "en", "t", values) == "0.2 for the A320"  # 0.25 rounds half to even
+    assert (fill_template("{a:.1f} pour {name:le}, {other:Le}, {other:du}, {name:du}", "fr", "t", values)
+            == "0,2 pour l'A320, Le B737-800, du B737-800, de l'A320")
 
 
 def test_unknown_id_and_missing_value_are_clear_errors():
-    with pytest.raises(TemplateError, match=r"no text \[slides\.nothing\] in flightdyn\.slides/texts\.toml"):
-        fill("flightdyn.slides", "slides.nothing", "en")
+    with pytest.raises(TemplateError, match=r"no text \[slides\.nothing\] in the catalogue en\.toml"):
+        fill("flightdyn.slides", "nothing", "en")
     some = next(i for i, e in templates("flightdyn.slides").items() if _names(e["en"]))
-    with pytest.raises(TemplateError, match=rf"text \[{re.escape(some)}\] needs the values"):
+    with pytest.raises(TemplateError, match=rf"message \[slides\.{re.escape(some)}\] needs the values"):
         fill("flightdyn.slides", some, "fr")
-    with pytest.raises(ValueError):
+    with pytest.raises(InputError, match="language 'de' is not available: use 'en', 'fr'"):
         fill("flightdyn.slides", some, "de")
 
 
-def _package(tmp_path, monkeypatch, name: str, toml: str) -> str:
-    root = tmp_path / name
-    root.mkdir()
-    (root / "__init__.py").write_text("")
-    (root / "texts.toml").write_text(toml, encoding="utf-8")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    return name
-
-
-@pytest.mark.parametrize("toml, message", [
-    ('[a.b]\nen = "{x} and {y}"\nfr = "{x}"\n', r"\[a\.b\]: the placeholders differ, English only \['y'\], French only \[\]"),
-    ('[a.b]\nen = "text"\n', r"\[a\.b\]: give exactly 'en' and 'fr' strings"),
-    ('[a.b]\nen = "{p.q}"\nfr = "{p.q}"\n', r"placeholder \{p\.q\}.*use a plain name"),
-    ('[a]\nb = "loose"\n', r"a\.b: a text is a table"),
-], ids=["placeholders-differ", "french-missing", "attribute", "not-a-table"])
-def test_a_bad_file_is_refused_with_its_id(tmp_path, monkeypatch, toml, message):
-    package = _package(tmp_path, monkeypatch, f"prose_case_{abs(hash(toml))}", toml)
-    with pytest.raises(TemplateError, match=message):
-        templates(package)
-
-
-def test_both_texts_and_listed_take_per_language_values(tmp_path, monkeypatch):
-    package = _package(tmp_path, monkeypatch, "prose_case_lists",
-                       '[row]\nen = "{w} at M {m:g}"\nfr = "{w} à M {m:g}"\n[none]\nen = "nothing"\nfr = "rien"\n')
-    monkeypatch.setattr(prose, "say", lambda text_id, lang, /, **values: fill(package, text_id, lang, **values))
+def test_both_texts_and_listed_take_per_language_values(monkeypatch):
+    table = {"row": {"en": "{w} at M {m:g}", "fr": "{w} à M {m:g}"}, "none": {"en": "nothing", "fr": "rien"}}
+    monkeypatch.setattr(prose, "say", lambda text_id, lang, /, **values: fill_template(table[text_id][lang], lang,
+                                                                                          text_id, values))
     rows = [{"w": {"en": "grows", "fr": "augmente"}, "m": 0.4}, {"w": {"en": "falls", "fr": "diminue"}, "m": 0.8}]
     assert prose.listed("row", rows) == {"en": "grows at M 0.4, falls at M 0.8", "fr": "augmente à M 0,4, diminue à M 0,8"}
     assert prose.listed("row", [], empty="none") == {"en": "nothing", "fr": "rien"}

@@ -1,8 +1,8 @@
 """The prose the product renders does not move when its texts move out of the code (issue 11).
 
 A regression test, not a verification: ``tests/golden/slides_texts.json.gz`` was recorded before
-the slides' and studies' paragraphs became templates (``slides/texts.toml``,
-``studies/texts.toml``), by running this file as a script::
+the slides' and studies' paragraphs became templates (now the catalogue's ``slides.*`` and
+``studies.*`` messages, ``i18n/en.toml``, ``i18n/fr.toml``), by running this file as a script::
 
     .venv/bin/python tests/test_texts_golden.py
 
@@ -93,18 +93,6 @@ def recorded():
     return json.loads(gzip.decompress(GOLDEN.read_bytes()).decode())
 
 
-class _Recording(dict):
-    """A texts table that notes which ids were read."""
-
-    def __init__(self, table, used):
-        super().__init__(table)
-        self.used = used
-
-    def __getitem__(self, key):
-        self.used.add(key)
-        return super().__getitem__(key)
-
-
 @pytest.fixture(scope="module")
 def used_ids():
     return {"flightdyn.slides": set(), "flightdyn.studies": set()}
@@ -115,12 +103,19 @@ def rendered(used_ids):
     """The texts rendered now, noting every text id that was filled."""
     from flightdyn.studies import prose
 
-    real = prose.templates
-    prose.templates = lambda package, name="texts.toml": _Recording(real(package, name), used_ids[package])
+    real = prose.fill_template
+    packages = {"studies": "flightdyn.studies", "slides": "flightdyn.slides"}
+
+    def recording(template, lang, text_id, values):
+        part, _, rest = text_id.partition(".")
+        used_ids[packages[part]].add(rest)
+        return real(template, lang, text_id, values)
+
+    prose.fill_template = recording
     try:
         return render()
     finally:
-        prose.templates = real
+        prose.fill_template = real
 
 
 @pytest.mark.slow

@@ -8,6 +8,7 @@ import time
 
 from flightdyn.cli._common import typed
 from flightdyn.core.errors import InputError
+from flightdyn.i18n import languages
 from flightdyn.core.files import check_output_dir
 from flightdyn.model.registry import get_aircraft
 
@@ -27,7 +28,7 @@ def register(sub) -> None:
     p.add_argument("--aircraft", default="A320", type=typed(_aircraft_or_all, "aircraft"),
                    help="an aircraft name or 'all' (default A320)")
     p.add_argument("--out", default="report", metavar="DIR", help="output folder (default ./report)")
-    p.add_argument("--lang", default="en", choices=("en", "fr"), help="language of titles, labels and findings")
+    p.add_argument("--lang", default="en", choices=languages(), help="language of titles, labels and findings")
     p.add_argument("--sections", nargs="+", choices=("session1", "session2", "session3", "turn", "envelope", "validity"),
                    metavar="NAME", help="only these sections: session1 session2 session3 turn envelope validity (default all)")
     p.add_argument("--workers", type=int, default=None, metavar="N",

@@ -8,6 +8,7 @@ import sys
 from flightdyn import slides as deck_builder
 from flightdyn.cli._common import add_command, typed
 from flightdyn.core.errors import InputError
+from flightdyn.i18n import languages
 from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.slides import STORY_NAMES
 from flightdyn.slides.deck import reading_seconds
@@ -28,7 +29,7 @@ def register(sub) -> None:
     p.add_argument("--story", nargs="+", default=["overview"], choices=(*STORY_NAMES, "all"), metavar="AXIS",
                    help="storyline(s): " + ", ".join(STORY_NAMES) + " or all (default overview); several decks are "
                         "rendered to PDF by one LibreOffice")
-    p.add_argument("--lang", default="fr", choices=("fr", "en"), help="language of the slides (default fr)")
+    p.add_argument("--lang", default="fr", choices=languages(), help="language of the slides (default fr)")
     p.add_argument("--out", default="slides", metavar="DIR", help="output folder (default ./slides)")
     p.add_argument("--no-pdf", action="store_true", help="write the .pptx only")
     p.add_argument("--no-keep", dest="keep", action="store_false",

@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from flightdyn.cli._common import add_command, fmt, print_json, table, to_jsonable, typed
+from flightdyn.i18n import languages
 from flightdyn.core.files import atomic_outputs, check_output_dir
 from flightdyn.model.registry import get_aircraft
 from flightdyn import validation
@@ -27,7 +28,7 @@ def register(sub) -> None:
     p.add_argument("--no-jsbsim", action="store_true", help="skip the JSBSim comparison")
     p.add_argument("--jsbsim-fuel", default=None, choices=("file", "full"),
                    help="JSBSim's mass: the fuel its file gives or full tanks (default: 737 full, 53.7 t; A320 as its file, 64.0 t)")
-    p.add_argument("--lang", default="en", choices=("en", "fr"), help="language of the figures written with --out")
+    p.add_argument("--lang", default="en", choices=languages(), help="language of the figures written with --out")
     p.set_defaults(func=cmd_validate)
 
 

@@ -1,39 +1,31 @@
-"""English and French for the front ends (the course is in French).
+"""Every word and number a person reads, in their language (the course is in French).
 
-:class:`Locale` (``locales.py``) writes every number a person reads; the message catalogue, one file
-per language (``en.toml``, ``fr.toml``; ``catalogue.py``), holds the labels (``text(key, lang)``:
-axis labels carry their unit), the tables' headers (:func:`column`) and the counted phrases
-(:func:`message`). Findings and slide texts are still templates of ``studies/texts.toml`` and
-``slides/texts.toml``; :data:`FR_PHRASES` translates what library charts draw in English.
+A language is one catalogue file, ``en.toml``, ``fr.toml`` (``catalogue.py``): its ``[locale]`` table
+says how the language writes numbers (:class:`Locale`, ``locales.py``: every number a person reads is
+written by it); its messages are the findings of the studies (``studies.*``), the texts of the oral
+(``slides.*``), the labels (``text(key, lang)``: axis labels carry their unit), the tables' headers
+(:func:`column`) and the counted phrases (:func:`message`). :data:`FR_PHRASES` still translates what
+library charts draw in English, and some short texts are still chosen in the code by :func:`pick`.
 """
 
 from __future__ import annotations
 
-from flightdyn.core.errors import InputError
 from flightdyn.core.status import Status
-from flightdyn.i18n.locales import Locale, locale
-from flightdyn.i18n.catalogue import CatalogueError, column, has_message, message
+from flightdyn.i18n.catalogue import (CatalogueError, check_lang, column, has_message, languages, locale,
+                                      message)
+from flightdyn.i18n.locales import Locale
 
-__all__ = ["CatalogueError", "Locale", "check_lang", "column", "has_message", "locale", "message", "pick", "text",
-           "translate_fr"]
-
-LANGUAGES = ("en", "fr")
-
-
-def check_lang(lang: str) -> str:
-    """Refuse a language other than ``en`` or ``fr``."""
-    if lang not in LANGUAGES:
-        raise InputError(f"language {lang!r} is not available: use 'en' or 'fr'")
-    return lang
+__all__ = ["CatalogueError", "Locale", "check_lang", "column", "has_message", "languages", "locale", "message",
+           "pick", "text", "translate_fr"]
 
 
 def text(key: str, lang: str = "en") -> str:
-    """The label ``key`` in ``lang`` (``en`` or ``fr``): message ``labels.<key>`` of the catalogue."""
+    """The label ``key`` in ``lang``: message ``labels.<key>`` of the catalogue."""
     return message(f"labels.{key}", check_lang(lang))
 
 
 def pick(en: str, fr: str, lang: str) -> str:
-    """``en`` or ``fr`` by language."""
+    """``en`` or ``fr`` by language (English for a language that is neither)."""
     return fr if check_lang(lang) == "fr" else en
 
 

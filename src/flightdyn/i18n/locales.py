@@ -48,6 +48,7 @@ class Locale:
 
     Examples
     --------
+    >>> from flightdyn.i18n import locale
     >>> fr, en = locale("fr"), locale("en")
     >>> fr.number(-12345.678, 1), en.number(-12345.678, 1)
     ('−12\u202f345,7', '−12\u202f345.7')
@@ -62,6 +63,8 @@ class Locale:
     thousands: str
     percent_space: str
     list_separator: str
+    #: ``"french"``: a no-break space before ``:`` and a narrow one before ``; ! ?``; ``"plain"``: none.
+    punctuation: str = "plain"
     #: Numbers from this magnitude up have their thousands grouped (``1234``, ``12 345``).
     group_from: float = 10_000.0
     #: :meth:`significant` writes magnitudes outside [sci_below, sci_from) in scientific notation.
@@ -148,6 +151,7 @@ class Locale:
 
         Examples
         --------
+        >>> from flightdyn.i18n import locale
         >>> locale("fr").numeral("-1.5e-05"), locale("fr").numeral("CS-25.337"), locale("en").numeral("15000")
         ('−1,5 × 10⁻⁵', 'CS-25.337', '15\u202f000')
         """
@@ -175,12 +179,13 @@ class Locale:
 
         Examples
         --------
+        >>> from flightdyn.i18n import locale
         >>> locale("fr").numerals_in("m_s 0.2, CS-25.337 (n = 2.5), OpenAP 2.6.2, 1e-05")
         'm_s 0,2, CS-25.337 (n = 2,5), OpenAP 2.6.2, 1 × 10⁻⁵'
         >>> locale("fr").numerals_in("α = 16.9°, 0.3°/s, M 0.62–0.78, A320-200, 12.5%")
         'α = 16,9°, 0,3°/s, M 0,62–0,78, A320-200, 12,5\u00a0%'
         """
-        if self.lang == "en" or not text:
+        if self.decimal == "." or not text:
             return text
 
         def word(m):
@@ -201,7 +206,7 @@ class Locale:
     def punctuate(self, text: str) -> str:
         """Prose as the language sets it: in French, a no-break space before ``:`` and a narrow one
         before ``; ! ?``. Numbers are not touched (they are written by the methods above)."""
-        if self.lang != "fr" or not text:
+        if self.punctuation != "french" or not text:
             return text
         return _PROSE_DOUBLE.sub(lambda m: (NBSP if m.group(1) == ":" else NNBSP) + m.group(1), text)
 
@@ -213,13 +218,6 @@ class Locale:
                 "times_ten": " × 10", "superscripts": "⁰¹²³⁴⁵⁶⁷⁸⁹⁻"}
 
 
-#: English groups its thousands as French does, by a narrow no-break space (the SI's rule, ISO 80000-1):
-#: a comma would be read as a list's separator in "3000, 6000, 10,000 m".
-LOCALES = {"en": Locale("en", ".", NNBSP, "", ", "), "fr": Locale("fr", ",", NNBSP, NBSP, NNBSP + "; ")}
-
-
-def locale(lang: str) -> Locale:
-    """The :class:`Locale` of ``lang`` (``en`` or ``fr``)."""
-    from flightdyn.i18n import check_lang
-
-    return LOCALES[check_lang(lang)]
+#: The conventions a catalogue's ``[locale]`` table gives (``i18n/en.toml``, ``i18n/fr.toml``).
+FIELDS = ("decimal", "thousands", "percent_space", "list_separator", "punctuation")
+PUNCTUATIONS = ("plain", "french")

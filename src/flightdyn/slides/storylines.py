@@ -23,7 +23,7 @@ class Story:
     the argument's slide functions and ``conclusion(F, lang)``.
 
     The plan's title and parts are the texts ``storylines.<name>.plan_title`` and
-    ``storylines.<name>.parts.<i>`` of ``slides/texts.toml``.
+    message ``slides.storylines.<name>.parts.<i>`` of the catalogue.
     """
 
     name: str

@@ -1,4 +1,4 @@
-"""The oral's words: the texts of ``slides/texts.toml`` filled with their values (:func:`say`,
+"""The oral's words: the catalogue's ``slides.*`` messages filled with their values (:func:`say`,
 :func:`text_slide`); the numbers written by the language's :class:`~flightdyn.i18n.Locale` (these
 helpers only name its methods the way the slides call them)."""
 
@@ -58,13 +58,13 @@ def g(value: float, lang: str = "en") -> str:
 
 
 def say(text_id: str, lang: str, /, **values) -> str:
-    """Text ``text_id`` of the oral (``slides/texts.toml``) in ``lang``, filled from ``values``
+    """Text ``text_id`` of the oral (message ``slides.<text_id>``) in ``lang``, filled from ``values``
     (see :func:`flightdyn.studies.prose.fill`)."""
     return fill(__package__, text_id, lang, **values)
 
 
 def bullet_ids(text_id: str) -> list[str]:
-    """The ids ``text_id.bullets.0``, ``.1``, … that ``slides/texts.toml`` holds, in order."""
+    """The ids ``text_id.bullets.0``, ``.1``, … that the catalogue holds, in order."""
     head = text_id + ".bullets."
     found = [key for key in templates(__package__) if key.startswith(head) and key[len(head):].isdigit()]
     return sorted(found, key=lambda key: int(key[len(head):]))

@@ -27,7 +27,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.palette import palette_record
 from flightdyn.core.status import DEFAULT_CATEGORY
-from flightdyn.i18n import LANGUAGES, locale
+from flightdyn.i18n import languages, locale
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_eigenvalues,
                                           n_per_alpha_from_trim)
@@ -58,7 +58,7 @@ def api_palette(raw: Mapping) -> dict:
 def api_locale(raw: Mapping) -> dict:
     """The rules of :class:`~flightdyn.i18n.Locale` for each language (one home with the report and slides)."""
     Params(raw, {}, "/api/locale")
-    return {lang: locale(lang).to_json() for lang in LANGUAGES}
+    return {lang: locale(lang).to_json() for lang in languages()}
 
 
 def _bands(category: str) -> list[dict]:

@@ -64,7 +64,7 @@ def test_a_language_is_one_file(tmp_path, monkeypatch):
     writes the numbers (a German-style decimal comma and a dot for the thousands here), its messages
     the words."""
     german = (SHIPPED / "en.toml").read_text(encoding="utf-8")
-    german = german.replace('decimal = "."', 'decimal = ","').replace('thousands = "\\u202f"', 'thousands = "."')
+    german = german.replace('decimal = "."', 'decimal = ","').replace('thousands = ","', 'thousands = "."')
     german = german.replace('one = "{count} printed cell changes"', 'one = "{count} gedruckte Zelle ändert sich"')
     monkeypatch.setenv(CATALOGUES_ENV, str(_catalogue(tmp_path / "more", "de", german)))
     assert languages() == ("en", "fr", "de")
@@ -99,3 +99,18 @@ def test_a_catalogue_folder_or_name_that_is_wrong_is_an_input_error(tmp_path, mo
     monkeypatch.delenv(CATALOGUES_ENV)
     with pytest.raises(InputError, match="language 'de' is not available: use 'en', 'fr'"):
         message("labels.altitude_m", "de")
+
+
+def test_every_text_the_explorer_names_is_in_the_catalogue():
+    """The page names its texts by key (``data-i18n*`` attributes, ``t("key")`` in its scripts); each is an
+    ``explorer.*`` message of every language (a key left out would be shown as the key itself)."""
+    static = SHIPPED.parent / "web" / "static"
+    html = (static / "index.html").read_text(encoding="utf-8")
+    keys = set(re.findall(r'data-i18n(?:-html|-title|-placeholder|-aria)?="([^"]+)"', html))
+    for script in static.glob("*.js"):
+        keys |= set(re.findall(r"""\bt\(\s*["']([^"'`]+)["']""", script.read_text(encoding="utf-8")))
+    assert len(keys) > 100
+    for lang in languages():
+        served = set(messages(lang))
+        missing = sorted(k for k in keys if f"explorer.{k}" not in served)
+        assert not missing, (lang, missing)

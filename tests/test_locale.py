@@ -2,7 +2,8 @@
 
 The expected strings are written by hand from the French and English rules (Imprimerie nationale:
 decimal comma, thousands by a narrow no-break space from 10 000 up, the minus sign U+2212, a
-no-break space before a unit and before %), not by the code under test.
+no-break space before a unit and before %; English, SPEC decision 19: a decimal point, thousands by
+a comma from 10,000 up), not by the code under test.
 """
 
 from __future__ import annotations
@@ -26,8 +27,8 @@ FR, EN = locale("fr"), locale("en")
     (-0.5, 1, f"{MINUS}0,5", f"{MINUS}0.5"),
     (-0.04, 1, "0,0", "0.0"),  # a rounded zero has no sign
     (9999.0, 0, "9999", "9999"),  # four digits are not grouped
-    (10000.0, 0, f"10{NNBSP}000", f"10{NNBSP}000"),  # the SI's grouping in both languages
-    (-1234567.891, 2, f"{MINUS}1{NNBSP}234{NNBSP}567,89", f"{MINUS}1{NNBSP}234{NNBSP}567.89"),
+    (10000.0, 0, f"10{NNBSP}000", "10,000"),
+    (-1234567.891, 2, f"{MINUS}1{NNBSP}234{NNBSP}567,89", f"{MINUS}1,234,567.89"),
     (float("nan"), 2, "–", "–"),
 ])
 def test_number(value, decimals, fr, en):
@@ -46,7 +47,7 @@ def test_scientific_notation_is_one(value, digits, fr, en):
 def test_significant_digits_switch_to_powers_of_ten_outside_the_range():
     assert FR.significant(0.0012345) == "0,001234"
     assert EN.significant(27.3249) == "27.32"
-    assert EN.significant(10000.0) == f"10{NNBSP}000"  # never 1e+04
+    assert EN.significant(10000.0) == "10,000"  # never 1e+04
     assert FR.significant(3.2e-7) == "3,2 × 10⁻⁷"
     assert EN.significant(0.0) == "0"
 
@@ -63,7 +64,7 @@ def test_units_percentages_angles():
     ("g", 1e-5, "1 × 10⁻⁵", "1 × 10⁻⁵"),
     (".3g", 123456.0, "1,23 × 10⁵", "1.23 × 10⁵"),
     ("+.3f", 0.105, "+0,105", "+0.105"),
-    (",.0f", 12345.6, f"12{NNBSP}346", f"12{NNBSP}346"),
+    (",.0f", 12345.6, f"12{NNBSP}346", "12,346"),
     (".1%", 0.125, f"12,5{NBSP}%", "12.5%"),
     ("d", 160, "160", "160"),
     ("8.2f", 3.14159, "    3,14", "    3.14"),

@@ -123,4 +123,4 @@ def test_every_section_has_a_builder():
     """The report builds every section it lists (no section is skipped for want of its builder)."""
     from flightdyn import report
 
-    assert list(report._builders()) == [name for *_, name in report.SECTIONS]
+    assert list(report._builders()) == list(report.SECTIONS)

@@ -9,6 +9,7 @@ import re
 
 import pytest
 
+from flightdyn.i18n import message
 from flightdyn.model.registry import get_aircraft
 from flightdyn.report import SECTIONS, _summary_html, summarise
 from flightdyn.report.html import table_html
@@ -80,7 +81,7 @@ def test_report_is_in_one_language(a320_report_studies, lang):
         strings += list(_visible_strings(study, lang))
     ac = get_aircraft("A320")
     strings += [_summary_html(summarise(ac, {s.key: s.numbers for s in a320_report_studies}), lang)]
-    strings += [fr if lang == "fr" else en for _, en, fr, _ in SECTIONS]
+    strings += [message(f"report.sections.{name}", lang) for name in SECTIONS]
     problems = language_problems(strings, lang)
     assert not problems, "\n".join(problems)
 

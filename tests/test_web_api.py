@@ -519,3 +519,58 @@ def test_a_dead_worker_is_replaced():
         assert first.status_code in (200, 503), first.text
         assert c.get("/api/simulate", params=params).status_code == 200
         assert c.get("/api/modes", params=COND).status_code == 200
+
+
+# --- a failure is {"error", "code", "params"} (SPEC, errors) --------------------------------------
+
+
+@pytest.mark.parametrize("change, code, params", [
+    ({"mach": "0,78"}, "parameter", {"name": "mach", "given": "0,78"}),
+    ({"altitude": "FL400"}, "range", {"name": "altitude", "given": "FL400", "low": 0, "high": 11000,
+                                      "value": pytest.approx(12192)}),
+    ({"mass_coeff": "5"}, "range", {"name": "mass_coeff", "given": "5", "low": 0.1, "high": 1, "value": 5}),
+    ({"static_margin": None}, "parameter_missing", {"name": "static_margin"}),
+], ids=["malformed", "altitude-range", "mass-range", "missing"])
+def test_a_failure_names_its_code_and_parameter(client, change, code, params):
+    """The page writes a failure in its language from ``code`` and ``params``; ``error`` stays the command
+    line's English sentence."""
+    query = {k: v for k, v in (COND | change).items() if v is not None}
+    r = client.get("/api/modes", params=query)
+    doc = r.json()
+    assert r.status_code == 422 and set(doc) == {"error", "code", "params"}, doc
+    assert doc["code"] == code and doc["params"] == params, doc
+    assert doc["error"] and "\n" not in doc["error"]
+
+
+def test_no_equilibrium_and_a_worker_failure_have_their_codes(client):
+    r = client.get("/api/simulate", params=COND | {"altitude": "10000", "mach": "0.4", "mass_coeff": "1"})
+    assert r.status_code == 422 and r.json()["code"] == "no_equilibrium"
+    assert client.get("/api/nothing").json() == {"error": "no such page or route: /api/nothing", "code": "not_found",
+                                                 "params": {}}
+
+
+def test_every_code_the_server_answers_has_a_message_in_every_language():
+    """The codes given in the code (``code = "…"`` on an error class, ``code="…"`` at a raise site or an
+    answer) are each a message ``explorer.error.<code>`` of every catalogue, or a code the page never shows."""
+    import ast
+
+    from flightdyn.i18n import languages
+    from flightdyn.i18n.catalogue import messages
+
+    src = Path(__file__).resolve().parents[1] / "src" / "flightdyn"
+    codes = set()
+    for file in src.rglob("*.py"):
+        for node in ast.walk(ast.parse(file.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Assign) and [getattr(t, "id", getattr(t, "attr", None)) for t in node.targets] == ["code"] \
+                    and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
+                codes.add(node.value.value)
+            if isinstance(node, ast.Call):
+                for arg in [k.value for k in node.keywords if k.arg == "code"] + (
+                        node.args[2:3] if getattr(node.func, "id", None) in ("error_response", "error_record") else []):
+                    if isinstance(arg, ast.Constant) and isinstance(arg.value, str):
+                        codes.add(arg.value)
+    never_shown = {"error", "media_type", "bad_request", "not_found", "method"}  # not a request the page makes
+    assert {"input", "parameter", "range", "no_equilibrium", "design", "deadline"} <= codes
+    for lang in languages():
+        missing = sorted(c for c in codes - never_shown if f"explorer.error.{c}" not in messages(lang))
+        assert not missing, (lang, missing)

@@ -12,6 +12,7 @@ environment variable CI is set: then they fail.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -55,8 +56,9 @@ def _unavailable(reason: str):
     pytest.skip(reason)
 
 
-@pytest.fixture(scope="module")
-def server():
+@contextlib.contextmanager
+def serving():
+    """The explorer served in a thread on a free loopback port: its URL."""
     import uvicorn
 
     from flightdyn.cli.serve import bind
@@ -73,10 +75,18 @@ def server():
         if time.monotonic() > deadline or not thread.is_alive():
             pytest.fail("the explorer did not start within 20 s")
         time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
-    srv.should_exit = True
-    thread.join(timeout=10)
-    sock.close()
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        srv.should_exit = True
+        thread.join(timeout=10)
+        sock.close()
+
+
+@pytest.fixture(scope="module")
+def server():
+    with serving() as url:
+        yield url
 
 
 @pytest.fixture(scope="module")

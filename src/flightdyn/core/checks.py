@@ -37,14 +37,12 @@ def check_range(
     bad = ~np.isfinite(real)
     if np.any(bad):
         raise InputError(f"{name} must be a finite number, got {_fmt(real[bad].flat[0])}")
-    if low is not None:
-        out = real <= low if low_open else real < low
-        if np.any(out):
-            raise InputError(_message(name, real[out].flat[0], low, high, low_open, high_open, hint))
-    if high is not None:
-        out = real >= high if high_open else real > high
-        if np.any(out):
-            raise InputError(_message(name, real[out].flat[0], low, high, low_open, high_open, hint))
+    for bound, out in ((low, None if low is None else real <= low if low_open else real < low),
+                       (high, None if high is None else real >= high if high_open else real > high)):
+        if bound is not None and np.any(out):
+            first = float(real[out].flat[0])
+            raise InputError(_message(name, first, low, high, low_open, high_open, hint), code="range", value=first,
+                             low=low, high=high)
     return arr
 
 

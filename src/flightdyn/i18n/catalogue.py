@@ -270,6 +270,45 @@ def column(name: str, lang: str) -> str:
     return message(key, lang) if has_message(key, lang) else name
 
 
+@lru_cache(maxsize=None)
+def _phrases(source) -> dict[str, str]:
+    english = _read("en", source)[1]
+    return {text: text_id for text_id, text in english.items() if text_id.startswith("phrases.")}
+
+
+def translate(value: str, lang: str) -> str:
+    """``value``, a text a chart or a table wrote in English, in ``lang``: a whole label or cell that
+    is a phrase of the catalogue (``phrases.*``, found by its English text) first; else every phrase
+    of more than one word inside it, longest first, so that a short word is never translated inside
+    another.
+
+    Examples
+    --------
+    >>> translate("thrust-limited", "fr"), translate("Mach number M", "fr"), translate("Mach number M", "en")
+    ('poussée insuffisante', 'nombre de Mach M', 'Mach number M')
+    """
+    if lang == "en" or not isinstance(value, str):
+        return value
+    phrases = _phrases(_source("en"))
+    if value in phrases:
+        return message(phrases[value], lang)
+    out = value
+    for english in sorted((p for p in phrases if " " in p or "-" in p or "|" in p), key=len, reverse=True):
+        if english in out:
+            out = out.replace(english, message(phrases[english], lang))
+    return out
+
+
+def explorer_texts(lang: str) -> dict:
+    """The explorer's texts in ``lang``: ``{"messages": {key: text}, "plotly": {English: text}}`` (the
+    ``explorer.*`` messages, unfilled: the page fills their ``{placeholders}``; ``explorer_plotly.*``,
+    the texts of the charts' mode bar, by their English text)."""
+    english, found = messages("en"), messages(lang)
+    return {"messages": {text_id[len("explorer."):]: text for text_id, text in found.items()
+                         if text_id.startswith("explorer.")},
+            "plotly": {english[text_id]: text for text_id, text in found.items() if text_id.startswith("explorer_plotly.")}}
+
+
 def placeholders(template: str) -> frozenset[str]:
     """The names a template asks for; a placeholder is a plain name (the code computes its value).
 

@@ -1,7 +1,7 @@
 """One locale per language: every number a person reads is written here (issue 24).
 
 A :class:`Locale` writes a number the way its language does: the decimal mark, the thousands
-(from 10 000 up, in both languages, by a narrow no-break space: ``12 345``, the SI's rule), the
+(from 10 000 up: ``12 345`` by a narrow no-break space in French, ``12,345`` in English), the
 minus sign (``−``), one scientific notation (``1.5 × 10⁻³``, never ``1.5e-03``), a unit after a
 no-break space, a percentage, an angle. It writes numbers and nothing else: a string passes
 through untouched, so identifiers (``CS-25.337``, ``2.6.2``, ``A320-200``, file names) never
@@ -51,7 +51,7 @@ class Locale:
     >>> from flightdyn.i18n import locale
     >>> fr, en = locale("fr"), locale("en")
     >>> fr.number(-12345.678, 1), en.number(-12345.678, 1)
-    ('−12\u202f345,7', '−12\u202f345.7')
+    ('−12\u202f345,7', '−12,345.7')
     >>> fr.significant(0.0012345), en.sci(1.45e-05, 2), fr.percent(0.125, 1), en.unit(98.24, 1, "s")
     ('0,001234', '1.45 × 10⁻⁵', '12,5\u00a0%', '98.2\u00a0s')
     >>> fr.format(2.5, ".3f"), fr.format(1e-15, ".0e"), fr.format(10000.0, "g"), fr.format(0.105, "+.3f")
@@ -153,7 +153,7 @@ class Locale:
         --------
         >>> from flightdyn.i18n import locale
         >>> locale("fr").numeral("-1.5e-05"), locale("fr").numeral("CS-25.337"), locale("en").numeral("15000")
-        ('−1,5 × 10⁻⁵', 'CS-25.337', '15\u202f000')
+        ('−1,5 × 10⁻⁵', 'CS-25.337', '15,000')
         """
         found = _NUMERAL.fullmatch(text.strip())
         if found is None or not (found["int"] or found["frac"]):

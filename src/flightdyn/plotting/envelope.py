@@ -13,7 +13,7 @@ import xarray as xr
 from flightdyn.core.palette import LEVEL_HATCHES, STATUS_HATCHES, level_colours, status_colours
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.envelope import STATUS_CODES
-from flightdyn.i18n import pick, text, translate_fr
+from flightdyn.i18n import message, text, translate
 from flightdyn.plotting.style import HATCH_COLOR, axes, hatch_categories, new_figure
 
 
@@ -52,31 +52,31 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None):
     a = grid[0, 0]
     a.pcolormesh(x, y, ds.status_code.values, cmap=status_cmap, norm=status_norm, shading="nearest", rasterized=True)
     hatch_categories(a, x, y, ds.status_code.values, {STATUS_CODES[k]: h for k, h in STATUS_HATCHES.items()})
-    a.set_title(pick("trim status", "statut du trim", lang))
+    a.set_title(text("trim_status", lang))
     present = sorted(set(np.unique(ds.status_code.values)))
     names = {v: k for k, v in STATUS_CODES.items()}
     status_handles = [Patch(facecolor=status_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=STATUS_HATCHES[names[int(c)]],
-                            label=translate_fr(names[int(c)]) if lang == "fr" else names[int(c)]) for c in present]
+                            label=translate(names[int(c)], lang)) for c in present]
     a.legend(handles=status_handles, fontsize=10, loc="lower right")
     level_cmap = ListedColormap(level_colours())
     level_norm = BoundaryNorm(np.arange(-0.5, 5.5), level_cmap.N)
-    for a, name, title in ((grid[0, 1], "level_sp_damping", pick("short-period damping level", "niveau d'amortissement d'incidence", lang)),
-                           (grid[1, 0], "level_phugoid", pick("phugoid level", "niveau de la phugoïde", lang))):
+    for a, name, title in ((grid[0, 1], "level_sp_damping", text("short_period_damping_level", lang)),
+                           (grid[1, 0], "level_phugoid", text("phugoid_level", lang))):
         a.pcolormesh(x, y, ds[name].values, cmap=level_cmap, norm=level_norm, shading="nearest", rasterized=True)
         hatch_categories(a, x, y, ds[name].values, LEVEL_HATCHES)
-        a.set_title(f"{title} ({pick('category', 'catégorie', lang)} {ds.attrs.get('category', DEFAULT_CATEGORY)})")
+        a.set_title(message("labels.title_category", lang, title=title, category=ds.attrs.get("category", DEFAULT_CATEGORY)))
         present = sorted(set(np.unique(ds[name].values)))
-        a.legend(handles=[Patch(facecolor=level_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=LEVEL_HATCHES[int(c)], label=pick("not assessed", "non évalué", lang) if c == 0 else
-                                f"{pick('Level', 'Niveau', lang)} {int(c)}" if c < 4 else pick("worse than 3", "pire que 3", lang))
+        a.legend(handles=[Patch(facecolor=level_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=LEVEL_HATCHES[int(c)], label=text("not_assessed", lang) if c == 0 else
+                                message("labels.level_n", lang, level=int(c)) if c < 4 else text("worse_than_3", lang))
                           for c in present], fontsize=10, loc="lower right")
     a = grid[1, 1]
     if "max_bank" in ds:
         mesh = a.pcolormesh(x, y, np.rad2deg(ds.max_bank.values), cmap="viridis", shading="nearest", rasterized=True)
-        fig.colorbar(mesh, ax=a, label=pick("limiting bank (deg)", "inclinaison limite (deg)", lang))
-        a.set_title(pick("steepest level turn", "virage en palier le plus serré", lang))
+        fig.colorbar(mesh, ax=a, label=text("limiting_bank_deg", lang))
+        a.set_title(text("steepest_level_turn", lang))
     if "real_max_mach" in ds:
         lines = [a.plot(ds.real_max_mach.values, y, "k-", lw=2)[0] for a in grid.ravel()]
-        lines[0].set_label(pick("real limit (V_MO, M_MO)", "limite réelle (V_MO, M_MO)", lang))
+        lines[0].set_label(text("real_limit_v_mo_m_mo", lang))
         grid[0, 0].legend(handles=status_handles + [lines[0]], fontsize=10, loc="lower right")
     for a in grid[1, :]:
         a.set_xlabel(text("mach", lang))

@@ -11,7 +11,7 @@ import numpy as np
 from flightdyn.core.errors import InputError
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.qualities.handling import MIL_F_8785C_CLASS_III, NOT_ASSESSED, HandlingLevels, check_category
-from flightdyn.i18n import pick
+from flightdyn.i18n import message, text
 from flightdyn.core.palette import LEVEL_COLOURS
 from flightdyn.plotting.style import RC, axes, new_figure
 
@@ -107,7 +107,7 @@ def short_period_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_C
         c_text = f"CAP ≥ {f.cap_low:g}" if math.isinf(f.cap_high) else f"{f.cap_low:g} ≤ CAP ≤ {f.cap_high:g}"
         ax.add_patch(Rectangle((d.low, f.cap_low), hi_z - d.low, hi_c - f.cap_low, facecolor=_LEVEL_COLOURS[level],
                                alpha=0.45, edgecolor="black", linewidth=1.0,
-                               label=f"{pick('Level', 'Niveau', lang)} {level} : {z_text}, {c_text}{wn_text}" if lang == "fr" else f"Level {level}: {z_text}, {c_text}{wn_text}"))
+                               label=message("labels.level_band", lang, level=level, criteria=f"{z_text}, {c_text}{wn_text}")))
     if closed_loop is not None and open_loop.shape == closed_loop.shape:  # join each open/closed pair
         both = (np.asarray(open_loop.overall) != NOT_ASSESSED) & (np.asarray(closed_loop.overall) != NOT_ASSESSED)
         for k in zip(*np.nonzero(np.atleast_1d(both))):
@@ -116,14 +116,15 @@ def short_period_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_C
             ax.plot([z0, z1], [c0, c1], color="grey", linewidth=0.8, alpha=0.7)
     for key, pts, label in (("open", pts_open, labels[0]), ("closed", pts_closed, labels[1])):
         if pts is not None:
-            ax.scatter(pts["sp_zeta"], pts["cap"], label=f"{label} ({pts['cap'].size} points)", zorder=3,
+            ax.scatter(pts["sp_zeta"], pts["cap"], label=message("labels.series_points", lang, series=label,
+                                                                 count=pts["cap"].size), zorder=3,
                        **_POINT_STYLE[key])
     ax.set_yscale("log")
     ax.set_xlim(-0.04 * x_max, x_max)  # the 0 tick clear of the log axis labels
     ax.set_ylim(y_lo, y_hi)
-    ax.set_xlabel(pick("short-period damping ratio ζ_sp (-)", "amortissement de l'incidence ζ_sp (-)", lang), fontsize=RC["axes.labelsize"])
+    ax.set_xlabel(text("short_period_damping_ratio_sp", lang), fontsize=RC["axes.labelsize"])
     ax.set_ylabel("CAP = ω_sp² / (n/α) (rad s⁻² g⁻¹)", fontsize=RC["axes.labelsize"])
-    _style(ax, title or pick(f"Short-period damping vs CAP — MIL-F-8785C Class III, Category {cat}", f"Amortissement d'incidence et CAP — MIL-F-8785C classe III, catégorie {cat}", lang))
+    _style(ax, title or message("labels.short_period_chart_title", lang, category=cat))
     ax.legend(fontsize=RC["legend.fontsize"], loc="upper right", framealpha=0.9)
     return fig
 
@@ -183,18 +184,20 @@ def cap_chart(open_loop, *, closed_loop=None, category: str = DEFAULT_CATEGORY,
             ax.plot(x, np.sqrt(value * x), style, color="black", linewidth=1.2)
         if f.wn_min > 0 and level < 3:
             ax.axhline(f.wn_min, color="black", linestyle=":", linewidth=1.2)
-            ax.annotate(f"ω_sp = {f.wn_min:g} rad/s ({pick('Level', 'niveau', lang)} {level}{pick(' & 3', ' et 3', lang) if level == 2 else ''})",
+            ax.annotate(message("labels.wn_min_levels_2_3" if level == 2 else "labels.wn_min_level", lang, wn=f.wn_min,
+                                level=level),
                         (x[0], f.wn_min), xytext=(6, 4), textcoords="offset points", fontsize=RC["legend.fontsize"])
     for key, pts, label in (("open", pts_open, labels[0]), ("closed", pts_closed, labels[1])):
         if pts is not None:
-            ax.scatter(pts["n_alpha"], pts["sp_wn"], label=f"{label} ({pts['cap'].size} points)", zorder=3,
+            ax.scatter(pts["n_alpha"], pts["sp_wn"], label=message("labels.series_points", lang, series=label,
+                                                                 count=pts["cap"].size), zorder=3,
                        **_POINT_STYLE[key])
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(x[0], x[-1])
     ax.set_ylim(y_lo, y_hi)
     ax.set_xlabel("n/α = q̄ S C_Lα / (m g) (g/rad)", fontsize=RC["axes.labelsize"])
-    ax.set_ylabel(pick("short-period natural frequency ω_sp (rad/s)", "pulsation propre de l'incidence ω_sp (rad/s)", lang), fontsize=RC["axes.labelsize"])
-    _style(ax, title or pick(f"Short-period frequency requirement — MIL-F-8785C Class III, Category {cat}", f"Exigence de pulsation d'incidence — MIL-F-8785C classe III, catégorie {cat}", lang))
+    ax.set_ylabel(text("short_period_natural_frequency_sp", lang), fontsize=RC["axes.labelsize"])
+    _style(ax, title or message("labels.cap_chart_title", lang, category=cat))
     ax.legend(fontsize=RC["legend.fontsize"], loc="lower right", framealpha=0.9)
     return fig

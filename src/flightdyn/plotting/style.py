@@ -181,17 +181,17 @@ def save_figure(fig, path, **savefig_kwargs):
 def locale_formatter(inner, lang: str):
     """Matplotlib's own tick formatter ``inner`` (its choice of ticks, decimals and offset kept), its
     labels and offset written by the language's :class:`~flightdyn.i18n.Locale` (``0,5``,
-    ``−1,5 × 10⁻⁵``, ``10 000``); a label that is not a number (a category) translated (French)."""
+    ``−1,5 × 10⁻⁵``, ``10 000``); a label that is not a number (a category) translated."""
     from matplotlib.ticker import Formatter
 
-    from flightdyn.i18n import locale, translate_fr
+    from flightdyn.i18n import locale, translate
 
     loc = locale(lang)
 
     class LocaleFormatter(Formatter):
         def __call__(self, x, pos=None):
             label = loc.numeral(inner(x, pos))
-            return translate_fr(label) if lang == "fr" else label
+            return translate(label, lang)
 
         def set_axis(self, axis):
             super().set_axis(axis)
@@ -208,20 +208,20 @@ def locale_formatter(inner, lang: str):
 
 def localize(fig, lang: str):
     """A figure's texts in ``lang``, drawn: every tick label and offset written by the language's
-    :class:`~flightdyn.i18n.Locale` (:func:`locale_formatter`, linear axes); for French, the phrases of
-    :data:`flightdyn.i18n.FR_PHRASES` drawn by language-neutral library charts translated, and the
+    :class:`~flightdyn.i18n.Locale` (:func:`locale_formatter`, linear axes); in another language than English, the phrases of
+    :func:`flightdyn.i18n.translate` drawn by language-neutral library charts translated, and the
     numbers those texts hold written by the locale (:meth:`~flightdyn.i18n.Locale.numerals_in`,
     identifiers left alone) with French punctuation."""
     from matplotlib.text import Text
 
-    from flightdyn.i18n import locale, translate_fr
+    from flightdyn.i18n import locale, translate
 
     loc = locale(lang)
-    if lang == "fr":
+    if lang != "en":
         for artist in fig.findobj(Text):
             value = artist.get_text()
             if value and not value.startswith("$"):
-                artist.set_text(loc.punctuate(loc.numerals_in(translate_fr(value))))
+                artist.set_text(loc.punctuate(loc.numerals_in(translate(value, lang))))
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
             if axis.get_scale() == "linear" and not getattr(axis.get_major_formatter(), "localized", False):

@@ -82,6 +82,8 @@ METHODS = ("place", "acker")
 class DesignError(FlightdynError):
     """The feedback cannot be designed (uncontrollable pair, no reachable Level 1 target, bad placement)."""
 
+    code = "design"
+
 
 @dataclass(frozen=True)
 class TargetPoles:

@@ -22,21 +22,14 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.registry import list_aircraft
 from flightdyn.core.errors import InputError
 from flightdyn.core.files import atomic_folder, check_output_dir
-from flightdyn.i18n import check_lang, locale, pick, translate_fr
+from flightdyn.i18n import check_lang, locale, message, text, translate
 from flightdyn.core.processes import worker_pool
 from flightdyn.core.status import Status
 from flightdyn.core.jsonable import to_jsonable_tree
 from flightdyn.report import html as page_html
 
 #: Sections of the report: (anchor, English heading, French heading, builder name).
-SECTIONS = (
-    ("session1", "Session 1 — the aircraft model", "Séance 1 — analyse du modèle avion", "session1"),
-    ("session2", "Session 2 — trim and linearization", "Séance 2 — trim et linéarisation", "session2"),
-    ("session3", "Session 3 — longitudinal response", "Séance 3 — réponse longitudinale", "session3"),
-    ("turn", "Level turns", "Virages en palier", "turn"),
-    ("envelope", "Flight envelope", "Domaine de vol", "envelope"),
-    ("validity", "How real is the model?", "Le modèle face aux avions réels", "validity"),
-)
+SECTIONS = ("session1", "session2", "session3", "turn", "envelope", "validity")
 
 
 #: The study function of each section: (module of :mod:`flightdyn.studies`, function), imported on use.
@@ -129,7 +122,7 @@ def _section_studies(name: str, ac, part: str = "whole") -> list:
 
 def check_sections(sections) -> tuple[str, ...]:
     """Section names, checked (default: all of :data:`SECTIONS`)."""
-    known = [name for _, _, _, name in SECTIONS]
+    known = list(SECTIONS)
     if sections is None:
         return tuple(known)
     bad = [s for s in sections if s not in known]
@@ -174,7 +167,7 @@ def _build_into(ac, work: Path, *, lang: str, wanted, workers: int = 1, progress
     _make_folders(work)
     # every section has a builder now (they were optional when session 3 and the turns could be
     # missing): only the sections asked for are built, in the order of SECTIONS
-    names = [name for *_, name in SECTIONS if name in wanted]
+    names = [name for name in SECTIONS if name in wanted]
     keep_for = (ac,) if keep else ()
     if workers > 1:
         with worker_pool(min(workers, len(names))) as pool:
@@ -200,12 +193,12 @@ def _make_folders(work: Path) -> None:
 def _write_page(ac, work: Path, lang: str, results: dict) -> None:
     """``index.html`` and ``summary.json`` of one aircraft from its sections' (blocks, numbers), in the order
     of :data:`SECTIONS`."""
-    sections = [(anchor, pick(en, fr, lang), results[name][0]) for anchor, en, fr, name in SECTIONS if name in results]
+    sections = [(name, message(f"report.sections.{name}", lang), results[name][0]) for name in SECTIONS if name in results]
     numbers = {key: value for _, found in results.values() for key, value in found.items()}
     summary = summarise(ac, numbers)
     (work / "summary.json").write_text(json.dumps(to_jsonable_tree(summary), indent=2, allow_nan=False) + "\n",
                                        encoding="utf-8")
-    title = pick(f"{ac.full_name} — longitudinal flight dynamics", f"{ac.full_name} — dynamique longitudinale", lang)
+    title = message("report.title", lang, name=ac.full_name)
     (work / "index.html").write_text(page_html.page(title, sections, _summary_html(summary, lang), lang), encoding="utf-8")
 
 
@@ -229,39 +222,35 @@ def _summary_html(summary: dict, lang: str) -> str:
     f = loc.format
     items = []
     if "max_lift_to_drag" in summary:
-        items.append(pick("Maximum lift-to-drag ratio", "Finesse maximale", lang) + ": " + ", ".join(
+        items.append(text("maximum_lift_to_drag_ratio", lang) + ": " + ", ".join(
             f"{f(e['value'], '.2f')} (m_s = {f(e['static_margin'], 'g')}, α = {f(np.rad2deg(e['alpha_rad']), '.2f')}°)"
             for e in summary["max_lift_to_drag"]))
     if "trim_counts" in summary:
-        items.append(pick("Trim statuses on the seed grid", "Statuts de trim sur la grille", lang) + ": " + ", ".join(
-            f"{translate_fr(k) if lang == 'fr' else k} {v}" for k, v in summary["trim_counts"].items()))
+        items.append(text("trim_statuses_on_the_seed_grid", lang) + ": " + ", ".join(
+            f"{translate(k, lang)} {v}" for k, v in summary["trim_counts"].items()))
     if "handling_counts" in summary:
         h = summary["handling_counts"]
-        items.append(pick("Level 1 points (category B, ok points)", "Points de niveau 1 (catégorie B, points ok)", lang)
-                     + f": A4 {h['a4']['level_1']}, " + pick("5-state model", "modèle à 5 états", lang) + f" {h['a5']['level_1']}")
+        items.append(text("level_1_points_category_b_ok_points", lang)
+                     + f": A4 {h['a4']['level_1']}, " + text("five_state_model", lang) + f" {h['a5']['level_1']}")
     if "robustness" in summary:
         r = summary["robustness"]
-        items.append(pick("Closed loop Level 1 on both models", "Boucle fermée de niveau 1 sur les deux modèles", lang)
-                     + f": {pick('one gain', 'gain unique', lang)} {r['single_gain_level_1_points']}/{r['points']}, "
-                     + f"{pick('gain schedule', 'table de gains', lang)} {r['scheduled_gain_level_1_points']}/{r['points']}")
+        items.append(text("closed_loop_level_1_on_both_models", lang)
+                     + f": {text('one_gain', lang)} {r['single_gain_level_1_points']}/{r['points']}, "
+                     + f"{text('gain_schedule', lang)} {r['scheduled_gain_level_1_points']}/{r['points']}")
     if "phugoid" in summary:
         p = summary["phugoid"]
-        items.append(pick("Phugoid period", "Période de la phugoïde", lang)
+        items.append(text("phugoid_period", lang)
                      + f": A4 {loc.unit(p['period_a4_s'], 1, 's')}, A5 {loc.unit(p['period_a5_s'], 1, 's')}, "
-                     + pick("non-linear simulation", "simulation non linéaire", lang) + f" {loc.unit(p['period_sim_s'], 1, 's')}")
+                     + text("non_linear_simulation", lang) + f" {loc.unit(p['period_sim_s'], 1, 's')}")
     if "feedback" in summary:
         k = summary["feedback"]["K"]
-        items.append(pick("PHR feedback gain K", "Gain du retour d'état K", lang) + " = [" + ("; " if lang == "fr" else ", ").join(f(v, ".4g") for v in k) + "]")
+        items.append(text("phr_feedback_gain_k", lang) + " = [" + ("; " if lang == "fr" else ", ").join(f(v, ".4g") for v in k) + "]")
     if "validity" in summary and summary["validity"].get("drag_ratio_median") is not None \
             and summary["validity"].get("grid_outside") is not None:
         v = summary["validity"]
-        drag, thrust = f(v["drag_ratio_median"], ".2f"), f(v["thrust_ratio_cruise_median"], ".2f")
-        seed, openap = f(v["ld_max"]["seed"], ".1f"), f(v["ld_max"]["openap"], ".1f")
-        items.append(pick("Against the real aircraft: ", "Face à l'avion réel : ", lang) + pick(
-            f"drag {drag}x OpenAP's, maximum thrust {thrust}x, L/D max {seed} against {openap}; "
-            f"{v['grid_outside']} of {v['grid_points']} grid points outside the real envelope",
-            f"traînée {drag} fois celle d'OpenAP, poussée maximale {thrust} fois, finesse maximale {seed} contre "
-            f"{openap} ; {v['grid_outside']} des {v['grid_points']} points de la grille hors du domaine réel", lang))
+        items.append(message("report.summary.validity", lang, drag=v["drag_ratio_median"],
+                             thrust=v["thrust_ratio_cruise_median"], seed=v["ld_max"]["seed"],
+                             openap=v["ld_max"]["openap"], outside=v["grid_outside"], points=v["grid_points"]))
     lis = "".join(f"<li>{page_html.html.escape(loc.punctuate(i))}</li>" for i in items)
     return f"<ul>{lis}</ul>" if lis else ""
 
@@ -356,7 +345,7 @@ def _fleet_sections(ac, work: Path, lang: str, sections, formats, keep: bool) ->
     """One aircraft's sections in a fleet (only its own part of a section of :data:`_SPLIT`)."""
     keep_for = (ac,) if keep else ()
     return {name: _build_section(name, ac, work, lang, None, formats, keep_for, "own" if name in _SPLIT else "whole")
-            for *_, name in SECTIONS if name in sections}
+            for name in SECTIONS if name in sections}
 
 
 def _with_common(common: tuple[list[str], dict], own: tuple[list[str], dict]) -> tuple[list[str], dict]:

@@ -7,7 +7,7 @@ import html
 import numpy as np
 import pandas as pd
 
-from flightdyn.i18n import column, has_message, locale, pick, translate_fr
+from flightdyn.i18n import column, has_message, locale, text, translate
 
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#1b1b1b;line-height:1.45}
@@ -29,8 +29,8 @@ def _cell(value, lang: str):
         return locale(lang).format(value, "d")
     if isinstance(value, str) and has_message(f"columns.{value}", lang):
         return column(value, lang)
-    if isinstance(value, str) and lang == "fr":
-        return locale(lang).punctuate(locale(lang).numerals_in(translate_fr(value)))
+    if isinstance(value, str):
+        return locale(lang).punctuate(locale(lang).numerals_in(translate(value, lang)))
     return value
 
 
@@ -57,7 +57,7 @@ def block(study, figure_stem: str | None, data_file: str | None, lang: str, form
     """One question: heading, figure (if any), finding, table, links to the files (the figure in ``formats``)."""
     links = [f'<a href="{figure_stem}.{fmt}">{fmt.upper()}</a>' for fmt in formats] if figure_stem else []
     if data_file:
-        links.append(f'<a href="{data_file}">{pick("data", "données", lang)}</a>')
+        links.append(f'<a href="{data_file}">{text("data", lang)}</a>')
     figure = (f'<figure><img src="{figure_stem}.png" alt="{html.escape(study.heading(lang))}"></figure>'
               if figure_stem else "")
     files = f'<p class="files">{" · ".join(links)}</p>' if links else ""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.i18n import locale, pick, text
+from flightdyn.i18n import message, locale, text
 from flightdyn.plotting.style import COLORS
 
 #: Figure size (in) = picture size on the slide.
@@ -144,8 +144,8 @@ def thrust_needed(study, lang: str, point: dict):
     for j, alt in enumerate(d.altitude.values):
         sel = d.sel(altitude=alt)
         h = locale(lang).unit(alt, 0, "m")
-        ax.plot(sel.mach, sel.thrust_needed / 1e3, color=COLORS[j], label=pick(f"needed, {h}", f"nécessaire, {h}", lang))
-        ax.plot(sel.mach, sel.max_thrust / 1e3, "--", color=COLORS[j], lw=2.2, label=pick(f"maximum, {h}", f"maximale, {h}", lang))
+        ax.plot(sel.mach, sel.thrust_needed / 1e3, color=COLORS[j], label=message("labels.needed_at", lang, altitude=h))
+        ax.plot(sel.mach, sel.max_thrust / 1e3, "--", color=COLORS[j], lw=2.2, label=message("labels.maximum_at", lang, altitude=h))
     return _finish(fig, ax, lang, _label("mach", lang), _label("thrust_kn", lang), loc="upper left")
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 from flightdyn.core.errors import InputError
+from flightdyn.i18n import translate
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, say, text_slide
 
@@ -52,7 +53,7 @@ def limits(F, lang):
     """v1: the real limits, and the grid points beyond them."""
     n = _v(F, "v1")
     lim, grid = n["limits"], n["grid"]
-    reasons = ", ".join(f"{v} {k}" for k, v in grid["by_reason"].items()) or say("reality_slides.limits.none", lang)
+    reasons = ", ".join(f"{v} {translate(k, lang)}" for k, v in grid["by_reason"].items()) or say("reality_slides.limits.none", lang)
     title = say("reality_slides.limits.title", lang, grid_outside=grid['outside'], grid_points=grid['points'], name=F.aircraft.name)
     rows = (("M_MO", num(lim["mmo"], 2, lang)), ("V_MO (CAS)", f"{num(lim['vmo_kt'], 0, lang)} kt"),
             (say("reality_slides.limits.ceiling", lang), f"{num(lim['ceiling_m'], 0, lang)} m"),
@@ -106,7 +107,7 @@ def short_period(F, lang):
     """v3: the short period against JSBSim at the seed's margin and at JSBSim's own margin."""
     pts = _jsbsim_points(F)
     p0, p1 = pts[0], pts[1]
-    model = validity(F.aircraft)["v3"].title["en"].split("JSBSim's ")[-1]
+    model = validity(F.aircraft)["v3"].numbers["model"]
     v = dict(p1_m_s=g(round(p1['m_s'], 2), lang), p1_sp_wn_seed=num(p1['sp_wn_seed_radps'], 2, lang),
              p1_sp_wn_JSBSim=num(p1['sp_wn_jsbsim_radps'], 2, lang), model=model,
              p0_altitude_m=num(p0['altitude_m'], 0, lang), p0_mach=g(p0['mach'], lang), p0_m_s=g(p0['m_s'], lang),

@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.i18n import check_lang, locale
+from flightdyn.i18n import locale
 from flightdyn.slides.deck import Slide
 from flightdyn.studies.prose import du, fill, le, templates
 
-__all__ = ["deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "tr", "unit"]
+__all__ = ["deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "unit"]
 
 
 def num(value: float, digits: int = 1, lang: str = "en") -> str:
@@ -39,12 +39,6 @@ def unit(value: float, digits: int, name: str, lang: str = "en") -> str:
 def deg(angle_rad: float, digits: int = 1, lang: str = "en") -> str:
     """An angle given in radians, written in degrees (``16.9°``)."""
     return locale(lang).angle(np.rad2deg(angle_rad), digits)
-
-
-def tr(lang: str):
-    """A chooser ``t(en, fr)`` for ``lang``."""
-    check_lang(lang)
-    return (lambda en, fr: fr) if lang == "fr" else (lambda en, fr: en)
 
 
 def sci(value: float, digits: int = 1, lang: str = "en") -> str:

@@ -73,5 +73,5 @@ def no_equilibrium_study(section: str, aircraft, reason: str) -> Study:
     """
     from flightdyn.studies.prose import texts
 
-    return Study(f"{section}-none", {"en": "No equilibrium to study", "fr": "Pas d'équilibre à étudier"}, None,
+    return Study(f"{section}-none", texts("report.no_equilibrium_title"), None,
                  {"no_equilibrium": True}, texts("report.no_equilibrium", name=aircraft.name, reason=reason), None)

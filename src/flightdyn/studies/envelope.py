@@ -9,7 +9,7 @@ import pandas as pd
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.limits import limits_known, real_limits
 from flightdyn.studies.base import Study
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.prose import listed, texts, translated, words
 from flightdyn.core.status import Status
 
 
@@ -33,9 +33,8 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     has = ds.level_overall.values > 0
     level_share = {int(k): float((ds.level_overall.values[has] == k).mean()) for k in np.unique(ds.level_overall.values[has])}
     feasible = np.isin(ds.status.values, (Status.OK, Status.IDLE_LIMITED))
-    from flightdyn.i18n import translate_fr
 
-    shares = listed("envelope.share", [{"status": {"en": k, "fr": translate_fr(k)}, "pct": 100 * v}
+    shares = listed("envelope.share", [{"status": translated(k), "pct": 100 * v}
                                        for k, v in status_share.items()])
     axes_values = dict(mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
                        static_margin=static_margin)
@@ -43,7 +42,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
                "mass_coeff": mass_coeff}
     model_bank = np.rad2deg(ds.model_max_bank.values)
     if not np.isfinite(model_bank).any():  # nothing trims: say so, the maps stay (one status)
-        en, fr = both("envelope.no_trim", shares=shares, **axes_values)
+        finding = texts("envelope.no_trim", shares=shares, **axes_values)
         numbers.update(steepest_turn=None, steepest_real_turn=None, ok_outside_real_envelope_share=0.0)
     else:
         i = np.unravel_index(np.nanargmax(model_bank), model_bank.shape)
@@ -68,15 +67,15 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
             turns = texts("envelope.no_limits", **model_values)
         numbers.update(steepest_real_turn=real_best, ok_outside_real_envelope_share=outside_feasible)
         levels = listed("envelope.level", [{"level": k, "pct": 100 * v} for k, v in level_share.items()])
-        en, fr = both("envelope.finding", shares=shares, category=ds.attrs["category"], levels=levels, turns=turns,
-                      **axes_values)
+        finding = texts("envelope.finding", shares=shares, category=ds.attrs["category"], levels=levels, turns=turns,
+                        **axes_values)
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
     def plot(study, fig, lang, ax=None):
         plot_envelope(study.data, lang=lang, fig=fig)
 
-    return Study("e1", {"en": "Flight envelope: trim, handling qualities, turns", "fr": "Domaine de vol : trim, qualités de vol, virages"},
-                 ds, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("e1", words("flight_envelope_trim_handling"),
+                 ds, numbers, finding, plot, table.round(3))
 
 
 def envelope_studies(aircraft) -> list[Study]:

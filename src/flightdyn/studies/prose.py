@@ -16,10 +16,11 @@ raises :class:`TemplateError`.
 
 from __future__ import annotations
 
-from flightdyn.i18n import CatalogueError, languages, locale
+from flightdyn.i18n import CatalogueError, languages, locale, text, translate
 from flightdyn.i18n.catalogue import du, fill_template, le, messages
 
-__all__ = ["TemplateError", "both", "du", "fill", "in_languages", "le", "listed", "say", "templates", "texts"]
+__all__ = ["TemplateError", "both", "du", "fill", "in_languages", "le", "listed", "say", "templates", "texts",
+           "translated", "words"]
 
 #: A text id, a template or a value that does not fit (the catalogue's error).
 TemplateError = CatalogueError
@@ -68,6 +69,18 @@ def in_languages(write) -> dict[str, str]:
     '0,50\u202f; −1,25'
     """
     return {lang: write(locale(lang)) for lang in languages()}
+
+
+def words(key: str) -> dict[str, str]:
+    """``{lang: text(key, lang)}`` for every language: the label ``key`` (``labels.<key>``) as a
+    study's title, a legend or a value of :func:`texts` takes it."""
+    return {lang: text(key, lang) for lang in languages()}
+
+
+def translated(value: str) -> dict[str, str]:
+    """``{lang: translate(value, lang)}`` for every language: an English phrase a table or a chart
+    wrote (:func:`flightdyn.i18n.translate`), as :func:`texts` takes it."""
+    return {lang: translate(value, lang) for lang in languages()}
 
 
 def _in(value, lang):

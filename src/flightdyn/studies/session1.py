@@ -17,7 +17,7 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
 from flightdyn.i18n import text
-from flightdyn.studies.prose import both, in_languages, listed, texts
+from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.plotting.style import axes, label_axes, literal
@@ -68,9 +68,9 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
         "mach_ratio": float(hi[0] / lo[0]),
         "f0_n": ac.max_thrust,
     }
-    en, fr = both("session1.q1_max_thrust.finding", h=h[0], h_2=h[-1], altitude_ratio=numbers['altitude_ratio'],
-                  density_ratio_power=numbers['density_ratio_power'], mach=mach[0], mach_2=mach[-1],
-                  mach_ratio=numbers['mach_ratio'], lo=lo[0] / 1e3, max_thrust_ac=ac.max_thrust / 1e3)
+    finding = texts("session1.q1_max_thrust.finding", h=h[0], h_2=h[-1], altitude_ratio=numbers['altitude_ratio'],
+                    density_ratio_power=numbers['density_ratio_power'], mach=mach[0], mach_2=mach[-1],
+                    mach_ratio=numbers['mach_ratio'], lo=lo[0] / 1e3, max_thrust_ac=ac.max_thrust / 1e3)
     table = pd.DataFrame(fmax / 1e3, index=[f"{a:.0f} m" for a in h], columns=[f"{m:.2f}" for m in mach]).iloc[:, ::10]
 
     def plot(study, fig, lang, ax=None):
@@ -79,8 +79,8 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
             a.plot(study.data.mach, study.data.max_thrust.sel(altitude=alt) / 1e3, label=f"h = {alt:.0f} m")
         label_axes(a, text("mach", lang), text("max_thrust_kn", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s1q1", {"en": "Maximum thrust vs Mach", "fr": "Poussée maximale en fonction du Mach"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(1))
+    return Study("s1q1", words("maximum_thrust_vs_mach"),
+                 data, numbers, finding, plot, table.round(1))
 
 
 def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
@@ -101,8 +101,8 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
     cls = in_languages(lambda loc: loc.join(f"{loc.format(c, '.3f')} (δ_PHR = {loc.format(x, 'g')}°)"
                                             for x, c in zip(dphr_deg, cl_max)))
     outside = "" if in_range else texts("session1.q2_lift.outside")
-    en, fr = both("session1.q2_lift.finding", stall_alpha_deg=numbers['stall_alpha_deg'], cls=cls,
-                  cl_alpha_cfg=float(cfg.cl_alpha), cl_dphr_cfg=float(cfg.cl_dphr), outside=outside)
+    finding = texts("session1.q2_lift.finding", stall_alpha_deg=numbers['stall_alpha_deg'], cls=cls,
+                    cl_alpha_cfg=float(cfg.cl_alpha), cl_dphr_cfg=float(cfg.cl_dphr), outside=outside)
     table = pd.DataFrame({"δ_PHR (deg)": list(dphr_deg), "α_stall (deg)": numbers["stall_alpha_deg"],
                           "C_Lmax": [float(c) for c in cl_max]})
 
@@ -114,8 +114,8 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
         a.axvline(numbers["stall_alpha_deg"], ls="--", color="0.4", lw=1.2, label=f"{text('stall', lang)} α = {numbers['stall_alpha_deg']:.1f}°")
         label_axes(a, text("alpha_deg", lang), text("cl", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s1q2", {"en": "Lift coefficient vs angle of attack", "fr": "Coefficient de portance en fonction de l'incidence"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s1q2", words("lift_coefficient_vs_angle_of_attack"),
+                 data, numbers, finding, plot, table.round(3))
 
 
 def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
@@ -131,7 +131,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
     numbers = {"cm_alpha_per_rad": {f"{m:g}": float(s) for m, s in zip(ms, slope)}, "cm0": C_M0}
     slopes = in_languages(lambda loc: loc.join(f"{loc.format(s, '+.3f')} (m_s = {loc.format(m, 'g')})"
                                                for m, s in zip(ms, slope)))
-    en, fr = both("session1.q3_pitch_moment.finding", slopes=slopes)
+    finding = texts("session1.q3_pitch_moment.finding", slopes=slopes)
     table = pd.DataFrame({"m_s": ms, "C_mα (1/rad)": slope,
                           "stability": ["stable" if s < 0 else "neutral" if s == 0 else "unstable" for s in slope]})
 
@@ -142,8 +142,8 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
         a.axhline(0.0, color="0.3", lw=1)
         label_axes(a, text("alpha_deg", lang), text("cm", lang), f"{literal(ac.full_name)} — {study.heading(lang)} (δ_PHR = 0)")
 
-    return Study("s1q3", {"en": "Pitch moment vs angle of attack", "fr": "Moment de tangage en fonction de l'incidence"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s1q3", words("pitch_moment_vs_angle_of_attack"),
+                 data, numbers, finding, plot, table.round(3))
 
 
 def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scales=TAIL_VOLUME_SCALES) -> Study:
@@ -165,9 +165,9 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
     i1 = int(np.argmin(abs(vt - 1.0)))
     sl = in_languages(lambda loc: loc.join(f"{loc.format(s, '+.3f')} (m_s = {loc.format(m, 'g')})"
                                            for m, s in zip(ms, slope[i1, :, 0])))
-    en, fr = both("session1.q4_trim_dphr.finding", sl=sl, tail_volume_base=float(base.tail_volume),
-                  Vt_x1_dphr_at_alpha0_deg=numbers['dphr_at_alpha0_deg']['Vt x1'],
-                  dphr_at_alpha0_deg_Vt_x_vt=numbers['dphr_at_alpha0_deg'][f'Vt x{vt[0]:g}'], vt=vt[0])
+    finding = texts("session1.q4_trim_dphr.finding", sl=sl, tail_volume_base=float(base.tail_volume),
+                    Vt_x1_dphr_at_alpha0_deg=numbers['dphr_at_alpha0_deg']['Vt x1'],
+                    dphr_at_alpha0_deg_Vt_x_vt=numbers['dphr_at_alpha0_deg'][f'Vt x{vt[0]:g}'], vt=vt[0])
     table = pd.DataFrame(slope[:, :, 0], index=[f"dδ_PHRe/dα_e, V_t x {v:g}" for v in vt],
                          columns=[f"m_s = {m:g}" for m in ms])
 
@@ -183,9 +183,8 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
         grid[0, 0].legend()
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s1q4", {"en": "Trim stabiliser deflection vs trim angle of attack",
-                          "fr": "Braquage du PHR d'équilibre en fonction de l'incidence d'équilibre"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(4))
+    return Study("s1q4", words("trim_stabiliser_deflection_vs_trim"),
+                 data, numbers, finding, plot, table.round(4))
 
 
 def trimmed_coefficients(ac: Aircraft, alpha, static_margin):
@@ -212,7 +211,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
                "alpha_cle_max_deg": {f"{m:g}": float(np.rad2deg(a)) for m, a in zip(ms, a_max)}}
     desc = listed("session1.q5_trimmed_lift.margin", [{"m": m, "s": s, "c": c, "a": np.rad2deg(a)}
                                                       for m, s, c, a in zip(ms, slope, cle_max, a_max)], sep="; ")
-    en, fr = both("session1.q5_trimmed_lift.finding", desc=desc)
+    finding = texts("session1.q5_trimmed_lift.finding", desc=desc)
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
     def plot(study, fig, lang, ax=None):
@@ -222,9 +221,8 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
             a.plot(np.rad2deg(a_max[i]), cle_max[i], "o", color=a.lines[-1].get_color())
         label_axes(a, text("alpha_e_deg", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s1q5", {"en": "Trimmed lift coefficient vs trim angle of attack",
-                          "fr": "Portance équilibrée en fonction de l'incidence d'équilibre"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s1q5", words("trimmed_lift_coefficient_vs_trim"),
+                 data, numbers, finding, plot, table.round(3))
 
 
 def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, float]:
@@ -265,8 +263,8 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
                                                        for m, (v, a), c in zip(ms, best, cl_best)], sep="; ")
     ld = [v for v, _ in best]
     how = texts("session1.q6_trimmed_polar.strongly" if rel_spread > 0.10 else "session1.q6_trimmed_polar.little")
-    en, fr = both("session1.q6_trimmed_polar.finding", how=how, rel_spread=100 * rel_spread, ms=ms[0], ms_2=ms[-1],
-                  desc=desc, ld=100 * (ld[-1] / ld[0] - 1))
+    finding = texts("session1.q6_trimmed_polar.finding", how=how, rel_spread=100 * rel_spread, ms=ms[0], ms_2=ms[-1],
+                    desc=desc, ld=100 * (ld[-1] / ld[0] - 1))
     table = pd.DataFrame({"m_s": ms, "(L/D)max": [v for v, _ in best], "α_e (deg)": [np.rad2deg(a) for _, a in best],
                           "C_Le": cl_best})
 
@@ -281,8 +279,8 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
         a.set_xlim(0, None)
         label_axes(a, text("cde", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s1q6", {"en": "Trimmed polar and maximum lift-to-drag ratio", "fr": "Polaire équilibrée et finesse maximale"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s1q6", words("trimmed_polar_and_maximum_lift_to"),
+                 data, numbers, finding, plot, table.round(3))
 
 
 def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
@@ -311,10 +309,10 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "q_peak_radps": q_peak, "t_peak_s": t_peak, "cl_trim": cl0, "dcl_q": dcl_q,
                "dcm_q": dcm_q, "dcm_alpha": dcm_alpha, "q_after_30s_radps": q_late}
     p = point
-    en, fr = both("session1.q7_why_q_zero.finding", p_altitude=p['altitude'], p_mach=p['mach'],
-                  p_static_margin=p['static_margin'], p_mass_coeff=p['mass_coeff'], q_peak=np.rad2deg(q_peak),
-                  t_peak=t_peak, dcl_q=dcl_q, cl0_dcl_q=100 * abs(dcl_q) / cl0, cl0=cl0, dcm_q=dcm_q,
-                  dcm_alpha=dcm_alpha, q_late=np.rad2deg(q_late))
+    finding = texts("session1.q7_why_q_zero.finding", p_altitude=p['altitude'], p_mach=p['mach'],
+                    p_static_margin=p['static_margin'], p_mass_coeff=p['mass_coeff'], q_peak=np.rad2deg(q_peak),
+                    t_peak=t_peak, dcl_q=dcl_q, cl0_dcl_q=100 * abs(dcl_q) / cl0, cl0=cl0, dcm_q=dcm_q,
+                    dcm_alpha=dcm_alpha, q_late=np.rad2deg(q_late))
     table = pd.DataFrame({"term": ["C_L trim", "C_Lq q (peak q)", "C_mq q (peak q)", "C_mα Δα (peak Δα)"],
                           "value": [cl0, dcl_q, dcm_q, dcm_alpha]})
 
@@ -324,8 +322,8 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
         a.axvline(30.0, color="0.4", ls="--", lw=1.2)
         label_axes(a, text("time_s", lang), text("q_degps", lang), f"{literal(ac.full_name)} — {study.heading(lang)}", legend=False)
 
-    return Study("s1q7", {"en": "Why q = 0 in session 1", "fr": "Pourquoi q = 0 en séance 1"},
-                 run.data, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s1q7", words("why_q_0_in_session_1"),
+                 run.data, numbers, finding, plot, table)
 
 
 def session1(aircraft) -> list[Study]:

@@ -10,8 +10,8 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
-from flightdyn.i18n import languages, pick, text
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.i18n import message, languages, text
+from flightdyn.studies.prose import listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
@@ -64,11 +64,11 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
     mins = listed("session2.q1_thrust_needed.minimum", [{"thrust": r["min thrust needed (kN)"], "altitude": r["altitude (m)"]}
                                                          for _, r in pair.iterrows()])
     w_ld = float(pair.iloc[0]["thrust needed at (L/D)max, W/(L/D)max (kN)"])
-    min_en, min_fr = both("session2.q1_thrust_needed.min", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'], mins=mins,
-                          w_ld=w_ld)
-    en, fr = both("session2.q1_thrust_needed.finding", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'],
-                  worst_min_thrust_needed_kN=worst['min thrust needed (kN)'], worst_altitude_m=worst['altitude (m)'],
-                  min={"en": min_en, "fr": min_fr})
+    minimum = texts("session2.q1_thrust_needed.min", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'], mins=mins,
+                    w_ld=w_ld)
+    finding = texts("session2.q1_thrust_needed.finding", worst_m_s=worst['m_s'], worst_k_m=worst['k_m'],
+                    worst_min_thrust_needed_kN=worst['min thrust needed (kN)'], worst_altitude_m=worst['altitude (m)'],
+                    min=minimum)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 2, ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, 2, ax=ax)
@@ -98,8 +98,8 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
         fig.legend(handles, names, loc="outside lower center", ncol=3, fontsize=11)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s2q1", {"en": "Thrust needed for level flight vs Mach", "fr": "Poussée nécessaire au vol en palier"},
-                 ds, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s2q1", words("thrust_needed_for_level_flight_vs"),
+                 ds, numbers, finding, plot, table.round(3))
 
 
 def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -> Study:
@@ -142,7 +142,7 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
                     [{"m_s": r["m_s"], "k_m": r["k_m"], "mach": r["Mach"], "above": r["no equilibrium above (m)"]}
                      for r in rows if r["no equilibrium above (m)"] != "-"],
                     sep="; ", empty="session2.q2_trim_vs_altitude.no_limit")
-    en, fr = both("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
+    finding = texts("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 3, 4, ax=ax, sharex=True, sharey="row") if ax is None else axes(fig, 3, 4, ax=ax)
@@ -173,8 +173,8 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
         grid[0, 0].legend(fontsize=11)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n(o: δ_th > 1, ×: {text('no_equilibrium', lang)})")
 
-    return Study("s2q2", {"en": "Trim values vs altitude", "fr": "Valeurs de trim en fonction de l'altitude"},
-                 ds, numbers, {"en": en, "fr": fr}, plot, pd.DataFrame(rows))
+    return Study("s2q2", words("trim_values_vs_altitude"),
+                 ds, numbers, finding, plot, pd.DataFrame(rows))
 
 
 def _pair(values):
@@ -242,13 +242,13 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
                "solved_points": solved, "unsolved": unsolved[["altitude", "mach", "static_margin", "mass_coeff"]].to_dict("records")}
     why = texts("session2.q3_small_alpha.why", unsolved=len(unsolved), ok=len(frame)) if len(unsolved) else ""
     c = chosen
-    en, fr = both("session2.q3_small_alpha.finding", point_altitude=point['altitude'], point_mach=point['mach'],
-                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
-                  cl_small_c=c.cl_small, cl_trim_c=c.cl_trim, alpha_small_c=np.rad2deg(c.alpha_small),
-                  alpha_trim_c=np.rad2deg(c.alpha_trim), dphr_small_c=np.rad2deg(c.dphr_small),
-                  dphr_trim_c=np.rad2deg(c.dphr_trim), dth_small_c=c.dth_small, dth_trim_c=c.dth_trim,
-                  why=why, solved=solved, err_alpha=np.rad2deg(err['alpha']),
-                  err_dphr=np.rad2deg(err['dphr']), err_dth_rel=100 * err['dth_rel'])
+    finding = texts("session2.q3_small_alpha.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                    point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                    cl_small_c=c.cl_small, cl_trim_c=c.cl_trim, alpha_small_c=np.rad2deg(c.alpha_small),
+                    alpha_trim_c=np.rad2deg(c.alpha_trim), dphr_small_c=np.rad2deg(c.dphr_small),
+                    dphr_trim_c=np.rad2deg(c.dphr_trim), dth_small_c=c.dth_small, dth_trim_c=c.dth_trim,
+                    why=why, solved=solved, err_alpha=np.rad2deg(err['alpha']),
+                    err_dphr=np.rad2deg(err['dphr']), err_dth_rel=100 * err['dth_rel'])
     table = pd.DataFrame({
         "quantity": ["C_L", "α_e (deg)", "δ_PHRe (deg)", "δ_th"],
         "small-α method": [c.cl_small, np.rad2deg(c.alpha_small), np.rad2deg(c.dphr_small), c.dth_small],
@@ -263,20 +263,20 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
         a.plot(np.rad2deg(alpha), cle, label=f"C_Le(α), m_s = {point['static_margin']:g}")
         a.axhline(c.cl_small, color=COLORS[1], ls="--", lw=1.5, label=f"C_L = mg/(q̄S) = {c.cl_small:.3f}")
         a.axvline(np.rad2deg(c.alpha_small), color=COLORS[2], ls="--", lw=1.5, label=f"α_e ≈ {np.rad2deg(c.alpha_small):.2f}°")
-        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), pick("Graphical reading", "Lecture graphique", lang),
+        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), text("graphical_reading", lang),
                    fontsize=11)
         f = study.data
         b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.alpha_small - f.alpha_trim), "o", ms=4, label="α_e (deg)")
         b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.dphr_small - f.dphr_trim), "s", ms=4, label="δ_PHRe (deg)")
         b.plot(np.rad2deg(f.alpha_trim), 100 * (f.dth_small / f.dth_trim - 1), "^", ms=4, label="δ_th (%)")
         b.axhline(0, color="0.3", lw=1)
-        label_axes(b, pick("numerical trim α_e (deg)", "α_e du trim numérique (deg)", lang),
-                   pick("small-α error", "écart de la méthode α petit", lang),
-                   pick(f"The {solved} ok points with a solution", f"Les {solved} points ok avec solution", lang), fontsize=11)
+        label_axes(b, text("numerical_trim_e_deg", lang),
+                   text("small_error", lang),
+                   message("labels.ok_points_with_a_solution", lang, count=solved), fontsize=11)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s2q3", {"en": "Small angle-of-attack method vs numerical trim", "fr": "Méthode « α petit » et trim numérique"},
-                 frame, numbers, {"en": en, "fr": fr}, plot, table.round(4))
+    return Study("s2q3", words("small_angle_of_attack_method_vs"),
+                 frame, numbers, finding, plot, table.round(4))
 
 
 _PARAMS = ("altitude", "mach", "static_margin", "mass_coeff")
@@ -357,10 +357,10 @@ def q5_eigenvalues(aircraft) -> Study:
                "point": point, "A4": lin.A4, "B4": lin.B4, "lanchester_altitude_ratio": lanchester_ratio,
                "phugoid_altitude_ratio": measured_ratio}
 
-    en, fr = both("session2.q5_eigenvalues.finding", with_equilibrium=counts.get('ok', 0) + counts.get('thrust-limited', 0),
-                  without_equilibrium=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
-                  phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
-                  measured_ratio=measured_ratio)
+    finding = texts("session2.q5_eigenvalues.finding", with_equilibrium=counts.get('ok', 0) + counts.get('thrust-limited', 0),
+                    without_equilibrium=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
+                    phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
+                    measured_ratio=measured_ratio)
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 4, ax=ax)
         d = study.data
@@ -385,8 +385,8 @@ def q5_eigenvalues(aircraft) -> Study:
         grid[1, 0].set_ylabel(f"{text('phugoid', lang)}\n{text('imag', lang)}", fontsize=12)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s2q5", {"en": "Eigenvalues of A4 on the 160 trim points", "fr": "Valeurs propres de A4 sur les 160 points de trim"},
-                 ds, numbers, {"en": en, "fr": fr}, plot, [trends.round(3), matrices])
+    return Study("s2q5", words("eigenvalues_of_a4_on_the_160_trim"),
+                 ds, numbers, finding, plot, [trends.round(3), matrices])
 
 
 def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.0) -> Study:
@@ -403,10 +403,10 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
     relative = {"V_a": drift["V_a"] / tr.va, "alpha": drift["alpha"] / abs(tr.alpha)}
     numbers = {"point": point, "drift": drift, "relative_drift": relative, "distance_m": float(res["x_G"].values[-1]),
                "success": res.success}
-    en, fr = both("session2.q4_trajectory.finding", point_altitude=point['altitude'], point_mach=point['mach'],
-                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
-                  duration=duration, res_x_G=res['x_G'].values[-1] / 1000, drift_h_G=drift['h_G'],
-                  drift_V_a=drift['V_a'], relative_V_a=relative['V_a'], drift_alpha=np.rad2deg(drift['alpha']))
+    finding = texts("session2.q4_trajectory.finding", point_altitude=point['altitude'], point_mach=point['mach'],
+                    point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                    duration=duration, res_x_G=res['x_G'].values[-1] / 1000, drift_h_G=drift['h_G'],
+                    drift_V_a=drift['V_a'], relative_V_a=relative['V_a'], drift_alpha=np.rad2deg(drift['alpha']))
     table = pd.DataFrame({"state": list(drift), "max |deviation| over 100 s": list(drift.values()),
                           "unit": ["m", "m/s", "rad", "rad", "rad/s"]})
 
@@ -416,12 +416,12 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
         t = d.time.values
         a = grid[0, 0]
         a.plot(d.x_G / 1000, d.h_G)
-        a.set_xlabel(pick("distance x_G (km)", "distance x_G (km)", lang))
+        a.set_xlabel(text("distance_x_g_km", lang))
         a.set_ylabel(text("altitude_m", lang))
         h_e = float(tr.state[1])
         a.set_ylim(h_e - 10.0, h_e + 10.0)  # integrator noise (1e-9 m) is not data: a ±10 m window
         a.ticklabel_format(axis="y", useOffset=False, style="plain")
-        a.set_title(pick("trajectory", "trajectoire", lang))
+        a.set_title(text("trajectory", lang))
         dev = res.deviations()
         # Each deviation is drawn in a window of at least its resolution, so that noise stays flat at 0.
         for a, name, scale, label, resolution in ((grid[0, 1], "V_a", 1.0, "ΔV_a (m/s)", 0.01),
@@ -436,9 +436,8 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
             a.ticklabel_format(axis="y", useOffset=False, style="plain")
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s2q4", {"en": f"Non-linear flight from the trim over {duration:.0f} s",
-                          "fr": f"Vol non linéaire depuis le trim sur {duration:.0f} s"},
-                 res.data, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s2q4", texts("session2.q4_trajectory.title", duration=duration),
+                 res.data, numbers, finding, plot, table)
 
 
 def session2(aircraft) -> list[Study]:

@@ -17,14 +17,14 @@ from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import trim_grid
-from flightdyn.i18n import pick, text
+from flightdyn.i18n import message, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.analysis.modes import modes
 from flightdyn.records import trim_record
 from flightdyn.simulation.period import oscillation_period
 from flightdyn.simulation.trajectory import wind_shear
 from flightdyn.analysis.trim import trim
-from flightdyn.studies.prose import both, in_languages, listed, texts
+from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.style import COLORS, axes, label_axes, literal
@@ -89,12 +89,12 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "period_a4_s": p4, "period_a5_s": p5, "period_sim_s": period_sim,
                "lanchester_s": lanchester, "error_a4": err4, "error_a5": err5, "summary": summary,
                "phugoid_eigenvalue": lam}
-    en, fr = both("session3.q1_phugoid.finding", W_H=W_H, point_altitude=point['altitude'], point_mach=point['mach'],
-                  point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
-                  real_lam=lam.real, imag_lam=abs(lam.imag), p4=p4, period_sim=period_sim,
-                  period_sim_p4=100 * (period_sim / p4 - 1), period_sim_p5=100 * (period_sim / p5 - 1), p5=p5,
-                  lanchester=lanchester, period_sim_lanchester=100 * (period_sim / lanchester - 1),
-                  err4_V_a=100 * err4['V_a'], err5_V_a=100 * err5['V_a'])
+    finding = texts("session3.q1_phugoid.finding", W_H=W_H, point_altitude=point['altitude'], point_mach=point['mach'],
+                    point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
+                    real_lam=lam.real, imag_lam=abs(lam.imag), p4=p4, period_sim=period_sim,
+                    period_sim_p4=100 * (period_sim / p4 - 1), period_sim_p5=100 * (period_sim / p5 - 1), p5=p5,
+                    lanchester=lanchester, period_sim_lanchester=100 * (period_sim / lanchester - 1),
+                    err4_V_a=100 * err4['V_a'], err5_V_a=100 * err5['V_a'])
     table = pd.DataFrame({"source": ["A4 eigenvalues", "A5 eigenvalues (with h_G)", "non-linear simulation (measured)",
                                      "Lanchester π√2 V/g"],
                           "phugoid period (s)": [p4, p5, period_sim, lanchester]})
@@ -104,11 +104,10 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
         _plot_responses(fig, ax, (nl, l4, l5), (text("nonlinear", lang), f"{text('linear', lang)} A4",
                                                 f"{text('linear', lang)} A5 (+h_G)"), lang,
                         f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                        f"{pick('phugoid period', 'période de la phugoïde', lang)}: A4 {p4:.1f} s, A5 {p5:.1f} s, "
-                        f"{pick('non-linear', 'non linéaire', lang)} {period_sim:.1f} s")
+                        + message("labels.phugoid_periods", lang, a4=p4, a5=p5, simulated=period_sim))
 
-    return Study("s3q1", {"en": "Wind-shear response over 240 s: the phugoid", "fr": "Réponse au cisaillement sur 240 s : la phugoïde"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(2))
+    return Study("s3q1", words("wind_shear_response_over_240_s_the"),
+                 data, numbers, finding, plot, table.round(2))
 
 
 def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
@@ -124,9 +123,9 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     numbers = {"point": point, "error_a4": err, "sp_wn": sp.wn, "sp_zeta": sp.zeta, "sp_period": sp.period,
                "sp_t_half": sp.t_half}
     damped = texts("session3.q2_short_period.well_damped" if sp.zeta >= 0.3 else "session3.q2_short_period.lightly_damped")
-    en, fr = both("session3.q2_short_period.finding", damped=damped, wn_sp=sp.wn,
-                  zeta_sp=sp.zeta, period_sp=sp.period, t_half_sp=sp.t_half, err_alpha=100 * err['alpha'],
-                  err_q=100 * err['q'], period_phugoid_sp=md.phugoid.period / sp.period)
+    finding = texts("session3.q2_short_period.finding", damped=damped, wn_sp=sp.wn,
+                    zeta_sp=sp.zeta, period_sp=sp.period, t_half_sp=sp.t_half, err_alpha=100 * err['alpha'],
+                    err_q=100 * err['q'], period_phugoid_sp=md.phugoid.period / sp.period)
     table = pd.DataFrame({"variable": list(err), "max |linear − non-linear| / max |non-linear|": list(err.values())})
     data = xr.concat([nl.data, l4.data], dim=xr.DataArray(["non-linear", "linear A4"], dims="model"))
 
@@ -134,9 +133,8 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
         _plot_responses(fig, ax, (nl, l4), (text("nonlinear", lang), f"{text('linear', lang)} A4"), lang,
                         f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s3q2", {"en": "Wind-shear response over 10 s: the short period",
-                          "fr": "Réponse au cisaillement sur 10 s : l'oscillation d'incidence"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(4))
+    return Study("s3q2", words("wind_shear_response_over_10_s_the"),
+                 data, numbers, finding, plot, table.round(4))
 
 
 def other_point(ds: xr.Dataset, point: dict) -> dict:
@@ -163,10 +161,10 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
     p, o = point, other
     poor = wrong["V_a"] > 1.5 * right["V_a"] or wrong["alpha"] > 1.5 * right["alpha"]
     verdict = texts("session3.q3_other_trim.poor" if poor else "session3.q3_other_trim.not_worse")
-    en, fr = both("session3.q3_other_trim.finding", p_altitude=p['altitude'], p_mach=p['mach'],
-                  o_altitude=o['altitude'], o_mach=o['mach'], verdict=verdict,
-                  wrong_V_a=100 * wrong['V_a'], wrong_alpha=100 * wrong['alpha'], right_V_a=100 * right['V_a'],
-                  right_alpha=100 * right['alpha'])
+    finding = texts("session3.q3_other_trim.finding", p_altitude=p['altitude'], p_mach=p['mach'],
+                    o_altitude=o['altitude'], o_mach=o['mach'], verdict=verdict,
+                    wrong_V_a=100 * wrong['V_a'], wrong_alpha=100 * wrong['alpha'], right_V_a=100 * right['V_a'],
+                    right_alpha=100 * right['alpha'])
     table = pd.DataFrame({"variable": list(wrong), "linear model of the other trim": list(wrong.values()),
                           "linear model of the same trim": list(right.values())})
     data = xr.concat([dn2, d1, d2], dim=xr.DataArray(["non-linear (trim 2)", "linear (trim 1)", "linear (trim 2)"], dims="model"))
@@ -174,8 +172,8 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
         labels = (f"{text('nonlinear', lang)}, {o['altitude']:.0f} m M {o['mach']:g}",
-                  f"{text('linear', lang)} A4 {pick('of', 'de', lang)} {p['altitude']:.0f} m M {p['mach']:g}",
-                  f"{text('linear', lang)} A4 {pick('of', 'de', lang)} {o['altitude']:.0f} m M {o['mach']:g}")
+                  message("labels.linear_a4_of", lang, altitude=p["altitude"], mach=p["mach"]),
+                  message("labels.linear_a4_of", lang, altitude=o["altitude"], mach=o["mach"]))
         for k, (name, scale, label) in enumerate(_RESPONSE):
             a = grid[k // 2, k % 2]
             for j, (run, lab) in enumerate(zip((dn2, d1, d2), labels)):
@@ -186,8 +184,8 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
         grid[0, 0].legend(fontsize=11)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s3q3", {"en": "A linear model away from its trim", "fr": "Un modèle linéaire loin de son point de trim"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("s3q3", words("a_linear_model_away_from_its_trim"),
+                 data, numbers, finding, plot, table.round(3))
 
 
 def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
@@ -212,10 +210,10 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                "A_modal": mf.A_modal, "T": mf.T}
     stable = texts("session3.q4_modal_form.stable" if st.stable else "session3.q4_modal_form.unstable")
     ctrl = texts("session3.q4_modal_form.controllable" if an.phr.controllable else "session3.q4_modal_form.not_controllable")
-    en, fr = both("session3.q4_modal_form.finding", residual_mf=mf.residual,
-                  stable=stable, slowest_t_half_st=float(st.slowest_t_half),
-                  rank_phr_an=an.phr.rank, rank_both_an=an.both.rank, ctrl=ctrl,
-                  r_pbh_rank_phr=', '.join(str(int(r)) for r in an.phr.pbh_rank))
+    finding = texts("session3.q4_modal_form.finding", residual_mf=mf.residual,
+                    stable=stable, slowest_t_half_st=float(st.slowest_t_half),
+                    rank_phr_an=an.phr.rank, rank_both_an=an.both.rank, ctrl=ctrl,
+                    r_pbh_rank_phr=', '.join(str(int(r)) for r in an.phr.pbh_rank))
     data = xr.Dataset({"A4": (("row", "col"), lin.A4), "B4": (("row", "input"), lin.B4), "T": (("row", "col"), mf.T),
                        "A_modal": (("row", "col"), mf.A_modal), "B_modal": (("row", "input"), mf.B_modal)},
                       coords={"row": ["V_a", "alpha", "theta", "q"], "col": ["V_a", "alpha", "theta", "q"],
@@ -229,7 +227,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
         for lam, name in zip(mf.block_eigenvalues, mf.block_names):
             a.annotate(name, (lam.real, lam.imag), textcoords="offset points", xytext=(8, 8), fontsize=12)
         a.axvline(0, color="0.3", lw=1)
-        label_axes(a, text("real", lang), text("imag", lang), pick("eigenvalues of A4", "valeurs propres de A4", lang),
+        label_axes(a, text("real", lang), text("imag", lang), text("eigenvalues_of_a4", lang),
                    legend=False)
         m = mf.A_modal
         scale = np.max(np.abs(m))
@@ -240,11 +238,11 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
         b.set_xticks(range(4), [f"z{i + 1}" for i in range(4)])
         b.set_yticks(range(4), [f"z{i + 1}" for i in range(4)])
         b.grid(False)
-        b.set_title(pick("modal form T⁻¹ A4 T", "forme modale T⁻¹ A4 T", lang))
+        b.set_title(text("modal_form_t1_a4_t", lang))
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
-    return Study("s3q4", {"en": "Modal form, stability and controllability", "fr": "Forme modale, stabilité et commandabilité"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table.round(5))
+    return Study("s3q4", words("modal_form_stability_and"),
+                 data, numbers, finding, plot, table.round(5))
 
 
 def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
@@ -279,16 +277,16 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
 
     criteria = {"phugoid": "session3.q5_handling.phugoid", "sp_damping": "session3.q5_handling.sp_damping",
                 "sp_frequency": "session3.q5_handling.sp_frequency"}
-    semicolons = {"en": "; ", "fr": " ; "}  # French typography: a space before ";"
+    semicolons = words("semicolon")
     crit_lines = listed("session3.q5_handling.criterion",
                         [{"criterion": texts(text_id), **_prefixed("a4", crit["a4"][name]), **_prefixed("a5", crit["a5"][name])}
                          for name, text_id in criteria.items()], sep=semicolons)
     a4, a5 = handling_counts["a4"], handling_counts["a5"]
     categories = listed("session3.q5_handling.category", [{"category": c, **v} for c, v in counts.items()], sep=semicolons)
-    en, fr = both("session3.q5_handling.finding", category=category, n_ok=n_ok, n_tl=n_tl, tl_fail=tl_fail,
-                  tl_fail4=tl_fail4, **_prefixed("a4", a4), **_prefixed("a5", a5), criteria=crit_lines,
-                  categories=categories, fails=fails, **_prefixed("a4_closed", closed["a4"]),
-                  **_prefixed("a5_closed", closed["a5"]))
+    finding = texts("session3.q5_handling.finding", category=category, n_ok=n_ok, n_tl=n_tl, tl_fail=tl_fail,
+                    tl_fail4=tl_fail4, **_prefixed("a4", a4), **_prefixed("a5", a5), criteria=crit_lines,
+                    categories=categories, fails=fails, **_prefixed("a4_closed", closed["a4"]),
+                    **_prefixed("a5_closed", closed["a5"]))
     readable = {"overall": "overall", "phugoid": "phugoid", "sp_damping": "short-period damping",
                 "sp_frequency": "short-period frequency (CAP)"}
     table = pd.DataFrame([{"model": "A4" if m == "a4" else "A5 (h_G)", "criterion": readable[name],
@@ -300,17 +298,16 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
         grid = axes(fig, 1, 2, ax=ax)
         before = models["levels_a5"].masked(ok)
         closed_l = models["closed_a5"].masked(models["fail"])
-        labels = (pick("open loop", "boucle ouverte", lang), pick("closed loop (PHR feedback)", "boucle fermée (retour PHR)", lang))
+        labels = (text("open_loop", lang), text("closed_loop_phr_feedback", lang))
         short_period_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 0], lang=lang,
-                           title=pick("short-period damping and CAP", "amortissement d'incidence et CAP", lang))
+                           title=text("short_period_damping_and_cap", lang))
         cap_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 1], lang=lang,
-                  title=pick("short-period frequency (CAP lines)", "pulsation d'incidence (droites de CAP)", lang))
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n({pick('category', 'catégorie', lang)} {category}, "
-                     f"{n_ok} {pick('ok points', 'points ok', lang)}; {pick('5-state model', 'modèle à 5 états', lang)})")
+                  title=text("short_period_frequency_cap_lines", lang))
+        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n"
+                     + message("labels.handling_chart_subtitle", lang, category=category, n_ok=n_ok))
 
-    return Study("s3q5a", {"en": "Handling qualities on the ok points, A4 and 5-state model (MIL-F-8785C)",
-                           "fr": "Qualités de vol sur les points ok, A4 et modèle à 5 états (MIL-F-8785C)"},
-                 levels, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s3q5a", words("handling_qualities_on_the_ok_points"),
+                 levels, numbers, finding, plot, table)
 
 
 def _prefixed(prefix: str, values: dict) -> dict:
@@ -373,12 +370,12 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
                "levels_before": int(np.asarray(design.levels_before.overall)), "levels_after": int(np.asarray(design.levels_after.overall)),
                "summary": summary, "reason": design.targets.reason, "levels_both": lvl}
     kstr = in_languages(lambda loc: loc.join(loc.format(v, ".4g") for v in k))
-    en, fr = both("session3.q5_feedback.finding", gains=kstr, targets=reason_text(design.targets), placement=placement,
-                  a4_open=lvl["a4"]["open"], a4_closed=lvl["a4"]["closed"], a5_open=lvl["a5"]["open"],
-                  a5_closed=lvl["a5"]["closed"], category=category, va_pct=100 * decay["V_a"],
-                  theta_pct=100 * decay["theta"], open_va_pct=100 * open_final["V_a"],
-                  open_theta_pct=100 * open_final["theta"], dphr_peak_deg=np.rad2deg(numbers["dphr_peak_rad"]),
-                  slow=slow.real, time_constant_min=-1 / slow.real / 60)
+    finding = texts("session3.q5_feedback.finding", gains=kstr, targets=reason_text(design.targets), placement=placement,
+                    a4_open=lvl["a4"]["open"], a4_closed=lvl["a4"]["closed"], a5_open=lvl["a5"]["open"],
+                    a5_closed=lvl["a5"]["closed"], category=category, va_pct=100 * decay["V_a"],
+                    theta_pct=100 * decay["theta"], open_va_pct=100 * open_final["V_a"],
+                    open_theta_pct=100 * open_final["theta"], dphr_peak_deg=np.rad2deg(numbers["dphr_peak_rad"]),
+                    slow=slow.real, time_constant_min=-1 / slow.real / 60)
     table = pd.DataFrame({"target pole": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.target_poles],
                           "closed-loop eigenvalue": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.closed_loop_eigenvalues],
                           "open-loop eigenvalue": [f"{e.real:.5f} {e.imag:+.5f}j" for e in design.open_loop_eigenvalues]})
@@ -388,8 +385,8 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
         runs = (open_nl, closed_nl, closed_lin)
-        labels = (pick("open loop", "boucle ouverte", lang), pick("closed loop, non-linear", "boucle fermée, non linéaire", lang),
-                  pick("closed loop, linear A4", "boucle fermée, linéaire A4", lang))
+        labels = (text("open_loop", lang), text("closed_loop_non_linear", lang),
+                  text("closed_loop_linear_a4", lang))
         panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
                   ("dphr", 180 / np.pi, "dphr_deg"))
         for i, (name, scale, label) in enumerate(panels):
@@ -402,9 +399,8 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
         grid[0, 0].legend(fontsize=12)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\nK = [{kstr[lang]}]")
 
-    return Study("s3q5b", {"en": "PHR state feedback: the closed loop on the non-linear model",
-                           "fr": "Retour d'état sur le PHR : la boucle fermée sur le modèle non linéaire"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s3q5b", words("phr_state_feedback_the_closed_loop"),
+                 data, numbers, finding, plot, table)
 
 
 def session3(aircraft) -> list[Study]:

@@ -12,7 +12,7 @@ from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
-from flightdyn.i18n import message, pick, text
+from flightdyn.i18n import message, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY
 from flightdyn.simulation.limited import simulate_phr_limited
@@ -20,7 +20,7 @@ from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedul
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
-from flightdyn.studies.prose import both, in_languages, texts
+from flightdyn.studies.prose import in_languages, texts, words
 from flightdyn.plotting.style import COLORS, axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
@@ -148,13 +148,13 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
     rate_deg = np.rad2deg(A320_THS_LIMITS.rate_max)
     travel = texts("session3_feedback.q5_failing_point.outside_travel" if outside else
                    "session3_feedback.q5_failing_point.inside_travel", rate_deg=rate_deg)
-    en, fr = both("session3_feedback.q5_failing_point.finding", altitude=p["altitude"], mach=p["mach"],
-                  static_margin=p["static_margin"], mass_coeff=p["mass_coeff"], sp_zeta=float(sp_open.sp_zeta),
-                  a4_open=lvl["a4"]["open"], a5_open=lvl["a5"]["open"], a4_closed=lvl["a4"]["closed"],
-                  a5_closed=lvl["a5"]["closed"], gains=kstr, poles=poles4, open_pct=100 * decay["open"],
-                  closed_pct=100 * decay["closed"], dphr_peak_deg=numbers["dphr_peak_deg"],
-                  trim_dphr_deg=numbers["trim_dphr_deg"], travel=travel,
-                  rate_limited_s=limited.time_at_rate_limit[0], limited_pct=100 * decay["limited"])
+    finding = texts("session3_feedback.q5_failing_point.finding", altitude=p["altitude"], mach=p["mach"],
+                    static_margin=p["static_margin"], mass_coeff=p["mass_coeff"], sp_zeta=float(sp_open.sp_zeta),
+                    a4_open=lvl["a4"]["open"], a5_open=lvl["a5"]["open"], a4_closed=lvl["a4"]["closed"],
+                    a5_closed=lvl["a5"]["closed"], gains=kstr, poles=poles4, open_pct=100 * decay["open"],
+                    closed_pct=100 * decay["closed"], dphr_peak_deg=numbers["dphr_peak_deg"],
+                    trim_dphr_deg=numbers["trim_dphr_deg"], travel=travel,
+                    rate_limited_s=limited.time_at_rate_limit[0], limited_pct=100 * decay["limited"])
     table = pd.DataFrame({
         "model": ["A4", "A5 (h_G)"],
         "open-loop level": [lvl["a4"]["open"], lvl["a5"]["open"]],
@@ -165,16 +165,15 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
 
     def plot(study, fig, lang, ax=None):
         runs = (_series(open_nl), _series(closed_nl), _limited_series(limited))
-        labels = (pick("open loop", "boucle ouverte", lang), pick("closed loop", "boucle fermée", lang),
-                  pick(f"closed loop, PHR rate ≤ {rate_deg:.1f}°/s", f"boucle fermée, vitesse PHR ≤ {rate_deg:.1f}°/s", lang))
+        labels = (text("open_loop", lang), text("closed_loop", lang),
+                  message("labels.closed_loop_phr_rate", lang, rate_deg=rate_deg))
         _response_panels(fig, ax, runs, labels, ("-", "-", "--"), lang,
                          f"{literal(ac.full_name)} — {study.heading(lang)}\n"
                          f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} ; "
                          f"K = [{kstr[lang]}]")
 
-    return Study("s3q5c", {"en": "PHR feedback at a point that fails Level 1",
-                           "fr": "Retour d'état sur le PHR en un point qui n'est pas de niveau 1"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s3q5c", words("phr_feedback_at_a_point_that_fails"),
+                 data, numbers, finding, plot, table)
 
 
 def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:
@@ -236,13 +235,13 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     lim = describe_limits(A320_THS_LIMITS)
     counted = {f"{c}_{mdl}": texts("session3_feedback.counts", **counts[c][mdl]) for c in cases for mdl in ("a4", "a5")}
     shares = {"one_remaining_pct": 100 * s1["largest_remaining"], "sched_remaining_pct": 100 * s2["largest_remaining"]}
-    en, fr = both("session3_feedback.q6_robustness.finding", gains=ks, altitude=point["altitude"], mach=point["mach"],
-                  static_margin=point["static_margin"], mass_coeff=point["mass_coeff"], n_ok=n_ok, **counted,
-                  single_level_1=both_l1["single"].sum(), schedule_level_1=both_l1["schedule"].sum(),
-                  node_altitudes=in_languages(lambda loc: loc.join(loc.format(a, ".0f") for a in SCHEDULE_ALTITUDES)),
-                  node_machs=in_languages(lambda loc: loc.join(loc.format(x, "g") for x in SCHEDULE_MACHS)), filled=in_languages(lambda loc: message('feedback.filled_nodes', loc.lang, count=int(sched.filled.sum()))),
-                  limits=lim,
-                  **{f"one_{k}": v for k, v in s1.items()}, **{f"sched_{k}": v for k, v in s2.items()}, **shares)
+    finding = texts("session3_feedback.q6_robustness.finding", gains=ks, altitude=point["altitude"], mach=point["mach"],
+                    static_margin=point["static_margin"], mass_coeff=point["mass_coeff"], n_ok=n_ok, **counted,
+                    single_level_1=both_l1["single"].sum(), schedule_level_1=both_l1["schedule"].sum(),
+                    node_altitudes=in_languages(lambda loc: loc.join(loc.format(a, ".0f") for a in SCHEDULE_ALTITUDES)),
+                    node_machs=in_languages(lambda loc: loc.join(loc.format(x, "g") for x in SCHEDULE_MACHS)), filled=in_languages(lambda loc: message('feedback.filled_nodes', loc.lang, count=int(sched.filled.sum()))),
+                    limits=lim,
+                    **{f"one_{k}": v for k, v in s1.items()}, **{f"sched_{k}": v for k, v in s2.items()}, **shares)
     rows = []
     for c in cases:
         for mdl in ("a4", "a5"):
@@ -286,20 +285,18 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
                 if r == 1:
                     a.set_xlabel(text("mach", lang), fontsize=12)
                 if j == 0:
-                    a.set_ylabel((pick("one gain", "gain unique", lang) if c == "single" else
-                                  pick("gain schedule", "table de gains", lang)) + "\n" + text("altitude_m", lang), fontsize=12)
+                    a.set_ylabel((text("one_gain", lang) if c == "single" else
+                                  text("gain_schedule", lang)) + "\n" + text("altitude_m", lang), fontsize=12)
                 a.tick_params(labelsize=10)
-        handles = [Patch(color=cmap(1), label=pick("Level 1", "niveau 1", lang)),
-                   Patch(color=cmap(2), label=pick("Level 2", "niveau 2", lang)),
-                   Patch(color=cmap(3), label=pick("Level 3", "niveau 3", lang)),
-                   Patch(color=cmap(0), label=pick("not ok (no trim or δ_th > 1)", "pas ok (sans trim ou δ_th > 1)", lang)),
+        handles = [Patch(color=cmap(1), label=text("level_1", lang)),
+                   Patch(color=cmap(2), label=text("level_2", lang)),
+                   Patch(color=cmap(3), label=text("level_3", lang)),
+                   Patch(color=cmap(0), label=text("not_ok_no_trim_or_th_1", lang)),
                    Line2D([], [], ls="", marker="x", color="0.15", mew=1.5,
-                          label=pick("trim δ_PHRe beyond the A320 THS travel", "δ_PHRe de trim hors débattement du PHR de l'A320", lang))]
+                          label=text("trim_phre_beyond_the_a320_ths_travel", lang))]
         fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=10)
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                     + pick("closed-loop level on the 5-state model (A4's level written where it differs)",
-                            "niveau en boucle fermée sur le modèle à 5 états (niveau A4 indiqué s'il diffère)", lang))
+                     + text("closed_loop_level_on_the_5_state", lang))
 
-    return Study("s3q6", {"en": "Robustness of the PHR feedback over the grid: one gain, then a gain schedule",
-                          "fr": "Robustesse du retour d'état sur la grille : un gain, puis une table de gains"},
-                 data, numbers, {"en": en, "fr": fr}, plot, table)
+    return Study("s3q6", words("robustness_of_the_phr_feedback_over"),
+                 data, numbers, finding, plot, table)

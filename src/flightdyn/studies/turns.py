@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.core.constants import NAUTICAL_MILE
-from flightdyn.i18n import message, pick, translate_fr
-from flightdyn.studies.prose import both, in_languages, listed, texts
+from flightdyn.i18n import message, text
+from flightdyn.studies.prose import translated, in_languages, listed, texts, words
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.style import axes
 from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
@@ -38,9 +38,9 @@ def seed_tables() -> Study:
     kinds = {"radius": texts("turns.kind.radius"), "rate": texts("turns.kind.rate"), "half-turn": texts("turns.kind.half_turn")}
     cells = listed("turns.seed_tables.cell", [{"kind": kinds.get(c.table, c.table), "speed": c.speed_kt, "bank": c.bank_deg,
                                               "printed": c.reference_value, "value": c.value} for c in changes],
-                   sep={"en": "; ", "fr": " ; "}, empty="turns.seed_tables.no_cell")
+                   sep=words("semicolon"), empty="turns.seed_tables.no_cell")
     counted = in_languages(lambda loc: message("turns.changed_cases", loc.lang, count=len(changes)))
-    en, fr = both("turns.seed_tables.finding", changes=counted, cells=cells)
+    finding = texts("turns.seed_tables.finding", changes=counted, cells=cells)
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 3, ax=ax)
@@ -54,16 +54,16 @@ def seed_tables() -> Study:
                            color="white" if v > np.median(t.values) * 1.3 else "black")
             a.set_xticks(range(len(t.banks_deg)), [f"{b:g}" for b in t.banks_deg])
             a.set_yticks(range(len(t.speeds_kt)), [f"{v:g}" for v in t.speeds_kt])
-            a.set_xlabel(pick("bank φ (deg)", "inclinaison φ (deg)", lang))
-            a.set_title({"radius": pick("radius (NM)", "rayon (NM)", lang), "rate": pick("rate (deg/min)", "taux (deg/min)", lang),
-                         "half-turn": pick("half turn (s)", "demi-tour (s)", lang)}[kind])
+            a.set_xlabel(text("bank_deg", lang))
+            a.set_title({"radius": text("radius_nm", lang), "rate": text("rate_deg_min", lang),
+                         "half-turn": text("half_turn_s", lang)}[kind])
             a.grid(False)
-        grid[0, 0].set_ylabel(pick("true airspeed (kt)", "vitesse propre (kt)", lang))
+        grid[0, 0].set_ylabel(text("true_airspeed_kt", lang))
         fig.suptitle(study.heading(lang) + " (g = 9.81 m/s²)")
 
     table = pd.DataFrame([c._asdict() for c in changes]) if changes else None
-    return Study("t1", {"en": "The seed's turn tables", "fr": "Les tables de virage du document"},
-                 data, {"changed_cells": len(changes)}, {"en": en, "fr": fr}, plot, table)
+    return Study("t1", words("the_seed_s_turn_tables"),
+                 data, {"changed_cells": len(changes)}, finding, plot, table)
 
 
 def rules_of_thumb() -> Study:
@@ -81,10 +81,10 @@ def rules_of_thumb() -> Study:
                            "max |error|": s.max_abs_error} for s in summary])
     best = frame.sort_values("within 5 %", ascending=False).iloc[0]
     worst = frame.sort_values("max |error|", ascending=False).iloc[0]
-    worst_rule = {"en": worst["rule"], "fr": translate_fr(worst["rule"])}
-    en, fr = both("turns.rules_of_thumb.finding", frame=len(frame), best_rule=best['rule'],
-                  best_within_5=100 * best['within 5 %'], worst_rule=worst_rule,
-                  worst_max_error=100 * worst['max |error|'])
+    worst_rule = translated(worst["rule"])
+    finding = texts("turns.rules_of_thumb.finding", frame=len(frame), best_rule=best['rule'],
+                    best_within_5=100 * best['within 5 %'], worst_rule=worst_rule,
+                    worst_max_error=100 * worst['max |error|'])
 
     def plot(study, fig, lang, ax=None):
         chart = plot_rule_error_map(study.data)
@@ -100,8 +100,8 @@ def rules_of_thumb() -> Study:
         chart.supylabel(ylabel, fontsize=13)
         return chart
 
-    return Study("t2", {"en": "Rules of thumb and their error", "fr": "Règles pratiques et leur erreur"},
-                 ds, {"rules": frame.to_dict("records")}, {"en": en, "fr": fr}, plot, frame.round(3))
+    return Study("t2", words("rules_of_thumb_and_their_error"),
+                 ds, {"rules": frame.to_dict("records")}, finding, plot, frame.round(3))
 
 
 def turn_limits_study(aircraft) -> Study:
@@ -123,7 +123,7 @@ def turn_limits_study(aircraft) -> Study:
                  p_static_margin=p['static_margin'], name_ac=ac.name, size_limited_by_grid=grid.limited_by.size)
     if not np.isfinite(lim.max_bank):  # no equilibrium at the point: no number to quote
         turning = int(np.isfinite(grid.max_bank.values).sum())
-        en, fr = both("turns.turn_limits_study.no_equilibrium", turning=turning, **where)
+        finding = texts("turns.turn_limits_study.no_equilibrium", turning=turning, **where)
     else:
         n_limit = float(lim.load_factor_limit)
         source = ac.limits.source.get("load_factor_limit", "") if ac.limits is not None else ""
@@ -131,10 +131,10 @@ def turn_limits_study(aircraft) -> Study:
                        n_source="CS-25.337" if "CS-25" in source else (source[:60] or "CS-25.337"),
                        **dict(n_limit=n_limit, n_bank_deg=float(np.rad2deg(np.arccos(1.0 / n_limit)))))
                  if np.isfinite(n_limit) else texts("turns.turn_limits_study.chart_no_limit"))
-        en, fr = both("turns.turn_limits_study.finding", max_bank_lim=np.rad2deg(lim.max_bank),
-                      max_load_factor=lim.max_load_factor, what=what, min_radius_nm=lim.min_radius / NAUTICAL_MILE,
-                      max_rate_lim=np.rad2deg(lim.max_rate), stall_bank_lim=np.rad2deg(lim.stall_bank), chart=chart,
-                      **where)
+        finding = texts("turns.turn_limits_study.finding", max_bank_lim=np.rad2deg(lim.max_bank),
+                        max_load_factor=lim.max_load_factor, what=what, min_radius_nm=lim.min_radius / NAUTICAL_MILE,
+                        max_rate_lim=np.rad2deg(lim.max_rate), stall_bank_lim=np.rad2deg(lim.stall_bank), chart=chart,
+                        **where)
     table = pd.DataFrame({
         "altitude (m)": np.repeat(grid.altitude.values, grid.mach.size),
         "Mach": np.tile(grid.mach.values, grid.altitude.size),
@@ -146,8 +146,8 @@ def turn_limits_study(aircraft) -> Study:
     def plot(study, fig, lang, ax=None):
         return plot_turn_performance(grid=study.data)
 
-    return Study("t3", {"en": "The aircraft's turn limits", "fr": "Les limites de virage de l'avion"},
-                 grid, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("t3", words("the_aircraft_s_turn_limits"),
+                 grid, numbers, finding, plot, table.round(3))
 
 
 #: The seed's approximate table for ω = 180°/min (rate one), §2.1 b: speed (kt) → (bank °, radius NM).
@@ -169,27 +169,26 @@ def rate_one_table() -> Study:
     eb, er = np.abs(bank.relative_error), np.abs(radius.relative_error)
     numbers = {"bank_max_error": float(eb.max()), "radius_max_error": float(er.max()),
                "exact_bank_deg": dict(zip(v.tolist(), np.asarray(bank.exact, dtype=float).tolist()))}
-    en, fr = both("turns.rate_one_table.finding", eb=100 * eb.max(), v_argmax_eb=v[int(np.argmax(eb))],
-                  er=100 * er.max(), asarray_exact_v=float(np.asarray(bank.exact)[v == 180][0]),
-                  asarray_exact_v_2=float(np.asarray(radius.exact)[v == 180][0]))
+    finding = texts("turns.rate_one_table.finding", eb=100 * eb.max(), v_argmax_eb=v[int(np.argmax(eb))],
+                    er=100 * er.max(), asarray_exact_v=float(np.asarray(bank.exact)[v == 180][0]),
+                    asarray_exact_v_2=float(np.asarray(radius.exact)[v == 180][0]))
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2, ax=ax)
         for a, rule, exact, seed, label in ((grid[0, 0], bank.value, bank.exact, frame["seed bank (deg)"],
-                                             pick("bank φ (deg)", "inclinaison φ (deg)", lang)),
+                                             text("bank_deg", lang)),
                                             (grid[0, 1], radius.value, radius.exact, frame["seed radius (NM)"],
-                                             pick("radius R (NM)", "rayon R (NM)", lang))):
-            a.plot(v, exact, "-", label=pick("exact", "exact", lang))
-            a.plot(v, rule, "--", label=pick("rule of thumb", "règle pratique", lang))
-            a.plot(v, seed, "o", label=pick("seed's table", "table du document", lang))
-            a.set_xlabel(pick("true airspeed (kt)", "vitesse propre (kt)", lang))
+                                             text("radius_r_nm", lang))):
+            a.plot(v, exact, "-", label=text("exact", lang))
+            a.plot(v, rule, "--", label=text("rule_of_thumb", lang))
+            a.plot(v, seed, "o", label=text("seed_s_table", lang))
+            a.set_xlabel(text("true_airspeed_kt", lang))
             a.set_ylabel(label)
             a.legend(loc="upper left")
         fig.suptitle(f"{study.heading(lang)} (g = 9.81 m/s²)")
 
-    return Study("t4", {"en": "Rate one (180°/min), 100–240 kt: the seed's table, the rules and the exact values",
-                        "fr": "Taux 1 (180°/min), 100–240 kt : table du document, règles et valeurs exactes"},
-                 frame, numbers, {"en": en, "fr": fr}, plot, frame.round(3))
+    return Study("t4", words("rate_one_180_min_100240_kt_the_seed"),
+                 frame, numbers, finding, plot, frame.round(3))
 
 
 def worked_examples() -> Study:
@@ -208,30 +207,29 @@ def worked_examples() -> Study:
     frame["seed − exact"] = frame["seed"] - frame["exact"]
     worst = frame.iloc[int(np.argmax(np.abs(frame["seed − exact"] / frame["exact"])))]
     numbers = {"examples": frame.to_dict("records")}
-    worst_example = {"en": worst["example"], "fr": translate_fr(worst["example"])}
-    en, fr = both("turns.worked_examples.finding", max_error_pct=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
-                  worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
+    worst_example = translated(worst["example"])
+    finding = texts("turns.worked_examples.finding", max_error_pct=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
+                    worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
     table = frame.copy()
 
     def plot(study, fig, lang, ax=None):
         a = axes(fig, ax=ax)
         y = np.arange(len(frame))
         rel = lambda col: 100 * (frame[col] / frame["exact"] - 1)
-        a.barh(y - 0.2, rel("seed"), height=0.4, label=pick("seed's value", "valeur du document", lang))
-        a.barh(y + 0.2, rel("rule"), height=0.4, label=pick("rule of thumb", "règle pratique", lang))
+        a.barh(y - 0.2, rel("seed"), height=0.4, label=text("seed_s_value", lang))
+        a.barh(y + 0.2, rel("rule"), height=0.4, label=text("rule_of_thumb", lang))
         a.axvline(0, color="0.3", lw=1)
-        labels = [e.replace("rate one", pick("rate one", "taux 1", lang)).replace("bank", pick("bank", "inclinaison", lang))
-                  .replace("radius", pick("radius", "rayon", lang)).replace("half turn", pick("half turn", "demi-tour", lang))
+        labels = [e.replace("rate one", text("rate_one", lang)).replace("bank", text("bank", lang))
+                  .replace("radius", text("radius", lang)).replace("half turn", text("half_turn", lang))
                   for e in frame["example"]]
         a.set_yticks(y, labels)
         a.invert_yaxis()
-        a.set_xlabel(pick("difference from the exact value (%)", "écart à la valeur exacte (%)", lang))
+        a.set_xlabel(text("difference_from_the_exact_value", lang))
         fig.legend(*a.get_legend_handles_labels(), loc="outside lower center", ncol=2)
         fig.suptitle(study.heading(lang))
 
-    return Study("t5", {"en": "The seed's worked examples against the exact values",
-                        "fr": "Les exemples du document et les valeurs exactes"},
-                 frame, numbers, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("t5", words("the_seed_s_worked_examples_against"),
+                 frame, numbers, finding, plot, table.round(3))
 
 
 def common_turn_studies() -> list[Study]:

@@ -11,9 +11,10 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.model.aircraft import require_aircraft
-from flightdyn.i18n import locale, pick, text
+from flightdyn.core.status import Status
+from flightdyn.i18n import locale, message, text
 from flightdyn.studies.base import Study
-from flightdyn.studies.prose import both, listed, texts
+from flightdyn.studies.prose import listed, texts, translated, words
 from flightdyn.plotting.style import axes, label_axes
 
 
@@ -36,34 +37,36 @@ def _envelope_figure(ac, fig, lang):
                  rasterized=True)
     lim = real_limits(ac)
     a.plot(max_operating_mach(ac, alt), alt, "k-", lw=2.5,
-           label=pick(f"real limit: V_MO {lim.vmo_kt:g} kt CAS, M_MO {lim.mmo:g}",
-                      f"limite réelle : V_MO {lim.vmo_kt:g} kt CAS, M_MO {locale('fr').format(lim.mmo, '.2f')}", lang))
+           label=message("labels.real_limit_vmo_mmo", lang, vmo_kt=lim.vmo_kt, mmo=lim.mmo))
     hh, mm = np.meshgrid(SEED_ALTITUDES, SEED_MACHS, indexing="ij")
     from flightdyn.model.limits import inside_envelope
 
     inside = inside_envelope(ac, hh, mm).inside
-    a.plot(mm[inside], hh[inside], "o", mfc="white", mec="k", ms=7, label=pick("seed grid, inside", "grille du cours, dans le domaine", lang))
+    a.plot(mm[inside], hh[inside], "o", mfc="white", mec="k", ms=7, label=text("seed_grid_inside", lang))
     a.plot(mm[~inside], hh[~inside], "X", color="#e41a1c", mec="k", ms=9,
-           label=pick("seed grid, outside (above V_MO)", "grille du cours, hors domaine (au-delà de V_MO)", lang))
+           label=text("seed_grid_outside_above_v_mo", lang))
     a.set_xlabel(text("mach", lang))
     a.set_ylabel(text("altitude_m", lang))
-    a.set_title(pick(f"{ac.name}: the model's trim statuses (green ok, yellow thrust-limited, grey no equilibrium) "
-                     f"and the real envelope\n ceiling {lim.ceiling:g} m is above the model's 11 000 m",
-                     f"{ac.name} : statuts de trim du modèle (vert ok, jaune poussée insuffisante, gris sans équilibre) "
-                     f"et domaine réel\n plafond {lim.ceiling:g} m au-dessus des 11 000 m du modèle", lang), fontsize=11)
-    a.legend(loc="lower left", fontsize=10)
+    a.set_title(message("labels.v1_title", lang, name=ac.name, ceiling_m=lim.ceiling), fontsize=11)
+    from matplotlib.patches import Patch
+
+    shown = {Status.OK: "status_ok", Status.THRUST_LIMITED: "thrust_limited", Status.NO_EQUILIBRIUM: "no_equilibrium"}
+    statuses = [Patch(facecolor=cmap(code), edgecolor="0.3", label=text(shown[status], lang))
+                for status, code in STATUS_CODES.items() if status in shown and (codes == code).any()]
+    handles, _ = a.get_legend_handles_labels()
+    a.legend(handles=statuses + handles, loc="lower left", fontsize=10)
 
 
 def limits_study(ac, doc) -> Study:
     """v1: the real limits, and the seed-grid points outside them."""
     lim, g = doc["limits"], doc["grid"]
     by = g["by_reason"]
-    reasons = listed("validity.limits.reason", [{"count": v, "reason": {"en": k, "fr": k.replace("above", "au-delà de")}}
+    reasons = listed("validity.limits.reason", [{"count": v, "reason": translated(k)}
                                                 for k, v in by.items()], empty="validity.limits.no_reason")
-    en, fr = both("validity.limits.finding", name=ac.name, vmo_kt=lim["vmo_kt"], ceiling_m=lim["ceiling_m"],
-                  openap_type=lim["openap_type"], outside=g["outside"], points=g["points"], reasons=reasons,
-                  **dict(mmo=lim["mmo"], n_limit=lim["load_factor_limit"],
-                            max_bank_deg=np.rad2deg(np.arccos(1 / lim["load_factor_limit"]))))
+    finding = texts("validity.limits.finding", name=ac.name, vmo_kt=lim["vmo_kt"], ceiling_m=lim["ceiling_m"],
+                    openap_type=lim["openap_type"], outside=g["outside"], points=g["points"], reasons=reasons,
+                    **dict(mmo=lim["mmo"], n_limit=lim["load_factor_limit"],
+                              max_bank_deg=np.rad2deg(np.arccos(1 / lim["load_factor_limit"]))))
     table = pd.DataFrame({"limit": ["mmo", "vmo_kt", "ceiling_m", "mtow_kg", "oew_kg", "load_factor_limit"],
                           "value": [lim["mmo"], lim["vmo_kt"], lim["ceiling_m"], lim["mtow_kg"], lim["oew_kg"],
                                     lim["load_factor_limit"]],
@@ -73,8 +76,8 @@ def limits_study(ac, doc) -> Study:
     def plot(study, fig, lang, ax=None):
         _envelope_figure(ac, fig, lang)
 
-    return Study("v1", {"en": "The real limits over the model's envelope", "fr": "Les limites réelles sur le domaine du modèle"},
-                 table, {"grid": g, "limits": {k: v for k, v in lim.items() if k != "source"}}, {"en": en, "fr": fr},
+    return Study("v1", words("the_real_limits_over_the_model_s"),
+                 table, {"grid": g, "limits": {k: v for k, v in lim.items() if k != "source"}}, finding,
                  plot, table)
 
 
@@ -93,15 +96,15 @@ def drag_study(ac, doc) -> Study:
     by_alt = frame.groupby("altitude_m")["thrust_ratio_cruise"].median()
     t_lo, t_hi = float(by_alt.iloc[0]), float(by_alt.iloc[-1])
     cd0x, kx = pol["seed_cd0"] / pol["openap_cd0"], pol["seed_k"] / pol["openap_k"]
-    en, fr = both("validity.drag.finding", points=len(oa["points"]), openap_note=note,
-                  climb_roc_ftmin=oa["climb_roc_ftmin"],
-                  trend=texts("validity.drag.grows" if t_hi > t_lo else "validity.drag.falls"),
-                  **dict(static_margin=oa["static_margin"], mass_coeff=oa["mass_coeff"], drag_median=d["median"],
-                            drag_min=d["min"], drag_max=d["max"], thrust_median=t["median"],
-                            climb_median=r["thrust_ratio_climb"]["median"], ld_seed=ld["seed"], cl_seed=ld["cl_seed"],
-                            ld_openap=ld["openap"], cl_openap=ld["cl_openap"], seed_cd0=pol["seed_cd0"],
-                            seed_k=pol["seed_k"], openap_cd0=pol["openap_cd0"], openap_k=pol["openap_k"],
-                            cd0_ratio=cd0x, k_ratio=kx, thrust_low=t_lo, thrust_high=t_hi))
+    finding = texts("validity.drag.finding", points=len(oa["points"]), openap_note=note,
+                    climb_roc_ftmin=oa["climb_roc_ftmin"],
+                    trend=texts("validity.drag.grows" if t_hi > t_lo else "validity.drag.falls"),
+                    **dict(static_margin=oa["static_margin"], mass_coeff=oa["mass_coeff"], drag_median=d["median"],
+                              drag_min=d["min"], drag_max=d["max"], thrust_median=t["median"],
+                              climb_median=r["thrust_ratio_climb"]["median"], ld_seed=ld["seed"], cl_seed=ld["cl_seed"],
+                              ld_openap=ld["openap"], cl_openap=ld["cl_openap"], seed_cd0=pol["seed_cd0"],
+                              seed_k=pol["seed_k"], openap_cd0=pol["openap_cd0"], openap_k=pol["openap_k"],
+                              cd0_ratio=cd0x, k_ratio=kx, thrust_low=t_lo, thrust_high=t_hi))
     table = pd.DataFrame(oa["points"])[["altitude_m", "mach", "mass_kg", "drag_seed_n", "drag_openap_n", "drag_ratio",
                                         "thrust_ratio_cruise", "thrust_ratio_climb"]]
 
@@ -110,22 +113,20 @@ def drag_study(ac, doc) -> Study:
         for k, h in enumerate(curves["altitude"]):
             c = f"C{k}"
             a.plot(curves["mach"], curves["drag_seed"][k] / 1000, "-", color=c,
-                   label=pick(f"seed model, {h:g} m", f"modèle du cours, {h:g} m", lang))
+                   label=message("labels.seed_model_at", lang, altitude_m=h))
             a.plot(curves["mach"], curves["drag_openap"][k] / 1000, "--", color=c,
-                   label=pick(f"OpenAP clean, {h:g} m", f"OpenAP lisse, {h:g} m", lang))
+                   label=message("labels.openap_clean_at", lang, altitude_m=h))
             out = ~curves["inside"][k]
             if out.any():
                 a.axvspan(curves["mach"][out].min(), curves["mach"][out].max(), color=c, alpha=0.08)
         a.set_xlabel(text("mach", lang))
-        a.set_ylabel(pick("drag in level flight (kN)", "traînée en palier (kN)", lang))
-        a.set_title(pick(f"{ac.name}: drag at trim, m = {curves['mass'] / 1000:.1f} t (shaded: above V_MO)",
-                         f"{ac.name} : traînée à l'équilibre, m = {locale('fr').number(curves['mass'] / 1000, 1)} t (grisé : au-delà de V_MO)",
-                         lang))
+        a.set_ylabel(text("drag_in_level_flight_kn", lang))
+        a.set_title(message("labels.v2_title", lang, name=ac.name, mass_t=curves["mass"] / 1000))
         a.legend()
 
-    return Study("v2", {"en": "Drag, thrust and L/D against OpenAP", "fr": "Traînée, poussée et finesse face à OpenAP"},
+    return Study("v2", words("drag_thrust_and_l_d_against_openap"),
                  table, {"ratios": r, "ld_max": ld, "polar": pol, "summary": {"validity": headline(doc)}},
-                 {"en": en, "fr": fr}, plot, table.round(3))
+                 finding, plot, table.round(3))
 
 
 def modes_study(ac, doc) -> Study | None:
@@ -159,15 +160,15 @@ def modes_study(ac, doc) -> Study | None:
     cfg = configure(ac, static_margin=0.2, mass_coeff=first["mass_coeff"])
     cla_seed, cla_js = float(np.asarray(cfg.cl_alpha).ravel()[0]), first["jsbsim_cl_alpha"]
     weak = texts("validity.modes.weak_a320") if js["model"] == "A320" else ""
-    en, fr = both("validity.modes.finding", model=js["model"], altitude_m=first["altitude_m"], closer=closer,
-                  damped=damped, longer=longer, weak=weak, drop_lo=drop_lo, drop_hi=drop_hi,
-                  **dict(mach=first["mach"], mass_t=first["mass_kg"] / 1000, js_sp_wn=j["sp_wn_radps"],
-                            js_sp_zeta=j["sp_zeta"], js_ph_period=j["ph_period_s"], js_ph5_period=j["ph5_period_s"],
-                            pulse_period=pulse.get("period_s", float("nan")), seed_sp_wn=s0["sp_wn_radps"],
-                            seed_sp_zeta=s0["sp_zeta"], seed_ph_period=s0["ph_period_s"],
-                            matched_sp_wn=s1["sp_wn_radps"], matched_sp_zeta=s1["sp_zeta"],
-                            matched_ph_period=s1["ph_period_s"], js_static_margin=first["jsbsim_static_margin"],
-                            cla_seed=cla_seed, cla_jsbsim=cla_js))
+    finding = texts("validity.modes.finding", model=js["model"], altitude_m=first["altitude_m"], closer=closer,
+                    damped=damped, longer=longer, weak=weak, drop_lo=drop_lo, drop_hi=drop_hi,
+                    **dict(mach=first["mach"], mass_t=first["mass_kg"] / 1000, js_sp_wn=j["sp_wn_radps"],
+                              js_sp_zeta=j["sp_zeta"], js_ph_period=j["ph_period_s"], js_ph5_period=j["ph5_period_s"],
+                              pulse_period=pulse.get("period_s", float("nan")), seed_sp_wn=s0["sp_wn_radps"],
+                              seed_sp_zeta=s0["sp_zeta"], seed_ph_period=s0["ph_period_s"],
+                              matched_sp_wn=s1["sp_wn_radps"], matched_sp_zeta=s1["sp_zeta"],
+                              matched_ph_period=s1["ph_period_s"], js_static_margin=first["jsbsim_static_margin"],
+                              cla_seed=cla_seed, cla_jsbsim=cla_js))
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2)
@@ -175,7 +176,7 @@ def modes_study(ac, doc) -> Study | None:
         for p in js["points"]:
             colour = f"C{altitudes.index(p['altitude_m'])}"
             entries = [(p["seed"], "s" if p["matched"] else "o",
-                        pick("seed", "cours", lang) + f", {p['altitude_m']:g} m, m_s {locale(lang).number(p['static_margin'], 2)}")]
+                        text("seed", lang) + f", {p['altitude_m']:g} m, m_s {locale(lang).number(p['static_margin'], 2)}")]
             if not p["matched"]:
                 entries.append((p["jsbsim"], "X", f"JSBSim {js['model']}, {p['altitude_m']:g} m, m_s "
                                                   f"{locale(lang).number(p['jsbsim_static_margin'], 2)}"))
@@ -186,17 +187,16 @@ def modes_study(ac, doc) -> Study | None:
                     z = src[f"{key}_zeta"]
                     wn = src["sp_wn_radps"] if key == "sp" else 2 * np.pi / src["ph_period_s"] / np.sqrt(1 - z * z)
                     a.plot(-z * wn, wn * np.sqrt(1 - z * z), marker, color=colour, ms=10, label=label)
-        grid[0, 0].set_title(pick("short period", "oscillation d'incidence", lang))
-        grid[0, 1].set_title(pick("phugoid (4 states)", "phugoïde (4 états)", lang))
+        grid[0, 0].set_title(text("short_period", lang))
+        grid[0, 1].set_title(text("phugoid_4_states", lang))
         for a in grid[0, :]:
             a.set_xlabel(text("real", lang))
             a.set_ylabel(text("imag", lang))
             a.legend(fontsize=9)
-        fig.suptitle(pick(f"{ac.name}: poles of the seed model and of JSBSim's {js['model']}",
-                          f"{ac.name} : pôles du modèle du cours et du {js['model']} de JSBSim", lang))
+        fig.suptitle(message("labels.v3_title", lang, name=ac.name, model=js["model"]))
 
-    return Study("v3", {"en": f"Modes against JSBSim's {js['model']}", "fr": f"Modes face au {js['model']} de JSBSim"},
-                 table, {"points": rows, "method": js["method"]}, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("v3", texts("validity.modes.title", model=js["model"]),
+                 table, {"points": rows, "method": js["method"], "model": js["model"]}, finding, plot, table.round(3))
 
 
 def approximations_study(ac, doc) -> Study:
@@ -204,30 +204,29 @@ def approximations_study(ac, doc) -> Study:
     pts = pd.DataFrame(doc["approximations"]["points"])
     s = doc["approximations"]["summary"]
     la4, la5, ld5 = s["lanchester_vs_a4"], s["lanchester_vs_a5"], s["lanchester_density_vs_a5"]
-    en, fr = both("validity.approximations.finding", longer_pct=100 * (1 / la4["median"] - 1),
-                  **dict(la4_median=la4["median"], la4_min=la4["min"], la4_max=la4["max"], la5_median=la5["median"],
-                            ld5_median=ld5["median"], zeta_ratio=s["lanchester_zeta_vs_a4"]["median"],
-                            wn_error_pct=100 * abs(1 - s["sp_wn_2state"]["median"]),
-                            zeta_error_pct=100 * abs(1 - s["sp_zeta_2state"]["median"])))
+    finding = texts("validity.approximations.finding", longer_pct=100 * (1 / la4["median"] - 1),
+                    **dict(la4_median=la4["median"], la4_min=la4["min"], la4_max=la4["max"], la5_median=la5["median"],
+                              ld5_median=ld5["median"], zeta_ratio=s["lanchester_zeta_vs_a4"]["median"],
+                              wn_error_pct=100 * abs(1 - s["sp_wn_2state"]["median"]),
+                              zeta_error_pct=100 * abs(1 - s["sp_zeta_2state"]["median"])))
     table = pts[["altitude_m", "mach", "ph_period_a4_s", "ph_period_a5_s", "lanchester_s", "lanchester_density_s",
                  "sp_wn_radps", "sp_wn_2state_radps"]]
 
     def plot(study, fig, lang, ax=None):
         a = axes(fig, ax=ax)
-        a.plot(pts["va_mps"], pts["ph_period_a4_s"], "o", label=pick("exact, A4", "exacte, A4", lang))
-        a.plot(pts["va_mps"], pts["ph_period_a5_s"], "s", label=pick("exact, A5 (with altitude)", "exacte, A5 (avec l'altitude)", lang))
+        a.plot(pts["va_mps"], pts["ph_period_a4_s"], "o", label=text("exact_a4", lang))
+        a.plot(pts["va_mps"], pts["ph_period_a5_s"], "s", label=text("exact_a5_with_altitude", lang))
         v = np.linspace(pts["va_mps"].min(), pts["va_mps"].max(), 50)
         from flightdyn.validation.approximations import lanchester_period
 
         a.plot(v, lanchester_period(v), "k-", label="Lanchester π√2 V/g")
         a.plot(pts["va_mps"], pts["lanchester_density_s"], "k+", ms=9,
-               label=pick("Lanchester with the density gradient", "Lanchester avec le gradient de densité", lang))
-        label_axes(a, text("va_mps", lang), pick("phugoid period (s)", "période de la phugoïde (s)", lang),
-                   pick(f"{ac.name}: phugoid period, exact and approximate",
-                        f"{ac.name} : période de la phugoïde, exacte et approchée", lang))
+               label=text("lanchester_with_the_density_gradient", lang))
+        label_axes(a, text("va_mps", lang), text("phugoid_period_s", lang),
+                   message("labels.v4_title", lang, name=ac.name))
 
-    return Study("v4", {"en": "Lanchester and the textbook approximations", "fr": "Lanchester et les approximations classiques"},
-                 table, {"summary_ratios": s}, {"en": en, "fr": fr}, plot, table.round(3))
+    return Study("v4", words("lanchester_and_the_textbook"),
+                 table, {"summary_ratios": s}, finding, plot, table.round(3))
 
 
 #: Limits the envelope figure (v1) draws: M_MO, V_MO, the ceiling and the load factor.
@@ -249,12 +248,12 @@ def missing_study(ac, doc) -> Study | None:
     for key in missing:
         items.append({lang: text[:1].upper() + text[1:] for lang, text in said[key]().items()})
     joined = {lang: " ".join(item[lang] for item in items) for lang in ("en", "fr")}
-    en, fr = both("validity.missing.finding", name=ac.name, items=joined)
+    finding = texts("validity.missing.finding", name=ac.name, items=joined)
     numbers = {"missing": list(missing)}
     if not (doc.get("openap") or {}).get("points"):  # v2 carries the headline otherwise
         numbers["summary"] = {"validity": headline(doc)}
-    return Study("v0", {"en": "What this aircraft's data leave out", "fr": "Ce que les données de cet avion omettent"},
-                 None, numbers, {"en": en, "fr": fr}, None)
+    return Study("v0", words("what_this_aircraft_s_data_leave_out"),
+                 None, numbers, finding, None)
 
 
 def _studies(ac, doc) -> list[Study]:

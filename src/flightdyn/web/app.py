@@ -78,7 +78,7 @@ from flightdyn.web.parsing import (MAX_BODY_BYTES, MAX_INTEGER_DIGITS, MAX_JSON_
                       MAX_QUERY_BYTES, MAX_VALUE_CHARS, BadRequest, Params, PayloadTooLarge, UnsupportedMediaType,
                       query_params, read_body)
 from flightdyn.web.pool import HEAVY_DEADLINE_S, ClientGone, DeadlineExceeded, HeavyWorkers, WorkerUnavailable
-from flightdyn.web.responses import FileAnswer, error_response, json_bytes, json_response
+from flightdyn.web.responses import FileAnswer, error_of, error_record, error_response, json_bytes, json_response
 from flightdyn.web.routing import Route
 from flightdyn.web.simulation import api_feedback, api_simulate, check_closed_loop, wind_shear_runs  # noqa: F401
 from flightdyn.web.turns import api_turn
@@ -302,16 +302,16 @@ def _limiter(app, heavy: bool):
 
 
 def heavy_task(path: str, raw: dict) -> tuple[str, bytes | str]:
-    """Compute one heavy route in a worker: ``("ok", JSON bytes)``, ``("error", message)`` for bad
-    input, or ``("bug", one line)`` for an unexpected exception (logged with its traceback)."""
+    """Compute one heavy route in a worker: ``("ok", JSON bytes)``, ``("error", error record)`` for bad
+    input, or ``("bug", error record)`` for an unexpected exception (logged with its traceback)."""
     try:
         answer = ROUTES[path].handler(raw)
         return ("file", answer) if isinstance(answer, FileAnswer) else ("ok", json_bytes(answer))
     except FlightdynError as exc:
-        return "error", str(exc)
+        return "error", error_of(exc)
     except Exception as exc:  # noqa: BLE001 - a defect: the worker stays alive, the server answers 500
         log.exception("heavy route %s failed", path)
-        return "bug", f"{type(exc).__name__} while computing {path}"
+        return "bug", error_record(f"{type(exc).__name__} while computing {path}", "internal", path=path)
 
 
 async def _compute(request: Request, path: str, route: Route, raw: dict):
@@ -344,25 +344,27 @@ def _endpoint(path: str, route: Route, post: bool):
             raw = await read_body(request) if post else query_params(request)
             return await _compute(request, path, route, raw)
         except PayloadTooLarge:
-            return error_response(413, f"the request body is larger than {MAX_BODY_BYTES} bytes, the most allowed")
+            return error_response(413, f"the request body is larger than {MAX_BODY_BYTES} bytes, the most allowed",
+                                  "body_too_large", limit_bytes=MAX_BODY_BYTES)
         except UnsupportedMediaType as exc:
-            return error_response(415, str(exc))
+            return error_response(415, str(exc), "media_type")
         except BadRequest as exc:
-            return error_response(400, str(exc))
+            return error_response(400, str(exc), "bad_request")
         except FlightdynError as exc:  # InputError and the failures of a valid request (DesignError)
-            return error_response(422, str(exc))
+            return error_response(422, error_of(exc))
         except DeadlineExceeded:
-            return error_response(504, f"{path} took more than {request.app.state.heavy.deadline:g} s of computation, "
-                                       "the most allowed here; it was stopped: ask for less (shorter duration, larger "
-                                       "steps, fewer points)")
+            deadline = request.app.state.heavy.deadline
+            return error_response(504, f"{path} took more than {deadline:g} s of computation, the most allowed here; "
+                                       "it was stopped: ask for less (shorter duration, larger steps, fewer points)",
+                                  "deadline", path=path, seconds=deadline)
         except WorkerUnavailable as exc:
-            return error_response(503, str(exc))
+            return error_response(503, str(exc), "unavailable")
         except ClientGone:
-            return error_response(499, "the client closed the request; its computation was stopped")
+            return error_response(499, "the client closed the request; its computation was stopped", "client_gone")
         except ClientDisconnect:  # gone mid-body: nothing to answer, one line in the log (no traceback)
             client = request.client.host if request.client else "a client"
             log.warning("%s closed the connection before sending the whole body of POST %s", client, path)
-            return error_response(499, "the client closed the connection before sending the whole body")
+            return error_response(499, "the client closed the connection before sending the whole body", "client_gone")
 
     return endpoint
 
@@ -532,7 +534,7 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
         message = {404: f"no such page or route: {request.url.path[:200]}",
                    405: f"method {request.method} is not allowed on {request.url.path[:200]}"}.get(
             exc.status_code, str(exc.detail))
-        return error_response(exc.status_code, message)
+        return error_response(exc.status_code, message, {404: "not_found", 405: "method"}.get(exc.status_code, "error"))
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request, exc):

@@ -27,7 +27,7 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.palette import palette_record
 from flightdyn.core.status import DEFAULT_CATEGORY
-from flightdyn.i18n import languages, locale
+from flightdyn.i18n import explorer_texts, languages, locale
 from flightdyn.qualities.control_design import design_phr_feedback
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_eigenvalues,
                                           n_per_alpha_from_trim)
@@ -56,9 +56,11 @@ def api_palette(raw: Mapping) -> dict:
 
 
 def api_locale(raw: Mapping) -> dict:
-    """The rules of :class:`~flightdyn.i18n.Locale` for each language (one home with the report and slides)."""
+    """Every language the explorer can show: the rules of its :class:`~flightdyn.i18n.Locale` (one home with
+    the report and the slides), its texts (the catalogue's ``explorer.*`` messages, by key) and Plotly's
+    (``plotly``: English text -> the language's)."""
     Params(raw, {}, "/api/locale")
-    return {lang: locale(lang).to_json() for lang in languages()}
+    return {lang: {**locale(lang).to_json(), **explorer_texts(lang)} for lang in languages()}
 
 
 def _bands(category: str) -> list[dict]:

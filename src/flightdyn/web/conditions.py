@@ -16,6 +16,8 @@ from flightdyn.conditions import PARSERS, condition_kwargs
 from flightdyn.core.errors import AircraftDataError, InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import CATEGORIES, DEFAULT_CATEGORY
+from flightdyn.model.aircraft import check_mass_coeff, check_static_margin
+from flightdyn.model.atmosphere import check_altitude
 from flightdyn.model.registry import builtin_aircraft as registry_builtin
 from flightdyn.model.registry import check_not_builtin, list_aircraft, parse_aircraft_document
 from flightdyn.qualities.handling import criteria
@@ -175,13 +177,24 @@ def condition_fields(p: Params, *, gamma: bool = True) -> dict:
     in the order altitude, speed (or the required mach), static margin, mass coefficient and, with
     ``gamma``, the flight-path angle (default 0). The caller has refused mach and speed together.
     """
-    altitude = p.get("altitude", PARSERS["altitude"], required=True)
+    altitude = _checked(p, "altitude", check_altitude)
     speed = p.get("speed", PARSERS["speed"])
     mach = None if speed is not None else p.get("mach", PARSERS["mach"], required=True)
     return condition_kwargs(altitude=altitude, mach=mach, speed=speed,
-                            static_margin=p.get("static_margin", PARSERS["static_margin"], required=True),
-                            mass_coeff=p.get("mass_coeff", PARSERS["mass_coeff"], required=True),
+                            static_margin=_checked(p, "static_margin", check_static_margin),
+                            mass_coeff=_checked(p, "mass_coeff", check_mass_coeff),
                             gamma=p.get("gamma", PARSERS["gamma"], default=0.0) if gamma else None)
+
+
+def _checked(p: Params, name: str, check):
+    """The required parameter ``name``, parsed by the command line's parser and checked by the model's
+    ``check``: an error out of range names the parameter (the page marks that input)."""
+    value = p.get(name, PARSERS[name], required=True)
+    try:
+        check(value)
+    except InputError as exc:
+        raise exc.about(name, p.text(name)) from None
+    return value
 
 
 def condition(p: Params) -> tuple[object, dict]:

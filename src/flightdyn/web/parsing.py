@@ -199,7 +199,7 @@ class Params:
         text = self.text(name)
         if text is None:
             if required:
-                raise InputError(f"missing parameter '{name}': {self.allowed[name]}")
+                raise InputError(f"missing parameter '{name}': {self.allowed[name]}", code="parameter_missing", name=name)
             return default
         return self._parse(name, text, parse)
 
@@ -216,12 +216,14 @@ class Params:
             if "**" in item or "^" in item:
                 raise InputError(f"{name} {item[:60]!r}: powers (** or ^) are not accepted; expected "
                                  f"{self.allowed[name]}")
+        shown = text[:60] if isinstance(text, str) else ", ".join(text)[:60]
         try:
             return parse(text)
-        except InputError:
-            raise
+        except InputError as exc:
+            raise exc.about(name, shown)
         except Exception:  # noqa: BLE001 - parsers only read the text: whatever they raise, the text is bad
-            raise InputError(f"malformed {name} {text[:60]!r}: expected {self.allowed[name]}") from None
+            raise InputError(f"malformed {name} {text[:60]!r}: expected {self.allowed[name]}", name=name,
+                             value=shown) from None
 
     def parts(self, name: str, default: str | None = None) -> list[str] | None:
         """The comma-separated values or ranges of ``name`` as texts (None when absent, no default)."""

@@ -1,4 +1,5 @@
-"""JSON answers of the web explorer: one document per answer, ``{"error": message}`` on failure."""
+"""JSON answers of the web explorer: one document per answer; on failure ``{"error": message, "code": id,
+"params": {...}}`` (SPEC, errors): the English sentence, and what the page needs to say it in its language."""
 
 from __future__ import annotations
 
@@ -24,9 +25,21 @@ def json_response(doc, status: int = 200):
     return Response(json_bytes(doc), status_code=status, media_type="application/json")
 
 
-def error_response(status: int, message: str):
-    """``{"error": message}`` with ``status``."""
-    return json_response({"error": message}, status)
+def error_record(message: str, code: str = "error", params: dict | None = None) -> dict:
+    """``{"error": message, "code": code, "params": params}``: an answer's failure (SPEC, errors)."""
+    return {"error": message, "code": code, "params": to_jsonable_tree(dict(params or {}))}
+
+
+def error_of(exc) -> dict:
+    """:func:`error_record` of a :class:`~flightdyn.core.errors.FlightdynError`."""
+    return error_record(str(exc), exc.code, exc.params)
+
+
+def error_response(status: int, message: str | dict, code: str = "error", **params):
+    """The failure ``message`` with ``status``: an :func:`error_record` (given whole, or made from
+    ``message``, ``code`` and ``params``)."""
+    doc = message if isinstance(message, dict) else error_record(message, code, params)
+    return json_response(doc, status)
 
 
 @dataclass(frozen=True)

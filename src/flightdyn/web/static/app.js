@@ -35,8 +35,28 @@
     timers[key] = setTimeout(fn, ms);
   }
 
+  /** A failed answer: its message in the page's language, from the error's code and params (SPEC, errors). */
   class ApiError extends Error {
-    constructor(status, message) { super(message); this.status = status; }
+    constructor(status, doc) {
+      const found = doc && typeof doc === "object" ? doc : {error: String(doc)};
+      super(errorText(found, status));
+      this.status = status;
+      this.code = found.code || "error";
+      this.params = found.params || {};
+    }
+  }
+
+  /** The text of a failure `doc` ({error, code, params}): message `error.<code>` of the catalogue, the
+      parameter it names by the page's own label and hint; the English sentence when there is no message. */
+  function errorText(doc, status) {
+    const params = {message: doc.error || String(status), ...(doc.params || {})};
+    for (const [k, v] of Object.entries(params)) if (typeof v === "number") params[k] = I.shortest(v);
+    if (params.name) {
+      params.label = I.has(params.name) ? plain(t(params.name)) : params.name;
+      params.expected = I.has(`${params.name}.tip`) ? plain(t(`${params.name}.tip`)) : params.message;
+    }
+    const key = `error.${doc.code}`;
+    return doc.code && I.has(key) ? plain(t(key, params)) : params.message;
   }
 
   function setBusy(delta) {
@@ -63,7 +83,7 @@
       }
       let doc;
       try { doc = await resp.json(); } catch (e) { throw new ApiError(resp.status, `${resp.status} ${resp.statusText}`); }
-      if (!resp.ok) throw new ApiError(resp.status, doc.error || `${resp.status} ${resp.statusText}`);
+      if (!resp.ok) throw new ApiError(resp.status, doc && doc.error ? doc : `${resp.status} ${resp.statusText}`);
       return doc;
     } finally {
       setBusy(-1);
@@ -210,12 +230,11 @@
     $("category").addEventListener("change", () => { state.category = $("category").value; schedule(); });
   }
 
-  function markBadInput(message) {
+  /** Mark the input a failure names (its `params.name`, given by the server). */
+  function markBadInput(err) {
     for (const name of SLIDERS) $(`${name}-text`).classList.remove("bad");
-    const words = {altitude: "altitude", mach: "mach", static_margin: "static margin", mass_coeff: "mass coefficient", w_h: "w_h"};
-    for (const [name, word] of Object.entries(words)) {
-      if (message.toLowerCase().includes(word)) $(`${name}-text`).classList.add("bad");
-    }
+    const name = err && err.params ? err.params.name : null;
+    if (SLIDERS.includes(name)) $(`${name}-text`).classList.add("bad");
   }
 
   async function setupAircraft() {
@@ -326,7 +345,7 @@
     } catch (err) {
       if (aborted(err)) return;
       renderTrimError(err.message);
-      markBadInput(err.message);
+      markBadInput(err);
     }
     try {
       cache.handling = await handling;
@@ -707,10 +726,10 @@
     document.body.dataset.busy = "0";
     buildSliders();
     const q = new URLSearchParams(location.search);
-    const lang = q.get("lang") === "fr" || q.get("lang") === "en" ? q.get("lang") : I.browserLang();
-    I.setLang(lang);
+    await loadLocales();  // before any text or number is written
+    $("lang").replaceChildren(...I.languages().map((code) => new Option(I.languageName(code), code)));
+    I.setLang(I.languages().includes(q.get("lang")) ? q.get("lang") : I.browserLang());
     $("lang").value = I.lang;
-    await loadLocales();  // before any number is written
     setupSliders();
     setupTabs();
     setupFeedback();

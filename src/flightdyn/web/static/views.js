@@ -8,7 +8,7 @@
   const I = window.I18N;
   const {t, plain} = I;
   const plotConfig = () => ({displaylogo: false, responsive: true, locale: I.lang,
-                             modeBarButtonsToRemove: ["sendDataToCloud", "toImage"]});
+                             modeBarButtonsToRemove: ["sendDataToCloud", "sendChartToCloud", "toImage"]});
 
   /** Each .slider of index.html as a label (its own label text and unit), a range, a typed value and a hint. */
   function buildSliders() {
@@ -399,7 +399,7 @@
     setNum("turn-half", rec.half_turn_s, (v) => I.fixed(v, 1));
     setNum("turn-full", rec.full_turn_s, (v) => I.fixed(v, 1));
     domains = domains || {rules: {}, bank_slack_deg: 0};
-    const pct = I.lang === "fr" ? `${I.NNB}%` : " %";
+    const pct = I.percentSign();
     fillRows($("turn-rules").querySelector("tbody"), rec.rules_of_thumb.map((r) => {
       const dom = domains.rules[r.rule];
       const inside = dom ? insideDomain(dom, rec.speed_kt, rec.bank_deg, domains.bank_slack_deg) : true;
@@ -407,7 +407,7 @@
       const err = inside ? cell(`${r.relative_error >= 0 ? "+" : ""}${I.fixed(100 * r.relative_error, 1)}${pct}`,
                                 {cls: "num", value: r.relative_error})
         : cell(t("rules.outside"), {cls: "outside-note"});
-      const formula = I.lang === "fr" ? r.formula.replace(/(\d)\.(\d)/g, "$1,$2") : r.formula;
+      const formula = I.numeralsIn(r.formula);
       const row = [cell(formula, {key: r.rule}), cell(t(`case.${r.case}`), {key: r.case}),
                    cell(dom ? range(dom.speed_kt) : "–", {cls: "num"}), cell(dom ? range(dom.bank_deg) : "–", {cls: "num"}),
                    cell(`${I.sig(r.value, 4)} ${r.unit}`, {cls: "num", value: r.value}),

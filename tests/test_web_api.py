@@ -359,7 +359,10 @@ def test_envelope_equals_trim_grid(client):
     assert doc["altitude_m"] == ds["altitude"].values.tolist() and doc["mach"] == ds["mach"].values.tolist()
     assert doc["status"] == ds["status"].values[0, :, :, 0, 0].tolist()
     assert sum(doc["counts"].values()) == 40 and doc["counts"]["no-equilibrium"] > 0  # the seed's grid has some
-    assert doc["level_overall"] == handling_from_grid(ds, category="C", aircraft=fd.get_aircraft("A320")).overall[0, :, :, 0, 0].tolist()
+    hl = handling_from_grid(ds, category="C", aircraft=fd.get_aircraft("A320"))
+    assert doc["level_overall"] == hl.overall[0, :, :, 0, 0].tolist()
+    assert doc["level_sp_frequency"] == hl.sp_frequency[0, :, :, 0, 0].tolist()
+    assert np.allclose(np.array(doc["cap"], dtype=float), hl.cap[0, :, :, 0, 0], equal_nan=True, rtol=1e-12, atol=0)
     zeta = np.array(doc["sp_zeta"], dtype=float)
     assert np.array_equal(np.isnan(zeta), ds["status"].values[0, :, :, 0, 0] == "no-equilibrium")
     default = ok(client, "/api/envelope", {"aircraft": "A320", "static_margin": "0.2", "mass_coeff": "0.5"})

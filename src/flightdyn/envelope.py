@@ -26,7 +26,7 @@ MAX_POINTS = 250_000
 
 
 def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 0.2, mass_coeff: float = 0.5,
-                  category: str = DEFAULT_CATEGORY, turn: bool = True) -> xr.Dataset:
+                  category: str = DEFAULT_CATEGORY, turn: bool = True, gamma: float = 0.0) -> xr.Dataset:
     """Status, handling levels and turn limits over altitude x Mach.
 
     Parameters
@@ -40,13 +40,16 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
         MIL-F-8785C flight-phase category of the levels.
     turn : bool
         Also compute the turn limits (max bank, what limits it).
+    gamma : float
+        Flight-path angle of the trims (rad; 0, level flight).
 
     Returns
     -------
     xarray.Dataset
-        Dims (altitude, mach): ``status`` and ``status_code`` (:data:`STATUS_CODES`),
-        ``sp_zeta``, ``ph_zeta``, ``level_sp_damping``, ``level_phugoid``, ``level_overall``
-        (0 where not assessed), ``inside_envelope`` (the real limits), ``real_max_mach`` (dim
+        Dims (altitude, mach): ``status`` and ``status_code`` (:data:`STATUS_CODES`), the trim
+        (``alpha``, ``dphr``, ``dth``, ``va``), the modes (``sp_wn``, ``sp_zeta``, ``ph_zeta``,
+        ``ph_period``), the levels ``level_sp_damping``, ``level_sp_frequency``, ``level_phugoid``,
+        ``level_overall`` (0 where not assessed) and ``cap``, ``inside_envelope`` (the real limits), ``real_max_mach`` (dim
         altitude: the real speed boundary, for the six airliners), and with ``turn`` ``max_bank``
         (rad, capped by the limit load factor), ``limited_by`` and ``model_max_bank``.
 
@@ -67,7 +70,7 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
         raise InputError(f"envelope axes must be one-dimensional with at most {MAX_POINTS} points in all")
     if not isinstance(turn, bool):
         raise InputError(f"turn must be True or False, got {turn!r}")
-    grid = trim_grid(ac, altitude=alt, mach=m, static_margin=[static_margin], mass_coeff=[mass_coeff])
+    grid = trim_grid(ac, altitude=alt, mach=m, static_margin=[static_margin], mass_coeff=[mass_coeff], gamma=gamma)
     levels = handling_from_grid(grid, category=category, aircraft=[ac])
     flat = grid.isel(aircraft=0, static_margin=0, mass_coeff=0)
 
@@ -82,15 +85,18 @@ def envelope_maps(aircraft, *, altitude=None, mach=None, static_margin: float = 
             "status": (dims, status, {"long_name": "trim status"}),
             "status_code": (dims, codes, {"long_name": "trim status code",
                                           "flag_meanings": " ".join(f"{v}:{k}" for k, v in STATUS_CODES.items())}),
-            "sp_zeta": (dims, flat.sp_zeta.values, {"units": "1", "long_name": "short-period damping ratio"}),
-            "ph_zeta": (dims, flat.ph_zeta.values, {"units": "1", "long_name": "phugoid damping ratio"}),
+            **{name: (dims, flat[name].values, dict(flat[name].attrs))
+               for name in ("alpha", "dphr", "dth", "va", "sp_wn", "sp_zeta", "ph_zeta", "ph_period")},
             "level_sp_damping": (dims, squeeze(levels.sp_damping), {"long_name": f"MIL-F-8785C level, short-period damping (cat. {category})"}),
+            "level_sp_frequency": (dims, squeeze(levels.sp_frequency),
+                                   {"long_name": f"MIL-F-8785C level, short-period frequency (CAP; cat. {category})"}),
+            "cap": (dims, squeeze(levels.cap), {"units": "g-1 s-2", "long_name": "control anticipation parameter"}),
             "level_phugoid": (dims, squeeze(levels.phugoid), {"long_name": f"MIL-F-8785C level, phugoid (cat. {category})"}),
             "level_overall": (dims, squeeze(levels.overall), {"long_name": f"MIL-F-8785C overall level (cat. {category})"}),
         },
         coords={"altitude": ("altitude", alt, {"units": "m"}), "mach": ("mach", m, {"units": "1"})},
         attrs={"aircraft": ac.name, "static_margin": float(static_margin), "mass_coeff": float(mass_coeff),
-               "category": category},
+               "category": category, "gamma": float(gamma)},
     )
     if turn:
         from flightdyn.turns.performance import turn_limits

@@ -63,7 +63,7 @@ from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.core.units import parse_altitude, parse_mach
 from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
-from flightdyn.qualities.handling import (check_category, criteria, handling_from_grid, handling_from_trim,
+from flightdyn.qualities.handling import (check_category, criteria, handling_from_trim,
                                           n_per_alpha_from_trim)
 from flightdyn.records import aircraft_record, modes_record, trim_record
 from flightdyn.slides import deck_file
@@ -187,10 +187,12 @@ def check_envelope_size(raw: Mapping) -> Params:
 
 
 def api_envelope(raw: Mapping) -> dict:
-    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient."""
+    """Status, damping and level maps over altitude x Mach at one static margin and mass coefficient: the
+    maps of :func:`flightdyn.envelope.envelope_maps` (the report's, without the turn limits) as JSON."""
     # lazy: the grid module imports xarray and pandas (about 0.4 s); the route runs in a heavy worker,
     # which imports them in its warm-up, and the server process starts without them
-    from flightdyn.analysis.grid import evaluate_grid, grid_axes, status_counts
+    from flightdyn.analysis.grid import grid_axes, status_counts
+    from flightdyn.envelope import envelope_maps
 
     p = check_envelope_size(raw)
     ac = request_aircraft(p)
@@ -201,23 +203,17 @@ def api_envelope(raw: Mapping) -> dict:
     gamma = p.get("gamma", PARSERS["gamma"], default=0.0)  # |gamma| checked by analysis.trim.check_gamma
     category = p.get("category", check_category, default=DEFAULT_CATEGORY)
     axes = grid_axes(altitude=altitude, mach=mach, static_margin=[static_margin], mass_coeff=[mass_coeff])
-    ds = evaluate_grid([ac], axes, gamma=gamma)
-    hl = handling_from_grid(ds, category=category, aircraft=[ac])
-
-    def plane(values):
-        return np.asarray(values)[0, :, :, 0, 0]
-
+    ds = envelope_maps(ac, altitude=axes["altitude"], mach=axes["mach"], static_margin=static_margin,
+                       mass_coeff=mass_coeff, category=category, turn=False, gamma=gamma)
     doc = {"aircraft": ac.name, "dims": ["altitude", "mach"], "altitude_m": series_record(axes["altitude"]),
            "mach": series_record(axes["mach"]), "static_margin": static_margin, "mass_coeff": mass_coeff,
-           "gamma_rad": gamma, "category": category, "counts": status_counts(ds),
-           "status": plane(ds["status"].values).tolist()}
+           "gamma_rad": gamma, "category": category, "counts": status_counts(ds), "status": ds["status"].values.tolist()}
     for name, var in (("alpha_rad", "alpha"), ("dphr_rad", "dphr"), ("dth", "dth"), ("va_mps", "va"),
                       ("sp_wn_radps", "sp_wn"), ("sp_zeta", "sp_zeta"), ("ph_zeta", "ph_zeta"),
-                      ("ph_period_s", "ph_period")):
-        doc[name] = matrix_record(plane(ds[var].values))
+                      ("ph_period_s", "ph_period"), ("cap", "cap")):
+        doc[name] = matrix_record(ds[var].values)
     for name in ("overall", "phugoid", "sp_damping", "sp_frequency"):
-        doc[f"level_{name}"] = plane(getattr(hl, name)).astype(int).tolist()
-    doc["cap"] = matrix_record(plane(hl.cap))
+        doc[f"level_{name}"] = ds[f"level_{name}"].values.astype(int).tolist()
     return doc | real_boundary(ac, axes["altitude"])
 
 

@@ -51,6 +51,10 @@ def test_report_builds_with_contract(tmp_path):
         assert (folder / "figures" / f"{key}.svg").read_text().startswith("<?xml")
         assert f'href="figures/{key}.svg"' in html and f'id="{key}"' in html
     assert any((folder / "data").glob("*.csv")) and any((folder / "data").glob("*.nc"))
+    for table in (folder / "data").glob("*.csv"):  # each table has its CSVW metadata beside it
+        meta = json.loads(table.with_name(table.name + "-metadata.json").read_text(encoding="utf-8"))
+        assert meta["url"] == table.name
+        assert [c["titles"] for c in meta["tableSchema"]["columns"]] == table.read_text().splitlines()[0].split(",")
     assert "e+0" not in html  # numbers such as 10000 are never printed as 1e+04
 
 
@@ -124,3 +128,30 @@ def test_every_section_has_a_builder():
     from flightdyn import report
 
     assert list(report._builders()) == list(report.SECTIONS)
+
+
+def test_a_data_file_keeps_identifiers_and_carries_the_words(tmp_path):
+    """Issue 24, item 3: the CSV's header is the data's identifiers; its CSVW metadata gives each column's
+    words in every language (the catalogue's ``columns.*``); a NetCDF variable carries them as attributes."""
+    import xarray as xr
+
+    from flightdyn.i18n import column
+    from flightdyn.studies.session1 import q1_max_thrust
+    from flightdyn.studies.turns import rate_one_table
+    from flightdyn.report.data import write_data
+
+    study = rate_one_table()
+    assert write_data(study, tmp_path) == "t4.csv"
+    header = (tmp_path / "t4.csv").read_text().splitlines()[0].split(",")
+    assert header == ["speed_kt", "bank_seed_deg", "bank_rule_deg", "bank_exact_deg", "radius_seed_nm",
+                      "radius_rule_nm", "radius_exact_nm"]
+    meta = json.loads((tmp_path / "t4.csv-metadata.json").read_text(encoding="utf-8"))
+    assert meta["@context"] == "http://www.w3.org/ns/csvw" and meta["url"] == "t4.csv"
+    by_name = {c["titles"]: c for c in meta["tableSchema"]["columns"]}
+    assert by_name["bank_exact_deg"]["rdfs:label"] == {"en": "exact bank (deg)", "fr": "inclinaison exacte (deg)"}
+    assert all(c["datatype"] == "number" for c in by_name.values())
+    assert write_data(q1_max_thrust(fd.get_aircraft("A320")), tmp_path) == "s1q1.nc"
+    with xr.open_dataset(tmp_path / "s1q1.nc") as ds:
+        assert ds["altitude"].attrs["label_fr"] == column("altitude", "fr") == "altitude"
+        assert ds["mach"].attrs["label_en"] == "Mach number" and ds["mach"].attrs["label_fr"] == "nombre de Mach"
+        assert ds["max_thrust"].attrs["label_fr"] == "poussée maximale F_max (N)" and ds["max_thrust"].attrs["units"] == "N"

@@ -14,14 +14,14 @@ G = 9.81  # the seed's g (SPEC decision 1)
 def test_rate_one_table_exact_values():
     st = turns.rate_one_table()
     frame = st.data
-    assert list(frame["speed (kt)"]) == [100, 120, 140, 160, 180, 200, 220, 240]
+    assert list(frame["speed_kt"]) == [100, 120, 140, 160, 180, 200, 220, 240]
     for _, row in frame.iterrows():
-        v = row["speed (kt)"] * KT
+        v = row["speed_kt"] * KT
         omega = math.radians(3.0)  # 180°/min
-        assert row["exact bank (deg)"] == pytest.approx(math.degrees(math.atan(omega * v / G)), rel=1e-9)
-        assert row["exact radius (NM)"] == pytest.approx(v / omega / NAUTICAL_MILE, rel=1e-9)
-        assert row["rule 0.15 V (deg)"] == pytest.approx(0.15 * row["speed (kt)"])
-    assert frame["seed bank (deg)"].tolist() == [15, 18, 21, 24, 27, 30, 33, 36]
+        assert row["bank_exact_deg"] == pytest.approx(math.degrees(math.atan(omega * v / G)), rel=1e-9)
+        assert row["radius_exact_nm"] == pytest.approx(v / omega / NAUTICAL_MILE, rel=1e-9)
+        assert row["bank_rule_deg"] == pytest.approx(0.15 * row["speed_kt"])
+    assert frame["bank_seed_deg"].tolist() == [15, 18, 21, 24, 27, 30, 33, 36]
 
 
 def test_worked_examples_exact_values():

@@ -15,8 +15,6 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
-import xarray as xr
 
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.registry import list_aircraft
@@ -27,6 +25,7 @@ from flightdyn.core.processes import worker_pool
 from flightdyn.core.status import Status
 from flightdyn.core.jsonable import to_jsonable_tree
 from flightdyn.report import html as page_html
+from flightdyn.report.data import write_data
 
 #: Sections of the report: (anchor, English heading, French heading, builder name).
 SECTIONS = ("session1", "session2", "session3", "turn", "envelope", "validity")
@@ -60,21 +59,6 @@ def _builders() -> dict[str, Callable]:
     return {name: _builder(name) for name in _BUILDERS}
 
 
-def _write_data(study, folder: Path) -> str | None:
-    data = study.data
-    if isinstance(data, pd.DataFrame):
-        name = f"{study.key}.csv"
-        data.to_csv(folder / name, index=False, float_format="%.10g")
-        return name
-    if isinstance(data, xr.Dataset):
-        from flightdyn.analysis.grid import netcdf_bytes, to_netcdf_ready
-
-        name = f"{study.key}.nc"
-        (folder / name).write_bytes(netcdf_bytes(to_netcdf_ready(data)))  # in memory: HDF5 never meets a full disk
-        return name
-    return None
-
-
 #: The sections from the longest to build to the shortest (seconds of one section alone, quiet machine,
 #: BENCHMARKS.md issue 23): handed to the workers in this order, so that the longest does not start last.
 LONGEST_FIRST = ("session3", "session2", "turn", "validity", "envelope", "session1")
@@ -99,7 +83,7 @@ def _build_section(name: str, ac, work: Path, lang: str, progress=None, formats=
             save(fig, work / "figures" / study.key, formats=formats)
             fig.clear()
             figure = f"figures/{study.key}"
-        data_file = _write_data(study, work / "data")
+        data_file = write_data(study, work / "data")
         blocks.append(page_html.block(study, figure, data_file and f"data/{data_file}", lang, formats))
         numbers[study.key] = study.numbers
         if progress:

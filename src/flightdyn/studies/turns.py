@@ -162,10 +162,10 @@ def rate_one_table() -> Study:
     v = np.array(sorted(SEED_RATE_ONE_TABLE), dtype=float)
     bank = apply_rule("rate_one_bank_15_percent", v, g=SEED_G)
     radius = apply_rule("rate_one_radius_5_per_mille", v, g=SEED_G)
-    frame = pd.DataFrame({"speed (kt)": v, "seed bank (deg)": [SEED_RATE_ONE_TABLE[int(x)][0] for x in v],
-                          "rule 0.15 V (deg)": bank.value, "exact bank (deg)": bank.exact,
-                          "seed radius (NM)": [SEED_RATE_ONE_TABLE[int(x)][1] for x in v],
-                          "rule 0.005 V (NM)": radius.value, "exact radius (NM)": radius.exact})
+    frame = pd.DataFrame({"speed_kt": v, "bank_seed_deg": [SEED_RATE_ONE_TABLE[int(x)][0] for x in v],
+                          "bank_rule_deg": bank.value, "bank_exact_deg": bank.exact,
+                          "radius_seed_nm": [SEED_RATE_ONE_TABLE[int(x)][1] for x in v],
+                          "radius_rule_nm": radius.value, "radius_exact_nm": radius.exact})
     eb, er = np.abs(bank.relative_error), np.abs(radius.relative_error)
     numbers = {"bank_max_error": float(eb.max()), "radius_max_error": float(er.max()),
                "exact_bank_deg": dict(zip(v.tolist(), np.asarray(bank.exact, dtype=float).tolist()))}
@@ -175,9 +175,9 @@ def rate_one_table() -> Study:
 
     def plot(study, fig, lang, ax=None):
         grid = axes(fig, 1, 2, ax=ax)
-        for a, rule, exact, seed, label in ((grid[0, 0], bank.value, bank.exact, frame["seed bank (deg)"],
+        for a, rule, exact, seed, label in ((grid[0, 0], bank.value, bank.exact, frame["bank_seed_deg"],
                                              text("bank_deg", lang)),
-                                            (grid[0, 1], radius.value, radius.exact, frame["seed radius (NM)"],
+                                            (grid[0, 1], radius.value, radius.exact, frame["radius_seed_nm"],
                                              text("radius_r_nm", lang))):
             a.plot(v, exact, "-", label=text("exact", lang))
             a.plot(v, rule, "--", label=text("rule_of_thumb", lang))
@@ -204,11 +204,11 @@ def worked_examples() -> Study:
         rows.append({"example": f"{v} kt, 27°: radius (NM)", "seed": r_seed, "rule": float(rr.value), "exact": float(rr.exact)})
         rows.append({"example": f"{v} kt, 27°: half turn (s)", "seed": t_seed, "rule": float(tt.value), "exact": float(tt.exact)})
     frame = pd.DataFrame(rows)
-    frame["seed − exact"] = frame["seed"] - frame["exact"]
-    worst = frame.iloc[int(np.argmax(np.abs(frame["seed − exact"] / frame["exact"])))]
+    frame["seed_minus_exact"] = frame["seed"] - frame["exact"]
+    worst = frame.iloc[int(np.argmax(np.abs(frame["seed_minus_exact"] / frame["exact"])))]
     numbers = {"examples": frame.to_dict("records")}
     worst_example = translated(worst["example"])
-    finding = texts("turns.worked_examples.finding", max_error_pct=100 * float(np.max(np.abs(frame['seed − exact'] / frame['exact']))),
+    finding = texts("turns.worked_examples.finding", max_error_pct=100 * float(np.max(np.abs(frame['seed_minus_exact'] / frame['exact']))),
                     worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
     table = frame.copy()
 

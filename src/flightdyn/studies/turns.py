@@ -1,6 +1,6 @@
 """The level-turn section of the report (seed 001): the seed's tables, the rules of thumb, the
 aircraft's turn limits. The numbers come from :mod:`flightdyn.turns` (relations, rules, error map,
-tables, performance), the charts of the library from :mod:`flightdyn.plotting.turns`."""
+tables, performance); each question's chart is a function of its result in :mod:`flightdyn.plotting.turns`."""
 
 from __future__ import annotations
 
@@ -8,11 +8,11 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.core.constants import NAUTICAL_MILE
-from flightdyn.i18n import message, text
+from flightdyn.i18n import message
 from flightdyn.studies.prose import translated, in_languages, listed, texts, words
 from flightdyn.model.aircraft import require_aircraft
-from flightdyn.plotting.style import axes
-from flightdyn.plotting.turns import plot_rule_error_map, plot_turn_performance
+from flightdyn.plotting.turns import (rate_one_chart, rule_error_chart, seed_tables_chart, turn_limits_chart,
+                                      worked_examples_chart)
 from flightdyn.studies.base import Study
 from flightdyn.turns.error_map import rule_error_map, rule_error_summary
 from flightdyn.turns.performance import turn_limits, turn_limits_grid
@@ -42,28 +42,10 @@ def seed_tables() -> Study:
     counted = in_languages(lambda loc: message("turns.changed_cases", loc.lang, count=len(changes)))
     finding = texts("turns.seed_tables.finding", changes=counted, cells=cells)
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 3, ax=ax)
-        for k, (kind, t) in enumerate(tables.items()):
-            a = grid[0, k]
-            a.imshow(t.values, aspect="auto", cmap="Blues", origin="upper")
-            for i in range(t.values.shape[0]):
-                for j in range(t.values.shape[1]):
-                    v = t.values[i, j]
-                    a.text(j, i, f"{v:.{t.decimals}f}", ha="center", va="center", fontsize=10,
-                           color="white" if v > np.median(t.values) * 1.3 else "black")
-            a.set_xticks(range(len(t.banks_deg)), [f"{b:g}" for b in t.banks_deg])
-            a.set_yticks(range(len(t.speeds_kt)), [f"{v:g}" for v in t.speeds_kt])
-            a.set_xlabel(text("bank_deg", lang))
-            a.set_title({"radius": text("radius_nm", lang), "rate": text("rate_deg_min", lang),
-                         "half-turn": text("half_turn_s", lang)}[kind])
-            a.grid(False)
-        grid[0, 0].set_ylabel(text("true_airspeed_kt", lang))
-        fig.suptitle(study.heading(lang) + " (g = 9.81 m/s²)")
-
     table = pd.DataFrame([c._asdict() for c in changes]) if changes else None
-    return Study("t1", words("the_seed_s_turn_tables"),
-                 data, {"changed_cells": len(changes)}, finding, plot, table)
+    numbers = {"changed_cells": len(changes),
+               "tables": {kind: {"unit": t.unit, "decimals": t.decimals} for kind, t in tables.items()}}
+    return Study("t1", words("the_seed_s_turn_tables"), data, numbers, finding, seed_tables_chart, table)
 
 
 def rules_of_thumb() -> Study:
@@ -86,22 +68,8 @@ def rules_of_thumb() -> Study:
                     best_within_5=100 * best['within 5 %'], worst_rule=worst_rule,
                     worst_max_error=100 * worst['max |error|'])
 
-    def plot(study, fig, lang, ax=None):
-        chart = plot_rule_error_map(study.data)
-        xlabel = ylabel = ""
-        for a in chart.axes:  # at slide size, the axis names once for the whole grid (no collisions)
-            if a.get_subplotspec() is None:
-                continue
-            xlabel, ylabel = a.get_xlabel() or xlabel, a.get_ylabel() or ylabel
-            a.set_xlabel("")
-            a.set_ylabel("")
-            a.tick_params(labelsize=8)
-        chart.supxlabel(xlabel, fontsize=13)
-        chart.supylabel(ylabel, fontsize=13)
-        return chart
-
     return Study("t2", words("rules_of_thumb_and_their_error"),
-                 ds, {"rules": frame.to_dict("records")}, finding, plot, frame.round(3))
+                 ds, {"rules": frame.to_dict("records")}, finding, rule_error_chart, frame.round(3))
 
 
 def turn_limits_study(aircraft) -> Study:
@@ -143,11 +111,8 @@ def turn_limits_study(aircraft) -> Study:
         "limited by": grid.limited_by.values.ravel(),
     }).iloc[::4]
 
-    def plot(study, fig, lang, ax=None):
-        return plot_turn_performance(grid=study.data)
-
     return Study("t3", words("the_aircraft_s_turn_limits"),
-                 grid, numbers, finding, plot, table.round(3))
+                 grid, numbers, finding, turn_limits_chart, table.round(3))
 
 
 #: The seed's approximate table for ω = 180°/min (rate one), §2.1 b: speed (kt) → (bank °, radius NM).
@@ -173,22 +138,8 @@ def rate_one_table() -> Study:
                     er=100 * er.max(), asarray_exact_v=float(np.asarray(bank.exact)[v == 180][0]),
                     asarray_exact_v_2=float(np.asarray(radius.exact)[v == 180][0]))
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 2, ax=ax)
-        for a, rule, exact, seed, label in ((grid[0, 0], bank.value, bank.exact, frame["bank_seed_deg"],
-                                             text("bank_deg", lang)),
-                                            (grid[0, 1], radius.value, radius.exact, frame["radius_seed_nm"],
-                                             text("radius_r_nm", lang))):
-            a.plot(v, exact, "-", label=text("exact", lang))
-            a.plot(v, rule, "--", label=text("rule_of_thumb", lang))
-            a.plot(v, seed, "o", label=text("seed_s_table", lang))
-            a.set_xlabel(text("true_airspeed_kt", lang))
-            a.set_ylabel(label)
-            a.legend(loc="upper left")
-        fig.suptitle(f"{study.heading(lang)} (g = 9.81 m/s²)")
-
     return Study("t4", words("rate_one_180_min_100240_kt_the_seed"),
-                 frame, numbers, finding, plot, frame.round(3))
+                 frame, numbers, finding, rate_one_chart, frame.round(3))
 
 
 def worked_examples() -> Study:
@@ -212,24 +163,8 @@ def worked_examples() -> Study:
                     worst_example=worst_example, worst_seed=worst['seed'], worst_exact=worst['exact'])
     table = frame.copy()
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        y = np.arange(len(frame))
-        rel = lambda col: 100 * (frame[col] / frame["exact"] - 1)
-        a.barh(y - 0.2, rel("seed"), height=0.4, label=text("seed_s_value", lang))
-        a.barh(y + 0.2, rel("rule"), height=0.4, label=text("rule_of_thumb", lang))
-        a.axvline(0, color="0.3", lw=1)
-        labels = [e.replace("rate one", text("rate_one", lang)).replace("bank", text("bank", lang))
-                  .replace("radius", text("radius", lang)).replace("half turn", text("half_turn", lang))
-                  for e in frame["example"]]
-        a.set_yticks(y, labels)
-        a.invert_yaxis()
-        a.set_xlabel(text("difference_from_the_exact_value", lang))
-        fig.legend(*a.get_legend_handles_labels(), loc="outside lower center", ncol=2)
-        fig.suptitle(study.heading(lang))
-
     return Study("t5", words("the_seed_s_worked_examples_against"),
-                 frame, numbers, finding, plot, table.round(3))
+                 frame, numbers, finding, worked_examples_chart, table.round(3))
 
 
 def common_turn_studies() -> list[Study]:

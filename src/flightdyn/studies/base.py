@@ -32,9 +32,13 @@ class Study:
         ``{"en": text, "fr": text}`` written from ``numbers``.
     plotter : callable
         ``plotter(study, fig, lang, ax)`` draws into the matplotlib Figure ``fig`` (or returns a
-        Figure of its own, for charts drawn by another module).
+        Figure of its own, for charts drawn by another module); a function of :mod:`flightdyn.plotting`
+        that reads the study's result alone (some studies still pass a closure over their locals).
     table : pandas.DataFrame or None
         The small table shown beside the figure in the report.
+    subject : str
+        What the study is of, as its figure's title names it: the aircraft's full name ("" for a study
+        of no aircraft, such as the seed's turn tables).
     """
 
     key: str
@@ -44,6 +48,7 @@ class Study:
     findings: dict
     plotter: Callable = field(repr=False)
     table: Any = None
+    subject: str = ""
 
     def finding(self, lang: str = "en") -> str:
         """The written answer in ``lang`` (its numbers written by the language's locale when it was filled;

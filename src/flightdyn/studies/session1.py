@@ -16,11 +16,11 @@ from flightdyn.model.aircraft import Aircraft, configure
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENSITY_EXPONENT
-from flightdyn.i18n import text
 from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
-from flightdyn.plotting.style import axes, label_axes, literal
+from flightdyn.plotting.session1 import (lift_chart, max_thrust_chart, pitch_moment_chart, pitch_rate_chart,
+                                         trim_dphr_chart, trimmed_lift_chart, trimmed_polar_chart)
 
 ALPHA_RANGE_DEG = (-10.0, 20.0)
 STATIC_MARGINS_Q3 = (-0.1, 0.0, 0.2, 1.0)
@@ -73,14 +73,8 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
                     mach_ratio=numbers['mach_ratio'], lo=lo[0] / 1e3, max_thrust_ac=ac.max_thrust / 1e3)
     table = pd.DataFrame(fmax / 1e3, index=[f"{a:.0f} m" for a in h], columns=[f"{m:.2f}" for m in mach]).iloc[:, ::10]
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for alt in study.data.altitude.values:
-            a.plot(study.data.mach, study.data.max_thrust.sel(altitude=alt) / 1e3, label=f"h = {alt:.0f} m")
-        label_axes(a, text("mach", lang), text("max_thrust_kn", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s1q1", words("maximum_thrust_vs_mach"),
-                 data, numbers, finding, plot, table.round(1))
+                 data, numbers, finding, max_thrust_chart, table.round(1), subject=ac.full_name)
 
 
 def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
@@ -106,16 +100,8 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
     table = pd.DataFrame({"δ_PHR (deg)": list(dphr_deg), "α_stall (deg)": numbers["stall_alpha_deg"],
                           "C_Lmax": [float(c) for c in cl_max]})
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for i, x in enumerate(dphr_deg):
-            a.plot(np.rad2deg(alpha), cl[i], label=f"δ_PHR = {x:g}°")
-            a.plot(numbers["stall_alpha_deg"], cl_max[i], "o", color=a.lines[-1].get_color())
-        a.axvline(numbers["stall_alpha_deg"], ls="--", color="0.4", lw=1.2, label=f"{text('stall', lang)} α = {numbers['stall_alpha_deg']:.1f}°")
-        label_axes(a, text("alpha_deg", lang), text("cl", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s1q2", words("lift_coefficient_vs_angle_of_attack"),
-                 data, numbers, finding, plot, table.round(3))
+                 data, numbers, finding, lift_chart, table.round(3), subject=ac.full_name)
 
 
 def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
@@ -135,15 +121,8 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
     table = pd.DataFrame({"m_s": ms, "C_mα (1/rad)": slope,
                           "stability": ["stable" if s < 0 else "neutral" if s == 0 else "unstable" for s in slope]})
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for i, m in enumerate(ms):
-            a.plot(np.rad2deg(alpha), cm[i], label=f"m_s = {m:g}")
-        a.axhline(0.0, color="0.3", lw=1)
-        label_axes(a, text("alpha_deg", lang), text("cm", lang), f"{literal(ac.full_name)} — {study.heading(lang)} (δ_PHR = 0)")
-
     return Study("s1q3", words("pitch_moment_vs_angle_of_attack"),
-                 data, numbers, finding, plot, table.round(3))
+                 data, numbers, finding, pitch_moment_chart, table.round(3), subject=ac.full_name)
 
 
 def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scales=TAIL_VOLUME_SCALES) -> Study:
@@ -171,20 +150,8 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
     table = pd.DataFrame(slope[:, :, 0], index=[f"dδ_PHRe/dα_e, V_t x {v:g}" for v in vt],
                          columns=[f"m_s = {m:g}" for m in ms])
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, len(vt), ax=ax, sharey=True) if ax is None else axes(fig, 1, len(vt), ax=ax)
-        for k, v in enumerate(vt):
-            a = grid[0, k]
-            for j, m in enumerate(ms):
-                a.plot(np.rad2deg(alpha), np.rad2deg(d[k, j]), label=f"m_s = {m:g}")
-            a.set_title(f"{text('tail_volume', lang)} {v:g} V_t")
-            a.set_xlabel(text("alpha_e_deg", lang))
-        grid[0, 0].set_ylabel(text("dphre_deg", lang))
-        grid[0, 0].legend()
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s1q4", words("trim_stabiliser_deflection_vs_trim"),
-                 data, numbers, finding, plot, table.round(4))
+                 data, numbers, finding, trim_dphr_chart, table.round(4), subject=ac.full_name)
 
 
 def trimmed_coefficients(ac: Aircraft, alpha, static_margin):
@@ -214,15 +181,8 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     finding = texts("session1.q5_trimmed_lift.finding", desc=desc)
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for i, m in enumerate(ms):
-            a.plot(np.rad2deg(alpha), cle[i], label=f"m_s = {m:g}")
-            a.plot(np.rad2deg(a_max[i]), cle_max[i], "o", color=a.lines[-1].get_color())
-        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s1q5", words("trimmed_lift_coefficient_vs_trim"),
-                 data, numbers, finding, plot, table.round(3))
+                 data, numbers, finding, trimmed_lift_chart, table.round(3), subject=ac.full_name)
 
 
 def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, float]:
@@ -268,19 +228,8 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     table = pd.DataFrame({"m_s": ms, "(L/D)max": [v for v, _ in best], "α_e (deg)": [np.rad2deg(a) for _, a in best],
                           "C_Le": cl_best})
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for i, m in enumerate(ms):
-            a.plot(cde[i], cle[i], label=f"m_s = {m:g}")
-            v, al = best[i]
-            c = cl_best[i]
-            a.plot([0, c / v * 1.6], [0, 1.6 * c], ls=":", color=a.lines[-1].get_color(), lw=1.3)
-            a.plot(c / v, c, "o", color=a.lines[-1].get_color(), label=f"{text('max_ld', lang)} {v:.2f} (α_e = {np.rad2deg(al):.1f}°)")
-        a.set_xlim(0, None)
-        label_axes(a, text("cde", lang), text("cle", lang), f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s1q6", words("trimmed_polar_and_maximum_lift_to"),
-                 data, numbers, finding, plot, table.round(3))
+                 data, numbers, finding, trimmed_polar_chart, table.round(3), subject=ac.full_name)
 
 
 def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
@@ -316,14 +265,8 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
     table = pd.DataFrame({"term": ["C_L trim", "C_Lq q (peak q)", "C_mq q (peak q)", "C_mα Δα (peak Δα)"],
                           "value": [cl0, dcl_q, dcm_q, dcm_alpha]})
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        a.plot(run.time, np.rad2deg(q))
-        a.axvline(30.0, color="0.4", ls="--", lw=1.2)
-        label_axes(a, text("time_s", lang), text("q_degps", lang), f"{literal(ac.full_name)} — {study.heading(lang)}", legend=False)
-
     return Study("s1q7", words("why_q_0_in_session_1"),
-                 run.data, numbers, finding, plot, table)
+                 run.data, numbers, finding, pitch_rate_chart, table, subject=ac.full_name)
 
 
 def session1(aircraft) -> list[Study]:

@@ -16,6 +16,8 @@ from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import alpha_axis, stall_alpha, trimmed_coefficients
+from flightdyn.plotting.session2 import (eigenvalue_maps_chart, thrust_needed_chart, trajectory_chart,
+                                         trim_vs_altitude_chart)
 from flightdyn.plotting.style import COLORS, axes, label_axes, literal
 from flightdyn.core.status import Status
 
@@ -25,10 +27,6 @@ Q2_ALTITUDES = np.arange(3000.0, 10000.1, 250.0)
 
 def _combos():
     return [(ms, km) for ms in SEED_STATIC_MARGINS for km in SEED_MASS_COEFFS]
-
-
-def _status_masks(status):
-    return status == Status.OK, status == Status.THRUST_LIMITED, status == Status.NO_EQUILIBRIUM
 
 
 def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) -> Study:
@@ -70,36 +68,8 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
                     worst_min_thrust_needed_kN=worst['min thrust needed (kN)'], worst_altitude_m=worst['altitude (m)'],
                     min=minimum)
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 2, 2, ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, 2, ax=ax)
-        d = study.data
-        for k, (ms, km) in enumerate(_combos()):
-            a = grid[k // 2, k % 2]
-            for j, alt in enumerate(d.altitude.values):
-                sel = d.sel(static_margin=ms, mass_coeff=km, altitude=alt)
-                c = COLORS[j]
-                a.plot(sel.mach, sel.thrust_needed / 1e3, color=c, label=f"{text('needed', lang)}, {alt:.0f} m")
-                a.plot(sel.mach, sel.max_thrust / 1e3, color=c, ls="--", lw=1.6, label=f"{text('available', lang)}, {alt:.0f} m")
-                ok, lim, none = _status_masks(sel.status.values)
-                m = sel.mach.values
-                a.fill_between(m, 0, 1, where=lim, color=c, alpha=0.12, transform=a.get_xaxis_transform(), lw=0)
-                a.fill_between(m, 0, 1, where=none, facecolor="none", hatch="//", edgecolor=c, alpha=0.5,
-                               transform=a.get_xaxis_transform(), lw=0)
-            a.set_title(f"m_s = {ms:g}, k_m = {km:g}")
-            if k // 2 == 1:
-                a.set_xlabel(text("mach", lang))
-            if k % 2 == 0:
-                a.set_ylabel(text("thrust_kn", lang))
-        from matplotlib.patches import Patch
-
-        handles, names = grid[0, 0].get_legend_handles_labels()
-        handles += [Patch(facecolor="0.5", alpha=0.25, lw=0), Patch(facecolor="none", hatch="//", edgecolor="0.3", lw=0)]
-        names += [text("thrust_limited", lang), text("no_equilibrium", lang)]
-        fig.legend(handles, names, loc="outside lower center", ncol=3, fontsize=11)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s2q1", words("thrust_needed_for_level_flight_vs"),
-                 ds, numbers, finding, plot, table.round(3))
+                 ds, numbers, finding, thrust_needed_chart, table.round(3), subject=ac.full_name)
 
 
 def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -> Study:
@@ -144,37 +114,8 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
                     sep="; ", empty="session2.q2_trim_vs_altitude.no_limit")
     finding = texts("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 3, 4, ax=ax, sharex=True, sharey="row") if ax is None else axes(fig, 3, 4, ax=ax)
-        d = study.data
-        variables = (("alpha", np.rad2deg, "α_e (deg)"), ("dphr", np.rad2deg, "δ_PHRe (deg)"), ("dth", lambda v: v, "δ_th (-)"))
-        for k, (ms, km) in enumerate(_combos()):
-            for r, (name, conv, label) in enumerate(variables):
-                a = grid[r, k]
-                for j, m in enumerate(machs):
-                    sel = d.sel(static_margin=ms, mass_coeff=km, mach=m)
-                    ok, lim, none = _status_masks(sel.status.values)
-                    y = conv(sel[name].values)
-                    alt = sel.altitude.values
-                    a.plot(alt, np.where(ok | lim, y, np.nan), color=COLORS[j], label=f"M {m:g}")
-                    a.plot(alt[lim], y[lim], "o", mfc="none", color=COLORS[j], ms=5)
-                    if none.any():  # no value exists there: marked on the bottom edge, at its altitude only
-                        a.plot(alt[none], np.full(none.sum(), 0.04 + 0.08 * j), "x", color=COLORS[j], ms=7, mew=2,
-                               transform=a.get_xaxis_transform(), clip_on=False)
-                if name == "dth":
-                    a.axhline(1.0, color="0.3", lw=1, ls="--")
-                if r == 0:
-                    a.set_title(f"m_s = {ms:g}, k_m = {km:g}", fontsize=13)
-                if r == 2:
-                    a.set_xlabel(text("altitude_m", lang), fontsize=12)
-                if k == 0:
-                    a.set_ylabel(label, fontsize=12)
-                a.tick_params(labelsize=11)
-        grid[0, 0].legend(fontsize=11)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n(o: δ_th > 1, ×: {text('no_equilibrium', lang)})")
-
     return Study("s2q2", words("trim_values_vs_altitude"),
-                 ds, numbers, finding, plot, pd.DataFrame(rows))
+                 ds, numbers, finding, trim_vs_altitude_chart, pd.DataFrame(rows), subject=ac.full_name)
 
 
 def _pair(values):
@@ -276,7 +217,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
         fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
 
     return Study("s2q3", words("small_angle_of_attack_method_vs"),
-                 frame, numbers, finding, plot, table.round(4))
+                 frame, numbers, finding, plot, table.round(4), subject=ac.full_name)
 
 
 _PARAMS = ("altitude", "mach", "static_margin", "mass_coeff")
@@ -298,18 +239,6 @@ def eigen_trends(ds: xr.Dataset) -> pd.DataFrame:
                          "mean ratio": float(np.mean(b[keep] / a[keep])) if keep.any() else np.nan,
                          "share increasing": float(np.mean(b[keep] > a[keep])) if keep.any() else np.nan})
     return pd.DataFrame(rows)
-
-
-_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
-
-
-def _ordered_color(j: int, n: int):
-    """Distinct colours for two values, a sequential map (viridis) for an ordered axis."""
-    if n <= 2:
-        return COLORS[j]
-    from matplotlib import colormaps
-
-    return colormaps["viridis"](j / (n - 1) * 0.9)
 
 
 def q5_eigenvalues(aircraft) -> Study:
@@ -361,32 +290,8 @@ def q5_eigenvalues(aircraft) -> Study:
                     without_equilibrium=counts.get('no-equilibrium', 0), unstable=unstable, pairs=pairs,
                     phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
                     measured_ratio=measured_ratio)
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 2, 4, ax=ax)
-        d = study.data
-        eig = d.eigenvalues.transpose(*_PARAMS, "eig").values
-        for k, p in enumerate(_PARAMS):
-            values = d[p].values
-            for row, sl in ((0, slice(2, 4)), (1, slice(0, 2))):
-                a = grid[row, k]
-                for j, v in enumerate(values):
-                    e = np.take(eig, j, axis=k)[..., sl].ravel()
-                    a.plot(e.real, e.imag, _MARKERS[j % len(_MARKERS)], ms=5, mfc="none", mew=1.3,
-                           color=_ordered_color(j, len(values)), label=f"{v:g}", alpha=0.9)
-                a.axvline(0, color="0.3", lw=1)
-                if row == 0:
-                    a.set_title(text(p, lang) if p != "mach" else text("mach", lang), fontsize=12)
-                a.tick_params(labelsize=10)
-            unit = " (m)" if p == "altitude" else ""
-            grid[1, k].legend(fontsize=9, ncol=4 if len(values) > 4 else len(values), loc="upper center",
-                              bbox_to_anchor=(0.5, -0.28), title=text(p, lang) + unit, title_fontsize=10)
-            grid[1, k].set_xlabel(text("real", lang), fontsize=12)
-        grid[0, 0].set_ylabel(f"{text('short_period', lang)}\n{text('imag', lang)}", fontsize=12)
-        grid[1, 0].set_ylabel(f"{text('phugoid', lang)}\n{text('imag', lang)}", fontsize=12)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s2q5", words("eigenvalues_of_a4_on_the_160_trim"),
-                 ds, numbers, finding, plot, [trends.round(3), matrices])
+                 ds, numbers, finding, eigenvalue_maps_chart, [trends.round(3), matrices], subject=ac.full_name)
 
 
 def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.0) -> Study:
@@ -410,34 +315,8 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
     table = pd.DataFrame({"state": list(drift), "max |deviation| over 100 s": list(drift.values()),
                           "unit": ["m", "m/s", "rad", "rad", "rad/s"]})
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 2, 2, ax=ax, sharex=False)
-        d = study.data
-        t = d.time.values
-        a = grid[0, 0]
-        a.plot(d.x_G / 1000, d.h_G)
-        a.set_xlabel(text("distance_x_g_km", lang))
-        a.set_ylabel(text("altitude_m", lang))
-        h_e = float(tr.state[1])
-        a.set_ylim(h_e - 10.0, h_e + 10.0)  # integrator noise (1e-9 m) is not data: a ±10 m window
-        a.ticklabel_format(axis="y", useOffset=False, style="plain")
-        a.set_title(text("trajectory", lang))
-        dev = res.deviations()
-        # Each deviation is drawn in a window of at least its resolution, so that noise stays flat at 0.
-        for a, name, scale, label, resolution in ((grid[0, 1], "V_a", 1.0, "ΔV_a (m/s)", 0.01),
-                                                  (grid[1, 0], "alpha", 180 / np.pi, "Δα (deg)", 0.001),
-                                                  (grid[1, 1], "h_G", 1.0, "Δh_G (m)", 0.1)):
-            y = dev[name].values * scale
-            span = max(resolution, 1.2 * float(np.max(np.abs(y))))
-            a.plot(t, y)
-            a.set_ylim(-span, span)
-            a.set_xlabel(text("time_s", lang))
-            a.set_ylabel(label)
-            a.ticklabel_format(axis="y", useOffset=False, style="plain")
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s2q4", texts("session2.q4_trajectory.title", duration=duration),
-                 res.data, numbers, finding, plot, table)
+                 res.data, numbers, finding, trajectory_chart, table, subject=ac.full_name)
 
 
 def session2(aircraft) -> list[Study]:

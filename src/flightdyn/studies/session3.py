@@ -27,7 +27,9 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.style import COLORS, axes, label_axes, literal
+from flightdyn.plotting.session3 import (feedback_response_chart, modal_form_chart, other_trim_chart,
+                                         phugoid_response_chart, short_period_response_chart)
+from flightdyn.plotting.style import axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -45,19 +47,6 @@ def _responses(tr, duration, dt):
     l4 = wind_shear(tr, w_h=W_H, duration=duration, dt=dt, linear=True, order=4)
     l5 = wind_shear(tr, w_h=W_H, duration=duration, dt=dt, linear=True, order=5)
     return nl, l4, l5
-
-
-def _plot_responses(fig, ax, runs, labels, lang, title, styles=("-", "--", ":")):
-    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
-    for k, (name, scale, label) in enumerate(_RESPONSE):
-        a = grid[k // 2, k % 2]
-        for j, (run, lab) in enumerate(zip(runs, labels)):
-            a.plot(run.time, run[name].values * scale, ls=styles[j % len(styles)], color=COLORS[j], label=lab)
-        a.set_ylabel(text(label, lang))
-        if k // 2 == 1:
-            a.set_xlabel(text("time_s", lang))
-    grid[0, 0].legend(fontsize=12)
-    fig.suptitle(title)
 
 
 def _relative_error(a: xr.Dataset, b: xr.Dataset, name: str) -> float:
@@ -100,14 +89,8 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
                           "phugoid period (s)": [p4, p5, period_sim, lanchester]})
     data = xr.concat([nl.data, l4.data, l5.data], dim=xr.DataArray(["non-linear", "linear A4", "linear A5"], dims="model"))
 
-    def plot(study, fig, lang, ax=None):
-        _plot_responses(fig, ax, (nl, l4, l5), (text("nonlinear", lang), f"{text('linear', lang)} A4",
-                                                f"{text('linear', lang)} A5 (+h_G)"), lang,
-                        f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                        + message("labels.phugoid_periods", lang, a4=p4, a5=p5, simulated=period_sim))
-
     return Study("s3q1", words("wind_shear_response_over_240_s_the"),
-                 data, numbers, finding, plot, table.round(2))
+                 data, numbers, finding, phugoid_response_chart, table.round(2), subject=ac.full_name)
 
 
 def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
@@ -129,12 +112,8 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     table = pd.DataFrame({"variable": list(err), "max |linear − non-linear| / max |non-linear|": list(err.values())})
     data = xr.concat([nl.data, l4.data], dim=xr.DataArray(["non-linear", "linear A4"], dims="model"))
 
-    def plot(study, fig, lang, ax=None):
-        _plot_responses(fig, ax, (nl, l4), (text("nonlinear", lang), f"{text('linear', lang)} A4"), lang,
-                        f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s3q2", words("wind_shear_response_over_10_s_the"),
-                 data, numbers, finding, plot, table.round(4))
+                 data, numbers, finding, short_period_response_chart, table.round(4), subject=ac.full_name)
 
 
 def other_point(ds: xr.Dataset, point: dict) -> dict:
@@ -169,23 +148,8 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
                           "linear model of the same trim": list(right.values())})
     data = xr.concat([dn2, d1, d2], dim=xr.DataArray(["non-linear (trim 2)", "linear (trim 1)", "linear (trim 2)"], dims="model"))
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
-        labels = (f"{text('nonlinear', lang)}, {o['altitude']:.0f} m M {o['mach']:g}",
-                  message("labels.linear_a4_of", lang, altitude=p["altitude"], mach=p["mach"]),
-                  message("labels.linear_a4_of", lang, altitude=o["altitude"], mach=o["mach"]))
-        for k, (name, scale, label) in enumerate(_RESPONSE):
-            a = grid[k // 2, k % 2]
-            for j, (run, lab) in enumerate(zip((dn2, d1, d2), labels)):
-                a.plot(run.time, run[name].values * scale, ls=("-", "--", ":")[j], color=COLORS[j], label=lab)
-            a.set_ylabel("Δ " + text(label, lang))
-            if k // 2 == 1:
-                a.set_xlabel(text("time_s", lang))
-        grid[0, 0].legend(fontsize=11)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s3q3", words("a_linear_model_away_from_its_trim"),
-                 data, numbers, finding, plot, table.round(3))
+                 data, numbers, finding, other_trim_chart, table.round(3), subject=ac.full_name)
 
 
 def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
@@ -207,7 +171,8 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
     table = pd.DataFrame(rows)
     numbers = {"point": point, "stable": bool(st.stable), "margin": float(st.margin), "kalman_rank_phr": an.phr.rank,
                "kalman_rank_both": an.both.rank, "modal_residual": float(mf.residual),
-               "A_modal": mf.A_modal, "T": mf.T}
+               "A_modal": mf.A_modal, "T": mf.T, "eigenvalues": mf.eigenvalues,
+               "blocks": [{"name": name, "eigenvalue": lam} for name, lam in zip(mf.block_names, mf.block_eigenvalues)]}
     stable = texts("session3.q4_modal_form.stable" if st.stable else "session3.q4_modal_form.unstable")
     ctrl = texts("session3.q4_modal_form.controllable" if an.phr.controllable else "session3.q4_modal_form.not_controllable")
     finding = texts("session3.q4_modal_form.finding", residual_mf=mf.residual,
@@ -219,30 +184,8 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                       coords={"row": ["V_a", "alpha", "theta", "q"], "col": ["V_a", "alpha", "theta", "q"],
                               "input": ["dphr", "dth"]})
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 2, ax=ax)
-        a, b = grid[0, 0], grid[0, 1]
-        eig = mf.eigenvalues
-        a.plot(eig.real, eig.imag, "x", ms=12, mew=3, color=COLORS[1])
-        for lam, name in zip(mf.block_eigenvalues, mf.block_names):
-            a.annotate(name, (lam.real, lam.imag), textcoords="offset points", xytext=(8, 8), fontsize=12)
-        a.axvline(0, color="0.3", lw=1)
-        label_axes(a, text("real", lang), text("imag", lang), text("eigenvalues_of_a4", lang),
-                   legend=False)
-        m = mf.A_modal
-        scale = np.max(np.abs(m))
-        b.imshow(np.abs(m) / scale, cmap="Blues", vmin=0, vmax=1)
-        for i in range(4):
-            for j in range(4):
-                b.text(j, i, f"{m[i, j]:.3g}", ha="center", va="center", fontsize=12)
-        b.set_xticks(range(4), [f"z{i + 1}" for i in range(4)])
-        b.set_yticks(range(4), [f"z{i + 1}" for i in range(4)])
-        b.grid(False)
-        b.set_title(text("modal_form_t1_a4_t", lang))
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
     return Study("s3q4", words("modal_form_stability_and"),
-                 data, numbers, finding, plot, table.round(5))
+                 data, numbers, finding, modal_form_chart, table.round(5), subject=ac.full_name)
 
 
 def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
@@ -307,7 +250,7 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
                      + message("labels.handling_chart_subtitle", lang, category=category, n_ok=n_ok))
 
     return Study("s3q5a", words("handling_qualities_on_the_ok_points"),
-                 levels, numbers, finding, plot, table)
+                 levels, numbers, finding, plot, table, subject=ac.full_name)
 
 
 def _prefixed(prefix: str, values: dict) -> dict:
@@ -382,25 +325,8 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
     data = xr.concat([open_nl.data, closed_nl.data, closed_lin.data],
                      dim=xr.DataArray(["open loop", "closed loop", "closed loop (linear A4)"], dims="model"))
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
-        runs = (open_nl, closed_nl, closed_lin)
-        labels = (text("open_loop", lang), text("closed_loop_non_linear", lang),
-                  text("closed_loop_linear_a4", lang))
-        panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
-                  ("dphr", 180 / np.pi, "dphr_deg"))
-        for i, (name, scale, label) in enumerate(panels):
-            a = grid[i // 2, i % 2]
-            for j, (run, lab) in enumerate(zip(runs, labels)):
-                a.plot(run.time, run[name].values * scale, ls=("-", "-", "--")[j], color=COLORS[j], label=lab)
-            a.set_ylabel(text(label, lang))
-            if i // 2 == 1:
-                a.set_xlabel(text("time_s", lang))
-        grid[0, 0].legend(fontsize=12)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\nK = [{kstr[lang]}]")
-
     return Study("s3q5b", words("phr_state_feedback_the_closed_loop"),
-                 data, numbers, finding, plot, table)
+                 data, numbers, finding, feedback_response_chart, table, subject=ac.full_name)
 
 
 def session3(aircraft) -> list[Study]:

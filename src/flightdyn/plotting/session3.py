@@ -1,0 +1,126 @@
+"""The charts of session 3 (seed 000 §6, the longitudinal response), each a function of its study's result.
+
+As in :mod:`flightdyn.plotting.session1`: a chart reads ``study.data`` (the runs, one per ``model``),
+``study.numbers``, ``study.subject`` and ``study.heading(lang)``, computes nothing, and has the
+signature of a study's plotter, ``(study, fig, lang, ax=None)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from flightdyn.i18n import locale, message, text
+from flightdyn.plotting.style import COLORS, axes, label_axes, literal
+
+#: The four panels of a wind-shear response: (variable, scale to the unit shown, label).
+RESPONSE_PANELS = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
+                   ("q", 180 / np.pi, "q_degps"))
+
+
+def _title(study, lang: str) -> str:
+    return f"{literal(study.subject)} — {study.heading(lang)}"
+
+
+def _runs(study):
+    """The runs of ``study.data``, one per ``model``, in its order."""
+    return [study.data.sel(model=name) for name in study.data.model.values]
+
+
+def _model_label(model: str, lang: str) -> str:
+    """The legend of a run: ``non-linear``, ``linear A4``, ``linear A5``."""
+    if model == "non-linear":
+        return text("nonlinear", lang)
+    return {"linear A4": f"{text('linear', lang)} A4", "linear A5": f"{text('linear', lang)} A5 (+h_G)"}[model]
+
+
+def _responses(study, fig, lang: str, ax, title: str, styles=("-", "--", ":")):
+    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
+    runs = _runs(study)
+    for k, (name, scale, label) in enumerate(RESPONSE_PANELS):
+        a = grid[k // 2, k % 2]
+        for j, run in enumerate(runs):
+            a.plot(run.time, run[name].values * scale, ls=styles[j % len(styles)], color=COLORS[j],
+                   label=_model_label(str(run.model.values), lang))
+        a.set_ylabel(text(label, lang))
+        if k // 2 == 1:
+            a.set_xlabel(text("time_s", lang))
+    grid[0, 0].legend(fontsize=12)
+    fig.suptitle(title)
+
+
+def phugoid_response_chart(study, fig, lang: str, ax=None):
+    """Q1: the 240 s wind-shear response, non-linear and linear (A4, A5), with the phugoid's periods."""
+    n = study.numbers
+    _responses(study, fig, lang, ax, f"{_title(study, lang)}\n"
+               + message("labels.phugoid_periods", lang, a4=n["period_a4_s"], a5=n["period_a5_s"],
+                         simulated=n["period_sim_s"]))
+
+
+def short_period_response_chart(study, fig, lang: str, ax=None):
+    """Q2: the first 10 s of the wind-shear response, non-linear and linear A4: the short period."""
+    _responses(study, fig, lang, ax, _title(study, lang))
+
+
+def other_trim_chart(study, fig, lang: str, ax=None):
+    """Q3: the deviations of the non-linear run from another trim, against the linear model of the first
+    trim and of its own (``numbers``: ``point``, the first trim, and ``other``)."""
+    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
+    p, o = study.numbers["point"], study.numbers["other"]
+    labels = (f"{text('nonlinear', lang)}, {o['altitude']:.0f} m M {o['mach']:g}",
+              message("labels.linear_a4_of", lang, altitude=p["altitude"], mach=p["mach"]),
+              message("labels.linear_a4_of", lang, altitude=o["altitude"], mach=o["mach"]))
+    for k, (name, scale, label) in enumerate(RESPONSE_PANELS):
+        a = grid[k // 2, k % 2]
+        for j, (run, lab) in enumerate(zip(_runs(study), labels)):
+            a.plot(run.time, run[name].values * scale, ls=("-", "--", ":")[j], color=COLORS[j], label=lab)
+        a.set_ylabel("Δ " + text(label, lang))
+        if k // 2 == 1:
+            a.set_xlabel(text("time_s", lang))
+    grid[0, 0].legend(fontsize=11)
+    fig.suptitle(_title(study, lang))
+
+
+def modal_form_chart(study, fig, lang: str, ax=None):
+    """Q4: the eigenvalues of A4 named by their mode, and the modal form T⁻¹ A4 T written cell by cell
+    (``numbers``: ``eigenvalues``, ``blocks``, ``A_modal``)."""
+    grid = axes(fig, 1, 2, ax=ax)
+    a, b = grid[0, 0], grid[0, 1]
+    n = study.numbers
+    eig = np.asarray(n["eigenvalues"])
+    a.plot(eig.real, eig.imag, "x", ms=12, mew=3, color=COLORS[1])
+    for block in n["blocks"]:
+        lam = block["eigenvalue"]
+        a.annotate(block["name"], (lam.real, lam.imag), textcoords="offset points", xytext=(8, 8), fontsize=12)
+    a.axvline(0, color="0.3", lw=1)
+    label_axes(a, text("real", lang), text("imag", lang), text("eigenvalues_of_a4", lang), legend=False)
+    m = np.asarray(n["A_modal"])
+    scale = np.max(np.abs(m))
+    b.imshow(np.abs(m) / scale, cmap="Blues", vmin=0, vmax=1)
+    for i in range(4):
+        for j in range(4):
+            b.text(j, i, f"{m[i, j]:.3g}", ha="center", va="center", fontsize=12)
+    b.set_xticks(range(4), [f"z{i + 1}" for i in range(4)])
+    b.set_yticks(range(4), [f"z{i + 1}" for i in range(4)])
+    b.grid(False)
+    b.set_title(text("modal_form_t1_a4_t", lang))
+    fig.suptitle(_title(study, lang))
+
+
+def feedback_response_chart(study, fig, lang: str, ax=None):
+    """Q5: the wind-shear response in open loop, in closed loop (non-linear) and in closed loop on A4,
+    with the stabiliser's deflection (``data``: the three runs; ``numbers["K"]``: the gains)."""
+    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
+    labels = (text("open_loop", lang), text("closed_loop_non_linear", lang), text("closed_loop_linear_a4", lang))
+    panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
+              ("dphr", 180 / np.pi, "dphr_deg"))
+    for i, (name, scale, label) in enumerate(panels):
+        a = grid[i // 2, i % 2]
+        for j, (run, lab) in enumerate(zip(_runs(study), labels)):
+            a.plot(run.time, run[name].values * scale, ls=("-", "-", "--")[j], color=COLORS[j], label=lab)
+        a.set_ylabel(text(label, lang))
+        if i // 2 == 1:
+            a.set_xlabel(text("time_s", lang))
+    grid[0, 0].legend(fontsize=12)
+    loc = locale(lang)
+    gains = loc.join(loc.format(v, ".4g") for v in study.numbers["K"])
+    fig.suptitle(f"{_title(study, lang)}\nK = [{gains}]")

@@ -87,3 +87,8 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None):
 
 
 __all__ = ["plot_envelope"]
+
+
+def envelope_chart(study, fig, lang: str, ax=None):
+    """e1: :func:`plot_envelope` of the study's maps (``study.data``), the signature of a study's plotter."""
+    plot_envelope(study.data, lang=lang, fig=fig)

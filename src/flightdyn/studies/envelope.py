@@ -24,7 +24,7 @@ def _limited_by(reason: str):
 def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 0.5) -> Study:
     """One map figure and the areas of each status and level."""
     from flightdyn.envelope import envelope_maps
-    from flightdyn.plotting.envelope import plot_envelope
+    from flightdyn.plotting.envelope import envelope_chart
 
     ac = require_aircraft(aircraft)
     ds = envelope_maps(ac, static_margin=static_margin, mass_coeff=mass_coeff)
@@ -71,11 +71,8 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
                         **axes_values)
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
-    def plot(study, fig, lang, ax=None):
-        plot_envelope(study.data, lang=lang, fig=fig)
-
     return Study("e1", words("flight_envelope_trim_handling"),
-                 ds, numbers, finding, plot, table.round(3))
+                 ds, numbers, finding, envelope_chart, table.round(3), subject=ac.full_name)
 
 
 def envelope_studies(aircraft) -> list[Study]:

@@ -12,10 +12,11 @@ import pandas as pd
 
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.core.status import Status
-from flightdyn.i18n import locale, message, text
+from flightdyn.i18n import message, text
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import listed, texts, translated, words
-from flightdyn.plotting.style import axes, label_axes
+from flightdyn.plotting.style import axes
+from flightdyn.plotting.validity import approximations_chart, drag_chart, jsbsim_poles_chart
 
 
 def _envelope_figure(ac, fig, lang):
@@ -108,25 +109,9 @@ def drag_study(ac, doc) -> Study:
     table = pd.DataFrame(oa["points"])[["altitude_m", "mach", "mass_kg", "drag_seed_n", "drag_openap_n", "drag_ratio",
                                         "thrust_ratio_cruise", "thrust_ratio_climb"]]
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        for k, h in enumerate(curves["altitude"]):
-            c = f"C{k}"
-            a.plot(curves["mach"], curves["drag_seed"][k] / 1000, "-", color=c,
-                   label=message("labels.seed_model_at", lang, altitude_m=h))
-            a.plot(curves["mach"], curves["drag_openap"][k] / 1000, "--", color=c,
-                   label=message("labels.openap_clean_at", lang, altitude_m=h))
-            out = ~curves["inside"][k]
-            if out.any():
-                a.axvspan(curves["mach"][out].min(), curves["mach"][out].max(), color=c, alpha=0.08)
-        a.set_xlabel(text("mach", lang))
-        a.set_ylabel(text("drag_in_level_flight_kn", lang))
-        a.set_title(message("labels.v2_title", lang, name=ac.name, mass_t=curves["mass"] / 1000))
-        a.legend()
-
     return Study("v2", words("drag_thrust_and_l_d_against_openap"),
-                 table, {"ratios": r, "ld_max": ld, "polar": pol, "summary": {"validity": headline(doc)}},
-                 finding, plot, table.round(3))
+                 table, {"ratios": r, "ld_max": ld, "polar": pol, "summary": {"validity": headline(doc)}, "curves": curves},
+                 finding, drag_chart, table.round(3), subject=ac.name)
 
 
 def modes_study(ac, doc) -> Study | None:
@@ -170,33 +155,9 @@ def modes_study(ac, doc) -> Study | None:
                               matched_ph_period=s1["ph_period_s"], js_static_margin=first["jsbsim_static_margin"],
                               cla_seed=cla_seed, cla_jsbsim=cla_js))
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 2)
-        altitudes = sorted({p["altitude_m"] for p in js["points"]})
-        for p in js["points"]:
-            colour = f"C{altitudes.index(p['altitude_m'])}"
-            entries = [(p["seed"], "s" if p["matched"] else "o",
-                        text("seed", lang) + f", {p['altitude_m']:g} m, m_s {locale(lang).number(p['static_margin'], 2)}")]
-            if not p["matched"]:
-                entries.append((p["jsbsim"], "X", f"JSBSim {js['model']}, {p['altitude_m']:g} m, m_s "
-                                                  f"{locale(lang).number(p['jsbsim_static_margin'], 2)}"))
-            for src, marker, label in entries:
-                if src.get("sp_zeta") is None:
-                    continue
-                for a, key in ((grid[0, 0], "sp"), (grid[0, 1], "ph")):
-                    z = src[f"{key}_zeta"]
-                    wn = src["sp_wn_radps"] if key == "sp" else 2 * np.pi / src["ph_period_s"] / np.sqrt(1 - z * z)
-                    a.plot(-z * wn, wn * np.sqrt(1 - z * z), marker, color=colour, ms=10, label=label)
-        grid[0, 0].set_title(text("short_period", lang))
-        grid[0, 1].set_title(text("phugoid_4_states", lang))
-        for a in grid[0, :]:
-            a.set_xlabel(text("real", lang))
-            a.set_ylabel(text("imag", lang))
-            a.legend(fontsize=9)
-        fig.suptitle(message("labels.v3_title", lang, name=ac.name, model=js["model"]))
-
     return Study("v3", texts("validity.modes.title", model=js["model"]),
-                 table, {"points": rows, "method": js["method"], "model": js["model"]}, finding, plot, table.round(3))
+                 table, {"points": rows, "method": js["method"], "model": js["model"], "jsbsim_points": js["points"]},
+                 finding, jsbsim_poles_chart, table.round(3), subject=ac.name)
 
 
 def approximations_study(ac, doc) -> Study:
@@ -212,21 +173,12 @@ def approximations_study(ac, doc) -> Study:
     table = pts[["altitude_m", "mach", "ph_period_a4_s", "ph_period_a5_s", "lanchester_s", "lanchester_density_s",
                  "sp_wn_radps", "sp_wn_2state_radps"]]
 
-    def plot(study, fig, lang, ax=None):
-        a = axes(fig, ax=ax)
-        a.plot(pts["va_mps"], pts["ph_period_a4_s"], "o", label=text("exact_a4", lang))
-        a.plot(pts["va_mps"], pts["ph_period_a5_s"], "s", label=text("exact_a5_with_altitude", lang))
-        v = np.linspace(pts["va_mps"].min(), pts["va_mps"].max(), 50)
-        from flightdyn.validation.approximations import lanchester_period
+    from flightdyn.validation.approximations import lanchester_period
 
-        a.plot(v, lanchester_period(v), "k-", label="Lanchester π√2 V/g")
-        a.plot(pts["va_mps"], pts["lanchester_density_s"], "k+", ms=9,
-               label=text("lanchester_with_the_density_gradient", lang))
-        label_axes(a, text("va_mps", lang), text("phugoid_period_s", lang),
-                   message("labels.v4_title", lang, name=ac.name))
-
-    return Study("v4", words("lanchester_and_the_textbook"),
-                 table, {"summary_ratios": s}, finding, plot, table.round(3))
+    v = np.linspace(pts["va_mps"].min(), pts["va_mps"].max(), 50)
+    numbers = {"summary_ratios": s, "points": pts, "lanchester_curve": {"va_mps": v, "period_s": lanchester_period(v)}}
+    return Study("v4", words("lanchester_and_the_textbook"), table, numbers, finding, approximations_chart,
+                 table.round(3), subject=ac.name)
 
 
 #: Limits the envelope figure (v1) draws: M_MO, V_MO, the ceiling and the load factor.

@@ -124,3 +124,56 @@ def feedback_response_chart(study, fig, lang: str, ax=None):
     loc = locale(lang)
     gains = loc.join(loc.format(v, ".4g") for v in study.numbers["K"])
     fig.suptitle(f"{_title(study, lang)}\nK = [{gains}]")
+
+
+def robustness_chart(study, fig, lang: str, ax=None):
+    """Q6: the closed-loop level on the 5-state model over the grid, one gain (above) and the gain schedule
+    (below), one column per loading; A4's level written where it differs, × where the trim's δ_PHRe is
+    beyond the stabiliser's travel (``data``: ``level_<gains>_<model>``, ``status``, ``trim_outside_phr_travel``)."""
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    from flightdyn.core.palette import LEVEL_COLOURS
+    from flightdyn.core.status import Status
+
+    d = study.data
+    combos = [(ms, km) for ms in d.static_margin.values for km in d.mass_coeff.values]
+    grid = axes(fig, 2, len(combos), ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, len(combos), ax=ax)
+    cmap = ListedColormap([LEVEL_COLOURS[k] for k in range(5)])
+    norm = BoundaryNorm(np.arange(-0.5, 5.5), cmap.N)
+    x, y = d.mach.values, d.altitude.values
+    loc = locale(lang)
+
+    def plane(name, ms, km):
+        return d[name].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
+
+    for r, c in enumerate(("single", "schedule")):
+        for j, (ms, km) in enumerate(combos):
+            a = grid[r, j]
+            l5, l4, st = plane(f"level_{c}_a5", ms, km), plane(f"level_{c}_a4", ms, km), plane("status", ms, km)
+            a.pcolormesh(x, y, np.where(st == Status.OK, l5, 0), cmap=cmap, norm=norm, shading="nearest")
+            beyond = plane("trim_outside_phr_travel", ms, km)
+            jj, ii = np.meshgrid(x, y)
+            a.plot(jj[beyond], ii[beyond], "x", color="0.15", ms=6, mew=1.5)
+            for ii, alt in enumerate(y):
+                for jj, mach in enumerate(x):
+                    if st[ii, jj] == Status.OK and l4[ii, jj] != l5[ii, jj]:
+                        a.text(mach, alt, loc.punctuate(f"A4: {l4[ii, jj]}"), ha="center", va="center", fontsize=8)
+            a.grid(False)
+            if r == 0:
+                a.set_title(f"m_s = {ms:g}, k_m = {km:g}", fontsize=12)
+            if r == 1:
+                a.set_xlabel(text("mach", lang), fontsize=12)
+            if j == 0:
+                a.set_ylabel((text("one_gain", lang) if c == "single" else
+                              text("gain_schedule", lang)) + "\n" + text("altitude_m", lang), fontsize=12)
+            a.tick_params(labelsize=10)
+    handles = [Patch(color=cmap(1), label=text("level_1", lang)),
+               Patch(color=cmap(2), label=text("level_2", lang)),
+               Patch(color=cmap(3), label=text("level_3", lang)),
+               Patch(color=cmap(0), label=text("not_ok_no_trim_or_th_1", lang)),
+               Line2D([], [], ls="", marker="x", color="0.15", mew=1.5,
+                      label=text("trim_phre_beyond_the_a320_ths_travel", lang))]
+    fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=10)
+    fig.suptitle(f"{_title(study, lang)}\n" + text("closed_loop_level_on_the_5_state", lang))

@@ -21,6 +21,7 @@ from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import in_languages, texts, words
+from flightdyn.plotting.session3 import robustness_chart
 from flightdyn.plotting.style import COLORS, axes, literal
 
 W_H = 2.0  # m/s, SPEC decision 7
@@ -230,6 +231,7 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     outside = np.zeros(ok.shape, dtype=bool)
     outside[ok] = run.trim_outside_travel[:n_ok]
     data["trim_outside_phr_travel"] = (dims, outside)
+    data["status"] = (dims, ds.status.values, {"long_name": "trim status"})
     s1, s2 = sat["single"], sat["schedule"]
     ks = in_languages(lambda loc: loc.join(loc.format(v, ".4g") for v in k_single))
     lim = describe_limits(A320_THS_LIMITS)
@@ -248,55 +250,5 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
             rows.append({"gain": c, "model": mdl.upper(), **counts[c][mdl]})
     table = pd.DataFrame(rows)
 
-    def plot(study, fig, lang, ax=None):
-        from matplotlib.colors import BoundaryNorm, ListedColormap
-        from matplotlib.lines import Line2D
-        from matplotlib.patches import Patch
-
-        from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS
-
-        combos = [(ms, km) for ms in SEED_STATIC_MARGINS for km in SEED_MASS_COEFFS]
-        grid = axes(fig, 2, len(combos), ax=ax, sharex=True, sharey=True) if ax is None else axes(fig, 2, len(combos), ax=ax)
-        from flightdyn.core.palette import LEVEL_COLOURS
-
-        cmap = ListedColormap([LEVEL_COLOURS[k] for k in range(5)])
-        norm = BoundaryNorm(np.arange(-0.5, 5.5), cmap.N)
-        x, y = ds.mach.values, ds.altitude.values
-        for r, c in enumerate(cases):
-            for j, (ms, km) in enumerate(combos):
-                a = grid[r, j]
-                l5 = study.data[f"level_{c}_a5"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
-                l4 = study.data[f"level_{c}_a4"].sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
-                st = ds.status.sel(static_margin=ms, mass_coeff=km).transpose("altitude", "mach").values
-                show = np.where(st == Status.OK, l5, 0)
-                a.pcolormesh(x, y, show, cmap=cmap, norm=norm, shading="nearest")
-                beyond = study.data["trim_outside_phr_travel"].sel(static_margin=ms, mass_coeff=km).transpose(
-                    "altitude", "mach").values
-                jj, ii = np.meshgrid(x, y)
-                a.plot(jj[beyond], ii[beyond], "x", color="0.15", ms=6, mew=1.5)
-                for ii, alt in enumerate(y):
-                    for jj, mach in enumerate(x):
-                        if st[ii, jj] == Status.OK and l4[ii, jj] != l5[ii, jj]:
-                            a.text(mach, alt, f"A4 : {l4[ii, jj]}" if lang == "fr" else f"A4: {l4[ii, jj]}",
-                                   ha="center", va="center", fontsize=8)
-                a.grid(False)
-                if r == 0:
-                    a.set_title(f"m_s = {ms:g}, k_m = {km:g}", fontsize=12)
-                if r == 1:
-                    a.set_xlabel(text("mach", lang), fontsize=12)
-                if j == 0:
-                    a.set_ylabel((text("one_gain", lang) if c == "single" else
-                                  text("gain_schedule", lang)) + "\n" + text("altitude_m", lang), fontsize=12)
-                a.tick_params(labelsize=10)
-        handles = [Patch(color=cmap(1), label=text("level_1", lang)),
-                   Patch(color=cmap(2), label=text("level_2", lang)),
-                   Patch(color=cmap(3), label=text("level_3", lang)),
-                   Patch(color=cmap(0), label=text("not_ok_no_trim_or_th_1", lang)),
-                   Line2D([], [], ls="", marker="x", color="0.15", mew=1.5,
-                          label=text("trim_phre_beyond_the_a320_ths_travel", lang))]
-        fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=10)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                     + text("closed_loop_level_on_the_5_state", lang))
-
     return Study("s3q6", words("robustness_of_the_phr_feedback_over"),
-                 data, numbers, finding, plot, table)
+                 data, numbers, finding, robustness_chart, table, subject=ac.full_name)

@@ -177,3 +177,31 @@ def robustness_chart(study, fig, lang: str, ax=None):
                       label=text("trim_phre_beyond_the_a320_ths_travel", lang))]
     fig.legend(handles=handles, loc="outside lower center", ncol=5, fontsize=10)
     fig.suptitle(f"{_title(study, lang)}\n" + text("closed_loop_level_on_the_5_state", lang))
+
+
+def failing_point_chart(study, fig, lang: str, ax=None):
+    """The PHR feedback at a point that fails Level 1: the wind-shear response in open loop, in closed loop
+    and in closed loop with the stabiliser's travel and rate limits (``data``: the two runs, one per
+    ``model``, and ``limited_*`` on ``time_limited``; ``numbers``: ``point``, ``K``, ``rate_limit_deg_s``)."""
+    d, n = study.data, study.numbers
+    runs = [(run.time, {k: run[k].values for k in ("V_a", "alpha", "theta", "dphr")}) for run in _runs(study)]
+    runs.append((d.time_limited.values, {k: d[f"limited_{k}"].values for k in ("V_a", "alpha", "theta", "dphr")}))
+    labels = (text("open_loop", lang), text("closed_loop", lang),
+              message("labels.closed_loop_phr_rate", lang, rate_deg=n["rate_limit_deg_s"]))
+    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
+    panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
+              ("dphr", 180 / np.pi, "dphr_deg"))
+    for i, (name, scale, label) in enumerate(panels):
+        a = grid[i // 2, i % 2]
+        for j, ((t, y), lab) in enumerate(zip(runs, labels)):
+            a.plot(t, y[name] * scale, ls=("-", "-", "--")[j], color=COLORS[j], label=lab)
+        a.set_ylabel(text(label, lang))
+        a.ticklabel_format(axis="y", useOffset=False)
+        if i // 2 == 1:
+            a.set_xlabel(text("time_s", lang))
+    grid[0, 0].legend(fontsize=11, loc="upper right")
+    p, loc = n["point"], locale(lang)
+    gains = loc.join(loc.format(v, ".4g") for v in n["K"])
+    fig.suptitle(f"{_title(study, lang)}\n"
+                 f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} ; "
+                 f"K = [{gains}]")

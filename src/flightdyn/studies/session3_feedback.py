@@ -12,7 +12,7 @@ from flightdyn.qualities.handling import check_category
 from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.qualities.control_design import design_phr_feedback
-from flightdyn.i18n import message, text
+from flightdyn.i18n import message
 from flightdyn.analysis.linear import linearize
 from flightdyn.qualities.phr_limits import A320_THS_LIMITS, A320_THS_RATE_ONLY
 from flightdyn.simulation.limited import simulate_phr_limited
@@ -21,8 +21,7 @@ from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import in_languages, texts, words
-from flightdyn.plotting.session3 import robustness_chart
-from flightdyn.plotting.style import COLORS, axes, literal
+from flightdyn.plotting.session3 import failing_point_chart, robustness_chart
 
 W_H = 2.0  # m/s, SPEC decision 7
 #: The failing point of issue 13: ζ_sp ≈ 0.185 on the A320, worse than Level 1 in category B.
@@ -77,26 +76,6 @@ def point_levels(tr, lin, k, category: str = DEFAULT_CATEGORY) -> dict:
     return {m: {"open": int(np.asarray(grid_levels(ds, model=m, category=category, aircraft=ac).overall)),
                 "closed": int(np.asarray(grid_levels(ds, model=m, gains=k, category=category, aircraft=ac).overall))}
             for m in ("a4", "a5")}
-
-
-def _response_panels(fig, ax, runs, labels, styles, lang, title):
-    grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
-    panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
-              ("dphr", 180 / np.pi, "dphr_deg"))
-    for i, (name, scale, label) in enumerate(panels):
-        a = grid[i // 2, i % 2]
-        for j, ((t, y), lab) in enumerate(zip(runs, labels)):
-            a.plot(t, y[name] * scale, ls=styles[j], color=COLORS[j], label=lab)
-        a.set_ylabel(text(label, lang))
-        a.ticklabel_format(axis="y", useOffset=False)
-        if i // 2 == 1:
-            a.set_xlabel(text("time_s", lang))
-    grid[0, 0].legend(fontsize=11, loc="upper right")
-    fig.suptitle(title)
-
-
-def _series(run):
-    return run.time, {k: run[k].values for k in ("V_a", "alpha", "theta", "dphr")}
 
 
 def _limited_series(run, k=0):
@@ -164,17 +143,12 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
     })
     data = xr.concat([open_nl.data, closed_nl.data], dim=xr.DataArray(["open loop", "closed loop"], dims="model"))
 
-    def plot(study, fig, lang, ax=None):
-        runs = (_series(open_nl), _series(closed_nl), _limited_series(limited))
-        labels = (text("open_loop", lang), text("closed_loop", lang),
-                  message("labels.closed_loop_phr_rate", lang, rate_deg=rate_deg))
-        _response_panels(fig, ax, runs, labels, ("-", "-", "--"), lang,
-                         f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                         f"{p['altitude']:.0f} m, M {p['mach']:g}, m_s {p['static_margin']:g}, k_m {p['mass_coeff']:g} ; "
-                         f"K = [{kstr[lang]}]")
-
+    data = data.assign({f"limited_{name}": ("time_limited", values, {"long_name": f"{name}, PHR travel and rate limited"})
+                        for name, values in _limited_series(limited)[1].items()})
+    data = data.assign_coords(time_limited=("time_limited", limited.time, {"units": "s"}))
+    numbers["rate_limit_deg_s"] = float(rate_deg)
     return Study("s3q5c", words("phr_feedback_at_a_point_that_fails"),
-                 data, numbers, finding, plot, table)
+                 data, numbers, finding, failing_point_chart, table, subject=ac.full_name)
 
 
 def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:

@@ -14,6 +14,37 @@ from flightdyn.i18n import locale, message, text
 from flightdyn.plotting.style import axes, label_axes
 
 
+def real_limits_chart(study, fig, lang: str, ax=None):
+    """v1: the model's trim statuses over altitude x Mach, the real envelope's speed boundary, and the seed
+    grid's points inside (o) and outside (X) it (``numbers["map"]``)."""
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    from flightdyn.core.palette import status_colours
+    from flightdyn.core.status import Status
+    from flightdyn.envelope import STATUS_CODES
+
+    m = study.numbers["map"]
+    a = axes(fig)
+    cmap = ListedColormap(status_colours())
+    codes, alt = m["status_code"], m["altitude_m"]
+    a.pcolormesh(m["mach"], alt, codes, cmap=cmap, norm=BoundaryNorm(np.arange(-0.5, 5.5), cmap.N), shading="nearest",
+                 rasterized=True)
+    a.plot(m["real_max_mach"], alt, "k-", lw=2.5, label=message("labels.real_limit_vmo_mmo", lang, vmo_kt=m["vmo_kt"],
+                                                                 mmo=m["mmo"]))
+    hh, mm, inside = m["seed_altitude_m"], m["seed_mach"], m["seed_inside"]
+    a.plot(mm[inside], hh[inside], "o", mfc="white", mec="k", ms=7, label=text("seed_grid_inside", lang))
+    a.plot(mm[~inside], hh[~inside], "X", color="#e41a1c", mec="k", ms=9, label=text("seed_grid_outside_above_v_mo", lang))
+    a.set_xlabel(text("mach", lang))
+    a.set_ylabel(text("altitude_m", lang))
+    a.set_title(message("labels.v1_title", lang, name=study.subject, ceiling_m=m["ceiling_m"]), fontsize=11)
+    shown = {Status.OK: "status_ok", Status.THRUST_LIMITED: "thrust_limited", Status.NO_EQUILIBRIUM: "no_equilibrium"}
+    statuses = [Patch(facecolor=cmap(code), edgecolor="0.3", label=text(shown[status], lang))
+                for status, code in STATUS_CODES.items() if status in shown and (codes == code).any()]
+    handles, _ = a.get_legend_handles_labels()
+    a.legend(handles=statuses + handles, loc="lower left", fontsize=10)
+
+
 def drag_chart(study, fig, lang: str, ax=None):
     """v2: drag in level flight against Mach, the course's model and OpenAP's clean polar, one colour per
     altitude, a tinted band where the grid leaves the real envelope (``numbers["curves"]``)."""

@@ -11,51 +11,29 @@ import numpy as np
 import pandas as pd
 
 from flightdyn.model.aircraft import require_aircraft
-from flightdyn.core.status import Status
-from flightdyn.i18n import message, text
 from flightdyn.studies.base import Study
 from flightdyn.studies.prose import listed, texts, translated, words
-from flightdyn.plotting.style import axes
-from flightdyn.plotting.validity import approximations_chart, drag_chart, jsbsim_poles_chart
+from flightdyn.plotting.validity import approximations_chart, drag_chart, jsbsim_poles_chart, real_limits_chart
 
 
-def _envelope_figure(ac, fig, lang):
+def status_map(ac) -> dict:
+    """What v1 draws: the trim statuses over 0–11 000 m x M 0.25–0.9 (m_s 0.2, k_m 0.5) as the map's status
+    codes, the real speed boundary per altitude, the seed grid's points and whether each is inside the real
+    envelope, and the real limits named in the legend and the title."""
     from flightdyn.envelope import STATUS_CODES
     from flightdyn.analysis.grid import SEED_ALTITUDES, SEED_MACHS
-    from flightdyn.model.limits import max_operating_mach, real_limits
+    from flightdyn.model.limits import inside_envelope, max_operating_mach, real_limits
     from flightdyn.analysis.trim import trim
-    from matplotlib.colors import BoundaryNorm, ListedColormap
 
     alt = np.linspace(0.0, 11000.0, 45)
     mach = np.round(np.linspace(0.25, 0.9, 53), 4)
     tr = trim(ac, altitude=alt[:, None], mach=mach[None, :], static_margin=0.2, mass_coeff=0.5)
-    codes = np.vectorize(STATUS_CODES.get)(np.asarray(tr.status))
-    a = axes(fig)
-    from flightdyn.core.palette import status_colours
-
-    cmap = ListedColormap(status_colours())
-    a.pcolormesh(mach, alt, codes, cmap=cmap, norm=BoundaryNorm(np.arange(-0.5, 5.5), cmap.N), shading="nearest",
-                 rasterized=True)
-    lim = real_limits(ac)
-    a.plot(max_operating_mach(ac, alt), alt, "k-", lw=2.5,
-           label=message("labels.real_limit_vmo_mmo", lang, vmo_kt=lim.vmo_kt, mmo=lim.mmo))
     hh, mm = np.meshgrid(SEED_ALTITUDES, SEED_MACHS, indexing="ij")
-    from flightdyn.model.limits import inside_envelope
-
-    inside = inside_envelope(ac, hh, mm).inside
-    a.plot(mm[inside], hh[inside], "o", mfc="white", mec="k", ms=7, label=text("seed_grid_inside", lang))
-    a.plot(mm[~inside], hh[~inside], "X", color="#e41a1c", mec="k", ms=9,
-           label=text("seed_grid_outside_above_v_mo", lang))
-    a.set_xlabel(text("mach", lang))
-    a.set_ylabel(text("altitude_m", lang))
-    a.set_title(message("labels.v1_title", lang, name=ac.name, ceiling_m=lim.ceiling), fontsize=11)
-    from matplotlib.patches import Patch
-
-    shown = {Status.OK: "status_ok", Status.THRUST_LIMITED: "thrust_limited", Status.NO_EQUILIBRIUM: "no_equilibrium"}
-    statuses = [Patch(facecolor=cmap(code), edgecolor="0.3", label=text(shown[status], lang))
-                for status, code in STATUS_CODES.items() if status in shown and (codes == code).any()]
-    handles, _ = a.get_legend_handles_labels()
-    a.legend(handles=statuses + handles, loc="lower left", fontsize=10)
+    lim = real_limits(ac)
+    return {"altitude_m": alt, "mach": mach, "status_code": np.vectorize(STATUS_CODES.get)(np.asarray(tr.status)),
+            "real_max_mach": max_operating_mach(ac, alt), "seed_altitude_m": hh, "seed_mach": mm,
+            "seed_inside": inside_envelope(ac, hh, mm).inside, "vmo_kt": lim.vmo_kt, "mmo": lim.mmo,
+            "ceiling_m": lim.ceiling}
 
 
 def limits_study(ac, doc) -> Study:
@@ -74,12 +52,9 @@ def limits_study(ac, doc) -> Study:
                           "source": [lim["source"][k] for k in ("mmo", "vmo_kt", "ceiling_m", "mtow_kg", "oew_kg",
                                                                 "load_factor_limit")]})
 
-    def plot(study, fig, lang, ax=None):
-        _envelope_figure(ac, fig, lang)
-
     return Study("v1", words("the_real_limits_over_the_model_s"),
-                 table, {"grid": g, "limits": {k: v for k, v in lim.items() if k != "source"}}, finding,
-                 plot, table)
+                 table, {"grid": g, "limits": {k: v for k, v in lim.items() if k != "source"}, "map": status_map(ac)},
+                 finding, real_limits_chart, table, subject=ac.name)
 
 
 def drag_study(ac, doc) -> Study:

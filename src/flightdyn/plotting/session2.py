@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.core.status import Status
-from flightdyn.i18n import text
-from flightdyn.plotting.style import COLORS, axes, literal
+from flightdyn.i18n import message, text
+from flightdyn.plotting.style import COLORS, axes, label_axes, literal
 
 #: The markers of the values of one parameter on the eigenvalue maps.
 MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
@@ -102,6 +102,29 @@ def trim_vs_altitude_chart(study, fig, lang: str, ax=None):
             a.tick_params(labelsize=11)
     grid[0, 0].legend(fontsize=11)
     fig.suptitle(f"{_title(study, lang)}\n(o: δ_th > 1, ×: {text('no_equilibrium', lang)})")
+
+
+def small_alpha_chart(study, fig, lang: str, ax=None):
+    """Q3: the small-α method read on the trimmed-lift curve at the chosen point (left), and its error
+    against the numerical trim over the grid's ok points (right) (``numbers``: ``trimmed_lift_curve``,
+    ``chosen``, ``point``, ``solved_points``; ``data``: one row per ok point)."""
+    grid = axes(fig, 1, 2, ax=ax)
+    a, b = grid[0, 0], grid[0, 1]
+    n = study.numbers
+    curve, c = n["trimmed_lift_curve"], n["chosen"]
+    a.plot(np.rad2deg(curve["alpha_rad"]), curve["cle"], label=f"C_Le(α), m_s = {n['point']['static_margin']:g}")
+    a.axhline(c["cl_small"], color=COLORS[1], ls="--", lw=1.5, label=f"C_L = mg/(q̄S) = {c['cl_small']:.3f}")
+    a.axvline(np.rad2deg(c["alpha_small"]), color=COLORS[2], ls="--", lw=1.5,
+              label=f"α_e ≈ {np.rad2deg(c['alpha_small']):.2f}°")
+    label_axes(a, text("alpha_e_deg", lang), text("cle", lang), text("graphical_reading", lang), fontsize=11)
+    f = study.data
+    b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.alpha_small - f.alpha_trim), "o", ms=4, label="α_e (deg)")
+    b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.dphr_small - f.dphr_trim), "s", ms=4, label="δ_PHRe (deg)")
+    b.plot(np.rad2deg(f.alpha_trim), 100 * (f.dth_small / f.dth_trim - 1), "^", ms=4, label="δ_th (%)")
+    b.axhline(0, color="0.3", lw=1)
+    label_axes(b, text("numerical_trim_e_deg", lang), text("small_error", lang),
+               message("labels.ok_points_with_a_solution", lang, count=n["solved_points"]), fontsize=11)
+    fig.suptitle(_title(study, lang))
 
 
 def trajectory_chart(study, fig, lang: str, ax=None):

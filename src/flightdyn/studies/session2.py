@@ -10,15 +10,14 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.atmosphere import density
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_grid
-from flightdyn.i18n import message, languages, text
+from flightdyn.i18n import languages, text
 from flightdyn.studies.prose import listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import alpha_axis, stall_alpha, trimmed_coefficients
-from flightdyn.plotting.session2 import (eigenvalue_maps_chart, thrust_needed_chart, trajectory_chart,
-                                         trim_vs_altitude_chart)
-from flightdyn.plotting.style import COLORS, axes, label_axes, literal
+from flightdyn.plotting.session2 import (eigenvalue_maps_chart, small_alpha_chart, thrust_needed_chart,
+                                         trajectory_chart, trim_vs_altitude_chart)
 from flightdyn.core.status import Status
 
 Q1_MACHS = np.round(np.arange(0.30, 0.8501, 0.01), 2)
@@ -196,28 +195,10 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
         "numerical trim": [c.cl_trim, np.rad2deg(c.alpha_trim), np.rad2deg(c.dphr_trim), c.dth_trim],
     })
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 2, ax=ax)
-        a, b = grid[0, 0], grid[0, 1]
-        alpha = alpha_axis()
-        cle, _ = trimmed_coefficients(ac, alpha, point["static_margin"])
-        a.plot(np.rad2deg(alpha), cle, label=f"C_Le(α), m_s = {point['static_margin']:g}")
-        a.axhline(c.cl_small, color=COLORS[1], ls="--", lw=1.5, label=f"C_L = mg/(q̄S) = {c.cl_small:.3f}")
-        a.axvline(np.rad2deg(c.alpha_small), color=COLORS[2], ls="--", lw=1.5, label=f"α_e ≈ {np.rad2deg(c.alpha_small):.2f}°")
-        label_axes(a, text("alpha_e_deg", lang), text("cle", lang), text("graphical_reading", lang),
-                   fontsize=11)
-        f = study.data
-        b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.alpha_small - f.alpha_trim), "o", ms=4, label="α_e (deg)")
-        b.plot(np.rad2deg(f.alpha_trim), np.rad2deg(f.dphr_small - f.dphr_trim), "s", ms=4, label="δ_PHRe (deg)")
-        b.plot(np.rad2deg(f.alpha_trim), 100 * (f.dth_small / f.dth_trim - 1), "^", ms=4, label="δ_th (%)")
-        b.axhline(0, color="0.3", lw=1)
-        label_axes(b, text("numerical_trim_e_deg", lang),
-                   text("small_error", lang),
-                   message("labels.ok_points_with_a_solution", lang, count=solved), fontsize=11)
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}")
-
+    alpha = alpha_axis()  # the graphical reading: the trimmed-lift curve at the point's static margin
+    numbers["trimmed_lift_curve"] = {"alpha_rad": alpha, "cle": trimmed_coefficients(ac, alpha, point["static_margin"])[0]}
     return Study("s2q3", words("small_angle_of_attack_method_vs"),
-                 frame, numbers, finding, plot, table.round(4), subject=ac.full_name)
+                 frame, numbers, finding, small_alpha_chart, table.round(4), subject=ac.full_name)
 
 
 _PARAMS = ("altitude", "mach", "static_margin", "mass_coeff")

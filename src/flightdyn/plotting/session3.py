@@ -106,6 +106,24 @@ def modal_form_chart(study, fig, lang: str, ax=None):
     fig.suptitle(_title(study, lang))
 
 
+def handling_levels_chart(study, fig, lang: str, ax=None):
+    """Q5: the MIL-F-8785C charts of the short period (damping against CAP, and the CAP lines) on the ok
+    points, open loop and closed by the PHR feedback where it fails Level 1 (``numbers``:
+    ``open_loop_levels``, ``closed_loop_levels``, ``category``, ``ok_points``)."""
+    from flightdyn.plotting.handling import cap_chart, short_period_chart
+
+    grid = axes(fig, 1, 2, ax=ax)
+    n = study.numbers
+    before, closed, category = n["open_loop_levels"], n["closed_loop_levels"], n["category"]
+    labels = (text("open_loop", lang), text("closed_loop_phr_feedback", lang))
+    short_period_chart(before, closed_loop=closed, category=category, labels=labels, ax=grid[0, 0], lang=lang,
+                       title=text("short_period_damping_and_cap", lang))
+    cap_chart(before, closed_loop=closed, category=category, labels=labels, ax=grid[0, 1], lang=lang,
+              title=text("short_period_frequency_cap_lines", lang))
+    fig.suptitle(f"{_title(study, lang)}\n"
+                 + message("labels.handling_chart_subtitle", lang, category=category, n_ok=n["ok_points"]))
+
+
 def feedback_response_chart(study, fig, lang: str, ax=None):
     """Q5: the wind-shear response in open loop, in closed loop (non-linear) and in closed loop on A4,
     with the stabiliser's deflection (``data``: the three runs; ``numbers["K"]``: the gains)."""

@@ -17,7 +17,6 @@ from flightdyn.core.status import DEFAULT_CATEGORY, Status
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.core.constants import G0
 from flightdyn.analysis.grid import trim_grid
-from flightdyn.i18n import message, text
 from flightdyn.analysis.linear import linearize
 from flightdyn.analysis.modes import modes
 from flightdyn.records import trim_record
@@ -27,9 +26,8 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.session3 import (feedback_response_chart, modal_form_chart, other_trim_chart,
-                                         phugoid_response_chart, short_period_response_chart)
-from flightdyn.plotting.style import axes, literal
+from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart,
+                                         other_trim_chart, phugoid_response_chart, short_period_response_chart)
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -193,7 +191,6 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
     category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
     from flightdyn.qualities.handling import handling_dataset
-    from flightdyn.plotting.handling import cap_chart, short_period_chart
     from flightdyn.studies.session3_feedback import both_models
 
     ac = require_aircraft(aircraft)
@@ -237,20 +234,10 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
                                                                                             "worse than Level 3"))}}
                           for m in ("a4", "a5") for name in crit[m]])
 
-    def plot(study, fig, lang, ax=None):
-        grid = axes(fig, 1, 2, ax=ax)
-        before = models["levels_a5"].masked(ok)
-        closed_l = models["closed_a5"].masked(models["fail"])
-        labels = (text("open_loop", lang), text("closed_loop_phr_feedback", lang))
-        short_period_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 0], lang=lang,
-                           title=text("short_period_damping_and_cap", lang))
-        cap_chart(before, closed_loop=closed_l, category=category, labels=labels, ax=grid[0, 1], lang=lang,
-                  title=text("short_period_frequency_cap_lines", lang))
-        fig.suptitle(f"{literal(ac.full_name)} — {study.heading(lang)}\n"
-                     + message("labels.handling_chart_subtitle", lang, category=category, n_ok=n_ok))
-
+    # what the chart draws: the 5-state model's levels on the ok points, open loop and closed on the failing ones
+    numbers.update(open_loop_levels=models["levels_a5"].masked(ok), closed_loop_levels=models["closed_a5"].masked(models["fail"]))
     return Study("s3q5a", words("handling_qualities_on_the_ok_points"),
-                 levels, numbers, finding, plot, table, subject=ac.full_name)
+                 levels, numbers, finding, handling_levels_chart, table, subject=ac.full_name)
 
 
 def _prefixed(prefix: str, values: dict) -> dict:

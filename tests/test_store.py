@@ -40,7 +40,9 @@ def test_the_reports_studies_are_read_back_by_a_deck(cache, tmp_path, monkeypatc
     assert len(kept) == 7  # s1q1 ... s1q7, one file each
     computed = session1.q1_max_thrust(ac)
     read = store.load(ac, "s1q1")
-    assert read is not None and read.plotter is None and _same(read, computed)
+    assert read is not None and _same(read, computed)
+    assert read.plotter is computed.plotter  # a function of flightdyn.plotting, kept by name: the kept study draws
+    assert read.plot().axes[0].get_xlabel() == computed.plot().axes[0].get_xlabel() == "Mach number"
 
     # facts() reads them: a question function that would run fails the test
     slide_facts.facts.cache_clear()

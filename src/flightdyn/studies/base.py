@@ -32,8 +32,8 @@ class Study:
         ``{"en": text, "fr": text}`` written from ``numbers``.
     plotter : callable
         ``plotter(study, fig, lang, ax)`` draws into the matplotlib Figure ``fig`` (or returns a
-        Figure of its own, for charts drawn by another module); a function of :mod:`flightdyn.plotting`
-        that reads the study's result alone (some studies still pass a closure over their locals).
+        Figure of its own, for charts drawn by another module): a function of :mod:`flightdyn.plotting`
+        that reads the study's result alone (``plotting/session1.py`` … ``plotting/validity.py``).
     table : pandas.DataFrame or None
         The small table shown beside the figure in the report.
     subject : str

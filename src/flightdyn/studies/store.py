@@ -86,9 +86,14 @@ def load(aircraft, key: str, variant: str = "") -> Study | None:
 
 
 def save(aircraft, study: Study, variant: str = "") -> bool:
-    """Keep ``study`` of ``aircraft`` (without its plotter); returns whether it was written."""
+    """Keep ``study`` of ``aircraft`` (its plotter is a function of :mod:`flightdyn.plotting`, kept by name: a
+    kept study draws its figure; one that does not pickle, a closure, is kept without it); returns whether it
+    was written."""
     try:
-        blob = pickle.dumps(dataclasses.replace(study, plotter=None), protocol=pickle.HIGHEST_PROTOCOL)
+        try:
+            blob = pickle.dumps(study, protocol=pickle.HIGHEST_PROTOCOL)
+        except (pickle.PicklingError, TypeError, AttributeError):
+            blob = pickle.dumps(dataclasses.replace(study, plotter=None), protocol=pickle.HIGHEST_PROTOCOL)
         target = entry_path(aircraft, study.key, variant)
         target.parent.mkdir(parents=True, exist_ok=True)
         _prune(target.parent)

@@ -79,6 +79,35 @@ def new_figure(nrows: int = 1, ncols: int = 1):
     return Figure(figsize=FIGSIZE, dpi=DPI, layout="constrained")
 
 
+#: A deck's figure (in): the size of its picture on a 13.33 x 7.5 inch (16:9) slide, so that a font of
+#: 18 pt in the figure is 18 pt on the slide at full screen.
+SLIDE_SIZE = (7.6, 5.45)
+#: Raster resolution of a deck's pictures (dots per inch).
+SLIDE_DPI = 200
+#: The smallest font of a deck's figure (pt).
+SLIDE_FONT_PT = 18.0
+#: The decks' style: the house style at slide size, one panel, thick lines.
+SLIDE_RC = {"font.size": SLIDE_FONT_PT, "axes.labelsize": SLIDE_FONT_PT, "axes.titlesize": SLIDE_FONT_PT,
+            "xtick.labelsize": SLIDE_FONT_PT, "ytick.labelsize": SLIDE_FONT_PT, "legend.fontsize": SLIDE_FONT_PT,
+            "lines.linewidth": 3.0, "lines.markersize": 9, "axes.grid": True, "grid.alpha": 0.35,
+            "axes.spines.top": False, "axes.spines.right": False, "legend.framealpha": 0.85,
+            "font.family": "DejaVu Sans", "svg.hashsalt": "flightdyn", "axes.formatter.use_locale": False}
+
+
+def slide_figure():
+    """A deck's figure: :data:`SLIDE_SIZE` with one axes, in the decks' style (:data:`SLIDE_RC`)."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib import rc_context
+    from matplotlib.figure import Figure
+
+    with rc_context(SLIDE_RC):
+        fig = Figure(figsize=SLIDE_SIZE, dpi=SLIDE_DPI, layout="constrained")
+        ax = fig.add_subplot()
+    return fig, ax
+
+
 def axes(fig, nrows: int = 1, ncols: int = 1, ax=None, **kwargs):
     """Axes for a plotter: the given ``ax`` if any (single panel), else a grid on ``fig``."""
     _pyplot()

@@ -1,8 +1,8 @@
-"""The decks' figures, re-drawn from the studies' data at the size they take on the slide.
+"""The decks' figures, drawn from the studies' results at the size they take on the slide.
 
-Each figure is 7.6 x 5.45 inches, the size of its picture on a 13.33 x 7.5 inch (16:9) slide,
-so a font of 18 pt in the figure is 18 pt on the slide at full screen. One panel per figure,
-few curves, short legends: the slide's title says what to see.
+Each figure comes from :func:`flightdyn.plotting.style.slide_figure`: 7.6 x 5.45 inches, the size of its
+picture on a 13.33 x 7.5 inch (16:9) slide, so a font of 18 pt in the figure is 18 pt on the slide at
+full screen. One panel per figure, few curves, short legends: the slide's title says what to see.
 """
 
 from __future__ import annotations
@@ -11,32 +11,13 @@ import numpy as np
 
 from flightdyn.i18n import message, locale, text
 from flightdyn.plotting.style import COLORS
+from flightdyn.plotting.style import SLIDE_DPI as DPI
+from flightdyn.plotting.style import SLIDE_FONT_PT as MIN_FONT_PT
+from flightdyn.plotting.style import SLIDE_SIZE as FIG_SIZE
+from flightdyn.plotting.style import slide_figure as new_figure
 
-#: Figure size (in) = picture size on the slide.
-FIG_SIZE = (7.6, 5.45)
-#: Raster resolution of the pictures (dots per inch).
-DPI = 200
-#: Smallest font used in a figure (pt).
-MIN_FONT_PT = 18.0
-_RC = {"font.size": MIN_FONT_PT, "axes.labelsize": MIN_FONT_PT, "axes.titlesize": MIN_FONT_PT,
-       "xtick.labelsize": MIN_FONT_PT, "ytick.labelsize": MIN_FONT_PT, "legend.fontsize": MIN_FONT_PT,
-       "lines.linewidth": 3.0, "lines.markersize": 9, "axes.grid": True, "grid.alpha": 0.35,
-       "axes.spines.top": False, "axes.spines.right": False, "legend.framealpha": 0.85,
-       "font.family": "DejaVu Sans", "svg.hashsalt": "flightdyn", "axes.formatter.use_locale": False}
-
-
-def new_figure():
-    """An empty figure of :data:`FIG_SIZE` with one axes, in the decks' style."""
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    from matplotlib import rc_context
-    from matplotlib.figure import Figure
-
-    with rc_context(_RC):
-        fig = Figure(figsize=FIG_SIZE, dpi=DPI, layout="constrained")
-        ax = fig.add_subplot()
-    return fig, ax
+__all__ = ["DPI", "FIG_SIZE", "MIN_FONT_PT", "bars", "lift", "new_figure", "pitch_moment", "png_bytes", "polar",
+           "response", "short_period_eigenvalues", "thrust_needed", "trim_dphr", "trimmed_lift"]
 
 
 def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, loc: str = "best", numeric_x: bool = True):

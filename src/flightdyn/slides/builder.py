@@ -13,7 +13,7 @@ import zipfile
 from pathlib import Path
 
 from flightdyn.slides.deck import Deck, Slide
-from flightdyn.slides.figures import FIG_SIZE, png_bytes
+from flightdyn.plotting.slides import FIG_SIZE, png_bytes
 
 SLIDE_SIZE_IN = (13.333, 7.5)
 MARGIN_IN = 0.5

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.slides import figures
+from flightdyn.plotting import slides as figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 from flightdyn.core.status import Status

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.slides import figures
+from flightdyn.plotting import slides as figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.facts import margin_facts
 from flightdyn.slides.text import deg, g, num, say, text_slide

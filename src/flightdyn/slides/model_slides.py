@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.slides import figures
+from flightdyn.plotting import slides as figures
 from flightdyn.slides.deck import Table
 from flightdyn.slides.text import deg, g, num, pct, say, sci, text_slide, unit
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.i18n import locale
-from flightdyn.slides import figures
+from flightdyn.plotting import slides as figures
 from flightdyn.slides.deck import Slide, Table
 from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 

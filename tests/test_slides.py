@@ -24,7 +24,7 @@ from flightdyn.cli import main  # noqa: E402
 from flightdyn.slides import STORY_NAMES, build_deck  # noqa: E402
 from flightdyn.slides.builder import write_pptx  # noqa: E402
 from flightdyn.slides.deck import SLIDE_SECONDS, TALK_SECONDS, WORDS_PER_MINUTE, reading_seconds  # noqa: E402
-from flightdyn.plotting.slides import DPI, FIG_SIZE, MIN_FONT_PT  # noqa: E402
+from flightdyn.plotting.style import SLIDE_DPI as DPI, SLIDE_FONT_PT as MIN_FONT_PT, SLIDE_SIZE as FIG_SIZE  # noqa: E402
 from flightdyn.slides.storylines import STORIES  # noqa: E402
 
 CASES = [("overview", "fr"), ("fleet", "en")]

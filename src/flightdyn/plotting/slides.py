@@ -11,21 +11,18 @@ import numpy as np
 
 from flightdyn.i18n import message, locale, text
 from flightdyn.plotting.style import COLORS
-from flightdyn.plotting.style import SLIDE_DPI as DPI
-from flightdyn.plotting.style import SLIDE_FONT_PT as MIN_FONT_PT
-from flightdyn.plotting.style import SLIDE_SIZE as FIG_SIZE
-from flightdyn.plotting.style import slide_figure as new_figure
+from flightdyn.plotting.style import SLIDE_DPI, SLIDE_FONT_PT, slide_figure
 
-__all__ = ["DPI", "FIG_SIZE", "MIN_FONT_PT", "bars", "lift", "new_figure", "pitch_moment", "png_bytes", "polar",
-           "response", "short_period_eigenvalues", "thrust_needed", "trim_dphr", "trimmed_lift"]
+__all__ = ["bars", "lift", "pitch_moment", "png_bytes", "polar", "response", "short_period_eigenvalues",
+           "thrust_needed", "trim_dphr", "trimmed_lift"]
 
 
 def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, loc: str = "best", numeric_x: bool = True):
-    ax.set_xlabel(xlabel, fontsize=MIN_FONT_PT)
-    ax.set_ylabel(ylabel, fontsize=MIN_FONT_PT)
-    ax.tick_params(labelsize=MIN_FONT_PT)
+    ax.set_xlabel(xlabel, fontsize=SLIDE_FONT_PT)
+    ax.set_ylabel(ylabel, fontsize=SLIDE_FONT_PT)
+    ax.tick_params(labelsize=SLIDE_FONT_PT)
     if legend:
-        ax.legend(fontsize=MIN_FONT_PT, loc=loc)
+        ax.legend(fontsize=SLIDE_FONT_PT, loc=loc)
     from flightdyn.plotting.style import locale_formatter
 
     for axis in (ax.xaxis, ax.yaxis) if numeric_x else (ax.yaxis,):  # tick labels written by the locale
@@ -44,7 +41,7 @@ def png_bytes(fig) -> bytes:
     buf = io.BytesIO()
     with warnings.catch_warnings():
         quiet_glyphs()  # no missing-glyph warning reaches the user (issue 22, item 13)
-        fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
+        fig.savefig(buf, format="png", dpi=SLIDE_DPI, metadata={"Software": None})
     return buf.getvalue()
 
 
@@ -54,7 +51,7 @@ def _label(name: str, lang: str) -> str:
 
 def lift(study, lang: str):
     """C_L(α) for the two PHR deflections of session 1 Q2, stall marked."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data
     alpha = np.rad2deg(d.alpha.values)
     stall = study.numbers["stall_alpha_deg"]
@@ -62,13 +59,13 @@ def lift(study, lang: str):
         ax.plot(alpha, d.cl.values[i], color=COLORS[i], label=f"δ_PHR = {locale(lang).shortest(dphr)}°")
     ax.axvline(stall, ls="--", color="0.35", lw=2)
     ax.annotate(text("stall", lang), (stall, 0.02), xycoords=("data", "axes fraction"), xytext=(-10, 0),
-                textcoords="offset points", ha="right", fontsize=MIN_FONT_PT)
+                textcoords="offset points", ha="right", fontsize=SLIDE_FONT_PT)
     return _finish(fig, ax, lang, _label("alpha_deg", lang), _label("cl", lang), loc="upper left")
 
 
 def pitch_moment(study, lang: str):
     """C_m(α) at δ_PHR = 0 for the static margins of session 1 Q3."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
@@ -79,7 +76,7 @@ def pitch_moment(study, lang: str):
 
 def trim_dphr(study, lang: str):
     """δ_PHRe(α_e) at the nominal tail volume for the static margins of session 1 Q4."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data.sel(tail_volume_scale=1.0)
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
@@ -90,7 +87,7 @@ def trim_dphr(study, lang: str):
 
 def trimmed_lift(study, lang: str):
     """C_Le(α_e) for the two static margins of session 1 Q5, maxima marked."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data
     alpha = np.rad2deg(d.alpha.values)
     for i, ms in enumerate(d.static_margin.values):
@@ -102,7 +99,7 @@ def trimmed_lift(study, lang: str):
 
 def polar(study, lang: str):
     """Trimmed polars of session 1 Q6 with the maximum-L/D tangents."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data
     for i, entry in enumerate(study.numbers["max_lift_to_drag"]):
         ms = entry["static_margin"]
@@ -120,7 +117,7 @@ def polar(study, lang: str):
 
 def thrust_needed(study, lang: str, point: dict):
     """Thrust needed and available vs Mach (session 2 Q1) at the point's m_s and k_m."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data.sel(static_margin=point["static_margin"], mass_coeff=point["mass_coeff"])
     for j, alt in enumerate(d.altitude.values):
         sel = d.sel(altitude=alt)
@@ -132,7 +129,7 @@ def thrust_needed(study, lang: str, point: dict):
 
 def short_period_eigenvalues(study, lang: str):
     """Short-period eigenvalues of A4 on the seed grid (session 2 Q5), one colour per static margin."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     d = study.data
     for j, ms in enumerate(d.static_margin.values):
         lam = d.sp_eigenvalue.sel(static_margin=ms).values.ravel()
@@ -146,7 +143,7 @@ def short_period_eigenvalues(study, lang: str):
 
 def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviation: bool = False):
     """Time responses ``runs`` (xarray Datasets with ``time``) of one state, degrees for angles."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     scale = 1.0 if variable == "V_a" else 180.0 / np.pi
     for j, (run, label) in enumerate(zip(runs, labels)):
         ax.plot(run.time, run[variable].values * scale, ("-", "--", ":")[j % 3], color=COLORS[j], label=label)
@@ -157,7 +154,7 @@ def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviati
 
 def bars(names, series: dict, lang: str, *, ylabel: str):
     """Grouped bars: one group per aircraft, one bar per entry of ``series`` ({label: values})."""
-    fig, ax = new_figure()
+    fig, ax = slide_figure()
     x = np.arange(len(names))
     width = 0.8 / max(1, len(series))
     for j, (label, values) in enumerate(series.items()):

@@ -13,7 +13,8 @@ import zipfile
 from pathlib import Path
 
 from flightdyn.slides.deck import Deck, Slide
-from flightdyn.plotting.slides import FIG_SIZE, png_bytes
+from flightdyn.plotting.slides import png_bytes
+from flightdyn.plotting.style import SLIDE_SIZE as FIG_SIZE
 
 SLIDE_SIZE_IN = (13.333, 7.5)
 MARGIN_IN = 0.5

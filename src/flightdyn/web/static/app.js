@@ -401,9 +401,13 @@
     if (finite(rec.mass_kg)) syncSlider("mass_coeff", rec.mass_coeff, () => t("hint.mass", {kg: I.fixed(rec.mass_kg, 0)}));
   }
 
+  /** Move a slider to the value an answer was computed at (a text such as FL260 read in SI units), and say it.
+      A slider being moved is left where the user has it: an answer to an earlier position, arriving while
+      the keys or the mouse still move it, would pull it back (and the next step would start from there). */
   function syncSlider(name, value, hint) {
     if (!finite(value)) return;
-    $(`${name}-range`).value = String(value);
+    const range = $(`${name}-range`);
+    if (document.activeElement !== range) range.value = String(value);
     $(`${name}-hint`).innerHTML = hint(value);
   }
 

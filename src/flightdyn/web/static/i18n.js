@@ -1,6 +1,7 @@
 /* flightdyn explorer: the page's texts and numbers in the user's language, both served by /api/locale from
-   the message catalogue (flightdyn/i18n/<lang>.toml: its texts, and its Locale's rules for numbers). The
-   API's error messages stay in English (as the command line's). */
+   the message catalogue (flightdyn/i18n/<lang>.toml: its texts, and its Locale's rules for numbers). An
+   API failure is said from its code and params (app.js, errorText); its "error" sentence is the command
+   line's, in English. */
 "use strict";
 
 (() => {

@@ -362,3 +362,36 @@ def test_web_download_of_the_deck():
         bad = client.get("/api/slides", params={"story": "nonsense"})
         assert bad.status_code == 422 and "nonsense" in bad.json()["error"]
         assert client.get("/api/slides", params={"colour": "red"}).status_code == 422  # as every route's unknown parameter
+
+
+#: A number as a title or a figure writes it: not part of a name (A320, B737-300, A4), thousands grouped by a space.
+_NUMBER = re.compile(r"(?<![\w.,\-])[−-]?\d+(?:[\u202f\u00a0]\d{3})*(?:[.,]\d+)?(?![\w])")
+
+
+def _numbers(text: str) -> set[str]:
+    return {re.sub(r"[\u202f\u00a0]", "", n).replace("-", "−") for n in _NUMBER.findall(text)}
+
+
+@pytest.mark.parametrize("story, lang", [(s, "fr") for s in sorted(STORIES)] + [("reality", "en")])
+def test_each_argument_slide_has_a_figure_that_writes_its_titles_numbers(story, lang):
+    """Issue 26, items 1 and 5: an argument slide shows one figure, no table, and every number its title states is
+    written on that figure (caption, legend, labels, values on the bars) with the same rounding — read from the data
+    the figure draws, not from a second computation."""
+    from matplotlib.text import Text
+
+    deck = _deck(story, lang)
+    argument = [s for s in deck.slides if s.kind == "content"]
+    assert len(argument) == 9
+    for s in argument:
+        assert s.figure is not None and s.table is None, s.title
+        fig = s.figure(lang)
+        fig.canvas.draw()
+        drawn = _numbers("\n".join(t.get_text() for t in fig.findobj(Text) if t.get_visible()))
+        missing = _numbers(s.title) - drawn
+        assert not missing, (s.title, sorted(missing))
+
+
+def test_title_numbers_are_found_as_written():
+    """The number reader of the test above: grouped thousands, decimal commas, minus signs; names are not numbers."""
+    assert _numbers("À 10\u202f000 m, M 0,7 : 57° (A321) et −1,5 ; B737-300, A4, 737 de JSBSim") == {
+        "10000", "0,7", "57", "−1,5", "737"}

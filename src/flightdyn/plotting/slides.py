@@ -17,11 +17,23 @@ from flightdyn.i18n import message, locale, text
 from flightdyn.plotting.style import COLORS
 from flightdyn.plotting.style import SLIDE_DPI, SLIDE_FONT_PT, slide_figure
 
-__all__ = ["bars", "lift", "pitch_moment", "png_bytes", "polar", "response", "short_period_eigenvalues",
+__all__ = ["finish", "legend_below", "lift", "pitch_moment", "png_bytes", "polar", "response", "short_period_eigenvalues",
            "thrust_needed", "trim_dphr", "trimmed_lift"]
 
 
-def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, loc: str = "best", numeric_x: bool = True):
+#: The longest line of a figure's caption (characters of 18 pt across the slide's 7.6 inch picture).
+CAPTION_CHARS = 52
+
+
+def finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, loc: str = "best", numeric_x: bool = True,
+           caption: str | None = None):
+    """Name the axes at 18 pt, write the tick labels by the locale, place the legend off the data and write
+    ``caption`` above the panel, from the figure's left edge: the numbers the slide's title states, as the figure
+    shows them (issue 26)."""
+    if caption:
+        import textwrap
+
+        fig.suptitle(textwrap.fill(caption, CAPTION_CHARS), x=0.01, ha="left", fontsize=SLIDE_FONT_PT)
     ax.set_xlabel(xlabel, fontsize=SLIDE_FONT_PT)
     ax.set_ylabel(ylabel, fontsize=SLIDE_FONT_PT)
     ax.tick_params(labelsize=SLIDE_FONT_PT)
@@ -33,6 +45,13 @@ def _finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, l
     if legend:  # where it covers no data point, ``loc`` first (issue 26, item 2)
         legend_off_data(ax, fontsize=SLIDE_FONT_PT) if loc == "best" else _legend_at(ax, loc)
     return fig
+
+
+def legend_below(fig, lang: str = "", *, handles=None, ncol: int = 2):
+    """The figure's legend under its panel, centred on the figure (outside the data: bars, maps, many entries)."""
+    ax = fig.axes[0]
+    handles = handles if handles is not None else ax.get_legend_handles_labels()[0]
+    return fig.legend(handles=handles, loc="outside lower center", ncol=ncol, fontsize=SLIDE_FONT_PT, frameon=False)
 
 
 def _legend_at(ax, loc: str):
@@ -63,7 +82,7 @@ def _label(name: str, lang: str) -> str:
     return text(name, lang)
 
 
-def _report_chart(chart, study, lang: str, loc: str, *, positive_y: bool = False, xlabel=None, ylabel=None):
+def _report_chart(chart, study, lang: str, loc: str, *, positive_y: bool = False, xlabel=None, ylabel=None, caption=None):
     """The report's ``chart`` of ``study`` drawn at slide size in the decks' style: one figure per quantity
     for the report and the slides, the title left to the slide (it states what to see); ``xlabel``, ``ylabel``:
     the symbol alone where the report's words would not fit the slide's 18 pt along the axis."""
@@ -79,21 +98,31 @@ def _report_chart(chart, study, lang: str, loc: str, *, positive_y: bool = False
         ax.set_ylim(0, 1.65 * ax.get_ylim()[1])
     if fig.get_suptitle():
         fig.suptitle("")
-    return _finish(fig, ax, lang, xlabel or ax.get_xlabel(), ylabel or ax.get_ylabel(), loc=loc)
+    return finish(fig, ax, lang, xlabel or ax.get_xlabel(), ylabel or ax.get_ylabel(), loc=loc, caption=caption)
 
 
-def lift(study, lang: str):
-    """C_L(α) for the two PHR deflections of session 1 Q2, stall marked (the report's chart)."""
+def lift(study, lang: str, caption: str | None = None, linear_label: str | None = None):
+    """C_L(α) for the two PHR deflections of session 1 Q2, stall marked (the report's chart), and the end of the
+    range where it is linear (``numbers["linear_lift_alpha_deg"]``, labelled ``linear_label``)."""
+    from matplotlib import rc_context
+
     from flightdyn.plotting.session1 import lift_chart
+    from flightdyn.plotting.style import SLIDE_RC
 
-    return _report_chart(lift_chart, study, lang, "upper left")
+    def chart(study, fig, lang, ax):
+        lift_chart(study, fig, lang, ax)
+        if linear_label:
+            with rc_context(SLIDE_RC):
+                ax.axvline(study.numbers["linear_lift_alpha_deg"], color=COLORS[2], ls=":", lw=3, label=linear_label)
+
+    return _report_chart(chart, study, lang, "upper left", caption=caption, ylabel="C_L (−)")
 
 
-def pitch_moment(study, lang: str):
+def pitch_moment(study, lang: str, caption: str | None = None):
     """C_m(α) at δ_PHR = 0 for the static margins of session 1 Q3 (the report's chart)."""
     from flightdyn.plotting.session1 import pitch_moment_chart
 
-    return _report_chart(pitch_moment_chart, study, lang, "lower left", ylabel="C_m (−)")
+    return _report_chart(pitch_moment_chart, study, lang, "lower left", ylabel="C_m (−)", caption=caption)
 
 
 def trim_dphr(study, lang: str):
@@ -107,19 +136,19 @@ def trim_dphr(study, lang: str):
     return _report_chart(trim_dphr_chart, nominal, lang, "lower left", ylabel="δ_PHRe (deg)")
 
 
-def trimmed_lift(study, lang: str):
+def trimmed_lift(study, lang: str, caption: str | None = None):
     """C_Le(α_e) for the static margins of session 1 Q5, maxima marked (the report's chart)."""
     from flightdyn.plotting.session1 import trimmed_lift_chart
 
-    return _report_chart(trimmed_lift_chart, study, lang, "upper left", ylabel="C_Le (−)")
+    return _report_chart(trimmed_lift_chart, study, lang, "upper left", ylabel="C_Le (−)", caption=caption)
 
 
-def polar(study, lang: str):
+def polar(study, lang: str, caption: str | None = None):
     """Trimmed polars of session 1 Q6 with the maximum-L/D tangents (the report's chart)."""
     from flightdyn.plotting.session1 import trimmed_polar_chart
 
     return _report_chart(trimmed_polar_chart, study, lang, "upper right", positive_y=True, xlabel="C_De (−)",
-                         ylabel="C_Le (−)")
+                         ylabel="C_Le (−)", caption=caption)
 
 
 def thrust_needed(study, lang: str, point: dict):
@@ -131,10 +160,10 @@ def thrust_needed(study, lang: str, point: dict):
         h = locale(lang).unit(alt, 0, "m")
         ax.plot(sel.mach, sel.thrust_needed / 1e3, color=COLORS[j], label=message("labels.needed_at", lang, altitude=h))
         ax.plot(sel.mach, sel.max_thrust / 1e3, "--", color=COLORS[j], lw=2.2, label=message("labels.maximum_at", lang, altitude=h))
-    return _finish(fig, ax, lang, _label("mach", lang), _label("thrust_kn", lang), loc="upper left")
+    return finish(fig, ax, lang, _label("mach", lang), _label("thrust_kn", lang), loc="upper left")
 
 
-def short_period_eigenvalues(study, lang: str):
+def short_period_eigenvalues(study, lang: str, caption: str | None = None):
     """Short-period eigenvalues of A4 on the seed grid (session 2 Q5), one colour per static margin."""
     fig, ax = slide_figure()
     d = study.data
@@ -145,10 +174,10 @@ def short_period_eigenvalues(study, lang: str):
         ax.plot(lam.real, lam.imag, "o", ms=8, color=COLORS[j], alpha=0.8,
                 label=f"m_s = {locale(lang).shortest(ms)}")
     ax.axvline(0.0, color="0.3", lw=1.2)
-    return _finish(fig, ax, lang, _label("real", lang), _label("imag", lang), loc="center left")
+    return finish(fig, ax, lang, _label("real", lang), _label("imag", lang), loc="center left", caption=caption)
 
 
-def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviation: bool = False):
+def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviation: bool = False, caption=None):
     """Time responses ``runs`` (xarray Datasets with ``time``) of one state, degrees for angles."""
     fig, ax = slide_figure()
     scale = 1.0 if variable == "V_a" else 180.0 / np.pi
@@ -156,16 +185,5 @@ def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviati
         ax.plot(run.time, run[variable].values * scale, ("-", "--", ":")[j % 3], color=COLORS[j], label=label)
     name = {"V_a": "va_mps", "alpha": "alpha_deg", "theta": "theta_deg", "q": "q_degps"}[variable]
     ylabel = ("Δ " if deviation else "") + _label(name, lang)
-    return _finish(fig, ax, lang, _label("time_s", lang), ylabel, loc="upper right")
+    return finish(fig, ax, lang, _label("time_s", lang), ylabel, loc="upper right", caption=caption)
 
-
-def bars(names, series: dict, lang: str, *, ylabel: str):
-    """Grouped bars: one group per aircraft, one bar per entry of ``series`` ({label: values})."""
-    fig, ax = slide_figure()
-    x = np.arange(len(names))
-    width = 0.8 / max(1, len(series))
-    for j, (label, values) in enumerate(series.items()):
-        ax.bar(x + (j - (len(series) - 1) / 2) * width, values, width, color=COLORS[j], label=label)
-    ax.set_xticks(x, names, rotation=30, ha="right")
-    ax.grid(axis="x", visible=False)
-    return _finish(fig, ax, lang, "", ylabel, legend=len(series) > 1, loc="lower right", numeric_x=False)

@@ -99,14 +99,21 @@ def points_under(ax, box) -> int:
     return count
 
 
+#: The longest legend label that still lets a legend under the figure take two columns.
+LEGEND_COLUMN_CHARS = 26
+
+
 def legend_off_data(ax, **legend_kw):
     """The legend of ``ax`` where it covers no data point: the first of :data:`LEGEND_PLACES` that is free, else
-    under the axes (issue 26: no legend on the data)."""
+    under the figure, in one column if a label is long (issue 26: no legend on the data)."""
     for place in LEGEND_PLACES:
         legend = ax.legend(loc=place, **legend_kw)
         if points_under(ax, legend.get_window_extent(drawn(ax.figure))) == 0:
             return legend
-    return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2, **legend_kw)
+    legend.remove()
+    handles, labels = ax.get_legend_handles_labels()
+    ncol = 2 if max(map(len, labels)) <= LEGEND_COLUMN_CHARS else 1
+    return ax.figure.legend(handles, labels, loc="outside lower center", ncol=ncol, frameon=False, **legend_kw)
 
 
 def loading_title(static_margin, mass_coeff, lang: str) -> str:

@@ -5,11 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.plotting import slides as figures
-from flightdyn.slides.deck import Slide, Table
-from flightdyn.slides.facts import margin_facts
-from flightdyn.slides.text import deg, g, num, say, text_slide
 from flightdyn.core.status import Status
+from flightdyn.plotting import deck_views as views, slides as figures
+from flightdyn.plotting.style import COLORS
+from flightdyn.slides.deck import Slide
+from flightdyn.slides.facts import margin_facts
+from flightdyn.slides.response_slides import level_segments
+from flightdyn.slides.text import deg, g, num, say, text_slide
 
 
 def _margins(F):
@@ -26,8 +28,6 @@ def trim(F, lang):
     ds = F.data("s2q5")
     counts = {ms: {k: int((ds.status.sel(static_margin=ms) == k).sum()) for k in (Status.OK, Status.THRUST_LIMITED, Status.NO_EQUILIBRIUM)}
               for ms in (lo, hi)}
-    rows = tuple((g(ms, lang), deg(F.at_point("alpha", static_margin=ms), 2, lang), deg(F.at_point("dphr", static_margin=ms), 2, lang),
-                  num(F.at_point("dth", static_margin=ms), 3, lang), str(counts[ms][Status.NO_EQUILIBRIUM])) for ms in (lo, hi))
     d_dphr = np.rad2deg(F.at_point("dphr", static_margin=hi) - F.at_point("dphr", static_margin=lo))
     dth = F.at_point("dth", static_margin=hi) / F.at_point("dth", static_margin=lo) - 1
     p = F.point
@@ -37,8 +37,14 @@ def trim(F, lang):
              at_point_alpha_hi=deg(F.at_point('alpha', static_margin=hi), 2, lang),
              no_equilibrium_counts_lo=counts[lo]['no-equilibrium'],
              no_equilibrium_counts_hi=counts[hi]['no-equilibrium'], p_mass_coeff=g(p['mass_coeff'], lang))
-    table = Table(("m_s", "α_e", "δ_PHRe", "δ_th", say("words.no_equilibrium", lang)), rows)
-    return text_slide("content", "margin_slides.trim", lang, v, table=table)
+    at = ds.sel(altitude=p["altitude"], mass_coeff=p["mass_coeff"])  # the point's altitude and loading, every Mach
+    lines = []
+    for j, ms in enumerate((lo, hi)):
+        trimmed = at.sel(static_margin=ms).where(at.status.sel(static_margin=ms) != Status.NO_EQUILIBRIUM)
+        lines.append((at.mach.values, np.rad2deg(trimmed.dphr.values), f"m_s = {g(ms, lang)}", COLORS[j], "-o"))
+    return text_slide("content", "margin_slides.trim", lang, v, figure=lambda lang: views.curves(
+        lines, lang, xlabel=say("figures.mach", lang), ylabel=say("figures.dphre_deg", lang),
+        caption=say("margin_slides.trim.caption", lang, **v), marks=(p["mach"],)))
 
 
 def short_period(F, lang):
@@ -54,7 +60,8 @@ def short_period(F, lang):
                say("margin_slides.short_period.bullets.1", lang, **v),
                say("margin_slides.short_period.bullets.2", lang))
     notes = say("margin_slides.short_period.notes", lang, **v)
-    return Slide("content", title, notes, bullets, figure=lambda lang: figures.short_period_eigenvalues(F.studies["s2q5"], lang))
+    return Slide("content", title, notes, bullets, figure=lambda lang: figures.short_period_eigenvalues(
+        F.studies["s2q5"], lang, caption=say("margin_slides.short_period.caption", lang, **v)))
 
 
 def modes(F, lang):
@@ -64,8 +71,6 @@ def modes(F, lang):
     sp = {ms: mf[ms]["s3q2"].numbers for ms in (lo, hi)}
     ph = {ms: mf[ms]["s3q1"].numbers for ms in (lo, hi)}
     sig = {ms: sp[ms]["sp_wn"] * sp[ms]["sp_zeta"] for ms in (lo, hi)}
-    rows = tuple((g(ms, lang), num(sp[ms]["sp_wn"], 2, lang), num(sp[ms]["sp_zeta"], 2, lang), num(ph[ms]["period_sim_s"], 1, lang),
-                  num(F.at_point("ph_zeta", static_margin=ms), 3, lang)) for ms in (lo, hi))
     v = dict(sp_zeta_sp_lo=num(sp[lo]['sp_zeta'], 2, lang), sp_zeta_sp_hi=num(sp[hi]['sp_zeta'], 2, lang),
              lo=g(lo, lang), sp_wn_sp_lo=num(sp[lo]['sp_wn'], 2, lang), hi=g(hi, lang),
              sp_wn_sp_hi=num(sp[hi]['sp_wn'], 2, lang), period_sim_s_ph_lo=num(ph[lo]['period_sim_s'], 1, lang),
@@ -73,8 +78,10 @@ def modes(F, lang):
              at_point_ph_zeta_lo=num(F.at_point('ph_zeta', static_margin=lo), 3, lang),
              at_point_ph_zeta_hi=num(F.at_point('ph_zeta', static_margin=hi), 3, lang), sig_lo=num(sig[lo], 2, lang),
              sig_hi=num(sig[hi], 2, lang))
-    table = Table(("m_s", "ω_sp (rad/s)", "ζ_sp", say("margin_slides.modes.phugoid_s", lang), "ζ_ph"), rows)
-    return text_slide("content", "margin_slides.modes", lang, v, table=table)
+    runs = [mf[ms]["s3q2"].data.sel(model="non-linear") for ms in (lo, hi)]
+    labels = tuple(say("margin_slides.modes.run", lang, m_s=g(ms, lang), zeta=num(sp[ms]["sp_zeta"], 2, lang)) for ms in (lo, hi))
+    return text_slide("content", "margin_slides.modes", lang, v, figure=lambda lang: figures.response(
+        runs, lang, variable="alpha", labels=labels, caption=say("margin_slides.modes.caption", lang, **v)))
 
 
 def handling(F, lang):
@@ -95,13 +102,15 @@ def handling(F, lang):
     n_ok = {ms: int(mask[ms].sum()) for ms in (lo, hi)}
     miss = {(name, ms): n_ok[ms] - level_counts(lv, mask[ms], name)["level_1"]
             for name in ("sp_damping", "sp_frequency", "phugoid") for ms in (lo, hi)}
-    rows = tuple((g(ms, lang), str(n_ok[ms]), str(c[ms][1]), str(c[ms][2]), str(c[ms][3] + c[ms][4])) for ms in (lo, hi))
     v = dict(c_lo=c[lo][1], n_ok_lo=n_ok[lo], lo=g(lo, lang), c_hi=c[hi][1], n_ok_hi=n_ok[hi], hi=g(hi, lang),
              cat=cat, miss_sp_damping_lo=miss[('sp_damping', lo)], miss_sp_damping_hi=miss[('sp_damping', hi)],
              miss_phugoid_lo=miss[('phugoid', lo)], miss_phugoid_hi=miss[('phugoid', hi)],
              miss_sp_frequency_lo=miss[('sp_frequency', lo)], miss_sp_frequency_hi=miss[('sp_frequency', hi)])
-    table = Table(("m_s", "ok", say("words.level_1", lang), say("words.level_2", lang), say("words.level_3", lang)), rows)
-    return text_slide("content", "margin_slides.handling", lang, v, table=table)
+    names = [f"m_s = {g(ms, lang)}" for ms in (lo, hi)]
+    return text_slide("content", "margin_slides.handling", lang, v, figure=lambda lang: views.stacked_bars(
+        names, level_segments([counts[ms] for ms in (lo, hi)], lang), lang, xlabel=say("figures.trimmed_points", lang),
+        notes=[say("figures.part_of", lang, part=c[ms][1], whole=n_ok[ms]) for ms in (lo, hi)],
+        caption=say("margin_slides.handling.caption", lang, cat=cat)))
 
 
 def feedback(F, lang):
@@ -109,12 +118,15 @@ def feedback(F, lang):
     mf = margin_facts(F.aircraft, F.keep)
     lo, hi = sorted(mf)
     n = {ms: mf[ms]["s3q5b"].numbers for ms in (lo, hi)}
-    rows = tuple((g(ms, lang), str(n[ms]["levels_before"]), str(n[ms]["levels_after"]), num(n[ms]["K"][1], 3, lang),
-                  num(n[ms]["K"][3], 3, lang)) for ms in (lo, hi))
     ratio = n[hi]["K"][3] / n[lo]["K"][3]
     v = dict(hi=g(hi, lang), ratio=num(ratio, 1, lang), levels_before_n_lo=n[lo]['levels_before'],
              K_n_lo=num(n[lo]['K'][3], 3, lang), levels_before_n_hi=n[hi]['levels_before'],
              sp_zeta_s3q2_mf=num(mf[hi]['s3q2'].numbers['sp_zeta'], 2, lang), K_n_hi=num(n[hi]['K'][3], 3, lang),
              levels_after_n_hi=n[hi]['levels_after'])
-    table = Table(("m_s", say("margin_slides.feedback.level_before", lang), say("margin_slides.feedback.after", lang), "k_α", "k_q (s)"), rows)
-    return text_slide("content", "margin_slides.feedback", lang, v, table=table)
+    label = say("margin_slides.feedback.k_q_s", lang)
+    gains = [abs(n[ms]["K"][3]) for ms in (lo, hi)]  # the gains' sizes: both negative (more nose-down PHR for a nose-up q)
+    names = [say("margin_slides.feedback.bar", lang, m_s=g(ms, lang), before=n[ms]["levels_before"], after=n[ms]["levels_after"])
+             for ms in (lo, hi)]
+    return text_slide("content", "margin_slides.feedback", lang, v, figure=lambda lang: views.bars(
+        names, {label: gains}, lang, ylabel=label, values={label: [num(x, 3, lang) for x in gains]},
+        caption=say("margin_slides.feedback.caption", lang, lo=g(lo, lang), **v)))

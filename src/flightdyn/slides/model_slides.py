@@ -8,21 +8,24 @@ from __future__ import annotations
 
 import numpy as np
 
-from flightdyn.plotting import slides as figures
-from flightdyn.slides.deck import Table
-from flightdyn.slides.text import deg, g, num, pct, say, sci, text_slide, unit
+from flightdyn.core.status import Status
+from flightdyn.i18n import locale
+from flightdyn.plotting import deck_views as views, slides as figures
+from flightdyn.plotting.style import COLORS
+from flightdyn.slides.text import deg, g, num, pct, say, sci, text_slide
 
 
 def stall(F, lang):
     """Session 1 Q2: the lift curve and its stall."""
     s = F.studies["s1q2"]
     n = s.numbers
-    a = unit(n["stall_alpha_deg"], 1, "°", lang).replace("\u00a0°", "°")
+    a = locale(lang).angle(n["stall_alpha_deg"], 1)
     clmax = max(n["cl_max"].values())
-    lin = unit(n["linear_lift_alpha_deg"], 1, "°", lang).replace("\u00a0°", "°")
+    lin = locale(lang).angle(n["linear_lift_alpha_deg"], 1)
     v = dict(a=a, n_cl_alpha_per_rad=num(n['cl_alpha_per_rad'], 2, lang), name=F.aircraft.name,
              clmax=num(clmax, 2, lang), lin=lin, tol=pct(n["linear_tolerance"], 0, lang))
-    return text_slide("content", "model_slides.stall", lang, v, figure=lambda lang: figures.lift(s, lang))
+    return text_slide("content", "model_slides.stall", lang, v, figure=lambda lang: figures.lift(
+        s, lang, linear_label=say("model_slides.stall.linear", lang, **v)))
 
 
 def pitch(F, lang):
@@ -56,7 +59,15 @@ def trim_grid(F, lang):
     v = dict(c_ok=c['ok'], total=total, c_no_equilibrium=c['no-equilibrium'], c_thrust_limited=c['thrust-limited'],
              q1_altitude_ratio=num(q1['altitude_ratio'], 2, lang), p_static_margin=g(p['static_margin'], lang),
              p_mass_coeff=g(p['mass_coeff'], lang))
-    return text_slide("content", "model_slides.trim_grid", lang, v, figure=lambda lang: figures.thrust_needed(F.studies["s2q1"], lang, p))
+    from flightdyn.slides.fleet_slides import STATUS_WORDS, status_segments
+
+    ds = F.data("s2q5")
+    loadings = [(ms, km) for ms in ds.static_margin.values for km in ds.mass_coeff.values]
+    counts = [{k: int((ds.status.sel(static_margin=ms, mass_coeff=km) == k).sum()) for k in STATUS_WORDS} for ms, km in loadings]
+    names = [say("model_slides.trim_grid.loading", lang, m_s=g(ms, lang), k_m=g(km, lang)) for ms, km in loadings]
+    return text_slide("content", "model_slides.trim_grid", lang, v, figure=lambda lang: views.stacked_bars(
+        names, status_segments(counts, lang), lang, xlabel=say("figures.grid_points", lang, total=total // len(loadings)),
+        notes=[str(c[Status.OK]) for c in counts], caption=say("model_slides.trim_grid.caption", lang, **v)))
 
 
 def dphr(F, lang):
@@ -78,7 +89,8 @@ def trimmed_lift(F, lang):
              slope_1=num(n['slope_per_rad']['1'], 2, lang), hi_lo=pct(hi / lo - 1, 0, lang),
              alpha_max_02=num(n['alpha_cle_max_deg']['0.2'], 1, lang),
              alpha_max_1=num(n['alpha_cle_max_deg']['1'], 1, lang))
-    return text_slide("content", "model_slides.trimmed_lift", lang, v, figure=lambda lang: figures.trimmed_lift(s, lang))
+    return text_slide("content", "model_slides.trimmed_lift", lang, v, figure=lambda lang: figures.trimmed_lift(
+        s, lang, caption=say("model_slides.trimmed_lift.caption", lang, lo=v["lo"], hi=v["hi"], lo_m=g(0.2, lang), hi_m=g(1.0, lang))))
 
 
 def small_alpha(F, lang):
@@ -90,12 +102,15 @@ def small_alpha(F, lang):
              c_alpha_trim=deg(c['alpha_trim'], 2, lang), c_dth_small=num(c['dth_small'], 3, lang),
              c_dth_trim=num(c['dth_trim'], 3, lang), err_dth_rel=pct(err['dth_rel'], 1, lang),
              err_dphr=num(np.rad2deg(err['dphr']), 2, lang))
-    rows = (("C_L", num(c["cl_small"], 4, lang), num(c["cl_trim"], 4, lang)),
-            ("α_e", deg(c["alpha_small"], 2, lang), deg(c["alpha_trim"], 2, lang)),
-            ("δ_PHRe", deg(c["dphr_small"], 2, lang), deg(c["dphr_trim"], 2, lang)),
-            ("δ_th", num(c["dth_small"], 3, lang), num(c["dth_trim"], 3, lang)))
-    table = Table((say("model_slides.small_alpha.quantity", lang), say("model_slides.small_alpha.small_alpha", lang), say("model_slides.small_alpha.exact_trim", lang)), rows)
-    return text_slide("content", "model_slides.small_alpha", lang, v, table=table)
+    d = s.data
+    alpha_deg = np.rad2deg(d.alpha_trim.values)
+    lines = ((alpha_deg, np.rad2deg(d.alpha_small.values - d.alpha_trim.values), say("model_slides.small_alpha.error_alpha", lang),
+              COLORS[0], "o"),
+             (alpha_deg, np.rad2deg(d.dphr_small.values - d.dphr_trim.values), say("model_slides.small_alpha.error_dphr", lang),
+              COLORS[1], "s"))
+    return text_slide("content", "model_slides.small_alpha", lang, v, figure=lambda lang: views.curves(
+        lines, lang, xlabel=say("figures.alpha_e_deg", lang), ylabel=say("model_slides.small_alpha.error_deg", lang),
+        caption=say("model_slides.small_alpha.caption", lang, **v)))
 
 
 def trim_drift(F, lang):
@@ -104,7 +119,8 @@ def trim_drift(F, lang):
     d = s.numbers["drift"]
     v = dict(d_h_G=sci(d['h_G'], 1, lang), distance_m_s=num(s.numbers['distance_m'] / 1000, 1, lang),
              d_V_a=sci(d['V_a'], 1, lang))
-    rows = (("h_G (m)", sci(d["h_G"], 1, lang)), ("V_a (m/s)", sci(d["V_a"], 1, lang)), ("α (rad)", sci(d["alpha"], 1, lang)),
-            ("θ (rad)", sci(d["theta"], 1, lang)), ("q (rad/s)", sci(d["q"], 1, lang)))
-    table = Table((say("model_slides.trim_drift.state", lang), say("model_slides.trim_drift.max_deviation_in_100_s", lang)), rows)
-    return text_slide("content", "model_slides.trim_drift", lang, v, table=table)
+    run = s.data
+    lines = ((run.time.values, 1e9 * (run.h_G.values - run.h_G.values[0]), say("model_slides.trim_drift.altitude", lang), COLORS[0], "-"),)
+    return text_slide("content", "model_slides.trim_drift", lang, v, figure=lambda lang: views.curves(
+        lines, lang, xlabel=say("figures.time_s", lang), ylabel=say("model_slides.trim_drift.dh_nm", lang),
+        caption=say("model_slides.trim_drift.caption", lang, **v)))

@@ -6,9 +6,15 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import numpy as np
+
 from flightdyn.core.errors import InputError
-from flightdyn.i18n import translate
-from flightdyn.slides.deck import Slide, Table
+from flightdyn.core.status import Status
+from flightdyn.envelope import STATUS_CODES
+from flightdyn.i18n import text, translate
+from flightdyn.plotting import deck_views as views
+from flightdyn.plotting.style import COLORS
+from flightdyn.slides.deck import Slide
 from flightdyn.slides.text import g, num, pct, say, text_slide
 
 
@@ -55,16 +61,21 @@ def limits(F, lang):
     lim, grid = n["limits"], n["grid"]
     reasons = ", ".join(f"{v} {translate(k, lang)}" for k, v in grid["by_reason"].items()) or say("reality_slides.limits.none", lang)
     title = say("reality_slides.limits.title", lang, grid_outside=grid['outside'], grid_points=grid['points'], name=F.aircraft.name)
-    rows = (("M_MO", num(lim["mmo"], 2, lang)), ("V_MO (CAS)", f"{num(lim['vmo_kt'], 0, lang)} kt"),
-            (say("reality_slides.limits.ceiling", lang), f"{num(lim['ceiling_m'], 0, lang)} m"),
-            ("MTOW / OEW", f"{num(lim['mtow_kg'] / 1000, 1, lang)} / {num(lim['oew_kg'] / 1000, 1, lang)} t"),
-            (say("reality_slides.limits.load_factor_cs_25_337", lang), f"+{num(lim['load_factor_limit'], 1, lang)} g"))
-    table = Table((say("words.limit", lang), say("words.value", lang)), rows)
     bullets = (say("reality_slides.limits.bullets.0", lang, reasons=reasons),
                say("reality_slides.limits.bullets.1", lang),
                say("reality_slides.limits.bullets.2", lang))
     notes = say("reality_slides.limits.notes", lang, full_name=F.aircraft.full_name, lim_mmo=num(lim['mmo'], 2, lang), lim_vmo_kt=num(lim['vmo_kt'], 0, lang), lim_ceiling_m=num(lim['ceiling_m'], 0, lang), lim_load_factor_limit=num(lim['load_factor_limit'], 1, lang), grid_outside=grid['outside'], grid_points=grid['points'], reasons=reasons)
-    return Slide("content", title, notes, bullets, table=table)
+    m = n["map"]
+    labels = dict(limit=say("reality_slides.limits.limit", lang),
+                  inside=say("reality_slides.limits.inside", lang, count=grid["points"] - grid["outside"]),
+                  outside=say("reality_slides.limits.outside", lang, count=grid["outside"]),
+                  statuses={STATUS_CODES[Status.OK]: say("figures.status.ok", lang),
+                            STATUS_CODES[Status.THRUST_LIMITED]: say("words.thrust_limited", lang),
+                            STATUS_CODES[Status.NO_EQUILIBRIUM]: say("words.no_equilibrium", lang)})
+    return Slide("content", title, notes, bullets, figure=lambda lang: views.envelope_map(
+        m, lang, labels=labels, xlabel=text("mach", lang), ylabel=text("altitude_m", lang),
+        caption=say("reality_slides.limits.caption", lang, outside=grid["outside"], points=grid["points"],
+                    shown=int((~np.asarray(m["seed_inside"])).sum()), loadings=grid["points"] // len(m["seed_inside"]))))
 
 
 def drag(F, lang):
@@ -75,12 +86,18 @@ def drag(F, lang):
     v = dict(d_median=num(d['median'], 2, lang), th_median=num(th['median'], 2, lang), d=num(d['min'], 2, lang),
              d_2=num(d['max'], 2, lang), thc_median=num(thc['median'], 2, lang), engine=engine["name"],
              f0_ratio=num(engine["static_thrust_ratio"], 2, lang))
-    rows = ((say("reality_slides.drag.drag", lang), num(d["median"], 2, lang), f"{num(d['min'], 2, lang)}–{num(d['max'], 2, lang)}"),
-            (say("reality_slides.drag.max_thrust_cruise", lang), num(th["median"], 2, lang), f"{num(th['min'], 2, lang)}–{num(th['max'], 2, lang)}"),
-            (say("reality_slides.drag.max_thrust_climb", lang), num(thc["median"], 2, lang), f"{num(thc['min'], 2, lang)}–{num(thc['max'], 2, lang)}"),
-            (say("reality_slides.drag.static_thrust", lang, engine=engine["name"]), num(engine["static_thrust_ratio"], 2, lang), "–"))
-    table = Table((say("reality_slides.drag.model_openap", lang), say("reality_slides.drag.median", lang), say("reality_slides.drag.range", lang)), rows)
-    return text_slide("content", "reality_slides.drag", lang, v, table=table)
+    c = n["curves"]
+    lines, bands = [], []
+    for k, h in enumerate(c["altitude"]):
+        altitude = num(h, 0, lang)
+        lines += [(c["mach"], np.asarray(c["drag_seed"][k]) / 1000, say("reality_slides.drag.course_at", lang, altitude=altitude), COLORS[k], "-"),
+                  (c["mach"], np.asarray(c["drag_openap"][k]) / 1000, say("reality_slides.drag.openap_at", lang, altitude=altitude), COLORS[k], "--")]
+        out = ~np.asarray(c["inside"][k])
+        if out.any():
+            bands.append((np.asarray(c["mach"])[out].min(), np.asarray(c["mach"])[out].max(), COLORS[k]))
+    return text_slide("content", "reality_slides.drag", lang, v, figure=lambda lang: views.curves(
+        lines, lang, xlabel=text("mach", lang), ylabel=text("drag_in_level_flight_kn", lang), bands=bands,
+        caption=say("reality_slides.drag.caption", lang, **v)))
 
 
 def polar(F, lang):
@@ -93,12 +110,11 @@ def polar(F, lang):
              p_openap_cd0=num(p['openap_cd0'], 4, lang), ld_cl_seed=num(ld['cl_seed'], 2, lang),
              ld_cl_openap=num(ld['cl_openap'], 2, lang), p_seed_k_2=num(p['seed_k'], 3, lang),
              p_openap_k_2=num(p['openap_k'], 3, lang))
-    rows = (("C_D0", num(p["seed_cd0"], 4, lang), num(p["openap_cd0"], 4, lang)),
-            ("k", num(p["seed_k"], 4, lang), num(p["openap_k"], 4, lang)),
-            (say("reality_slides.polar.max_l_d", lang), num(ld["seed"], 1, lang), num(ld["openap"], 1, lang)),
-            (say("reality_slides.polar.c_l_at_max_l_d", lang), num(ld["cl_seed"], 2, lang), num(ld["cl_openap"], 2, lang)))
-    table = Table(("", say("words.course_model", lang), "OpenAP"), rows)
-    return text_slide("content", "reality_slides.polar", lang, v, table=table)
+    parabolas = ((p["seed_cd0"], p["seed_k"], say("reality_slides.polar.course", lang, ld=v["ld_seed"])),
+                 (p["openap_cd0"], p["openap_k"], say("reality_slides.polar.openap", lang, ld=v["ld_openap"])))
+    return text_slide("content", "reality_slides.polar", lang, v, figure=lambda lang: views.polars(
+        parabolas, lang, xlabel=say("reality_slides.polar.cd", lang), ylabel=say("reality_slides.polar.cl", lang),
+        caption=say("reality_slides.polar.caption", lang, **v)))
 
 
 def _jsbsim_points(F):
@@ -126,17 +142,12 @@ def _short_period_reference(F, lang, reference):
              altitude_m=num(r0["altitude_m"], 0, lang), mach=g(r0["mach"], lang),
              own_m_s=num(own["m_s"], 2, lang), own_seed=num(own["sp_wn_seed_radps"], 2, lang),
              own_js=num(own["sp_wn_jsbsim_radps"], 2, lang))
-    rows = tuple((f"{label}, {g(round(p['static_margin'], 2), lang)}", num(p["seed"]["sp_wn_radps"], 2, lang),
-                  num(p["jsbsim"]["sp_wn_radps"], 2, lang), num(p["seed"]["sp_zeta"], 2, lang),
-                  num(p["jsbsim"]["sp_zeta"], 2, lang))
-                 for label, p in ((reference["model"], r0), (reference["model"], r1)))
-    rows += ((say("reality_slides.short_period_reference.check_row", lang, model=model,
-                  m_s=g(round(own["m_s"], 2), lang)), num(own["sp_wn_seed_radps"], 2, lang),
-              num(own["sp_wn_jsbsim_radps"], 2, lang), num(own["sp_zeta_seed"], 2, lang), num(own["sp_zeta_jsbsim"], 2, lang)),)
-    table = Table((say("reality_slides.short_period_reference.jsbsim_m_s", lang),
-                   say("reality_slides.short_period.omega_sp_model", lang), "ω_sp JSBSim",
-                   say("reality_slides.short_period.zeta_sp_model", lang), "ζ_sp JSBSim"), rows)
-    return text_slide("content", "reality_slides.short_period_reference", lang, v, table=table)
+    pair = lambda src: (src["sp_zeta"], src["sp_wn_radps"])  # noqa: E731
+    points = [(f"{reference['model']}, m_s {num(r['static_margin'], 2, lang)}", pair(r["seed"]), pair(r["jsbsim"])) for r in (r0, r1)]
+    points.append((f"{model}, m_s {num(own['m_s'], 2, lang)}", (own["sp_zeta_seed"], own["sp_wn_seed_radps"]),
+                   (own["sp_zeta_jsbsim"], own["sp_wn_jsbsim_radps"])))
+    return text_slide("content", "reality_slides.short_period_reference", lang, v, figure=lambda lang: _poles(
+        points, lang, say("reality_slides.short_period_reference.caption", lang, **v)))
 
 
 def short_period(F, lang):
@@ -154,10 +165,16 @@ def short_period(F, lang):
              p0_sp_wn_seed=num(p0['sp_wn_seed_radps'], 2, lang), p0_sp_wn_JSBSim=num(p0['sp_wn_jsbsim_radps'], 2, lang),
              p1_m_s_2=num(p1['m_s'], 2, lang), p1_sp_zeta_seed=num(p1['sp_zeta_seed'], 2, lang),
              p1_sp_zeta_JSBSim=num(p1['sp_zeta_jsbsim'], 2, lang), p0_mass_kg=num(p0['mass_kg'] / 1000, 1, lang))
-    rows = tuple((g(round(p["m_s"], 2), lang), num(p["sp_wn_seed_radps"], 2, lang), num(p["sp_wn_jsbsim_radps"], 2, lang),
-                  num(p["sp_zeta_seed"], 2, lang), num(p["sp_zeta_jsbsim"], 2, lang)) for p in (p0, p1))
-    table = Table(("m_s", say("reality_slides.short_period.omega_sp_model", lang), "ω_sp JSBSim", say("reality_slides.short_period.zeta_sp_model", lang), "ζ_sp JSBSim"), rows)
-    return text_slide("content", "reality_slides.short_period", lang, v, table=table)
+    points = [(f"m_s {num(p['m_s'], 2, lang)}", (p["sp_zeta_seed"], p["sp_wn_seed_radps"]), (p["sp_zeta_jsbsim"], p["sp_wn_jsbsim_radps"]))
+              for p in (p0, p1)]
+    return text_slide("content", "reality_slides.short_period", lang, v, figure=lambda lang: _poles(
+        points, lang, say("reality_slides.short_period.caption", lang, **v)))
+
+
+def _poles(points, lang, caption):
+    """The short period of the course model (filled) and of JSBSim (open) at each compared point."""
+    return views.pole_pairs(points, lang, labels=(say("words.course_model", lang), "JSBSim"),
+                            xlabel=say("figures.zeta_sp", lang), ylabel=say("figures.omega_sp", lang), caption=caption)
 
 
 def phugoid(F, lang):
@@ -168,10 +185,13 @@ def phugoid(F, lang):
              j4_2=num(j4, 1, lang), j5_2=num(j5, 1, lang), fit=num(fit, 1, lang), j5_j4=pct(j5 / j4 - 1, 0, lang),
              a5_a4=pct(a5 / a4 - 1, 0, lang), a5_j5=pct(a5 / j5 - 1, 0, lang), a5_2=num(a5, 1, lang),
              j5_fit=pct(abs(j5 / fit - 1), 1, lang))
-    rows = ((say("reality_slides.phugoid.4_states", lang), num(a4, 1, lang), num(j4, 1, lang)), (say("reality_slides.phugoid.5_states_with_h", lang), num(a5, 1, lang), num(j5, 1, lang)),
-            (say("reality_slides.phugoid.non_linear_pulse_fit", lang), "–", num(fit, 1, lang)))
-    table = Table((say("reality_slides.phugoid.phugoid_period_s", lang), say("words.course_model", lang), "JSBSim"), rows)
-    return text_slide("content", "reality_slides.phugoid", lang, v, table=table)
+    names = (say("reality_slides.phugoid.4_states", lang), say("reality_slides.phugoid.5_states_with_h", lang),
+             say("reality_slides.phugoid.non_linear_pulse_fit", lang))
+    course, jsbsim = say("words.course_model", lang), "JSBSim"
+    series = {course: [a4, a5, np.nan], jsbsim: [j4, j5, fit]}
+    values = {course: [num(a4, 0, lang), num(a5, 0, lang)], jsbsim: [num(x, 0, lang) for x in (j4, j5, fit)]}
+    return text_slide("content", "reality_slides.phugoid", lang, v, figure=lambda lang: views.bars(
+        names, series, lang, ylabel=say("reality_slides.phugoid.phugoid_period_s", lang), values=values))
 
 
 def lanchester(F, lang):
@@ -183,9 +203,10 @@ def lanchester(F, lang):
     err_z = max(abs(sz["min"] - 1), abs(sz["max"] - 1))
     v = dict(l5_median=num(l5['median'], 2, lang), err_w=pct(err_w, 2, lang), l4_median=num(l4['median'], 2, lang),
              lz_median=num(lz['median'], 2, lang), err_z=pct(err_z, 2, lang))
-    rows = ((say("reality_slides.lanchester.lanchester_a4_period", lang), num(l4["median"], 2, lang)),
-            (say("reality_slides.lanchester.lanchester_a5_period", lang), num(l5["median"], 2, lang)),
-            (say("reality_slides.lanchester.lanchester_a4_damping", lang), num(lz["median"], 2, lang)),
-            (say("reality_slides.lanchester.2_states_4_states_omega_sp", lang), num(sw["median"], 4, lang)))
-    table = Table((say("reality_slides.lanchester.ratio_median", lang), say("words.value", lang)), rows)
-    return text_slide("content", "reality_slides.lanchester", lang, v, table=table)
+    pts, curve = _v(F, "v4")["points"], _v(F, "v4")["lanchester_curve"]
+    lines = ((pts["va_mps"], pts["ph_period_a4_s"], text("exact_a4", lang), COLORS[0], "o"),
+             (pts["va_mps"], pts["ph_period_a5_s"], text("exact_a5_with_altitude", lang), COLORS[1], "s"),
+             (curve["va_mps"], curve["period_s"], "Lanchester π√2 V/g", "k", "-"))
+    return text_slide("content", "reality_slides.lanchester", lang, v, figure=lambda lang: views.curves(
+        lines, lang, xlabel=text("va_mps", lang), ylabel=text("phugoid_period_s", lang),
+        caption=say("reality_slides.lanchester.caption", lang, **v)))

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from flightdyn.core.palette import level_colours
+from flightdyn.core.status import Status
 from flightdyn.i18n import locale
-from flightdyn.plotting import slides as figures
-from flightdyn.slides.deck import Slide, Table
+from flightdyn.plotting import deck_views as views, slides as figures
+from flightdyn.slides.deck import Slide
 from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
 
 
@@ -28,15 +30,21 @@ def modes_table(F, lang):
              sp_T_2=num(sp_T, 1, lang), ph_T_2=num(ph_T, 0, lang), ph_z=num(ph_z, 3, lang),
              ph_T_sp_T=num(ph_T / sp_T, 0, lang), p_mass_coeff=g(p['mass_coeff'], lang))
     title = say("response_slides.modes_table.title", lang, **v)
-    table = Table((say("response_slides.modes_table.mode", lang), "ω_n (rad/s)", "ζ", say("words.period_s", lang)),
-                  ((say("response_slides.modes_table.short_period", lang), num(sp_wn, 3, lang), num(sp_z, 3, lang), num(sp_T, 1, lang)),
-                   (say("response_slides.modes_table.phugoid", lang), num(ph_wn, 4, lang), num(ph_z, 3, lang), num(ph_T, 1, lang))))
     bullets = (say("response_slides.modes_table.bullets.0", lang, **v),
                say("response_slides.modes_table.bullets.1", lang, **v),
                say("response_slides.modes_table.unstable_one" if unstable < 2 else "response_slides.modes_table.unstable_many", lang,
                    unstable=unstable))
     notes = say("response_slides.modes_table.notes", lang, **v)
-    return Slide("content", title, notes, bullets, table=table)
+    ds = F.data("s2q5")
+    ok = ds.status.values == Status.OK
+    zeta, wn = [ds[f"{m}_zeta"].values[ok] for m in ("sp", "ph")], [ds[f"{m}_wn"].values[ok] for m in ("sp", "ph")]
+    marks = (say("response_slides.modes_table.mark", lang, mode=say("response_slides.modes_table.short_period", lang), period=v["sp_T"]),
+             say("response_slides.modes_table.mark", lang, mode=say("response_slides.modes_table.phugoid", lang), period=v["ph_T"]))
+    labels = (say("response_slides.modes_table.grid_sp", lang, points=int(ok.sum())),
+              say("response_slides.modes_table.grid_ph", lang, points=int(ok.sum())))
+    return Slide("content", title, notes, bullets, figure=lambda lang: views.mode_map(
+        zeta, wn, ((sp_z, sp_wn), (ph_z, ph_wn)), lang, labels=labels, notes=marks,
+        xlabel=say("figures.zeta", lang), ylabel=say("figures.omega_n", lang)))
 
 
 def short_period(F, lang):
@@ -48,7 +56,9 @@ def short_period(F, lang):
              n_sp_zeta=num(n['sp_zeta'], 2, lang), n_sp_t_half=num(n['sp_t_half'], 1, lang),
              e_q=pct(e['q'], 1, lang), n_sp_t_half_2=unit(n['sp_t_half'], 1, 's', lang))
     runs = [s.data.sel(model=m) for m in ("non-linear", "linear A4")]
-    return text_slide("content", "response_slides.short_period", lang, v, figure=lambda lang: figures.response(runs, lang, variable="alpha", labels=_labels(lang, "non-linear", "linear A4")))
+    return text_slide("content", "response_slides.short_period", lang, v, figure=lambda lang: figures.response(
+        runs, lang, variable="alpha", labels=_labels(lang, "non-linear", "linear A4"),
+        caption=say("response_slides.short_period.caption", lang, **v)))
 
 
 def phugoid(F, lang):
@@ -61,8 +71,9 @@ def phugoid(F, lang):
              V_a_error_a5_s=pct(s.numbers['error_a5']['V_a'], 1, lang), a4_2=unit(a4, 1, 's', lang),
              a5_2=unit(a5, 1, 's', lang))
     runs = [s.data.sel(model=m) for m in ("non-linear", "linear A4", "linear A5")]
-    return text_slide("content", "response_slides.phugoid", lang, v, figure=lambda lang: figures.response(runs, lang, variable="V_a",
-                                                      labels=_labels(lang, "non-linear", "linear A4", "linear A5")))
+    return text_slide("content", "response_slides.phugoid", lang, v, figure=lambda lang: figures.response(
+        runs, lang, variable="V_a", labels=_labels(lang, "non-linear", "linear A4", "linear A5"),
+        caption=say("response_slides.phugoid.caption", lang, **v)))
 
 
 def handling(F, lang):
@@ -72,18 +83,29 @@ def handling(F, lang):
     crit = n["criteria_counts"]
     a4, a5 = crit["a4"]["overall"], crit["a5"]["overall"]
     title = say("response_slides.handling.title", lang, a5_level_1=a5['level_1'], ok=ok)
-    rows = tuple((label, str(c["level_1"]), str(c["level_2"]), str(c["level_3"]), str(c["worse"])) for label, c in (
-        (say("response_slides.handling.five_states", lang, cat=cat), a5), (f"{cat}, A4", a4),
-        *((f"{c}, A4", v) for c, v in n["level_counts"].items() if c != cat)))
-    table = Table((say("response_slides.handling.category_model", lang), say("words.level_1", lang), say("words.level_2", lang),
-                   say("response_slides.handling.level_3", lang), say("response_slides.handling.worse", lang)), rows)
     miss = lambda k: ok - crit["a5"][k]["level_1"]  # noqa: E731
     bullets = (say("response_slides.handling.bullets.0", lang, cat=cat),
                say("response_slides.handling.bullets.1", lang, miss_phugoid=miss('phugoid')),
                say("response_slides.handling.bullets.2", lang, miss_sp_damping=miss('sp_damping')),
                say("response_slides.handling.bullets.3", lang, miss_sp_frequency=miss('sp_frequency')))
     notes = say("response_slides.handling.notes", lang, cat=cat, a5_level_1=a5['level_1'], ok=ok, a4_level_1=a4['level_1'], miss_phugoid=miss('phugoid'), miss_sp_damping=miss('sp_damping'), miss_sp_frequency=miss('sp_frequency'), n_fail_level1=n['fail_level1'])
-    return Slide("content", title, notes, bullets, table=table)
+    criteria = ("overall", "phugoid", "sp_damping", "sp_frequency")
+    names = [say("figures.criterion.overall", lang), say("figures.criterion.phugoid", lang),
+             say("figures.criterion.sp_damping", lang), say("figures.criterion.sp_frequency", lang)]
+    counts = [crit["a5"][k] for k in criteria]
+    return Slide("content", title, notes, bullets, figure=lambda lang: views.stacked_bars(
+        names, level_segments(counts, lang), lang, xlabel=say("figures.trimmed_points", lang),
+        notes=[say("figures.part_of", lang, part=c["level_1"], whole=ok) for c in counts],
+        caption=say("response_slides.handling.caption", lang, cat=cat)))
+
+
+def level_segments(counts, lang) -> tuple:
+    """The four handling levels as stacked-bar segments ((label, counts, colour), …), one ``counts`` dict
+    (``level_1`` … ``worse``) per bar, in the level colours."""
+    colours = level_colours()
+    labels = {"level_1": say("words.level_1", lang), "level_2": say("words.level_2", lang),
+              "level_3": say("figures.level_3", lang), "worse": say("figures.worse", lang)}
+    return tuple((label, [c[key] for c in counts], colours[i + 1]) for i, (key, label) in enumerate(labels.items()))
 
 
 def feedback(F, lang):
@@ -100,7 +122,13 @@ def feedback(F, lang):
              n5a_fail_level1=n5a['fail_level1'],
              rate_share=share_of(n5a["stabiliser_rate"]["rate_saturated"], n5a["stabiliser_rate"]["flown"], lang),
              altitude_mode_minutes=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang))
-    runs = [s.data.sel(model=m) for m in ("open loop", "closed loop")]
-    labels = (say("response_slides.feedback.labels.0", lang), say("response_slides.feedback.labels.1", lang))
-    return text_slide("content", "response_slides.feedback", lang, v,
-                      figure=lambda lang: figures.response(runs, lang, variable="theta", labels=labels))
+    ok, before = n5a["ok_points"], n5a["criteria_counts"]["a5"]["overall"]["level_1"]
+    names = (say("response_slides.feedback.labels.0", lang), say("response_slides.feedback.labels.1", lang))
+    level_1 = (before, before + fixed)
+    colours = level_colours()  # Level 1 and, for the others, the colour of Level 3
+    segments = ((say("words.level_1", lang), level_1, colours[1]),
+                (say("figures.not_level_1", lang), [ok - x for x in level_1], colours[3]))
+    return text_slide("content", "response_slides.feedback", lang, v, figure=lambda lang: views.stacked_bars(
+        names, segments, lang, xlabel=say("figures.trimmed_points", lang),
+        notes=[say("figures.part_of", lang, part=x, whole=ok) for x in level_1],
+        caption=say("response_slides.feedback.caption", lang, **v)))

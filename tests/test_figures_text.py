@@ -105,8 +105,35 @@ def test_every_figure_is_readable(a320_report_studies, lang):
                 problems.append(f"{study.key} ({lang}): the full name is not shown literally")
         problems += figure_problems(fig, f"{study.key} ({lang})", drawn)
         problems += [f"{study.key} ({lang}): {p}" for p in language_problems([a.get_text() for a, _ in drawn], lang)]
+        problems += legend_problems(fig, f"{study.key} ({lang})")
         fig.clear()
     assert not problems, "\n".join(problems[:60])
+
+
+def legend_problems(fig, name) -> list[str]:
+    """Each legend of ``fig`` that covers a plotted point (issue 26, item 2: checked on every report figure)."""
+    from flightdyn.plotting.style import drawn, points_under
+
+    renderer, problems = drawn(fig), []
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if legend is not None and legend.get_visible():
+            covered = points_under(ax, legend.get_window_extent(renderer))
+            if covered:
+                problems.append(f"{name}: the legend of {ax.get_title()!r} covers {covered} plotted points")
+    return problems
+
+
+def test_legend_checker_sees_a_curve_under_a_legend_and_none_once_moved():
+    from flightdyn.plotting.style import new_figure, place_legends
+
+    fig = new_figure()
+    ax = fig.add_subplot()
+    ax.plot([0, 1], [0, 1], label="a long enough label for a box")  # two vertices, the legend over the segment
+    ax.legend(loc="center")
+    assert legend_problems(fig, "t")
+    place_legends(fig)
+    assert not legend_problems(fig, "t")
 
 
 def test_checker_finds_overlap_overflow_and_offset():

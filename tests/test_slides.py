@@ -29,7 +29,7 @@ from flightdyn.slides.storylines import STORIES  # noqa: E402
 
 CASES = [("overview", "fr"), ("fleet", "en")]
 #: The decks whose figures and shapes are checked (issue 26: the static-margin and reality decks too).
-FIGURE_CASES = CASES + [("static-margin", "fr"), ("reality", "en")]
+FIGURE_CASES = CASES + [("static-margin", "fr"), ("reality", "en"), ("linear-vs-nonlinear", "fr")]
 #: Words that must not appear in a French deck, and French words that must not appear in an English one.
 ENGLISH = {"the", "and", "with", "which", "lift", "drag", "thrust", "level", "stall", "speed", "trimmed", "feedback",
            "phugoid", "period", "limited", "equilibrium", "aircraft", "damping", "backup", "session", "of"}
@@ -148,10 +148,10 @@ def test_fonts_at_least_18_pt_on_slides_and_in_figures(decks, case):
         sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
         assert sizes and min(sizes) >= MIN_FONT_PT, spec.title
         assert tuple(fig.get_size_inches()) == pytest.approx(FIG_SIZE)
-        # issue 26, item 2: no text leaves the figure, no legend lies on a plotted point
+        # issue 26, item 2: no text leaves the figure or overlaps another, no legend lies on a plotted point
         from test_figures_text import figure_problems
 
-        assert not [p for p in figure_problems(fig, spec.title) if "leaves the figure" in p]
+        assert not figure_problems(fig, spec.title)
         renderer = fig.canvas.get_renderer()
         for ax in fig.axes:
             if ax.get_legend() is not None:
@@ -239,7 +239,7 @@ def test_bar_charts_name_the_aircraft_in_french():
     deck = _deck("fleet", "fr")
     fig = next(s for s in deck.slides if s.figure is not None).figure("fr")
     fig.canvas.draw()
-    labels = [t.get_text() for t in fig.axes[0].get_xticklabels()]
+    labels = [t.get_text().replace("-\n", "-") for t in fig.axes[0].get_xticklabels()]  # a long name on two lines
     assert labels[0] == "A320" and sorted(labels) == sorted(ac.name for ac in list_aircraft())
 
 
@@ -395,3 +395,128 @@ def test_title_numbers_are_found_as_written():
     """The number reader of the test above: grouped thousands, decimal commas, minus signs; names are not numbers."""
     assert _numbers("À 10\u202f000 m, M 0,7 : 57° (A321) et −1,5 ; B737-300, A4, 737 de JSBSim") == {
         "10000", "0,7", "57", "−1,5", "737"}
+
+
+@pytest.mark.parametrize("lang", ["fr", "en"])
+@pytest.mark.parametrize("story", sorted(STORIES))
+def test_plan_lists_every_argument_title_and_no_title_repeats(story, lang):
+    """Issue 26, item 6: read in sequence on the plan slide, the argument's titles tell the thesis; each part
+    holds its own slides' titles, every title of the deck is said once, and the plan's two columns fit."""
+    from flightdyn.slides import builder as b
+
+    deck = _deck(story, lang)
+    plan = next(s for s in deck.slides if s.kind == "plan")
+    argument = [s.title for s in deck.slides if s.kind == "content"]
+    assert [t for _, titles in plan.outline for t in titles] == argument
+    assert [part for part, _ in plan.outline] == list(plan.bullets) and len(set(plan.bullets)) == len(plan.bullets)
+    titles = [s.title for s in deck.slides]
+    assert len(set(titles)) == len(titles), sorted(t for t in titles if titles.count(t) > 1)
+    height_pt = (b.SLIDE_SIZE_IN[1] - b.BODY_TOP_IN - 0.3) * 72
+    width_in = (b.SLIDE_SIZE_IN[0] - 2 * b.MARGIN_IN - b.OUTLINE_GAP_IN) / 2
+    for column in b.outline_columns(plan.outline):  # 1.2 lines a line, and the space before each part
+        lines = sum(1 + sum(_lines("– " + t, width_in, b.OUTLINE_PT, 0.55) for t in titles) for _, titles in column)
+        assert lines * 1.2 * b.OUTLINE_PT + len(column) * 0.6 * b.OUTLINE_PT <= height_pt, (story, lang, lines)
+
+
+@pytest.mark.parametrize("case", FIGURE_CASES, ids=lambda c: "-".join(c))
+def test_no_word_is_cut_inside_a_table_cell(decks, case):
+    """Issue 26, item 2: a table's column is at least as wide as its longest word at the table's size (DejaVu Sans,
+    about 0.6 em a glyph in bold headers), so that no cell breaks a word (« nivea|u 1 »)."""
+    from pptx.util import Emu
+
+    from flightdyn.slides.builder import TABLE_PT
+
+    _, prs, _ = decks[case]
+    for number, slide in enumerate(prs.slides):
+        for shape in slide.shapes:
+            if not shape.has_table:
+                continue
+            for c, column in enumerate(shape.table.columns):
+                usable_pt = Emu(column.width).pt - 14.4  # the cell's insets, 0.1 in each side
+                for row in shape.table.rows:
+                    for word in row.cells[c].text.split():
+                        assert len(word) * 0.6 * TABLE_PT <= usable_pt, (case, number, word)
+
+
+def content_fill(pdf_path, *, dpi: float = 40.0) -> list[float]:
+    """Per page, the share of the content area (below the title, inside the margins) that its content uses: the
+    bounding box of the ink left of the picture (the bullets) plus that of the ink right of it (the figure)."""
+    import pypdfium2
+
+    from flightdyn.slides import builder as b
+
+    shares = []
+    for page in pypdfium2.PdfDocument(str(pdf_path)):
+        ink = np.asarray(page.render(scale=dpi / 72).to_pil().convert("L")) < 235
+        px = ink.shape[1] / b.SLIDE_SIZE_IN[0]
+        top, bottom = int(b.BODY_TOP_IN * px), int((b.SLIDE_SIZE_IN[1] - 0.2) * px)
+        left, cut, right = (int(x * px) for x in (b.MARGIN_IN, b.VISUAL_LEFT_IN, b.SLIDE_SIZE_IN[0] - b.MARGIN_IN))
+        used = 0
+        for block in (ink[top:bottom, left:cut], ink[top:bottom, cut:right]):
+            rows, cols = np.flatnonzero(block.any(axis=1)), np.flatnonzero(block.any(axis=0))
+            if rows.size:
+                used += (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
+        shares.append(used / ((bottom - top) * (right - left)))
+    return shares
+
+
+@pytest.mark.slow
+def test_argument_slides_use_at_least_60_percent_of_their_content_area(tmp_path):
+    """Issue 26, item 2, on the rendered decks of the jury's reading (overview in French, reality in English):
+    no argument slide is a half-empty page."""
+    from flightdyn.slides.pdf import soffice
+
+    if soffice() is None:
+        if os.environ.get("CI"):
+            pytest.fail("LibreOffice is not installed and CI is set: .ci/run installs Debian's libreoffice-impress")
+        pytest.skip("LibreOffice (Debian: libreoffice-impress) not installed")
+    for story, lang in (("overview", "fr"), ("reality", "en")):
+        assert main(["slides", "--story", story, "--lang", lang, "--out", str(tmp_path)]) == 0
+        kinds = [s.kind for s in _deck(story, lang).slides]
+        fills = content_fill(tmp_path / f"A320-{story}.pdf")
+        assert len(fills) == len(kinds)
+        low = [(n + 1, round(f, 2)) for n, (kind, f) in enumerate(zip(kinds, fills)) if kind == "content" and f < 0.6]
+        assert not low, (story, lang, low)
+
+
+def _roundings_of(value: float, text: str) -> set[str]:
+    """The numbers of ``text`` that are ``value`` rounded to some number of decimals (as written)."""
+    found = set()
+    for token in _numbers(text):
+        number = float(token.replace("−", "-").replace(",", "."))
+        decimals = len(token.split(",")[-1]) if "," in token else len(token.split(".")[-1]) if "." in token else 0
+        if abs(number - value) <= 0.5 * 10.0 ** -decimals + 1e-12 and abs(value) >= 10.0 ** -decimals:
+            found.add(token)
+    return found
+
+
+def test_one_number_one_value_in_the_deck_its_figures_and_the_report(a320_report_studies):
+    """Issue 26, item 5: the phugoid periods and the maximum lift-to-drag ratios are written at one rounding (the
+    locale's :data:`~flightdyn.i18n.locales.QUANTITY_DECIMALS`) in the French overview deck — titles, bullets,
+    notes, figures — and in the report's findings, in both languages."""
+    from matplotlib.text import Text
+
+    from flightdyn.i18n import locale
+
+    deck = _deck("overview", "fr")
+    parts = []
+    for s in deck.slides:
+        parts += [s.title, s.notes, *s.bullets]
+        if s.figure is not None:
+            fig = s.figure("fr")
+            fig.canvas.draw()
+            parts += [t.get_text() for t in fig.findobj(Text) if t.get_visible()]
+    texts = {"fr": "\n".join(parts)}
+    for lang in ("en", "fr"):
+        texts[lang] = texts.get(lang, "") + "\n" + "\n".join(s.finding(lang) for s in a320_report_studies)
+    summary = fd.get_aircraft("A320")
+    from flightdyn.slides.facts import facts
+
+    summary = facts(fd.get_aircraft("A320")).summary
+    quantities = [("period_s", summary["phugoid"][k]) for k in ("period_a4_s", "period_a5_s", "period_sim_s")]
+    quantities += [("lift_to_drag", best["value"]) for best in summary["max_lift_to_drag"]]
+    for lang, text in texts.items():
+        for name, value in quantities:
+            rule = locale(lang).quantity(name, value)
+            written = _roundings_of(value, text)
+            assert rule in written and written <= {rule}, (lang, name, value, sorted(written))

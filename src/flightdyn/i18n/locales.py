@@ -43,6 +43,10 @@ _NUMBER_WORD = re.compile(rf"(?P<number>{_NUMBER})(?:(?P<dash>[–\u2212-])(?P<t
 _WRITTEN_DECIMAL = re.compile(r",\d")
 _PROSE_DOUBLE = re.compile(r"(?<=\S)(?<!\s)([:;!?])(?=\s|$)")
 
+#: One rounding per quantity a person reads (decimals), wherever it is written: a slide's title, its notes, its
+#: figure and the report's finding say the same value the same way (issue 26, item 5).
+QUANTITY_DECIMALS = {"period_s": 1, "lift_to_drag": 1}
+
 
 @dataclass(frozen=True)
 class Locale:
@@ -106,6 +110,12 @@ class Locale:
         if not math.isfinite(v):
             return MISSING
         return self.numeral(f"{v:.{decimals}e}")
+
+    def quantity(self, name: str, value, unit: str | None = None) -> str:
+        """``value`` of the quantity ``name`` at its one rounding (:data:`QUANTITY_DECIMALS`), with ``unit`` after a
+        no-break space if given (``98.2 s``, ``15.5``)."""
+        decimals = QUANTITY_DECIMALS[name]
+        return self.unit(value, decimals, unit) if unit else self.number(value, decimals)
 
     def unit(self, value, decimals: int, unit: str) -> str:
         """A number and its unit, after a no-break space (``98.2 s``)."""

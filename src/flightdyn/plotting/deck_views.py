@@ -15,6 +15,9 @@ import numpy as np
 from flightdyn.plotting.slides import finish, legend_below
 from flightdyn.plotting.style import COLORS, SLIDE_FONT_PT, slide_figure
 
+#: How many characters of 18 pt the x axis of a deck's figure holds side by side (7.6 inches, spaced names).
+NAMES_ACROSS_CHARS = 44
+
 __all__ = ["bars", "envelope_map", "mode_map", "pole_pairs", "stacked_bars", "curves", "polars", "scatter_names"]
 
 
@@ -44,7 +47,9 @@ def bars(names, series: dict, lang: str, *, ylabel: str, values: dict | None = N
         ax.set_ylim(low - 0.6 * span, top + 0.5 * span)
     else:
         ax.set_ylim(0, 1.2 * top)
-    ax.set_xticks(x, names, rotation=30 if len(names) > 3 else 0, ha="right" if len(names) > 3 else "center")
+    ax.set_xticks(x, names)
+    if len(names) * max(map(len, names)) > NAMES_ACROSS_CHARS:  # names that do not fit across: on two lines
+        ax.set_xticks(x, [n.replace("-", "-\n", 1) if "-" in n else n for n in names])
     ax.grid(axis="x", visible=False)
     finish(fig, ax, lang, "", ylabel, legend=False, numeric_x=False, caption=caption)
     if len(series) > 1:
@@ -92,7 +97,9 @@ def mode_map(zeta, wn, chosen, lang: str, *, labels, notes, xlabel: str, ylabel:
     ax.yaxis.set_minor_formatter(NullFormatter())
     ax.axvline(0.0, color="0.3", lw=1.2)
     ax.set_xlim(min(-0.05, ax.get_xlim()[0]), ax.get_xlim()[1] * 1.5)
-    return finish(fig, ax, lang, xlabel, ylabel, caption=caption)
+    finish(fig, ax, lang, xlabel, ylabel, legend=False, caption=caption)
+    legend_below(fig)
+    return fig
 
 
 def pole_pairs(points, lang: str, *, labels, xlabel: str, ylabel: str, caption: str | None = None):
@@ -108,7 +115,8 @@ def pole_pairs(points, lang: str, *, labels, xlabel: str, ylabel: str, caption: 
         ax.annotate("", second, xytext=first, arrowprops=dict(arrowstyle="->", color=COLORS[j], lw=2))
         ax.annotate(name, first, xytext=(12, 8), textcoords="offset points", color=COLORS[j], fontsize=SLIDE_FONT_PT)
     ax.set_xlim(0, 1.6 * ax.get_xlim()[1])
-    ax.set_ylim(0, 1.3 * ax.get_ylim()[1])
+    top = 1.3 * ax.get_ylim()[1]
+    ax.set_ylim(-0.06 * top, top)  # a little below 0: the two axes' zero labels do not meet in the corner
     handles = [Line2D([], [], ls="", marker="o", ms=14, color="0.3", label=labels[0]),
                Line2D([], [], ls="", marker="s", ms=14, color="0.3", mfc="white", mew=3, label=labels[1])]
     finish(fig, ax, lang, xlabel, ylabel, legend=False, caption=caption)
@@ -116,11 +124,13 @@ def pole_pairs(points, lang: str, *, labels, xlabel: str, ylabel: str, caption: 
     return fig
 
 
-def curves(lines, lang: str, *, xlabel: str, ylabel: str, caption: str | None = None, bands=(), marks=()):
+def curves(lines, lang: str, *, xlabel: str, ylabel: str, caption: str | None = None, bands=(), marks=(), levels=()):
     """Line curves: ``lines`` is ((x, y, label, colour, style), …); ``bands`` ((x0, x1, colour), …) tint the
     x ranges named in the slide's notes (e.g. beyond V_MO); ``marks``: x values drawn as a dotted line (the
-    slide's flight point)."""
+    slide's flight point); ``levels``: ((y, label), …) drawn as dashed limits (a stabiliser's stop)."""
     fig, ax = slide_figure()
+    for y, label in levels:
+        ax.axhline(y, color="#D55E00", ls="--", lw=2.5, label=label)
     for x0, x1, colour in bands:
         ax.axvspan(x0, x1, color=colour, alpha=0.1)
     for x in marks:
@@ -141,20 +151,43 @@ def polars(parabolas, lang: str, *, xlabel: str, ylabel: str, caption: str | Non
         ax.plot([0.0, 2 * cd0 * 1.4], [0.0, cl_best * 1.4], ":", color=COLORS[j], lw=2)
         ax.plot([2 * cd0], [cl_best], "o", color=COLORS[j], ms=11)
     ax.set_xlim(0, None)
-    ax.set_ylim(0, 1.5)
+    ax.set_ylim(-0.08, 1.5)  # a little below 0: the two axes' zero labels do not meet in the corner
     return finish(fig, ax, lang, xlabel, ylabel, caption=caption)
 
 
 def scatter_names(x, y, names, lang: str, *, xlabel: str, ylabel: str, caption: str | None = None):
     """One point per aircraft, named beside it (two quantities of the fleet against each other)."""
     fig, ax = slide_figure()
-    for j, (xi, yi, name) in enumerate(zip(x, y, names)):
+    for j, (xi, yi) in enumerate(zip(x, y)):
         ax.plot([xi], [yi], "o", ms=14, color=COLORS[j % len(COLORS)])
-        ax.annotate(name, (xi, yi), xytext=(10, 6 if j % 2 == 0 else -24), textcoords="offset points", fontsize=SLIDE_FONT_PT)
     dx, dy = np.ptp(x) or 0.1 * max(x), np.ptp(y) or 0.1 * max(y)
-    ax.set_xlim(min(x) - 0.15 * dx, max(x) + 0.45 * dx)
-    ax.set_ylim(min(y) - 0.2 * dy, max(y) + 0.3 * dy)
-    return finish(fig, ax, lang, xlabel, ylabel, legend=False, caption=caption)
+    ax.set_xlim(min(x) - 0.3 * dx, max(x) + 0.45 * dx)
+    ax.set_ylim(min(y) - 0.25 * dy, max(y) + 0.3 * dy)
+    finish(fig, ax, lang, xlabel, ylabel, legend=False, caption=caption)
+    _name_points(ax, x, y, names)
+    return fig
+
+
+#: Where a point's name may go, in the order tried (offset points: right above, right below, left above, left below).
+NAME_OFFSETS = ((10, 6), (10, -26), (-10, 6), (-10, -26))
+
+
+def _name_points(ax, x, y, names) -> None:
+    """Each point's name beside it, on the first side where it overlaps no name already written."""
+    from flightdyn.plotting.style import drawn
+
+    renderer, placed = drawn(ax.figure), []
+    for xi, yi, name in zip(x, y, names):
+        for dx, dy in NAME_OFFSETS:
+            label = ax.annotate(name, (xi, yi), xytext=(dx, dy), textcoords="offset points", fontsize=SLIDE_FONT_PT,
+                                ha="left" if dx > 0 else "right")
+            box = label.get_window_extent(renderer)
+            if not any(box.overlaps(other) for other in placed):
+                break
+            label.remove()
+        else:
+            label = ax.annotate(name, (xi, yi), xytext=NAME_OFFSETS[0], textcoords="offset points", fontsize=SLIDE_FONT_PT)
+        placed.append(label.get_window_extent(renderer))
 
 
 def envelope_map(m: dict, lang: str, *, labels: dict, xlabel: str, ylabel: str, caption: str | None = None):

@@ -88,7 +88,7 @@ def trimmed_polar_chart(study, fig, lang: str, ax=None):
         c = numbers["cl_at_max_ld"][f"{m:g}"]
         a.plot([0, c / v * 1.6], [0, 1.6 * c], ls=":", color=a.lines[-1].get_color(), lw=1.3)
         a.plot(c / v, c, "o", color=a.lines[-1].get_color(),
-               label=f"{text('max_ld', lang)} {locale(lang).number(v, 1)} (α_e = {locale(lang).angle(np.rad2deg(alpha))})")
+               label=f"{text('max_ld', lang)} {locale(lang).quantity('lift_to_drag', v)} (α_e = {locale(lang).angle(np.rad2deg(alpha))})")
     a.set_xlim(0, None)
     label_axes(a, text("cde", lang), text("cle", lang), _title(study, lang))
 

@@ -47,10 +47,15 @@ def finish(fig, ax, lang: str, xlabel: str, ylabel: str, legend: bool = True, lo
     return fig
 
 
-def legend_below(fig, lang: str = "", *, handles=None, ncol: int = 2):
-    """The figure's legend under its panel, centred on the figure (outside the data: bars, maps, many entries)."""
+def legend_below(fig, *, handles=None, ncol: int | None = None):
+    """The figure's legend under its panel, centred on the figure (outside the data: bars, maps, many entries), in
+    ``ncol`` columns, by default two unless a label is too long for half the figure's width."""
+    from flightdyn.plotting.style import LEGEND_COLUMN_CHARS
+
     ax = fig.axes[0]
     handles = handles if handles is not None else ax.get_legend_handles_labels()[0]
+    if ncol is None:
+        ncol = 2 if max(len(h.get_label()) for h in handles) <= LEGEND_COLUMN_CHARS else 1
     return fig.legend(handles=handles, loc="outside lower center", ncol=ncol, fontsize=SLIDE_FONT_PT, frameon=False)
 
 
@@ -95,7 +100,8 @@ def _report_chart(chart, study, lang: str, loc: str, *, positive_y: bool = False
         chart(study, fig, lang, ax)
     ax.set_title("")
     if positive_y:  # the slide shows the branch it speaks of, with room above it for the legend
-        ax.set_ylim(0, 1.65 * ax.get_ylim()[1])
+        top = 1.65 * ax.get_ylim()[1]
+        ax.set_ylim(-0.06 * top, top)  # a little below 0: the two axes' zero labels do not meet in the corner
     if fig.get_suptitle():
         fig.suptitle("")
     return finish(fig, ax, lang, xlabel or ax.get_xlabel(), ylabel or ax.get_ylabel(), loc=loc, caption=caption)
@@ -174,6 +180,8 @@ def short_period_eigenvalues(study, lang: str, caption: str | None = None):
         ax.plot(lam.real, lam.imag, "o", ms=8, color=COLORS[j], alpha=0.8,
                 label=f"m_s = {locale(lang).shortest(ms)}")
     ax.axvline(0.0, color="0.3", lw=1.2)
+    top = 1.12 * max(abs(v) for v in ax.get_ylim())  # symmetric, a margin above the lowest tick: the corner stays clear
+    ax.set_ylim(-top, top)
     return finish(fig, ax, lang, _label("real", lang), _label("imag", lang), loc="center left", caption=caption)
 
 

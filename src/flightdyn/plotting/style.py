@@ -84,36 +84,85 @@ def drawn(fig):
 
 
 def points_under(ax, box) -> int:
-    """How many drawn data points of ``ax`` (its lines' vertices and its scatters' offsets) lie inside ``box``
-    (display coordinates)."""
+    """How many drawn data points of ``ax`` lie inside ``box`` (display coordinates): its scatters' offsets, its
+    markers, and its lines sampled every :data:`LINE_STEP_PX` along each segment (a legend on a curve between
+    two vertices covers data too)."""
     import numpy as np
 
     count = 0
-    series = [line.get_xydata() for line in ax.get_lines()] + [c.get_offsets() for c in ax.collections]
-    for xy in series:
-        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-        xy = xy[np.isfinite(xy).all(axis=1)]
-        if xy.size:
-            pts = ax.transData.transform(xy)
-            count += int(((pts[:, 0] > box.x0) & (pts[:, 0] < box.x1) & (pts[:, 1] > box.y0) & (pts[:, 1] < box.y1)).sum())
+    for line in ax.get_lines():
+        xy = np.asarray(line.get_xydata(), dtype=float).reshape(-1, 2)
+        pts = line.get_transform().transform(xy)
+        if line.get_linestyle() not in ("None", "", " ", "none") and len(pts) > 1:
+            pts = _sampled(pts)
+        count += _inside(pts, box)
+    for c in ax.collections:
+        count += _inside(ax.transData.transform(np.asarray(c.get_offsets(), dtype=float).reshape(-1, 2)), box)
     return count
+
+
+#: The spacing of the samples taken along a plotted line by :func:`points_under` (display pixels).
+LINE_STEP_PX = 4.0
+
+
+def _sampled(pts):
+    """Points every :data:`LINE_STEP_PX` along the polyline ``pts`` (display coordinates; gaps at NaN kept)."""
+    import numpy as np
+
+    out = [pts[:1]]
+    for a, b in zip(pts[:-1], pts[1:]):
+        if not (np.isfinite(a).all() and np.isfinite(b).all()):
+            continue
+        n = int(np.hypot(*(b - a)) // LINE_STEP_PX) + 1
+        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
+    return np.concatenate(out)
+
+
+def _inside(pts, box) -> int:
+    import numpy as np
+
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    return int(((pts[:, 0] > box.x0) & (pts[:, 0] < box.x1) & (pts[:, 1] > box.y0) & (pts[:, 1] < box.y1)).sum())
 
 
 #: The longest legend label that still lets a legend under the figure take two columns.
 LEGEND_COLUMN_CHARS = 26
 
 
-def legend_off_data(ax, **legend_kw):
-    """The legend of ``ax`` where it covers no data point: the first of :data:`LEGEND_PLACES` that is free, else
-    under the figure, in one column if a label is long (issue 26: no legend on the data)."""
+def legend_off_data(ax, handles=None, labels=None, **legend_kw):
+    """The legend of ``ax`` (its ``handles`` and ``labels``, by default those of its artists) where it covers no
+    data point: the first of :data:`LEGEND_PLACES` that is free, else outside the data — under the figure (one
+    panel; one column if a label is long) or right of its panel (issue 26: no legend on the data)."""
+    if handles is None:
+        handles, labels = ax.get_legend_handles_labels()
+    renderer = drawn(ax.figure)  # drawn once: a legend's box is then measured without drawing the figure again
     for place in LEGEND_PLACES:
-        legend = ax.legend(loc=place, **legend_kw)
-        if points_under(ax, legend.get_window_extent(drawn(ax.figure))) == 0:
+        legend = ax.legend(handles, labels, loc=place, **legend_kw)
+        if points_under(ax, legend.get_window_extent(renderer)) == 0:
             return legend
     legend.remove()
-    handles, labels = ax.get_legend_handles_labels()
+    if len(ax.figure.axes) > 1:
+        return ax.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0), **legend_kw)
     ncol = 2 if max(map(len, labels)) <= LEGEND_COLUMN_CHARS else 1
     return ax.figure.legend(handles, labels, loc="outside lower center", ncol=ncol, frameon=False, **legend_kw)
+
+
+def place_legends(fig):
+    """Every legend of ``fig`` that covers a plotted point moved where it covers none (:func:`legend_off_data`),
+    with its entries, size and columns: the last step of every study's figure."""
+    renderer = None
+    for ax in fig.axes:
+        legend = ax.get_legend()
+        if legend is None or not legend.get_visible():
+            continue
+        renderer = renderer or drawn(fig)
+        if points_under(ax, legend.get_window_extent(renderer)) == 0:
+            continue
+        texts = legend.get_texts()
+        kw = dict(fontsize=texts[0].get_fontsize() if texts else None, ncols=legend._ncols)
+        legend_off_data(ax, list(legend.legend_handles), [t.get_text() for t in texts], **kw)
+        renderer = None  # the figure changed: measure the next panel on a new drawing
+    return fig
 
 
 def loading_title(static_margin, mass_coeff, lang: str) -> str:

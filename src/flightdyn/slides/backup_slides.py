@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.slides.deck import Slide, Table
-from flightdyn.slides.text import g, num, pct, say, text_slide, unit
+from flightdyn.slides.text import g, num, pct, period, say, text_slide
 from flightdyn.core.status import Status
 
 
@@ -45,12 +45,12 @@ def session3(F, lang):
     lan = F.numbers("s3q1")["lanchester_s"]
     trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
-    v = dict(p_period_a4_s=unit(p['period_a4_s'], 0, 's', lang), p_period_a5_s=num(p['period_a5_s'], 1, lang),
-             p_period_sim_s=num(p['period_sim_s'], 1, lang), w=num(w, 2, lang), z=num(z, 2, lang))
+    v = dict(p_period_a4_s=period(p['period_a4_s'], lang, "s"), p_period_a5_s=period(p['period_a5_s'], lang),
+             p_period_sim_s=period(p['period_sim_s'], lang), w=num(w, 2, lang), z=num(z, 2, lang))
     table = Table((say("backup_slides.session3.phugoid_period_from", lang), say("words.period_s", lang)),
-                  ((say("backup_slides.session3.a4_eigenvalues", lang), num(p["period_a4_s"], 1, lang)),
-                   (say("backup_slides.session3.a5_eigenvalues_with_h", lang), num(p["period_a5_s"], 1, lang)),
-                   (say("backup_slides.session3.non_linear_simulation", lang), num(p["period_sim_s"], 1, lang)),
+                  ((say("backup_slides.session3.a4_eigenvalues", lang), period(p["period_a4_s"], lang)),
+                   (say("backup_slides.session3.a5_eigenvalues_with_h", lang), period(p["period_a5_s"], lang)),
+                   (say("backup_slides.session3.non_linear_simulation", lang), period(p["period_sim_s"], lang)),
                    ("Lanchester π√2 V/g", num(lan, 1, lang))))
     return text_slide("backup", "backup_slides.session3", lang, v, table=table)
 

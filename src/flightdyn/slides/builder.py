@@ -31,6 +31,10 @@ GREY = (0x59, 0x59, 0x59)
 #: The footer that names a slide's speakers: under the picture (which ends at BODY_TOP_IN + 5.45 in), at the
 #: smallest size of the deck.
 FOOTER_TOP_IN, FOOTER_PT = 7.16, 18
+#: The plan slide: two columns of the parts and their slides' titles, at the decks' smallest size; the characters
+#: of a column's line (DejaVu Sans, about 0.55 em a glyph).
+OUTLINE_PT, OUTLINE_GAP_IN = 18, 0.4
+OUTLINE_CHARS = int((SLIDE_SIZE_IN[0] - 2 * MARGIN_IN - OUTLINE_GAP_IN) / 2 * 72 / (0.55 * OUTLINE_PT))
 FIXED_DATE = dt.datetime(2000, 1, 1, 0, 0, 0)
 LANG_TAGS = {"fr": "fr-FR", "en": "en-GB"}
 
@@ -113,7 +117,9 @@ def _add_slide(prs, spec: Slide, lang: str) -> None:
                   bold=True, color=DARK)
         body_height = SLIDE_SIZE_IN[1] - BODY_TOP_IN - 0.3
         visual = spec.figure is not None or spec.table is not None
-        if spec.bullets:
+        if spec.outline:
+            _outline(slide, spec.outline, body_height, lang)
+        elif spec.bullets:
             width = LEFT_WIDTH_IN if visual else width_all
             _text_box(slide, MARGIN_IN, BODY_TOP_IN, width, body_height, list(spec.bullets),
                       BODY_PT if visual else WIDE_BODY_PT, lang, bullets=True)
@@ -132,6 +138,31 @@ def _add_slide(prs, spec: Slide, lang: str) -> None:
         _text_box(slide, MARGIN_IN, FOOTER_TOP_IN, SLIDE_SIZE_IN[0] - 2 * MARGIN_IN, SLIDE_SIZE_IN[1] - FOOTER_TOP_IN,
                   [footer], FOOTER_PT, lang, color=GREY)
     slide.notes_slide.notes_text_frame.text = spec.notes
+
+
+def outline_columns(outline) -> tuple[tuple, tuple]:
+    """The plan's parts in two columns, cut where the two hold about as many lines (a part stays whole)."""
+    weight = [1 + sum(-(-len(t) // OUTLINE_CHARS) for t in titles) for _, titles in outline]
+    cut = min(range(1, len(outline) + 1), key=lambda k: abs(sum(weight[:k]) - sum(weight[k:])))
+    return tuple(outline[:cut]), tuple(outline[cut:])
+
+
+def _outline(slide, outline, height, lang) -> None:
+    """The plan slide: each part in bold, its slides' titles under it, in two columns at :data:`OUTLINE_PT`."""
+    from pptx.util import Pt
+
+    width = (SLIDE_SIZE_IN[0] - 2 * MARGIN_IN - OUTLINE_GAP_IN) / 2
+    for k, parts in enumerate(outline_columns(outline)):
+        box = _text_box(slide, MARGIN_IN + k * (width + OUTLINE_GAP_IN), BODY_TOP_IN, width, height, [], OUTLINE_PT, lang)
+        frame, first = box.text_frame, True
+        for part, titles in parts:
+            for text, bold in [(part, True)] + [("– " + t, False) for t in titles]:
+                para = frame.paragraphs[0] if first else frame.add_paragraph()
+                first = False
+                para.space_before = Pt(OUTLINE_PT * 0.6 if bold and para is not frame.paragraphs[0] else 2)
+                run = para.add_run()
+                run.text = text
+                _style_run(run, OUTLINE_PT, lang, bold=bold, color=DARK if bold else None)
 
 
 def presentation(deck: Deck):

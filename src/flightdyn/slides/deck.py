@@ -42,6 +42,8 @@ class Slide:
         At most one of ``figure`` and ``table``.
     speakers : tuple of str
         Who says this slide, in order (empty unless the talk is shared: :mod:`flightdyn.slides.speakers`).
+    outline : tuple of (str, tuple of str)
+        The plan slide's parts, each with the titles of its slides (empty on every other slide).
     """
 
     kind: str
@@ -51,6 +53,7 @@ class Slide:
     figure: Callable | None = field(default=None, repr=False)
     table: Table | None = None
     speakers: tuple[str, ...] = ()
+    outline: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     def __post_init__(self):
         if self.figure is not None and self.table is not None:

@@ -14,7 +14,7 @@ from flightdyn.envelope import STATUS_CODES
 from flightdyn.plotting import deck_views as views
 from flightdyn.slides.deck import Slide
 from flightdyn.slides.response_slides import level_segments
-from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
+from flightdyn.slides.text import g, lift_to_drag as ld_written, num, pct, say, share_of, text_slide, unit
 
 
 def _names(fleet):
@@ -55,10 +55,10 @@ def stall(fleet, lang):
     v = dict(hi_v_lo_v=num(hi_v - lo_v, 1, lang), slo_v=num(slo_v, 2, lang), slo_n=slo_n, shi_v=num(shi_v, 2, lang),
              shi_n=shi_n, lo_v=num(lo_v, 1, lang), lo_n=lo_n, hi_v=num(hi_v, 1, lang), hi_n=hi_n)
     stall = [f.numbers("s1q2")["stall_alpha_deg"] for f in fleet]
-    label = say("fleet_slides.stall.stall_angle", lang)
-    return text_slide("content", "fleet_slides.stall", lang, v, figure=lambda lang: views.bars(
-        _names(fleet), {label: stall}, lang, ylabel=label, values={label: [num(x, 1, lang) + "°" for x in stall]}, zoom=True,
-        caption=say("fleet_slides.stall.caption", lang, **v)))
+    slope = [f.numbers("s1q2")["cl_alpha_per_rad"] for f in fleet]
+    return text_slide("content", "fleet_slides.stall", lang, v, figure=lambda lang: views.scatter_names(
+        slope, stall, _names(fleet), lang, xlabel=say("fleet_slides.stall.slope", lang),
+        ylabel=say("fleet_slides.stall.stall_angle", lang), caption=say("fleet_slides.stall.caption", lang, **v)))
 
 
 def lift_to_drag(fleet, lang):
@@ -67,14 +67,13 @@ def lift_to_drag(fleet, lang):
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: ld(f, 0))
     losses = [ld(f, 1) / ld(f, 0) - 1 for f in fleet]
     m0, m1 = (fleet[0].summary["max_lift_to_drag"][i]["static_margin"] for i in (0, 1))
-    v = dict(hi_n=hi_n, hi_v=num(hi_v, 1, lang), losses=pct(-max(losses), 0, lang),
-             losses_2=pct(-min(losses), 0, lang), m1=g(m1, lang), m0=g(m0, lang), hi_v_2=num(hi_v, 2, lang),
-             lo_n=lo_n, lo_v=num(lo_v, 2, lang), lo_v_2=num(lo_v, 1, lang))
+    v = dict(hi_n=hi_n, hi_v=ld_written(hi_v, lang), losses=pct(-max(losses), 0, lang),
+             losses_2=pct(-min(losses), 0, lang), m1=g(m1, lang), m0=g(m0, lang), lo_n=lo_n, lo_v=ld_written(lo_v, lang))
     first, second = f"m_s = {g(m0, lang)}", f"m_s = {g(m1, lang)}"
     series = {first: [ld(f, 0) for f in fleet], second: [ld(f, 1) for f in fleet]}
     return text_slide("content", "fleet_slides.lift_to_drag", lang, v, figure=lambda lang: views.bars(
         _names(fleet), series, lang, ylabel=say("fleet_slides.lift_to_drag.maximum_l_d", lang),
-        values={first: [num(x, 1, lang) for x in series[first]]}, caption=say("fleet_slides.lift_to_drag.caption", lang, **v)))
+        values={first: [ld_written(x, lang) for x in series[first]]}, caption=say("fleet_slides.lift_to_drag.caption", lang, **v)))
 
 
 def trim_counts(fleet, lang):

@@ -6,12 +6,14 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.core.status import Status
+from flightdyn.i18n import locale
 from flightdyn.plotting import deck_views as views, slides as figures
 from flightdyn.plotting.style import COLORS
+from flightdyn.qualities.phr_limits import A320_THS_LIMITS as THS_LIMITS
 from flightdyn.slides.deck import Slide
 from flightdyn.slides.facts import margin_facts
 from flightdyn.slides.response_slides import level_segments
-from flightdyn.slides.text import deg, g, num, say, text_slide
+from flightdyn.slides.text import deg, g, num, pct, period, say, text_slide
 
 
 def _margins(F):
@@ -42,9 +44,15 @@ def trim(F, lang):
     for j, ms in enumerate((lo, hi)):
         trimmed = at.sel(static_margin=ms).where(at.status.sel(static_margin=ms) != Status.NO_EQUILIBRIUM)
         lines.append((at.mach.values, np.rad2deg(trimmed.dphr.values), f"m_s = {g(ms, lang)}", COLORS[j], "-o"))
+    travel_deg = np.rad2deg(THS_LIMITS.travel_min)  # the stabiliser's nose-up stop, flagged where a trim passes it
+    dphr_hi = np.rad2deg(F.at_point("dphr", static_margin=hi))
+    flag = dict(travel=locale(lang).angle(travel_deg, 1), dphr_hi=locale(lang).angle(dphr_hi, 1))
+    caption = (say("margin_slides.trim.caption_beyond_travel", lang, **v, **flag) if dphr_hi < travel_deg
+               else say("margin_slides.trim.caption", lang, **v))
+    levels = ((travel_deg, say("margin_slides.trim.travel", lang, **flag)),)
     return text_slide("content", "margin_slides.trim", lang, v, figure=lambda lang: views.curves(
-        lines, lang, xlabel=say("figures.mach", lang), ylabel=say("figures.dphre_deg", lang),
-        caption=say("margin_slides.trim.caption", lang, **v), marks=(p["mach"],)))
+        lines, lang, xlabel=say("figures.mach", lang), ylabel=say("figures.dphre_deg", lang), caption=caption,
+        marks=(p["mach"],), levels=levels))
 
 
 def short_period(F, lang):
@@ -73,10 +81,10 @@ def modes(F, lang):
     sig = {ms: sp[ms]["sp_wn"] * sp[ms]["sp_zeta"] for ms in (lo, hi)}
     v = dict(sp_zeta_sp_lo=num(sp[lo]['sp_zeta'], 2, lang), sp_zeta_sp_hi=num(sp[hi]['sp_zeta'], 2, lang),
              lo=g(lo, lang), sp_wn_sp_lo=num(sp[lo]['sp_wn'], 2, lang), hi=g(hi, lang),
-             sp_wn_sp_hi=num(sp[hi]['sp_wn'], 2, lang), period_sim_s_ph_lo=num(ph[lo]['period_sim_s'], 1, lang),
-             period_sim_s_ph_hi=num(ph[hi]['period_sim_s'], 1, lang),
-             at_point_ph_zeta_lo=num(F.at_point('ph_zeta', static_margin=lo), 3, lang),
-             at_point_ph_zeta_hi=num(F.at_point('ph_zeta', static_margin=hi), 3, lang), sig_lo=num(sig[lo], 2, lang),
+             sp_wn_sp_hi=num(sp[hi]['sp_wn'], 2, lang), period_sim_s_ph_lo=period(ph[lo]['period_sim_s'], lang),
+             period_sim_s_ph_hi=period(ph[hi]['period_sim_s'], lang),
+             ph_change=pct(ph[hi]["period_sim_s"] / ph[lo]["period_sim_s"] - 1, 0, lang),
+             lanchester=period(ph[lo]["lanchester_s"], lang), sig_lo=num(sig[lo], 2, lang),
              sig_hi=num(sig[hi], 2, lang))
     runs = [mf[ms]["s3q2"].data.sel(model="non-linear") for ms in (lo, hi)]
     labels = tuple(say("margin_slides.modes.run", lang, m_s=g(ms, lang), zeta=num(sp[ms]["sp_zeta"], 2, lang)) for ms in (lo, hi))

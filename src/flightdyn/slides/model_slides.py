@@ -12,7 +12,7 @@ from flightdyn.core.status import Status
 from flightdyn.i18n import locale
 from flightdyn.plotting import deck_views as views, slides as figures
 from flightdyn.plotting.style import COLORS
-from flightdyn.slides.text import deg, g, num, pct, say, sci, text_slide
+from flightdyn.slides.text import deg, g, lift_to_drag, num, pct, say, sci, text_slide
 
 
 def stall(F, lang):
@@ -43,10 +43,9 @@ def polar(F, lang):
     (lo, hi) = F.summary["max_lift_to_drag"][:2]
     drop = hi["value"] / lo["value"] - 1.0
     spread = s.numbers["drag_spread_at_equal_lift"]
-    v = dict(lo=num(lo['value'], 1, lang), lo_static_margin=g(lo['static_margin'], lang),
-             hi=num(hi['value'], 1, lang), hi_static_margin=g(hi['static_margin'], lang),
-             lo_2=num(lo['value'], 2, lang), lo_alpha_rad=deg(lo['alpha_rad'], 1, lang),
-             hi_2=num(hi['value'], 2, lang), drop=pct(drop, 0, lang), spread=pct(spread, 0, lang))
+    v = dict(lo=lift_to_drag(lo['value'], lang), lo_static_margin=g(lo['static_margin'], lang),
+             hi=lift_to_drag(hi['value'], lang), hi_static_margin=g(hi['static_margin'], lang),
+             lo_alpha_rad=deg(lo['alpha_rad'], 1, lang), drop=pct(drop, 0, lang), spread=pct(spread, 0, lang))
     return text_slide("content", "model_slides.polar", lang, v, figure=lambda lang: figures.polar(s, lang))
 
 

@@ -15,7 +15,7 @@ from flightdyn.i18n import text, translate
 from flightdyn.plotting import deck_views as views
 from flightdyn.plotting.style import COLORS
 from flightdyn.slides.deck import Slide
-from flightdyn.slides.text import g, num, pct, say, text_slide
+from flightdyn.slides.text import g, lift_to_drag, num, pct, period, say, text_slide
 
 
 def check_references(aircraft) -> None:
@@ -104,7 +104,7 @@ def polar(F, lang):
     """v2: maximum L/D and the fitted polar against OpenAP's."""
     n = _v(F, "v2")
     ld, p = n["ld_max"], n["polar"]
-    v = dict(ld_seed=num(ld['seed'], 1, lang), ld_openap=num(ld['openap'], 1, lang),
+    v = dict(ld_seed=lift_to_drag(ld['seed'], lang), ld_openap=lift_to_drag(ld['openap'], lang),
              p_seed_cd0_openap_cd0=num(p['seed_cd0'] / p['openap_cd0'], 1, lang), p_seed_k=num(p['seed_k'], 4, lang),
              p_openap_k=num(p['openap_k'], 4, lang), p_seed_cd0=num(p['seed_cd0'], 4, lang),
              p_openap_cd0=num(p['openap_cd0'], 4, lang), ld_cl_seed=num(ld['cl_seed'], 2, lang),
@@ -181,15 +181,15 @@ def phugoid(F, lang):
     """v3: the phugoid periods of both models, with and without altitude, and JSBSim's pulse fit."""
     p0 = _jsbsim_points(F)[0]
     a4, a5, j4, j5, fit = (p0[k] for k in ("ph_period_seed_a4_s", "ph_period_seed_a5_s", "ph_period_jsbsim_a4_s", "ph_period_jsbsim_a5_s", "ph_period_pulse_s"))
-    v = dict(j4=num(j4, 0, lang), j5=num(j5, 0, lang), a4=num(a4, 0, lang), a5=num(a5, 0, lang),
-             j4_2=num(j4, 1, lang), j5_2=num(j5, 1, lang), fit=num(fit, 1, lang), j5_j4=pct(j5 / j4 - 1, 0, lang),
-             a5_a4=pct(a5 / a4 - 1, 0, lang), a5_j5=pct(a5 / j5 - 1, 0, lang), a5_2=num(a5, 1, lang),
+    v = dict(j4=period(j4, lang), j5=period(j5, lang), a4=period(a4, lang), a5=period(a5, lang),
+             j4_2=period(j4, lang), j5_2=period(j5, lang), fit=period(fit, lang), j5_j4=pct(j5 / j4 - 1, 0, lang),
+             a5_a4=pct(a5 / a4 - 1, 0, lang), a5_j5=pct(a5 / j5 - 1, 0, lang), a5_2=period(a5, lang),
              j5_fit=pct(abs(j5 / fit - 1), 1, lang))
     names = (say("reality_slides.phugoid.4_states", lang), say("reality_slides.phugoid.5_states_with_h", lang),
              say("reality_slides.phugoid.non_linear_pulse_fit", lang))
     course, jsbsim = say("words.course_model", lang), "JSBSim"
     series = {course: [a4, a5, np.nan], jsbsim: [j4, j5, fit]}
-    values = {course: [num(a4, 0, lang), num(a5, 0, lang)], jsbsim: [num(x, 0, lang) for x in (j4, j5, fit)]}
+    values = {course: [period(a4, lang), period(a5, lang)], jsbsim: [period(x, lang) for x in (j4, j5, fit)]}
     return text_slide("content", "reality_slides.phugoid", lang, v, figure=lambda lang: views.bars(
         names, series, lang, ylabel=say("reality_slides.phugoid.phugoid_period_s", lang), values=values))
 

@@ -9,7 +9,7 @@ from flightdyn.core.status import Status
 from flightdyn.i18n import locale
 from flightdyn.plotting import deck_views as views, slides as figures
 from flightdyn.slides.deck import Slide
-from flightdyn.slides.text import g, num, pct, say, text_slide, unit, share_of
+from flightdyn.slides.text import g, num, pct, period, say, share_of, text_slide, unit
 
 
 def _labels(lang, *names):
@@ -25,9 +25,9 @@ def modes_table(F, lang):
     p = F.point
     h = num(p["altitude"], 0, lang)
     unstable = F.numbers("s2q5")["unstable_points"]
-    v = dict(sp_T=unit(sp_T, 1, 's', lang), ph_T=unit(ph_T, 0, 's', lang), h=h, p_mach=g(p['mach'], lang),
+    v = dict(sp_T=period(sp_T, lang, "s"), ph_T=period(ph_T, lang, "s"), h=h, p_mach=g(p['mach'], lang),
              p_static_margin=g(p['static_margin'], lang), sp_wn=num(sp_wn, 2, lang), sp_z=num(sp_z, 2, lang),
-             sp_T_2=num(sp_T, 1, lang), ph_T_2=num(ph_T, 0, lang), ph_z=num(ph_z, 3, lang),
+             sp_T_2=period(sp_T, lang), ph_T_2=period(ph_T, lang), ph_z=num(ph_z, 3, lang),
              ph_T_sp_T=num(ph_T / sp_T, 0, lang), p_mass_coeff=g(p['mass_coeff'], lang))
     title = say("response_slides.modes_table.title", lang, **v)
     bullets = (say("response_slides.modes_table.bullets.0", lang, **v),
@@ -66,10 +66,10 @@ def phugoid(F, lang):
     s = F.studies["s3q1"]
     p = F.summary["phugoid"]
     a4, a5, sim = p["period_a4_s"], p["period_a5_s"], p["period_sim_s"]
-    v = dict(sim=unit(sim, 1, 's', lang), a4_sim=pct(a4 / sim - 1, 0, lang), a4=num(a4, 1, lang),
-             sim_2=num(sim, 1, lang), a5=num(a5, 1, lang), V_a_error_a4_s=pct(s.numbers['error_a4']['V_a'], 0, lang),
-             V_a_error_a5_s=pct(s.numbers['error_a5']['V_a'], 1, lang), a4_2=unit(a4, 1, 's', lang),
-             a5_2=unit(a5, 1, 's', lang))
+    v = dict(sim=period(sim, lang, "s"), a4_sim=pct(a4 / sim - 1, 0, lang), a4=period(a4, lang),
+             sim_2=period(sim, lang), a5=period(a5, lang), V_a_error_a4_s=pct(s.numbers['error_a4']['V_a'], 0, lang),
+             V_a_error_a5_s=pct(s.numbers['error_a5']['V_a'], 1, lang), a4_2=period(a4, lang, "s"),
+             a5_2=period(a5, lang, "s"))
     runs = [s.data.sel(model=m) for m in ("non-linear", "linear A4", "linear A5")]
     return text_slide("content", "response_slides.phugoid", lang, v, figure=lambda lang: figures.response(
         runs, lang, variable="V_a", labels=_labels(lang, "non-linear", "linear A4", "linear A5"),

@@ -14,7 +14,7 @@ import numpy as np
 
 from flightdyn.slides import backup_slides, fleet_slides as fl, margin_slides as ms, model_slides as m, reality_slides as rs, response_slides as r
 from flightdyn.slides.deck import Slide
-from flightdyn.slides.text import g, num, pct, say, text_slide, unit
+from flightdyn.slides.text import g, lift_to_drag, num, pct, period, say, text_slide
 
 
 @dataclass(frozen=True)
@@ -53,8 +53,9 @@ def _title(F, story: Story, lang: str) -> Slide:
     return Slide("title", title, opening, sub)
 
 
-def _plan(story: Story, argument: list[Slide], lang: str, budget_words: int = 150) -> Slide:
-    """The plan: the parts as bullets; the notes read the argument's titles, as many as fit ~65 s."""
+def _plan(story: Story, argument: list[Slide], lang: str, budget_words: int = 145) -> Slide:
+    """The plan: the parts, each with its slides' titles (the slide lists them all, the thesis read title by
+    title: issue 26, item 6); the notes read as many of the titles as fit ~65 s."""
     bullets = [say(text_id, lang) for text_id, _ in story.parts]
     groups, start = [], 0
     for _, count in story.parts:
@@ -74,7 +75,8 @@ def _plan(story: Story, argument: list[Slide], lang: str, budget_words: int = 15
     colon = " : " if lang == "fr" else ": "
     parts = [b + (colon + sep.join(c) if c else "") + "." for b, c in zip(bullets, chosen)]
     title = story.plan_title(lang)
-    return Slide("plan", title, " ".join([intro] + parts + [outro]), tuple(bullets))
+    outline = tuple((bullet, tuple(group)) for bullet, group in zip(bullets, groups))
+    return Slide("plan", title, " ".join([intro] + parts + [outro]), tuple(bullets), outline=outline)
 
 
 def build(F, story: Story, lang: str) -> list[Slide]:
@@ -89,9 +91,8 @@ def _phugoid(F, lang) -> dict:
     """The phugoid periods of ``summary.json`` as the storylines quote them (A4, A5, simulation)."""
     p = F.summary["phugoid"]
     a4, a5, sim = p["period_a4_s"], p["period_a5_s"], p["period_sim_s"]
-    return dict(ph_a4_0=num(a4, 0, lang), ph_sim_0=num(sim, 0, lang), ph_a5_1=num(a5, 1, lang), ph_sim_1=num(sim, 1, lang),
-                ph_a5_1s=unit(a5, 1, "s", lang), ph_sim_1s=unit(sim, 1, "s", lang), ph_sim_0s=unit(sim, 0, "s", lang),
-                ph_a4_error=pct(a4 / sim - 1, 0, lang))
+    return dict(ph_a4=period(a4, lang), ph_sim=period(sim, lang), ph_a5=period(a5, lang), ph_a5_s=period(a5, lang, "s"),
+                ph_sim_s=period(sim, lang, "s"), ph_a4_error=pct(a4 / sim - 1, 0, lang))
 
 
 # --- overview --------------------------------------------------------------------------------
@@ -111,7 +112,7 @@ def _overview_conclusion(F, lang):
     n5 = F.numbers("s3q5a")
     fixed, l1 = min(n5["brought_to_level1"].values()), n5["criteria_counts"]["a5"]["overall"]["level_1"]
     rate = n5["stabiliser_rate"]  # the designs flown through the stabiliser at its rate (issue 25, item 6)
-    v = dict(**_phugoid(F, lang), fixed=fixed, n5_fail_level1=n5['fail_level1'], ld=num(ld['value'], 1, lang),
+    v = dict(**_phugoid(F, lang), fixed=fixed, n5_fail_level1=n5['fail_level1'], ld=lift_to_drag(ld['value'], lang),
              c_no_equilibrium=c['no-equilibrium'], l1=l1, n5_ok_points=n5['ok_points'],
              rate_sat=rate["rate_saturated"], rate_flown=rate["flown"])
     return text_slide("conclusion", "storylines.overview_conclusion", lang, v)
@@ -140,7 +141,7 @@ def _fleet_conclusion(fleet, lang):
 
     span = span(over, lang)
     best = fleet[int(max(range(len(ld)), key=ld.__getitem__))].aircraft.name
-    v = dict(fixed=fixed, fails=fails, best=best, ld=num(max(ld), 1, lang), span=span)
+    v = dict(fixed=fixed, fails=fails, best=best, ld=lift_to_drag(max(ld), lang), span=span)
     return text_slide("conclusion", "storylines.fleet_conclusion", lang, v)
 
 
@@ -169,7 +170,7 @@ def _margin_thesis(F, lang):
     lo, hi = F.summary["max_lift_to_drag"][:2]
     w = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}[("static_margin", "ω_sp")]
     v = dict(lo_static_margin=g(lo['static_margin'], lang), hi_static_margin=g(hi['static_margin'], lang),
-             full_name=F.aircraft.full_name, lo=num(lo['value'], 1, lang), hi=num(hi['value'], 1, lang),
+             full_name=F.aircraft.full_name, lo=lift_to_drag(lo['value'], lang), hi=lift_to_drag(hi['value'], lang),
              w=num(w, 1, lang))
     title = say("storylines.margin_thesis.title", lang)
     notes = say("storylines.margin_thesis.notes", lang, **v)
@@ -180,9 +181,12 @@ def _margin_conclusion(F, lang):
     lo, hi = F.summary["max_lift_to_drag"][:2]
     trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
-    v = dict(hi_lo=pct(hi['value'] / lo['value'] - 1, 0, lang), w=num(w, 1, lang), z=num(z, 2, lang),
+    from flightdyn.slides.facts import margin_facts
+
+    periods = [mf["s3q1"].numbers["period_sim_s"] for _, mf in sorted(margin_facts(F.aircraft, F.keep).items())]
+    v = dict(hi_lo=pct(hi['value'] / lo['value'] - 1, 0, lang), ph_change=pct(periods[-1] / periods[0] - 1, 0, lang), w=num(w, 1, lang), z=num(z, 2, lang),
              lo_static_margin=g(lo['static_margin'], lang), hi_static_margin=g(hi['static_margin'], lang),
-             lo=num(lo['value'], 1, lang), hi=num(hi['value'], 1, lang), w_2=num(w, 2, lang))
+             lo=lift_to_drag(lo['value'], lang), hi=lift_to_drag(hi['value'], lang), w_2=num(w, 2, lang))
     return text_slide("conclusion", "storylines.margin_conclusion", lang, v)
 
 
@@ -207,7 +211,7 @@ def _reality_conclusion(F, lang):
     else:
         matched_m_s, mechanism_model = v["v3"].numbers["points"][1]["m_s"], v["v3"].numbers["model"]
     d, ld = v2["ratios"]["drag_ratio"]["median"], v2["ld_max"]
-    v = dict(d=num(d, 2, lang), ld_seed=num(ld['seed'], 1, lang), ld_openap=num(ld['openap'], 1, lang),
+    v = dict(d=num(d, 2, lang), ld_seed=lift_to_drag(ld['seed'], lang), ld_openap=lift_to_drag(ld['openap'], lang),
              outside_v1_grid=v1['grid']['outside'], p1_m_s=num(matched_m_s, 2, lang), mechanism_model=mechanism_model,
              points_v1_grid=v1['grid']['points'])
     return text_slide("conclusion", "storylines.reality_conclusion", lang, v)

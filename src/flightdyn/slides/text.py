@@ -10,7 +10,7 @@ from flightdyn.i18n import locale
 from flightdyn.slides.deck import Slide
 from flightdyn.studies.prose import du, fill, le, templates
 
-__all__ = ["deg", "du", "g", "le", "num", "pct", "say", "sci", "share_of", "text_slide", "unit"]
+__all__ = ["deg", "du", "g", "le", "lift_to_drag", "num", "pct", "period", "say", "sci", "share_of", "text_slide", "unit"]
 
 
 def num(value: float, digits: int = 1, lang: str = "en") -> str:
@@ -24,6 +24,16 @@ def num(value: float, digits: int = 1, lang: str = "en") -> str:
     '0.49'
     """
     return locale(lang).number(value, digits)
+
+
+def period(value_s: float, lang: str = "en", unit: str | None = None) -> str:
+    """A period (s) at its one rounding (:data:`~flightdyn.i18n.locales.QUANTITY_DECIMALS`), with ``unit`` if given."""
+    return locale(lang).quantity("period_s", value_s, unit)
+
+
+def lift_to_drag(value: float, lang: str = "en") -> str:
+    """A lift-to-drag ratio at its one rounding (:data:`~flightdyn.i18n.locales.QUANTITY_DECIMALS`)."""
+    return locale(lang).quantity("lift_to_drag", value)
 
 
 def pct(fraction: float, digits: int = 0, lang: str = "en") -> str:

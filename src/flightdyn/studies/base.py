@@ -66,9 +66,9 @@ class Study:
 
         fig = ax.figure if ax is not None else new_figure()
         own = self.plotter(self, fig, check_lang(lang), ax)
-        from flightdyn.plotting.style import localize
+        from flightdyn.plotting.style import localize, place_legends
 
-        return localize(own if own is not None else fig, lang)
+        return place_legends(localize(own if own is not None else fig, lang))
 
 
 def no_equilibrium_study(section: str, aircraft, reason: str) -> Study:

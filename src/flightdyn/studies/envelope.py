@@ -36,7 +36,8 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
 
     shares = listed("envelope.share", [{"status": translated(k), "pct": 100 * v}
                                        for k, v in status_share.items()])
-    axes_values = dict(mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
+    axes_values = dict(altitude_lo=ds.altitude.values[0], altitude_hi=ds.altitude.values[-1],
+                       mach_lo=ds.mach.values[0], mach_hi=ds.mach.values[-1], mass_coeff=mass_coeff,
                        static_margin=static_margin)
     numbers = {"status_share": status_share, "level_share": level_share, "static_margin": static_margin,
                "mass_coeff": mass_coeff}

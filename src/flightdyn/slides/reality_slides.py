@@ -75,7 +75,7 @@ def limits(F, lang):
     return Slide("content", title, notes, bullets, figure=lambda lang: views.envelope_map(
         m, lang, labels=labels, xlabel=text("mach", lang), ylabel=text("altitude_m", lang),
         caption=say("reality_slides.limits.caption", lang, outside=grid["outside"], points=grid["points"],
-                    shown=int((~np.asarray(m["seed_inside"])).sum()), loadings=grid["points"] // len(m["seed_inside"]))))
+                    shown=int((~np.asarray(m["seed_inside"])).sum()), loadings=grid["points"] // np.size(m["seed_inside"]))))
 
 
 def drag(F, lang):

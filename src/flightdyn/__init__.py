@@ -39,6 +39,7 @@ _EXPORTS = {  # public name -> the module that defines it, imported on first use
     "wind_shear": "simulation.trajectory",
     "simulate_batch": "simulation.batch", "monte_carlo": "simulation.montecarlo", "envelope_maps": "envelope",
     "validate": "validation", "real_limits": "model.limits", "inside_envelope": "model.limits",
+    "mode_shapes": "analysis.mode_shapes", "ModeShapes": "analysis.mode_shapes", "excite_mode": "simulation.excitation",
 
 }
 _PACKAGES = ("core", "model", "analysis", "qualities", "simulation", "turns", "envelope", "validation", "plotting",

@@ -103,6 +103,9 @@ class LinearModel(display.Displayed):
         u_e.
     status : str or ndarray
         The trim status of the point(s) (NaN matrices where there is no equilibrium).
+    mean_chord_m : float or ndarray or None
+        c̄ of the configuration (m): the length that makes the pitch rate dimensionless, q c̄ / (2 V_e), in the
+        mode shapes (:func:`flightdyn.analysis.mode_shapes.mode_shapes`).
     """
 
     A: np.ndarray
@@ -110,6 +113,7 @@ class LinearModel(display.Displayed):
     state: np.ndarray
     control: np.ndarray
     status: object = "ok"
+    mean_chord_m: object = None
 
     @property
     def A4(self) -> np.ndarray:
@@ -170,7 +174,7 @@ def linearize(trim_result: TrimResult) -> LinearModel:
     """
     a, b = jacobians(trim_result.state, trim_result.control, trim_result.configuration)
     return LinearModel(A=a, B=b, state=np.asarray(trim_result.state), control=np.asarray(trim_result.control),
-                       status=trim_result.status)
+                       status=trim_result.status, mean_chord_m=np.asarray(trim_result.configuration.mean_chord))
 
 
 def linear_table(lin) -> display.Table:

@@ -40,6 +40,10 @@ def register(sub) -> None:
                            formatter_class=argparse.RawDescriptionHelpFormatter)
         add_condition_arguments(p)
         p.add_argument("--json", action="store_true", help="print one JSON document")
+        if name == "modes":
+            p.add_argument("--shapes", action="store_true",
+                           help="also give each mode's shape: per state, the normalised eigenvector's magnitude and "
+                                "phase (theta = 1 rad at phase 0) and its participation factor, for A4 and A5")
         p.set_defaults(func=func)
 
     p = sub.add_parser(
@@ -147,6 +151,12 @@ def cmd_modes(args) -> int:
     tr = _do_trim(args)
     lin = linearize(tr)
     rec = modes_record(tr, lin, modes(lin), md5=modes(lin, order=5))
+    shapes = None
+    if getattr(args, "shapes", False) and rec["state"] is not None:
+        from flightdyn.analysis.mode_shapes import mode_shapes
+
+        shapes = mode_shapes(lin)
+        rec["shapes"] = shapes.to_record()
     if args.json:
         print_json(rec)
         return 0
@@ -156,6 +166,9 @@ def cmd_modes(args) -> int:
         lines += [f"  {re:+.6f} {im:+.6f}j" for re, im in rec["eigenvalues"]]
         lines += [_mode_line("short period", rec["short_period"]), _mode_line("phugoid", rec["phugoid"]),
                   _mode_line("phugoid (A5)", rec["phugoid_a5"]) + "  (5-state model with h_G: density gradient kept)"]
+    if shapes is not None:
+        lines += ["", "mode shapes (V_a/V_e, alpha, theta, q c/(2 V_e), h_G g/V_e^2; theta = 1 rad at phase 0):",
+                  str(shapes)]
     print("\n".join(lines))
     return 0
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from flightdyn.plotting.slides import finish, legend_below
-from flightdyn.plotting.style import COLORS, SLIDE_FONT_PT, slide_figure
+from flightdyn.plotting.style import COLORS, SLIDE_FONT_PT, localize_log_axis, slide_figure
 
 #: How many characters of 18 pt the x axis of a deck's figure holds side by side (7.6 inches, spaced names).
 NAMES_ACROSS_CHARS = 44
@@ -89,12 +89,7 @@ def mode_map(zeta, wn, chosen, lang: str, *, labels, notes, xlabel: str, ylabel:
         ax.annotate(note, (z, w), xytext=(14, -6), textcoords="offset points", fontsize=SLIDE_FONT_PT, va="top",
                     bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.6", alpha=0.9))
     ax.set_yscale("log")  # its ticks written by the locale (0,01 ; 0,1 ; 1 ; 10), not in mathtext powers
-    from matplotlib.ticker import FuncFormatter, NullFormatter
-
-    from flightdyn.i18n import locale
-
-    ax.yaxis.set_major_formatter(FuncFormatter(lambda value, _: locale(lang).shortest(value)))
-    ax.yaxis.set_minor_formatter(NullFormatter())
+    localize_log_axis(ax.yaxis, lang)
     ax.axvline(0.0, color="0.3", lw=1.2)
     ax.set_xlim(min(-0.05, ax.get_xlim()[0]), ax.get_xlim()[1] * 1.5)
     finish(fig, ax, lang, xlabel, ylabel, legend=False, caption=caption)

@@ -351,11 +351,31 @@ def localize(fig, lang: str):
     chart (its words from the catalogue, its numbers by the locale): nothing is rewritten after drawing."""
     for ax in fig.axes:
         for axis in (ax.xaxis, ax.yaxis):
-            if axis.get_scale() == "linear" and not getattr(axis.get_major_formatter(), "localized", False):
+            if getattr(axis.get_major_formatter(), "localized", False):
+                continue
+            if axis.get_scale() == "linear":
                 formatter = locale_formatter(axis.get_major_formatter(), lang)
-                formatter.localized = True
-                axis.set_major_formatter(formatter)
+            elif axis.get_scale() == "log":  # decades as numbers of the locale (0,01 ; 1 ; 100), not mathtext powers
+                localize_log_axis(axis, lang)
+                continue
+            else:
+                continue
+            formatter.localized = True
+            axis.set_major_formatter(formatter)
     return fig
+
+
+def localize_log_axis(axis, lang: str) -> None:
+    """A log axis's major ticks written by the locale in their shortest form (``0,001``, ``10``, ``1000``), its
+    minor ticks unlabelled."""
+    from matplotlib.ticker import FuncFormatter, NullFormatter
+
+    from flightdyn.i18n import locale
+
+    formatter = FuncFormatter(lambda value, _: locale(lang).shortest(value))
+    formatter.localized = True
+    axis.set_major_formatter(formatter)
+    axis.set_minor_formatter(NullFormatter())
 
 
 def hatch_categories(ax, x, y, codes, hatches) -> None:

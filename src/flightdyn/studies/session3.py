@@ -26,7 +26,7 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import in_languages, listed, numbers_listed, texts, words
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart,
+from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart, mode_shapes_chart,
                                          other_trim_chart, phugoid_response_chart, short_period_response_chart)
 
 W_H = 2.0  # m/s, SPEC decision 7
@@ -206,6 +206,32 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                  data, numbers, finding, modal_form_chart, table.round(5), subject=ac.full_name)
 
 
+def q4_mode_shapes(aircraft, *, point: dict | None = None) -> Study:
+    """Q4, the shapes of the modes: each oscillatory mode of A4 as a phasor of its normalised eigenvector
+    (θ = 1 rad at phase 0), with the participation factors (:func:`flightdyn.analysis.mode_shapes.mode_shapes`)."""
+    from flightdyn.analysis.mode_shapes import mode_shapes
+
+    ac = require_aircraft(aircraft)
+    point = _point(ac, point)
+    lin = linearize(trim(ac, **point))
+    shapes = mode_shapes(lin)
+    record = shapes.to_record()["A4"]
+    ph, sp = record["phugoid"]["states"], record["short_period"]["states"]
+    periods = {name: float(2 * np.pi / abs(shapes.shape(name, "A4").eigenvalue.imag)) for name in ("phugoid", "short_period")}
+    numbers = {"point": point, "shapes": {k: record[k] for k in ("phugoid", "short_period")}, "periods": periods,
+               "shapes_a5": shapes.to_record()["A5"]}
+    finding = texts("session3.q4_mode_shapes.finding", ph_v=ph["V_a"]["magnitude"], ph_v_phase=ph["V_a"]["phase_deg"],
+                    ph_alpha=ph["alpha"]["magnitude"], sp_alpha=sp["alpha"]["magnitude"],
+                    sp_alpha_phase=sp["alpha"]["phase_deg"], sp_v=sp["V_a"]["magnitude"],
+                    ph_period=periods["phugoid"], sp_period=periods["short_period"])
+    symbols = {"V_a": "V_a/V_e", "alpha": "α", "theta": "θ", "q": "q c̄/(2V_e)"}  # the phasors' dimensionless states
+    rows = [{"mode": mode.replace("_", " "), "state": symbols[state], "magnitude": v["magnitude"],
+             "phase_deg": v["phase_deg"], "participation": v["participation"]} for mode in ("phugoid", "short_period")
+            for state, v in record[mode]["states"].items()]
+    return Study("s3q4b", words("mode_shapes_phasors"), None, numbers, finding, mode_shapes_chart,
+                 pd.DataFrame(rows).round(5), subject=ac.full_name)
+
+
 def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
@@ -357,5 +383,5 @@ def session3(aircraft) -> list[Study]:
     from flightdyn.studies.session3_feedback import q5_failing_point, q6_robustness
 
     demo = q5_feedback(aircraft)
-    return [q1_phugoid(aircraft), q2_short_period(aircraft), q3_other_trim(aircraft), q4_modal_form(aircraft),
+    return [q1_phugoid(aircraft), q2_short_period(aircraft), q3_other_trim(aircraft), q4_modal_form(aircraft), q4_mode_shapes(aircraft),
             q5_handling(aircraft), demo, q5_failing_point(aircraft), q6_robustness(aircraft, point=demo.numbers["point"])]

@@ -292,3 +292,29 @@ def mode_shapes_chart(study, fig, lang: str, ax=None):
         label_axes(a, text("phasor_re", lang), text("phasor_im", lang), title,
                    loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1, fontsize=11)
     fig.suptitle(_title(study, lang))
+
+
+#: The smallest modal coordinate :func:`modes_alone_chart` shows (relative): below it, round-off.
+ROUND_OFF_FLOOR = 1e-6
+#: The modal coordinates drawn by :func:`modes_alone_chart`: the mode, its label and its colour.
+MODE_COLOURS = (("phugoid", "phugoid", COLORS[0]), ("short_period", "short_period", COLORS[1]),
+                ("altitude", "altitude_mode", COLORS[2]))
+
+
+def modes_alone_chart(study, fig, lang: str, ax=None):
+    """Q4, each mode alone: the modal coordinates |c(t)| of the non-linear runs started in the pure phugoid and in
+    the pure short period (relative to ε), and of Q1's wind shear (relative to its Δα), on a log scale
+    (``numbers["series"]``: per run, ``time_s`` and one array per mode)."""
+    grid = axes(fig, 1, 3, ax=ax)
+    series = study.numbers["series"]
+    for a, run in zip(grid[0, :], ("phugoid", "short_period", "wind_shear")):
+        data = series[run]
+        for mode, label, colour in MODE_COLOURS:
+            values = np.asarray(data[mode])
+            a.plot(data["time_s"], np.where(values > 0, values, np.nan), color=colour, label=text(label, lang))
+        a.set_yscale("log")
+        a.set_ylim(bottom=ROUND_OFF_FLOOR)  # below: the round-off of a coordinate that starts at 0
+        title = text(f"alone_{run}", lang)
+        label_axes(a, text("time_s", lang), text("modal_coordinate", lang) if run != "wind_shear"
+                   else text("modal_coordinate_shear", lang), title, fontsize=10)
+    fig.suptitle(_title(study, lang))

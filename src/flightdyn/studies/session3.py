@@ -26,8 +26,9 @@ from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import in_languages, listed, numbers_listed, texts, words
 from flightdyn.studies.base import Study
 from flightdyn.studies.points import choose_point
-from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart, mode_shapes_chart,
-                                         other_trim_chart, phugoid_response_chart, short_period_response_chart)
+from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart,
+                                         mode_shapes_chart, modes_alone_chart, other_trim_chart, phugoid_response_chart,
+                                         short_period_response_chart)
 
 W_H = 2.0  # m/s, SPEC decision 7
 LEVEL_NAMES = ("level_1", "level_2", "level_3", "worse")
@@ -232,6 +233,41 @@ def q4_mode_shapes(aircraft, *, point: dict | None = None) -> Study:
                  pd.DataFrame(rows).round(5), subject=ac.full_name)
 
 
+#: The amplitude ε of the single-mode runs of the report (rad of θ for an oscillatory mode).
+MODE_ALONE_AMPLITUDE = 0.01
+
+
+def q4_modes_alone(aircraft, *, point: dict | None = None) -> Study:
+    """Q4, each mode alone on the non-linear model: the runs started from x_e + Re(ε v) for the phugoid and the
+    short period of A5 (the model the non-linear one linearises to), and Q1's wind shear, each as its modal
+    coordinates over time (:func:`flightdyn.simulation.excitation.excite_mode`)."""
+    from flightdyn.analysis.mode_shapes import STATES, modal_coordinates, mode_shapes
+    from flightdyn.simulation.excitation import excite_mode
+
+    ac = require_aircraft(aircraft)
+    point = _point(ac, point)
+    tr = trim(ac, **point)
+    runs = {mode: excite_mode(tr, mode, MODE_ALONE_AMPLITUDE) for mode in ("phugoid", "short_period")}
+    shear = wind_shear(tr, w_h=W_H, duration=240.0, dt=0.25).deviations()
+    shapes = mode_shapes(linearize(tr))
+    dalpha = float(shear["alpha"].values[0])
+    coordinates = modal_coordinates(shapes, np.stack([shear[k].values for k in STATES["A5"]], axis=-1), "A5")
+    series = {mode: {"time_s": run.nonlinear.data.time.values,
+                     **{f"{name}": np.abs(c) / run.amplitude for name, c in run.modal_nonlinear.items()}}
+              for mode, run in runs.items()}
+    series["wind_shear"] = {"time_s": shear.time.values, **{name: np.abs(c) / abs(dalpha) for name, c in coordinates.items()}}
+    numbers = {"point": point, "amplitude_rad": MODE_ALONE_AMPLITUDE, "series": series,
+               "leak": {mode: run.leak("nonlinear") for mode, run in runs.items()},
+               "wind_shear_dalpha_rad": dalpha,
+               "wind_shear_start": {name: float(np.abs(c[0]) / abs(dalpha)) for name, c in coordinates.items()}}
+    start = numbers["wind_shear_start"]
+    finding = texts("session3.q4_modes_alone.finding", eps=MODE_ALONE_AMPLITUDE, leak_ph=numbers["leak"]["phugoid"],
+                    leak_sp=numbers["leak"]["short_period"], dalpha_deg=float(np.rad2deg(dalpha)),
+                    sp0=start["short_period"], ph0=start["phugoid"])
+    return Study("s3q4c", words("modes_alone_non_linear"), None, numbers, finding, modes_alone_chart, None,
+                 subject=ac.full_name)
+
+
 def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     """Q5 (first part): MIL-F-8785C levels on the ok points, on A4 and on the 5-state model
     (SPEC decisions 10 and 14), categories A, B and C; feedback where either model fails Level 1."""
@@ -383,5 +419,5 @@ def session3(aircraft) -> list[Study]:
     from flightdyn.studies.session3_feedback import q5_failing_point, q6_robustness
 
     demo = q5_feedback(aircraft)
-    return [q1_phugoid(aircraft), q2_short_period(aircraft), q3_other_trim(aircraft), q4_modal_form(aircraft), q4_mode_shapes(aircraft),
+    return [q1_phugoid(aircraft), q2_short_period(aircraft), q3_other_trim(aircraft), q4_modal_form(aircraft), q4_mode_shapes(aircraft), q4_modes_alone(aircraft),
             q5_handling(aircraft), demo, q5_failing_point(aircraft), q6_robustness(aircraft, point=demo.numbers["point"])]

@@ -197,7 +197,7 @@ COND = {k: SHARED[k] for k in ("aircraft", "altitude", "mach", "static_margin", 
 
 def test_french_session_has_no_english_label(page, server):
     ARTIFACTS.mkdir(exist_ok=True)
-    for tab in ("analysis", "feedback", "envelope", "turn"):
+    for tab in ("analysis", "feedback", "envelope", "turn", "modes"):
         open_view(page, server, tab=tab, lang="fr")
         assert page.get_attribute("html", "lang") == "fr"
         assert page.is_visible(f"#panel-{tab}")

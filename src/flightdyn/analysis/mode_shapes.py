@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from flightdyn.analysis.linear import LinearModel
-from flightdyn.analysis.modes import REAL_TOL, modes
+from flightdyn.analysis.modes import REAL_TOL, describe_pair, modes
 from flightdyn.core import display
 from flightdyn.core.constants import G0
 from flightdyn.core.errors import InputError
@@ -102,14 +102,16 @@ class ModeShapes(display.Displayed):
         return found[(mode, model)]
 
     def to_record(self) -> dict:
-        """A JSON-ready record: per model and mode, the eigenvalue and per state the normalised component in
-        physical units (real, imaginary), its dimensionless magnitude and phase, and the participation."""
+        """A JSON-ready record: per model and mode, the eigenvalue, its period, damping ratio and time to half
+        (or double) amplitude (``None`` where they do not apply: no period or damping ratio for a real root), and
+        per state the normalised component in physical units (real, imaginary), its dimensionless magnitude and
+        phase, and the participation."""
         if np.ndim(self.a4[0].eigenvalue):
             raise InputError("a record holds one point: select one point of the batch first")
         record = {}
         for s in self.a4 + self.a5:
             record.setdefault(s.model, {})[s.mode] = {
-                "eigenvalue": [float(np.real(s.eigenvalue)), float(np.imag(s.eigenvalue))],
+                "eigenvalue": [float(np.real(s.eigenvalue)), float(np.imag(s.eigenvalue))], **_timing(s),
                 "states": {name: {"vector": [float(v.real), float(v.imag)], "magnitude": float(m), "phase_deg": float(p),
                                   "participation": float(f)}
                            for name, v, m, p, f in zip(s.states, s.vector, s.magnitude, s.phase_deg, s.participation)}}
@@ -120,6 +122,17 @@ class ModeShapes(display.Displayed):
                      for state, cells in zip(s.states, _cells(s)))
         return display.Table("ModeShapes", (), rows, header=("magnitude", "phase (deg)", "participation"),
                              summary="; ".join(f"{s.model} {s.mode} λ={display.fmt(s.eigenvalue)}" for s in self.a4 + self.a5))
+
+
+def _timing(s: ModeShape) -> dict:
+    """``period_s``, ``zeta``, ``t_half_s``, ``t_double_s`` of one point's mode (:func:`describe_pair` of its
+    eigenvalue and its conjugate; a real root has no period and no damping ratio)."""
+    lam = complex(s.eigenvalue)
+    mode = describe_pair(np.array([lam, lam.conjugate()]))
+    value = lambda x: float(x) if np.isfinite(x) else None  # noqa: E731
+    oscillatory = bool(mode.oscillatory)
+    return {"period_s": value(mode.period), "zeta": value(mode.zeta) if oscillatory else None,
+            "t_half_s": value(mode.t_half), "t_double_s": value(mode.t_double)}
 
 
 def _cells(s: ModeShape):

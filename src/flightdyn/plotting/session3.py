@@ -267,6 +267,25 @@ def failing_point_chart(study, fig, lang: str, ax=None):
 PHASOR_STATES = (("V_a", "phasor_v_a"), ("alpha", "phasor_alpha"), ("theta", "phasor_theta"), ("q", "phasor_q"))
 
 
+def phasor_panel(ax, states: dict, lang: str, *, arrow_lw: float = 2.5, values: bool = True) -> None:
+    """One mode's phasor (Argand) diagram on ``ax``: an arrow per state of :data:`PHASOR_STATES` from its
+    ``magnitude`` and ``phase_deg`` (``states``: one mode of :meth:`ModeShapes.to_record`), on square axes
+    reaching 1.15 times the longest; each arrow's legend entry says its magnitude and phase if ``values``."""
+    reach = max(states[name]["magnitude"] for name, _ in PHASOR_STATES)
+    for k, (name, label) in enumerate(PHASOR_STATES):
+        z = states[name]["magnitude"] * np.exp(1j * np.deg2rad(states[name]["phase_deg"]))
+        ax.annotate("", (z.real, z.imag), xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color=COLORS[k], lw=arrow_lw))
+        entry = (message(f"labels.{label}", lang, magnitude=locale(lang).significant(states[name]["magnitude"], 2),
+                         phase=locale(lang).number(states[name]["phase_deg"], 0)) if values else text(f"{label}_name", lang))
+        ax.plot([], [], color=COLORS[k], lw=arrow_lw, label=entry)
+    lim = 1.15 * reach
+    ax.set_xlim(-lim, lim)
+    ax.set_ylim(-lim, lim)
+    ax.set_aspect("equal")
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.axvline(0, color="0.5", lw=0.8)
+
+
 def mode_shapes_chart(study, fig, lang: str, ax=None):
     """Q4, the shapes: one phasor (Argand) diagram per oscillatory mode of A4, an arrow per state of its
     normalised eigenvector on one dimensionless scale, V_a/V_e, α, θ = 1 at phase 0, q c̄/(2 V_e)
@@ -274,20 +293,7 @@ def mode_shapes_chart(study, fig, lang: str, ax=None):
     grid = axes(fig, 1, 2, ax=ax)
     shapes, periods = study.numbers["shapes"], study.numbers["periods"]
     for a, mode in zip(grid[0, :], ("phugoid", "short_period")):
-        states = shapes[mode]["states"]
-        reach = max(states[name]["magnitude"] for name, _ in PHASOR_STATES)
-        for k, (name, label) in enumerate(PHASOR_STATES):
-            z = states[name]["magnitude"] * np.exp(1j * np.deg2rad(states[name]["phase_deg"]))
-            a.annotate("", (z.real, z.imag), xytext=(0, 0), arrowprops=dict(arrowstyle="-|>", color=COLORS[k], lw=2.5))
-            a.plot([], [], color=COLORS[k], lw=2.5,
-                   label=message(f"labels.{label}", lang, magnitude=locale(lang).significant(states[name]["magnitude"], 2),
-                                 phase=locale(lang).number(states[name]["phase_deg"], 0)))
-        lim = 1.15 * reach
-        a.set_xlim(-lim, lim)
-        a.set_ylim(-lim, lim)
-        a.set_aspect("equal")
-        a.axhline(0, color="0.5", lw=0.8)
-        a.axvline(0, color="0.5", lw=0.8)
+        phasor_panel(a, shapes[mode]["states"], lang)
         title = message("labels.phasor_title", lang, mode=text(mode, lang), period=locale(lang).number(periods[mode], 1))
         label_axes(a, text("phasor_re", lang), text("phasor_im", lang), title,
                    loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1, fontsize=11)

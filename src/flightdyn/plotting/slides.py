@@ -17,7 +17,7 @@ from flightdyn.i18n import message, locale, text
 from flightdyn.plotting.style import COLORS
 from flightdyn.plotting.style import SLIDE_DPI, SLIDE_FONT_PT, slide_figure
 
-__all__ = ["finish", "legend_below", "lift", "pitch_moment", "png_bytes", "polar", "response", "short_period_eigenvalues",
+__all__ = ["finish", "legend_below", "lift", "phasors", "pitch_moment", "png_bytes", "polar", "response", "short_period_eigenvalues",
            "thrust_needed", "trim_dphr", "trimmed_lift"]
 
 
@@ -195,3 +195,35 @@ def response(runs, lang: str, *, variable: str, labels: tuple[str, ...], deviati
     ylabel = ("Δ " if deviation else "") + _label(name, lang)
     return finish(fig, ax, lang, _label("time_s", lang), ylabel, loc="upper right", caption=caption)
 
+
+
+
+def phasors(study, lang: str, caption: str | None = None):
+    """The phasors of the phugoid and the short period of A4 (session 3 Q4, the report's panels) side by side at
+    slide size, each titled by its mode, one legend of the states under both (the same colours); the periods go in
+    ``caption``."""
+    from matplotlib import rc_context
+
+    from flightdyn.plotting.session3 import PHASOR_STATES, phasor_panel
+    from flightdyn.plotting.style import SLIDE_RC, SLIDE_SIZE, locale_formatter, new_figure
+
+    shapes = study.numbers["shapes"]
+    with rc_context(SLIDE_RC):
+        fig = new_figure(size=SLIDE_SIZE, dpi=SLIDE_DPI)
+        panels = fig.subplots(1, 2)
+        for k, (ax, mode) in enumerate(zip(panels, ("phugoid", "short_period"))):
+            phasor_panel(ax, shapes[mode]["states"], lang, arrow_lw=4.0, values=False)
+            ax.set_title(text(mode, lang), fontsize=SLIDE_FONT_PT)
+            ax.set_xticks([-1.0, 0.0, 1.0])
+            ax.set_yticks([-1.0, 0.0, 1.0])
+            for axis in (ax.xaxis, ax.yaxis):
+                axis.set_major_formatter(locale_formatter(axis.get_major_formatter(), lang))
+            ax.tick_params(labelsize=SLIDE_FONT_PT)
+            ax.set_xlabel(_label("phasor_re", lang), fontsize=SLIDE_FONT_PT)
+            ax.set_ylabel(_label("phasor_im", lang) if k == 0 else "", fontsize=SLIDE_FONT_PT)
+        legend_below(fig, ncol=len(PHASOR_STATES))
+    if caption:
+        import textwrap
+
+        fig.suptitle(textwrap.fill(caption, CAPTION_CHARS), x=0.01, ha="left", fontsize=SLIDE_FONT_PT)
+    return fig

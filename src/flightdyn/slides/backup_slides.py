@@ -1,5 +1,6 @@
 """The three backup slides, one per session, kept for the jury's questions: a small table of the
-numbers a question needs, and in the notes two or three likely questions with short answers."""
+numbers a question needs (session 3: the phasors of its two modes), and in the notes two or three likely
+questions with short answers."""
 
 from __future__ import annotations
 
@@ -40,19 +41,24 @@ def session2(F, lang):
 
 
 def session3(F, lang):
-    """Session 3: the phugoid of A4, the static margin and the short period, the residual mode."""
+    """Session 3: what each mode moves (the phasors of A4's phugoid and short period, the report's S3Q4), the
+    phugoid of A4, the static margin and the short period, the residual mode."""
+    from flightdyn.plotting.slides import phasors
+
     p = F.summary["phugoid"]
     lan = F.numbers("s3q1")["lanchester_s"]
     trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
-    v = dict(p_period_a4_s=period(p['period_a4_s'], lang, "s"), p_period_a5_s=period(p['period_a5_s'], lang),
-             p_period_sim_s=period(p['period_sim_s'], lang), w=num(w, 2, lang), z=num(z, 2, lang))
-    table = Table((say("backup_slides.session3.phugoid_period_from", lang), say("words.period_s", lang)),
-                  ((say("backup_slides.session3.a4_eigenvalues", lang), period(p["period_a4_s"], lang)),
-                   (say("backup_slides.session3.a5_eigenvalues_with_h", lang), period(p["period_a5_s"], lang)),
-                   (say("backup_slides.session3.non_linear_simulation", lang), period(p["period_sim_s"], lang)),
-                   ("Lanchester π√2 V/g", num(lan, 1, lang))))
-    return text_slide("backup", "backup_slides.session3", lang, v, table=table)
+    shapes = F.studies["s3q4b"]
+    ph, sp = (shapes.numbers["shapes"][mode]["states"] for mode in ("phugoid", "short_period"))
+    v = dict(p_period_a4_s=period(p["period_a4_s"], lang), p_period_a5_s=period(p["period_a5_s"], lang),
+             p_period_sim_s=period(p["period_sim_s"], lang), lanchester=num(lan, 1, lang),
+             sp_period=period(shapes.numbers["periods"]["short_period"], lang), w=num(w, 2, lang), z=num(z, 2, lang),
+             ph_v=num(ph["V_a"]["magnitude"], 2, lang), ph_v_phase=num(ph["V_a"]["phase_deg"], 0, lang),
+             ph_alpha=num(ph["alpha"]["magnitude"], 2, lang), sp_alpha=num(sp["alpha"]["magnitude"], 2, lang),
+             sp_alpha_phase=num(sp["alpha"]["phase_deg"], 0, lang), sp_v=num(sp["V_a"]["magnitude"], 3, lang))
+    caption = say("backup_slides.session3.caption", lang, **v)
+    return text_slide("backup", "backup_slides.session3", lang, v, figure=lambda lang: phasors(shapes, lang, caption))
 
 
 def backups(F, lang) -> list[Slide]:

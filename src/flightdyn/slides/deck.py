@@ -50,7 +50,7 @@ class Slide:
     title: str
     notes: str
     bullets: tuple[str, ...] = ()
-    figure: Callable | None = field(default=None, repr=False)
+    figure: Callable | None = field(default=None, repr=False, compare=False)  # a drawing, not a comparable value
     table: Table | None = None
     speakers: tuple[str, ...] = ()
     outline: tuple[tuple[str, tuple[str, ...]], ...] = ()

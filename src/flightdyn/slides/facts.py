@@ -14,7 +14,7 @@ from flightdyn.model.aircraft import require_aircraft
 
 #: Studies of the report that the decks use, by key.
 SESSION_KEYS = ("s1q1", "s1q2", "s1q3", "s1q4", "s1q5", "s1q6", "s2q1", "s2q3", "s2q4", "s2q5",
-                "s3q1", "s3q2", "s3q3", "s3q5a", "s3q5b", "t3")
+                "s3q1", "s3q2", "s3q3", "s3q4b", "s3q5a", "s3q5b", "t3")
 #: The subset compared across the fleet.
 FLEET_KEYS = ("s1q1", "s1q2", "s1q6", "s2q5", "s3q1", "s3q2", "s3q5a", "s3q5b", "t3")
 
@@ -28,7 +28,7 @@ def _functions():
     return {"s1q1": s1.q1_max_thrust, "s1q2": s1.q2_lift, "s1q3": s1.q3_pitch_moment, "s1q4": s1.q4_trim_dphr,
             "s1q5": s1.q5_trimmed_lift, "s1q6": s1.q6_trimmed_polar, "s2q1": s2.q1_thrust_needed,
             "s2q3": s2.q3_small_alpha, "s2q4": s2.q4_trajectory, "s2q5": s2.q5_eigenvalues, "s3q1": s3.q1_phugoid,
-            "s3q2": s3.q2_short_period, "s3q3": s3.q3_other_trim, "s3q5a": s3.q5_handling,
+            "s3q2": s3.q2_short_period, "s3q3": s3.q3_other_trim, "s3q4b": s3.q4_mode_shapes, "s3q5a": s3.q5_handling,
             "s3q5b": s3.q5_feedback, "t3": turns.turn_limits_study}
 
 

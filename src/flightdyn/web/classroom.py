@@ -12,7 +12,9 @@ Each handler takes the raw parameters and returns one JSON-ready document, as th
   and, side by side, its value and level in open loop and (``closed_loop=true``) closed by
   the PHR feedback of ``/api/feedback``, each on A4 and on the 5-state model (SPEC decision 14);
 - ``GET|POST /api/turn_limits`` — ``flightdyn turn --aircraft … --json`` at a flight condition;
-- ``GET /api/rule_domains`` — the speed and bank range each rule of thumb is meant for.
+- ``GET /api/rule_domains`` — the speed and bank range each rule of thumb is meant for;
+- ``GET|POST /api/mode_shapes`` — ``flightdyn modes --shapes --json``: the trim, its modes and each mode's
+  shape (:meth:`flightdyn.analysis.mode_shapes.ModeShapes.to_record`), for the page's animation (issue 28).
 """
 
 from __future__ import annotations
@@ -149,6 +151,21 @@ def api_rule_domains(raw: Mapping) -> dict:
     return {"bank_slack_deg": DOMAIN_BANK_SLACK_DEG, "rules": out}
 
 
+def api_mode_shapes(raw: Mapping) -> dict:
+    """``flightdyn modes --shapes --json`` without the matrices: the trim fields, the modes of A4 and A5 and, at an
+    equilibrium, ``shapes`` (per model and mode: eigenvalue, period, damping, time to half, normalised eigenvector);
+    ``shapes`` is ``None`` where there is no equilibrium."""
+    from flightdyn.analysis.mode_shapes import mode_shapes
+    from flightdyn.analysis.modes import modes
+    from flightdyn.records import modes_record
+
+    tr = trim_point(Params(raw, CONDITION, "/api/mode_shapes"))
+    lin = linearize(tr)
+    record = modes_record(tr, lin, modes(lin), md5=modes(lin, order=5), matrices=False)
+    record["shapes"] = mode_shapes(lin).to_record() if record["state"] is not None else None
+    return record
+
+
 #: The classroom routes, merged into :data:`flightdyn.web.app.ROUTES`.
 CLASSROOM_ROUTES = {
     "/api/palette": Route(api_palette, {}, "Colour-blind-safe colours of the status and level maps", post=False),
@@ -162,4 +179,6 @@ CLASSROOM_ROUTES = {
     "/api/turn_limits": Route(api_turn_limits, {k: CONDITION[k] for k in TURN_LIMITS},
                               "The aircraft's steepest level turn (flightdyn turn --aircraft --json)", EXAMPLE),
     "/api/rule_domains": Route(api_rule_domains, {}, "Speed and bank range of each rule of thumb", post=False),
+    "/api/mode_shapes": Route(api_mode_shapes, CONDITION, "Each mode's shape: normalised eigenvector, period, damping "
+                              "(flightdyn modes --shapes --json)", EXAMPLE),
 }

@@ -11,7 +11,7 @@
   const DEG = 180 / Math.PI;
   const DEBOUNCE_MS = 120;
   const SLIDERS = ["altitude", "mach", "static_margin", "mass_coeff", "w_h"];
-  const TABS = ["analysis", "feedback", "envelope", "turn"];
+  const TABS = ["analysis", "feedback", "envelope", "turn", "modes"];
   const FB_INPUTS = {sp_zeta: "fb-sp-zeta", sp_wn: "fb-sp-wn", ph_zeta_min: "fb-ph-zeta-min", ph_wn: "fb-ph-wn", ph_zeta: "fb-ph-zeta"};
   const TURN_QUANTITIES = ["speed", "bank", "radius", "rate", "half_turn"];
   const DEFAULT_G = "9.80665";
@@ -24,7 +24,7 @@
   };
   let activeTab = "analysis";
   let fleet = [];
-  const stale = {analysis: true, feedback: true, envelope: true, turn: true};
+  const stale = {analysis: true, feedback: true, envelope: true, turn: true, modes: true};
   const cache = {};
   const controllers = {};
   let pending = 0;
@@ -129,6 +129,7 @@
     if (tu.v1) q.set(tu.q1, tu.v1);
     if (tu.v2 && tu.q2 !== tu.q1) q.set(tu.q2, tu.v2);
     if (tu.g && tu.g !== DEFAULT_G) q.set("g", tu.g);
+    for (const [name, v] of Object.entries(window.FDM.inputs())) q.set(name, v);
     q.set("story", $("slides-story").value);
     q.set("lang", I.lang);
     const url = `${location.pathname}?${q.toString()}`;
@@ -168,6 +169,7 @@
       $("turn-q2").value = given[1]; $("turn-v2").value = q.get(given[1]);
     }
     if (q.has("g")) $("turn-g").value = q.get("g");
+    window.FDM.restore(q);
     if (q.has("story") && [...$("slides-story").options].some((o) => o.value === q.get("story"))) $("slides-story").value = q.get("story");
   }
 
@@ -194,6 +196,7 @@
     if (cache.env) safe(() => renderEnvelope(cache.env, palette, envelopePoint()));
     if (cache.turn) safe(() => renderTurn(cache.turn, cache.domains));
     if (cache.limits) safe(() => renderLimits(cache.limits));
+    if (cache.shapes) safe(() => { renderShapesStatus(cache.shapes); window.FDM.relabel(); });
   }
 
   /* ---------- inputs ---------- */
@@ -305,23 +308,26 @@
       b.setAttribute("aria-selected", b.dataset.tab === tab ? "true" : "false");
     }
     for (const p of document.querySelectorAll(".panel")) p.hidden = p.dataset.tab !== tab;
+    window.FDM.play(window.FDM.playing);  // the animation runs only while its tab is shown
+  }
+
+  function openTab(tab) {
+    showTab(tab);
+    writeUrl();
+    refresh(activeTab);
+    window.dispatchEvent(new Event("resize"));
   }
 
   function setupTabs() {
-    for (const btn of document.querySelectorAll(".tab")) {
-      btn.addEventListener("click", () => {
-        showTab(btn.dataset.tab);
-        writeUrl();
-        refresh(activeTab);
-        window.dispatchEvent(new Event("resize"));
-      });
-    }
+    for (const btn of document.querySelectorAll(".tab")) btn.addEventListener("click", () => openTab(btn.dataset.tab));
+    // every tab's point (the side panel's) can be sent to the mode animation
+    for (const btn of document.querySelectorAll(".send-modes")) btn.addEventListener("click", () => openTab("modes"));
   }
 
   function refresh(tab) {
     if (!stale[tab]) return;
     stale[tab] = false;
-    ({analysis: refreshAnalysis, feedback: refreshFeedback, envelope: refreshEnvelope, turn: refreshTurn})[tab]();
+    ({analysis: refreshAnalysis, feedback: refreshFeedback, envelope: refreshEnvelope, turn: refreshTurn, modes: refreshShapes})[tab]();
   }
 
   /* ---------- analysis ---------- */
@@ -708,6 +714,27 @@
 
   /* Fields of the limits shown in the condition line, and secondary units shown beside a primary field. */
 
+  /* ---------- mode shapes ---------- */
+  async function refreshShapes() {
+    delete cache.shapes;
+    try {
+      cache.shapes = await api("shapes", "/api/mode_shapes", condition());
+    } catch (err) {
+      if (aborted(err)) return;
+      badge($("anim-status"), t("status.error"), "no-equilibrium", "error");
+      window.FDM.render(null);
+      $("anim-none").hidden = false;
+      $("anim-none").textContent = err.message;
+      return;
+    }
+    renderShapesStatus(cache.shapes);
+    window.FDM.render(cache.shapes);
+  }
+
+  function renderShapesStatus(doc) {
+    badge($("anim-status"), plain(t(`status.${doc.status}`)), doc.status, doc.status);
+  }
+
   /* ---------- copy link ---------- */
   function setupCopyLink() {
     $("copy-link").addEventListener("click", async () => {
@@ -739,6 +766,7 @@
     setupFeedback();
     setupTurn();
     setupCopyLink();
+    window.FDM.setup(writeUrl);
     window.EXPORT.setupSlides(() => (state.custom ? {error: t("slides.custom")}
       : {aircraft: state.aircraft, story: $("slides-story").value, lang: I.lang, format: $("slides-format").value}));
     $("slides-story").addEventListener("change", writeUrl);

@@ -63,6 +63,7 @@
     pending += delta;
     document.body.dataset.busy = pending > 0 ? "1" : "0";
     $("busy").hidden = pending <= 0;
+    window.FDA.busy(pending > 0);
   }
 
   /* One request per channel at a time: a newer request aborts the older one. */
@@ -181,6 +182,7 @@
     if (custom) custom.textContent = t("custom.option");
     fillTurnOptions();
     window.EXPORT.decorate(() => (state.custom ? "custom" : state.aircraft));
+    window.FDA.nameScrolls();
     renderAll();
   }
 
@@ -303,10 +305,8 @@
   /* ---------- tabs ---------- */
   function showTab(tab) {
     activeTab = tab;
-    for (const b of document.querySelectorAll(".tab")) {
-      b.classList.toggle("active", b.dataset.tab === tab);
-      b.setAttribute("aria-selected", b.dataset.tab === tab ? "true" : "false");
-    }
+    for (const b of document.querySelectorAll(".tab")) b.classList.toggle("active", b.dataset.tab === tab);
+    window.FDA.selectTab(tab);
     for (const p of document.querySelectorAll(".panel")) p.hidden = p.dataset.tab !== tab;
     window.FDM.play(window.FDM.playing);  // the animation runs only while its tab is shown
   }
@@ -320,6 +320,7 @@
 
   function setupTabs() {
     for (const btn of document.querySelectorAll(".tab")) btn.addEventListener("click", () => openTab(btn.dataset.tab));
+    window.FDA.setupTabs(openTab);
     // every tab's point (the side panel's) can be sent to the mode animation
     for (const btn of document.querySelectorAll(".send-modes")) btn.addEventListener("click", () => openTab("modes"));
   }
@@ -525,6 +526,7 @@
       ],
     };
     Plotly.react(div, traces, layout, plotConfig());
+    window.FDA.summarise(div, window.FDA.polesText(modesDoc));
   }
 
   /* ---------- responses ---------- */

@@ -26,6 +26,8 @@
       const text = Object.assign(document.createElement("input"), {type: "text", id: `${name}-text`, className: "typed",
                                                                     value: box.dataset.value});
       text.dataset.i18nTitle = `${name}.tip`;
+      label.id = `${name}-label`;
+      text.setAttribute("aria-labelledby", label.id);  // named by its slider's label, the tooltip says what it takes
       const hint = Object.assign(document.createElement("span"), {className: "hint", id: `${name}-hint`});
       box.replaceChildren(label, range, text, hint);
     }
@@ -217,6 +219,12 @@
                              title: i === n - 1 ? {text: t("ax.t")} : undefined};
     });
     Plotly.react(div, traces, layout, plotConfig());
+    const deviationOf = (run) => (i, v) => {
+      const [variable, , , deviation] = rows[i];
+      return deviation ? v - (variable === "dphr" ? trimDphr : trimState[STATE_INDEX[variable]]) : v;
+    };
+    window.FDA.summarise(div, runs.map((run, k) => window.FDA.runsText([run], rows, deviationOf(run),
+      () => plain(t((styles[k] || RUN_STYLE[run.model] || {key: run.model}).key)))).join(" "));
   }
 
   const RUN_STYLE = {
@@ -352,6 +360,7 @@
     Plotly.react($("env-ph-zeta"), [{z: doc.ph_zeta, x, y, type: "heatmap", colorscale: "RdBu", zmid: 0, name: "ζ_ph",
       hovertemplate: `${hoverAt}: ζ_ph %{z:.4f}<extra></extra>`, colorbar: {title: {text: "ζ<sub>ph</sub>"}}}, ...real, ...marker],
     base(t("env.ph_zeta"), withReal()), plotConfig());
+    window.FDA.summarise($("env-status"), window.FDA.envelopeText(doc));
   }
 
   /** The real envelope's speed boundary (/api/envelope `real_max_mach`, up to the ceiling) as a black line; none if unknown. */

@@ -288,7 +288,7 @@ def test_shared_links_restore_every_input_and_show_the_api_numbers(page, server)
     # Turn tab: the two quantities of the link (in its order) and the exact values.
     open_view(page, server, tab="turn", lang="fr", **COND, radius="1.5", speed="220")
     page.wait_for_selector('#turn-bank[data-value]:not([data-value=""])', state="attached", timeout=TIMEOUT_MS)
-    assert page.input_value("#turn-q1") == "radius" and page.input_value("#turn-v1") == "1.5"
+    assert page.input_value("#turn-q1") == "radius" and page.input_value("#turn-v1") == "1,5"  # the French page's box
     assert page.input_value("#turn-q2") == "speed" and page.input_value("#turn-v2") == "220"
     turn = api(server, "/api/turn", radius="1.5", speed="220")
     assert value(page, "#turn-bank") == turn["bank_deg"]
@@ -335,9 +335,33 @@ def test_changing_inputs_updates_the_url_without_reloading(page, server):
     assert link == page.url
     page.goto(link)
     page.wait_for_selector('body[data-ready="1"][data-busy="0"]', state="attached", timeout=TIMEOUT_MS)
-    assert page.input_value("#fb-sp-wn") == "1.4" and page.input_value("#turn-q2") == "rate"
+    assert page.input_value("#fb-sp-wn") == "1,4" and page.input_value("#turn-q2") == "rate"  # French boxes, French numbers
     assert page.input_value("#aircraft") == "A321" and page.input_value("#mach-text") == "M0.75"
     assert page.evaluate("window.__same_page") is None
+
+
+def test_a_french_page_reads_decimal_commas_and_writes_them_in_its_boxes(page, server):
+    """Typed on a French page, « 0,78 » is Mach 0.78 (issue 27, item 3): the API's number, the URL's dot; the boxes
+    show the page's numbers (« 0,7 », « 9,80665 »), and switching to English writes them with a point."""
+    open_view(page, server, tab="analysis", lang="fr")
+    assert page.input_value("#mach-text") == "0,7" and page.input_value("#fb-sp-zeta") == "0,7"
+    page.fill("#mach-text", "0,78")
+    page.press("#mach-text", "Enter")
+    wait_value(page, "#trim-mach", 0.78)
+    assert query(page)["mach"] == "0.78" and not page.is_visible("#mach-text.bad")
+    page.fill("#static_margin-text", "\u22120,05")  # the typographic minus of the French page
+    page.press("#static_margin-text", "Enter")
+    idle(page)
+    assert query(page)["static_margin"] == "-0.05"
+    rec = api(server, "/api/modes", aircraft="A320", altitude="8000", mach="0.78", static_margin="-0.05", mass_coeff="0.5")
+    wait_value(page, "#trim-alpha", rec["alpha_deg"])
+    page.click("#tab-btn-turn")
+    assert page.input_value("#turn-g") == "9,80665"
+    page.fill("#turn-v1", "180,5")
+    idle(page)
+    assert query(page)["speed"] == "180.5"
+    page.select_option("#lang", "en")
+    assert page.input_value("#mach-text") == "0.78" and page.input_value("#turn-v1") == "180.5"
 
 
 def test_pole_table_has_one_row_per_mode(page, server):

@@ -90,7 +90,8 @@ def test_every_tab_sends_its_point_and_the_view_is_in_the_url(page, server):
     page.select_option("#anim-mode", "short_period")
     page.select_option("#anim-model", "A4")
     q = query(page)
-    assert (q["anim_mode"], q["anim_model"], q["anim_rate"]) == ("short_period", "A4", "1")  # its own time scale
+    assert (q["anim_mode"], q["anim_model"]) == ("short_period", "A4") and "anim_rate" not in q  # its own time scale
+    assert page.input_value("#anim-rate") == "1"
     text = page.inner_text("#anim-card")
     assert "oscillation d'incidence" in text and "amortissement ζ" in text and "période" in text
     period = page.inner_text("#anim-numbers")

@@ -112,8 +112,8 @@
 
   /* ---------- the URL: tab, language and every input ---------- */
   function turnInputs() {
-    return {q1: $("turn-q1").value, v1: $("turn-v1").value.trim(), q2: $("turn-q2").value, v2: $("turn-v2").value.trim(),
-            g: $("turn-g").value.trim()};
+    return {q1: $("turn-q1").value, v1: I.typed($("turn-v1").value), q2: $("turn-q2").value, v2: I.typed($("turn-v2").value),
+            g: I.typed($("turn-g").value)};
   }
 
   function writeUrl() {
@@ -122,10 +122,7 @@
     q.set("aircraft", state.custom ? (fleet[0] ? fleet[0].name : "A320") : state.aircraft);
     for (const name of SLIDERS) q.set(name, state[name]);
     q.set("category", state.category);
-    for (const [name, id] of Object.entries(FB_INPUTS)) {
-      const v = $(id).value.trim();
-      if (v) q.set(name, v);
-    }
+    for (const [name, v] of Object.entries(designParams())) q.set(name, v);
     const tu = turnInputs();
     if (tu.v1) q.set(tu.q1, tu.v1);
     if (tu.v2 && tu.q2 !== tu.q1) q.set(tu.q2, tu.v2);
@@ -156,27 +153,29 @@
     for (const name of SLIDERS) {
       if (!q.has(name) || !q.get(name).trim()) continue;
       state[name] = q.get(name).trim();
-      $(`${name}-text`).value = state[name];
+      $(`${name}-text`).value = I.shownTyped(state[name]);
       const n = Number(state[name]);
       if (Number.isFinite(n)) $(`${name}-range`).value = String(n);
     }
     if (q.has("category") && ["A", "B", "C"].includes(q.get("category").toUpperCase())) state.category = q.get("category").toUpperCase();
     $("category").value = state.category;
     $("aircraft").value = state.aircraft;
-    for (const [name, id] of Object.entries(FB_INPUTS)) if (q.has(name)) $(id).value = q.get(name);
+    for (const [name, id] of Object.entries(FB_INPUTS)) if (q.has(name)) $(id).value = I.shownTyped(q.get(name));
     const given = [...q.keys()].filter((k) => TURN_QUANTITIES.includes(k));
     if (given.length >= 2) {
-      $("turn-q1").value = given[0]; $("turn-v1").value = q.get(given[0]);
-      $("turn-q2").value = given[1]; $("turn-v2").value = q.get(given[1]);
+      $("turn-q1").value = given[0]; $("turn-v1").value = I.shownTyped(q.get(given[0]));
+      $("turn-q2").value = given[1]; $("turn-v2").value = I.shownTyped(q.get(given[1]));
     }
-    if (q.has("g")) $("turn-g").value = q.get("g");
+    if (q.has("g")) $("turn-g").value = I.shownTyped(q.get("g"));
     window.FDM.restore(q);
     if (q.has("story") && [...$("slides-story").options].some((o) => o.value === q.get("story"))) $("slides-story").value = q.get("story");
   }
 
   /* ---------- language ---------- */
   function applyLanguage(lang) {
+    const before = [...document.querySelectorAll(".typed, .form-grid input[type=text]")].map((box) => [box, I.typed(box.value)]);
     I.setLang(lang);
+    for (const [box, value] of before) box.value = I.shownTyped(value);  // every box in the new language's numbers
     $("lang").value = I.lang;
     const custom = $("aircraft").querySelector('option[value="__custom__"]');
     if (custom) custom.textContent = t("custom.option");
@@ -215,14 +214,14 @@
       const range = $(`${name}-range`);
       const text = $(`${name}-text`);
       range.addEventListener("input", () => {
-        text.value = range.value;
+        text.value = I.shownTyped(range.value);
         text.classList.remove("bad");
         $(`${name}-hint`).textContent = "";
         state[name] = range.value;
         schedule();
       });
       const fromText = () => {
-        const value = text.value.trim();
+        const value = I.typed(text.value);  // "0,78" on a French page is 0.78
         if (!value || value === state[name]) return;
         state[name] = value;
         const number = Number(value);
@@ -540,7 +539,7 @@
   function designParams() {
     const p = {};
     for (const [name, id] of Object.entries(FB_INPUTS)) {
-      const v = $(id).value.trim();
+      const v = I.typed($(id).value);
       if (v) p[name] = v;
     }
     return p;
@@ -685,8 +684,8 @@
       $("turn-error").textContent = t("turn.same");
       return;
     }
-    const params = {[q1]: $("turn-v1").value.trim(), [q2]: $("turn-v2").value.trim()};
-    const g = $("turn-g").value.trim();
+    const params = {[q1]: I.typed($("turn-v1").value), [q2]: I.typed($("turn-v2").value)};
+    const g = I.typed($("turn-g").value);
     if (g) params.g = g;
     try {
       if (!cache.domains) cache.domains = await api("domains", "/api/rule_domains", {});

@@ -125,6 +125,23 @@
     return Number(s.replace(r.minus, "-").replace(MINUS, "-").replace(r.decimal, "."));
   }
 
+  /** A value typed in a box, as the API reads it: in a language whose decimal mark is a comma, "0,78",
+      "M0,78" or "12,5kt" become "0.78", "M0.78", "12.5kt"; the locale's minus and its thousands spaces are
+      read too ("−0,15", "8 000"). Anything else (FL260, 26000ft) is left as typed. */
+  function typed(text) {
+    const r = rules();
+    let s = String(text).trim().replace(/[\u2212]/g, "-");
+    if (r.thousands && r.thousands !== r.decimal) s = s.replace(new RegExp(`(\\d)[${r.thousands}\u00a0\u202f ](?=\\d{3}(\\D|$))`, "g"), "$1");
+    if (r.decimal === ",") s = s.replace(/(\d),(\d)/g, "$1.$2");
+    return s;
+  }
+
+  /** A value the API reads ("0.78"), as a box of this language shows it ("0,78"); a text such as FL260 as it is. */
+  function shownTyped(text) {
+    const s = String(text).trim();
+    return /^-?\d+(\.\d+)?$/.test(s) ? localise(s).replace(new RegExp(`[${rules().thousands || " "}]`, "g"), "") : s;
+  }
+
   function setLang(value) {
     lang = languages().includes(value) ? value : "en";
     document.documentElement.lang = lang;
@@ -154,6 +171,6 @@
     return "en";
   }
 
-  window.I18N = {t, has, plain, fixed, sig, sci, complexPair, parse, setLang, setLocales, browserLang, languages, languageName, percentSign, numeralsIn, shortest,
+  window.I18N = {t, has, plain, fixed, sig, sci, complexPair, parse, typed, shownTyped, setLang, setLocales, browserLang, languages, languageName, percentSign, numeralsIn, shortest,
                  get lang() { return lang; }, MINUS, NB, NNB};
 })();

@@ -304,9 +304,11 @@
     });
   }
 
-  /** The inputs the URL keeps, and setting them back from it. */
+  /** The inputs the URL keeps (those that differ from their defaults), and setting them back from it. */
   function inputs() {
-    return {anim_mode: run.mode, anim_model: run.model, anim_amplitude: String(run.amplitudeDeg), anim_rate: String(run.rate)};
+    const given = {anim_mode: [run.mode, "phugoid"], anim_model: [run.model, "A5"], anim_amplitude: [run.amplitudeDeg, 5],
+                   anim_rate: [run.rate, DEFAULT_RATE[run.mode]]};
+    return Object.fromEntries(Object.entries(given).filter(([, [v, d]]) => v !== d).map(([k, [v]]) => [k, String(v)]));
   }
 
   function restore(q) {

@@ -197,7 +197,7 @@ def test_a_run_that_leaves_the_domain_is_flagged_and_disturbs_no_other():
     tr = fd.trim("A320", altitude=[3000.0, 150.0, 10900.0, 3000.0], mach=0.5, static_margin=0.2, mass_coeff=0.5)
     dx = np.zeros((4, 6))
     dx[:, 3] = 0.01
-    dx[1, 4] = -0.15  # a dive from 150 m: hits the ground
+    dx[1, 4] = -0.5  # a steep dive from 150 m: below the ISA model's floor, -500 m (SPEC decision 18)
     dx[2, 4] = 0.12  # a zoom from 10 900 m: leaves the troposphere model
     res = simulate_batch(tr, duration=60.0, dt=0.01, initial_deviation=dx, store_every=10)
     d = res.data
@@ -211,7 +211,7 @@ def test_a_run_that_leaves_the_domain_is_flagged_and_disturbs_no_other():
         # Frozen at the exit state: the altitude limit, held to the end.
         h = d["h_G"].values[i]
         after = d["time"].values > d["exit_time"].values[i]
-        assert np.all(h[after] == h[-1]) and abs(h[-1] - (0.0 if i == 1 else 11000.0)) < 2e-3
+        assert np.all(h[after] == h[-1]) and abs(h[-1] - (-500.0 if i == 1 else 11000.0)) < 2e-3
         assert np.isfinite(d["V_a"].values[i]).all()
     # The other runs: the same as without the failing ones.
     alone = simulate_batch(select_trims(tr, [0, 3]), duration=60.0, dt=0.01, initial_deviation=dx[[0, 3]],

@@ -313,9 +313,10 @@ def test_event_alpha_leaves_the_range(tr, delta, bound):
 
 def test_event_ground_in_a_dive_and_ceiling_in_a_climb():
     low = fd.trim("A320", altitude=300, mach=0.4, static_margin=0.2, mass_coeff=0.5)
-    dive = simulate(low, duration=60.0, dt=0.1, initial_deviation=[0, 0, 0, 0, math.radians(-20), 0])
-    assert not dive.success and dive.event == "altitude" and "0.0 m" in dive.message
-    assert dive["h_G"].values[-1] == pytest.approx(0.0, abs=1e-2) and dive.solution(dive.event_time)[1] < 0.0
+    dive = simulate(low, duration=60.0, dt=0.1, initial_deviation=[0, 0, 0, 0, math.radians(-30), 0])
+    # below sea level the ISA formulas still hold: the run stops at the floor of SPEC decision 18, -500 m
+    assert not dive.success and dive.event == "altitude" and "-500.0 m" in dive.message
+    assert dive["h_G"].values[-1] == pytest.approx(-500.0, abs=1e-2) and dive.solution(dive.event_time)[1] < -500.0
     high = fd.trim("A320", altitude=10900, mach=0.7, static_margin=0.2, mass_coeff=0.5)
     climb = simulate(high, duration=60.0, dt=0.1, initial_deviation=[0, 0, 0, 0, math.radians(10), 0])
     assert climb.event == "altitude" and "11000.0 m" in climb.message

@@ -513,3 +513,43 @@ def test_slides_refusal_shows_the_apis_one_line_error(page, server):
     # chromium logs the refused request itself; that one is expected
     expected = f"console error: Failed to load resource: the server responded with a status of {r.status_code}"
     page.problems[:] = [p for p in page.problems if not p.startswith(expected)]
+
+
+def test_broken_states_are_explained(page, server):
+    """Issue 27, item 4. An unstable point (m_s −0.15 at sea level): both real roots of the short period listed, the
+    divergence said with its time to double, no « CAP = 0 », the 240 s plot's axes at the non-linear run's range
+    (the linear models grow to 10¹⁷) with a note, and the non-linear response below sea level completed at 0 m.
+    A point without equilibrium: one explanation card, no chart, no envelope badge, no request that fails."""
+    unstable = {"aircraft": "A320", "altitude": "0", "mach": "0.3", "static_margin": "-0.15", "mass_coeff": "0.5"}
+    rec = api(server, "/api/modes", **unstable)
+    roots = sorted(e[0] for e in rec["eigenvalues"] if abs(e[1]) < 1e-12)
+    assert len(roots) == 2 and roots[0] < 0 < roots[1]
+    open_view(page, server, tab="analysis", lang="en", **unstable)
+    page.wait_for_selector("#resp-long .main-svg", timeout=TIMEOUT_MS)
+    idle(page)
+    row = page.inner_text("#mode-table tbody tr:first-child")
+    for r in roots:
+        assert f"{r:.3g}".replace("-", "\u2212") in row, (row, roots)
+    alert = page.inner_text("#modes-alert")
+    assert "Unstable" in alert and f"{math.log(2) / roots[1]:.3g}" in alert, alert
+    assert "CAP = 0" not in page.inner_text("#hq-table") and "two real roots" in page.inner_text("#hq-table")
+    sim = api(server, "/api/simulate", **unstable, w_h="2", duration="240")
+    nonlinear = next(r for r in sim["runs"] if r["model"] == "non-linear")
+    linear = next(r for r in sim["runs"] if r["model"] == "linear-4")
+    top = page.evaluate("() => document.getElementById('resp-long').layout.yaxis.range[1]")
+    assert abs(linear["V_a"][-1] - sim["trim"]["state"][2]) > 1e6 * abs(top)  # the linear run is far off the axes
+    assert top < 2 * max(abs(v - sim["trim"]["state"][2]) for v in nonlinear["V_a"] if v is not None)
+    assert "beyond the plotted range" in page.inner_text("#resp-long-note")
+    sea = api(server, "/api/simulate", aircraft="A320", altitude="0", mach="0.7", static_margin="0.2", mass_coeff="0.5",
+              w_h="2", duration="240")
+    run = next(r for r in sea["runs"] if r["model"] == "non-linear")
+    assert run["success"] and run["time_s"][-1] == pytest.approx(240.0) and min(run["h_G"]) < 0.0  # dips below 0 m
+
+    noeq = {"aircraft": "A320", "altitude": "11000", "mach": "0.3", "static_margin": "0.2", "mass_coeff": "1"}
+    for tab in ("analysis", "feedback"):
+        open_view(page, server, tab=tab, lang="fr", **noeq)
+        card = "#noeq-card" if tab == "analysis" else "#fb-noeq"
+        assert page.is_visible(card) and "Pas d'équilibre" in page.inner_text(card)
+        assert page.locator(f"#panel-{tab} .plot:visible").count() == 0
+        assert page.locator(f"#panel-{tab} .tool:visible").count() <= 1  # the trim's CSV alone: it has numbers
+    assert not page.is_visible("#trim-real")

@@ -23,8 +23,11 @@ RHO0 = 1.225
 KAPPA = 1.4
 #: Upper limit of the troposphere model, m (§7.2: "jusqu'à 11 km").
 ALTITUDE_MAX = 11000.0
-#: Lower limit of the model, m.
+#: Lower limit of the trims and grids, m (SPEC decision 18).
 ALTITUDE_MIN = 0.0
+#: Lowest altitude a simulation flies to, m: the ISA formulas (18)–(23) hold below sea level (ISO 2533 tabulates
+#: from −2 000 m), so a response from a trim at sea level that dips below it completes (SPEC decision 18).
+ALTITUDE_FLOOR = -500.0
 
 # --- Thrust, eq. (24) ---------------------------------------------------------------------
 #: Density exponent of the Mattingly high-bypass turbofan law (24).

@@ -40,7 +40,7 @@ from collections.abc import Callable
 import numba
 import numpy as np
 
-from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
+from flightdyn.core.constants import ALTITUDE_FLOOR, ALTITUDE_MAX, G0
 from flightdyn.core.errors import InputError
 from flightdyn.model import compiled
 from flightdyn.model import equations as eq
@@ -55,10 +55,10 @@ SOURCES = compiled.cache_keyed_on_model(__file__)
 _EVENT_STATE = np.array([2, 3, 3, 1, 1])
 _EVENT_SIGN = np.array([1.0, 1.0, -1.0, 1.0, -1.0])
 _EVENT_OFFSET = np.array([-AIRSPEED_MIN, -(ALPHA_MIN - ALPHA_MARGIN), ALPHA_MAX + ALPHA_MARGIN,
-                          -(ALTITUDE_MIN - ALTITUDE_MARGIN), ALTITUDE_MAX + ALTITUDE_MARGIN])
+                          -(ALTITUDE_FLOOR - ALTITUDE_MARGIN), ALTITUDE_MAX + ALTITUDE_MARGIN])
 _EVENT_CODE = np.array([1, 2, 2, 3, 3])
 _NON_FINITE = 4
-_ALT_LOW, _ALT_HIGH = ALTITUDE_MIN - ALTITUDE_MARGIN, ALTITUDE_MAX + ALTITUDE_MARGIN
+_ALT_LOW, _ALT_HIGH = ALTITUDE_FLOOR - ALTITUDE_MARGIN, ALTITUDE_MAX + ALTITUDE_MARGIN
 _ALPHA_LOW, _ALPHA_HIGH = ALPHA_MIN - ALPHA_MARGIN, ALPHA_MAX + ALPHA_MARGIN
 #: Scan points of the crossing search on [0, 1], then bisection steps.
 _SCAN, _BISECTIONS = 33, 60

@@ -33,7 +33,7 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 from flightdyn.core.checks import check_range
-from flightdyn.core.constants import ALTITUDE_MAX, ALTITUDE_MIN, G0
+from flightdyn.core.constants import ALTITUDE_FLOOR, ALTITUDE_MAX, G0
 from flightdyn.model.dynamics import IDX4, INPUT_NAMES, INPUT_UNITS, STATE_NAMES, STATE_UNITS, forces
 from flightdyn.core.errors import InputError
 from flightdyn.analysis.linear import LinearModel, linearize
@@ -223,7 +223,7 @@ def _events():
         return ALPHA_MAX + ALPHA_MARGIN - y[3]
 
     def altitude_low(t, y):
-        return y[1] - (ALTITUDE_MIN - ALTITUDE_MARGIN)
+        return y[1] - (ALTITUDE_FLOOR - ALTITUDE_MARGIN)
 
     def altitude_high(t, y):
         return ALTITUDE_MAX + ALTITUDE_MARGIN - y[1]
@@ -246,7 +246,7 @@ def _event_message(index: int, t: float, y: np.ndarray) -> str:
                 f"[{np.rad2deg(ALPHA_MIN):g}, {np.rad2deg(ALPHA_MAX):g}] deg")
     else:
         what = (f"altitude h_G reached {round(float(y[1]), 1) + 0.0:.1f} m, outside the ISA troposphere model "
-                f"[{ALTITUDE_MIN:g}, {ALTITUDE_MAX:g}] m")
+                f"[{ALTITUDE_FLOOR:g}, {ALTITUDE_MAX:g}] m")
     return f"stopped at t = {t:.6g} s: {what}"
 
 
@@ -255,7 +255,7 @@ def _check_start(x0: np.ndarray) -> None:
                 hint="the trim airspeed plus initial_deviation[2] must be positive")
     check_range(np.rad2deg(x0[3]), "initial angle of attack alpha (deg)", low=np.rad2deg(ALPHA_MIN),
                 high=np.rad2deg(ALPHA_MAX), hint="the model's range; reduce initial_deviation[3]")
-    check_range(x0[1], "initial altitude h_G (m)", low=ALTITUDE_MIN, high=ALTITUDE_MAX,
+    check_range(x0[1], "initial altitude h_G (m)", low=ALTITUDE_FLOOR, high=ALTITUDE_MAX,
                 hint="the ISA troposphere model, eqs. (18)-(23); reduce initial_deviation[1]")
 
 

@@ -6,7 +6,7 @@
 (() => {
   const I = window.I18N;
   const {t, plain} = I;
-  const {$, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
+  const {$, stopText, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag} = window.FDV;
   const KNOT = 1852 / 3600;
   const DEG = 180 / Math.PI;
   const DEBOUNCE_MS = 120;
@@ -340,8 +340,6 @@
     const modes = later_ok(api("modes", "/api/modes", cond));
     const handling = later_ok(api("handling", "/api/handling", {...cond, category: state.category}));
     const table = later_ok(api("table", "/api/handling_table", {...cond, category: state.category}));
-    const long = later_ok(api("sim-long", "/api/simulate", {...cond, w_h: state.w_h, duration: "240"}));
-    const short = later_ok(api("sim-short", "/api/simulate", {...cond, w_h: state.w_h, duration: "10"}));
     for (const key of ["modes", "handling", "table", "simLong", "simShort"]) delete cache[key];
     try {
       cache.modes = await modes;
@@ -353,6 +351,10 @@
       renderTrimError(err.message);
       markBadInput(err);
     }
+    // no equilibrium (or a refused input): one card says why; nothing is computed from a point that has none
+    if (!showEquilibrium(cache.modes)) return;
+    const long = later_ok(api("sim-long", "/api/simulate", {...cond, w_h: state.w_h, duration: "240"}));
+    const short = later_ok(api("sim-short", "/api/simulate", {...cond, w_h: state.w_h, duration: "10"}));
     try {
       cache.handling = await handling;
     } catch (err) {
@@ -377,6 +379,20 @@
         if (window.Plotly) Plotly.purge($(div));
       });
     }
+  }
+
+  /** Show the cards computed from the equilibrium if `rec` has one; else hide them and say why in one card.
+      Returns whether there is an equilibrium. */
+  function showEquilibrium(rec) {
+    const has = !!(rec && rec.state);
+    for (const card of document.querySelectorAll("#panel-analysis .needs-trim")) card.hidden = !has;
+    $("noeq-card").hidden = has;
+    $("trim-real").hidden = !has;  // the real envelope is said of a flight condition that can be flown
+    if (!has) {
+      $("noeq-text").innerHTML = rec ? t("noeq.text", {why: $("trim-note").innerHTML})
+        : t("noeq.refused", {why: $("trim-note").textContent});
+    }
+    return has;
   }
 
   function renderTrim(rec) {
@@ -418,6 +434,7 @@
   }
 
   function renderTrimError(message) {
+    $("modes-alert").innerHTML = "";
     badge($("trim-status"), t("status.error"), "no-equilibrium", "error");
     badge($("trim-real"), "–", "real");
     for (const id of ["trim-alpha", "trim-dphr", "trim-dth", "trim-va", "trim-va-kt", "trim-altitude", "trim-mach",
@@ -426,13 +443,16 @@
     $("mode-table").querySelector("tbody").replaceChildren();
   }
 
-  function modeCells(modeKey, modelKey, m) {
+  /** One mode's row; a mode of two real roots shows both (found among `eigs`, the model's eigenvalues). */
+  function modeCells(modeKey, modelKey, m, eigs) {
     const name = cell(t(`mode.${modeKey}`), {key: modeKey});
     const model = cell(t(`model.${modelKey}`), {key: modelKey});
     if (!m || !finite(m.re)) return [name, model, "–", "–", "–", "–", "–"];
+    const pair = !m.oscillatory && eigs ? modePairs(eigs).find((u) => u.kind === "real" && u.roots.some((r) => Math.abs(r - m.re) <= 1e-9 * Math.max(1, Math.abs(m.re)))) : null;
+    const roots = pair ? [...pair.roots].sort((a, b) => b - a).map((r) => I.sig(r, 3)).join(" ; ") : I.complexPair(m.re, m.im, 3);
     const half = finite(m.t_half_s) ? t("half", {t: I.sig(m.t_half_s, 4)})
       : finite(m.t_double_s) ? t("double", {t: I.sig(m.t_double_s, 4)}) : "–";
-    return [name, model, cell(I.complexPair(m.re, m.im, 3), {cls: "num", value: JSON.stringify([m.re, m.im])}),
+    return [name, model, cell(roots, {cls: "num", value: JSON.stringify([m.re, m.im])}),
             cell(I.sig(m.wn_radps, 4), {cls: "num", value: m.wn_radps}), cell(I.sig(m.zeta, 3), {cls: "num", value: m.zeta}),
             cell(m.oscillatory ? I.sig(m.period_s, 4) : t("mode.real"), {cls: "num", value: m.oscillatory ? m.period_s : null}),
             cell(half, {cls: "num"})];
@@ -440,9 +460,18 @@
 
   function renderModes(rec) {
     fillRows($("mode-table").querySelector("tbody"), [
-      modeCells("short_period", "A4", rec.short_period), modeCells("phugoid", "A4", rec.phugoid),
+      modeCells("short_period", "A4", rec.short_period, rec.eigenvalues), modeCells("phugoid", "A4", rec.phugoid, rec.eigenvalues),
       modeCells("phugoid", "A5", rec.phugoid_a5),
     ]);
+    $("modes-alert").innerHTML = divergence(rec);
+  }
+
+  /** What diverges at an unstable point: the mode, its growing root and its time to double; "" where all decay. */
+  function divergence(rec) {
+    const found = [["short_period", "A4", rec.short_period], ["phugoid", "A4", rec.phugoid], ["phugoid", "A5", rec.phugoid_a5]]
+      .filter(([, , m]) => m && finite(m.re) && m.re > 0);
+    return found.map(([mode, model, m]) => t(m.oscillatory ? "modes.diverges_oscillating" : "modes.diverges_real",
+      {mode: t(`mode.${mode}`), model: t(`model.${model}`), root: I.sig(m.re, 3), t2: I.sig(m.t_double_s, 3)})).join(" ");
   }
 
   /* ---------- handling-quality tables ---------- */
@@ -476,7 +505,9 @@
     const sp = modesDoc && modesDoc.short_period, ph = modesDoc && modesDoc.phugoid;
     const spMag = sp && finite(sp.re) ? Math.hypot(sp.re, sp.im || 0) : 2;
     const phMag = ph && finite(ph.re) ? Math.hypot(ph.re, ph.im || 0) : 0.06;
-    const R = Math.max(2.0 * spMag, 1.0);
+    // every eigenvalue in view: the second real root of an unstable short period (−2 s⁻¹ or so) too
+    const farthest = Math.max(0, ...eig.filter((e) => finite(e[0])).map((e) => Math.hypot(e[0], e[1])));
+    const R = Math.max(2.0 * spMag, 1.0, 1.15 * farthest);
     const Rp = Math.max(2.2 * phMag, 0.03);
     if (handlingDoc) {
       for (const reg of [...handlingDoc.regions.short_period].reverse()) {
@@ -515,7 +546,8 @@
     const layout = {
       margin: {l: 60, r: 10, t: 30, b: 45}, showlegend: true, legend: {orientation: "h", y: -0.2},
       grid: {rows: 1, columns: 2, pattern: "independent"},
-      xaxis: {title: {text: t("ax.re")}, range: [-R, 0.25 * R], zeroline: true},
+      xaxis: {title: {text: t("ax.re")}, range: [-R, Math.max(0.25 * R, 1.15 * Math.max(0, ...eig.map((e) => e[0]).filter(finite)))],
+              zeroline: true},
       yaxis: {title: {text: t("ax.im")}, range: [-R, R], zeroline: true},
       xaxis2: {title: {text: t("ax.re_ph")}, range: [-Rp, Math.max(0.5 * Rp, 0.02)], zeroline: true},
       yaxis2: {range: [-Rp, Rp], zeroline: true},
@@ -530,9 +562,10 @@
 
   /* ---------- responses ---------- */
   function drawResponse(doc, divId, noteId, rows) {
-    drawRuns($(divId), doc.trim.state, doc.runs, rows, {});
-    const msgs = doc.runs.filter((r) => !r.success).map((r) => plain(t("resp.failed", {run: t(RUN_STYLE[r.model].key), m: r.message})));
-    $(noteId).innerHTML = t("resp.note", {w: I.sig(doc.w_h_mps, 3), rtol: I.sci(doc.rtol, 1)}) + (msgs.length ? " " + msgs.join(" ; ") : "");
+    const clipped = drawRuns($(divId), doc.trim.state, doc.runs, rows, {});
+    const msgs = doc.runs.filter((r) => !r.success).map((r) => plain(t("resp.failed", {run: t(RUN_STYLE[r.model].key), m: stopText(r)})));
+    if (clipped.length) msgs.push(plain(t("resp.clipped", {runs: clipped.join(t("a11y.separator"))})));
+    $(noteId).innerHTML = t("resp.note", {w: I.sig(doc.w_h_mps, 3), rtol: I.sci(doc.rtol, 1)}) + (msgs.length ? " " + msgs.join(" ") : "");
   }
 
   /* ---------- feedback ---------- */
@@ -548,9 +581,24 @@
   async function refreshFeedback() {
     const cond = condition();
     const design = designParams();
+    delete cache.fb; delete cache.fbTable;
+    let trimmed;
+    try {  // the trim first (light): a point without equilibrium gets one card, and no design is asked for
+      trimmed = await api("fb-trim", "/api/trim", cond);
+    } catch (err) {
+      if (aborted(err)) return;
+      trimmed = null;
+    }
+    const none = !!trimmed && !trimmed.state;
+    for (const card of document.querySelectorAll("#panel-feedback .needs-trim")) card.hidden = none;
+    $("fb-noeq").hidden = !none;
+    if (none) {
+      $("fb-error").textContent = "";
+      $("fb-noeq-text").innerHTML = t("noeq.feedback");
+      return;
+    }
     const fb = later_ok(api("feedback", "/api/feedback", {...cond, category: state.category, w_h: state.w_h, duration: "240", ...design}));
     const table = later_ok(api("fb-table", "/api/handling_table", {...cond, category: state.category, closed_loop: "true", ...design}));
-    delete cache.fb; delete cache.fbTable;
     try {
       cache.fb = await fb;
     } catch (err) {
@@ -591,9 +639,10 @@
     const runs = [r.open_loop[0], ...r.closed_loop];
     const styles = [{color: "#888888", dash: "solid", key: "run.open_nl"}, {color: "#0072B2", dash: "solid", key: "run.closed_nl"},
                     {color: "#D55E00", dash: "dash", key: "run.closed_l4"}];
-    drawRuns($("fb-resp"), doc.trim.state, runs, [
+    const clipped = drawRuns($("fb-resp"), doc.trim.state, runs, [
       ["V_a", "ax.dVa", 1, true], ["alpha", "ax.dalpha", DEG, true], ["theta", "ax.dtheta", DEG, true], ["dphr", "ax.ddphr", DEG, true],
     ], styles, doc.trim.control[0]);
+    $("fb-resp-note").textContent = clipped.length ? plain(t("resp.clipped", {runs: clipped.join(t("a11y.separator"))})) : "";
   }
 
   function renderFeedbackTable(doc, fb) {

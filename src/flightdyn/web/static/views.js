@@ -120,6 +120,8 @@
       const z = `ζ<sub>p</sub> = ${I.sig(values.ph_zeta, 3)}`;
       return finite(values.ph_t_double_s) ? `${z}, ${t("t2", {t: I.sig(values.ph_t_double_s, 3)})}` : z;
     }
+    // two real roots (a negative static margin): no oscillation, hence no ζ_sp, ω_sp or CAP to show
+    if (criterion !== "phugoid" && !finite(values.sp_zeta)) return t("hq.real_roots");
     if (criterion === "sp_damping") return `ζ<sub>sp</sub> = ${I.sig(values.sp_zeta, 3)}`;
     return `CAP = ${I.sig(values.cap, 3)}<br>ω<sub>sp</sub> = ${I.sig(values.sp_wn_radps, 3)} rad/s`;
   }
@@ -193,8 +195,25 @@
 
   const STATE_INDEX = {h_G: 1, V_a: 2, alpha: 3, theta: 4, q: 5};
 
+  /** The readable range of each panel: the first run's (the non-linear model's) deviations, with a margin, when
+      another run leaves it by far (an unstable linear model grows without bound); null where every run fits. */
+  function readableRanges(traces, n) {
+    const CLIP = 3;
+    return [...Array(n).keys()].map((i) => {
+      const panel = traces.filter((tr) => tr.panel === i);
+      const extent = (tr) => Math.max(0, ...tr.y.filter(finite).map(Math.abs));
+      const own = extent(panel[0] || {y: []});
+      if (!(own > 0) || !panel.slice(1).some((tr) => extent(tr) > CLIP * own)) return null;
+      const ys = panel[0].y.filter(finite);
+      const pad = 0.15 * (Math.max(...ys) - Math.min(...ys) || own);
+      return [Math.min(...ys) - pad, Math.max(...ys) + pad];
+    });
+  }
+
+  /** Draw the runs' rows (state, label key, scale, deviation from trim) in panels; returns the names of the runs cut
+      by a panel's readable range (see readableRanges), empty if none. */
   function drawRuns(div, trimState, runs, rows, styles, trimDphr) {
-    if (!window.Plotly) return;
+    if (!window.Plotly) return [];
     const traces = [];
     const n = rows.length;
     runs.forEach((run, k) => {
@@ -207,24 +226,36 @@
           x: run.time_s, y: run[variable].map((v) => (v === null ? null : (v - ref) * scale)),
           mode: "lines", line: {color: style.color, dash: style.dash, width: 1.8}, name,
           legendgroup: name, showlegend: i === 0, xaxis: i === 0 ? "x" : `x${i + 1}`, yaxis: i === 0 ? "y" : `y${i + 1}`,
+          panel: i, run: name,
         });
       });
     });
     const layout = {margin: {l: 70, r: 10, t: 10, b: 40}, grid: {rows: n, columns: 1, pattern: "independent", ygap: 0.12},
                     legend: {orientation: "h", y: 1.06}, hovermode: "x unified"};
+    const ranges = readableRanges(traces, n);
+    const clipped = new Set();
     rows.forEach(([, key], i) => {
       const s = i === 0 ? "" : String(i + 1);
-      layout[`yaxis${s}`] = {title: {text: t(key), font: {size: 11}}};
+      layout[`yaxis${s}`] = {title: {text: t(key), font: {size: 11}}, ...(ranges[i] ? {range: ranges[i], autorange: false} : {})};
+      if (ranges[i]) traces.filter((tr) => tr.panel === i && tr.y.some((v) => finite(v) && (v < ranges[i][0] || v > ranges[i][1])))
+        .forEach((tr) => clipped.add(tr.run));
       layout[`xaxis${s}`] = {matches: i === 0 ? undefined : "x", showticklabels: i === n - 1,
                              title: i === n - 1 ? {text: t("ax.t")} : undefined};
     });
-    Plotly.react(div, traces, layout, plotConfig());
+    Plotly.react(div, traces.map(({panel, run, ...trace}) => trace), layout, plotConfig());
     const deviationOf = (run) => (i, v) => {
       const [variable, , , deviation] = rows[i];
       return deviation ? v - (variable === "dphr" ? trimDphr : trimState[STATE_INDEX[variable]]) : v;
     };
     window.FDA.summarise(div, runs.map((run, k) => window.FDA.runsText([run], rows, deviationOf(run),
       () => plain(t((styles[k] || RUN_STYLE[run.model] || {key: run.model}).key)))).join(" "));
+    return [...clipped];
+  }
+
+  /** Why a run stopped, in the page's language (its event and time), or its own message. */
+  function stopText(run) {
+    const key = `resp.event.${run.event}`;
+    return run.event && I.has(key) ? plain(t(key, {t: I.sig(run.event_time_s, 4)})) : run.message;
   }
 
   const RUN_STYLE = {
@@ -484,5 +515,5 @@
     fillRows($("limits-table").querySelector("tbody"), rows);
   }
 
-  window.FDV = {$, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
+  window.FDV = {$, stopText, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
 })();

@@ -111,7 +111,17 @@ def _kernel_scale(out: str) -> None:
         assert abs(int(course_over_grid) - course / grid) <= 0.5 + 1e-3 * course / grid
 
 
-CHECKS = {"seed_grid.py": _seed_grid, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
+def _explorer_drag(out: str) -> None:
+    # the responses wait for the release: no simulation asked for during the drag, and no error shown
+    during = re.findall(r"requests during the drag (\{.*\})", out)
+    assert during and all("/api/modes" in d and "/api/simulate" not in d for d in during)
+    assert int(re.search(r"error states shown: (\d+)", out).group(1)) == 0
+    drag = float(re.search(rf"responses after release: best {NUMBER} s, median {NUMBER}", out).group(2))
+    step = float(re.search(rf"responses after one step: best {NUMBER} s, median {NUMBER}", out).group(2))
+    assert abs(float(re.search(rf"ratio drag/step \(median\): {NUMBER}", out).group(1)) - drag / step) <= 0.01 + 0.005 * drag / step
+
+
+CHECKS = {"seed_grid.py": _seed_grid, "explorer_drag.py": _explorer_drag, "kernel_scale.py": _kernel_scale, "envelope.py": _envelope, "batch_simulation.py": _batch_simulation,
           "report_time.py": _report_time, "figure_save.py": _figure_save, "import_time.py": _import_time, "web_load.py": _web_load}
 
 

@@ -553,3 +553,38 @@ def test_broken_states_are_explained(page, server):
         assert page.locator(f"#panel-{tab} .plot:visible").count() == 0
         assert page.locator(f"#panel-{tab} .tool:visible").count() <= 1  # the trim's CSV alone: it has numbers
     assert not page.is_visible("#trim-real")
+
+
+def test_a_drag_updates_the_light_results_and_the_responses_on_release(page, server):
+    """Issue 27, item 2: while the altitude slider is dragged the trim follows and the response charts are marked
+    out of date, no simulation is asked for; on release both charts are of the released condition, unmarked, and
+    no card ever said « error » (a superseded request is not a failure)."""
+    open_view(page, server, tab="analysis", lang="fr")
+    page.wait_for_selector("#resp-long .main-svg", timeout=TIMEOUT_MS)
+    sent = []
+    page.on("request", lambda req: sent.append(req.url))
+    errors = []
+    page.expose_function("__error_seen", lambda id_: errors.append(id_))
+    page.evaluate("""() => new MutationObserver(() => ['hq-overall', 'trim-status'].forEach((id) => {
+        if (document.getElementById(id).dataset.value === 'error') window.__error_seen(id); }))
+        .observe(document.body, {subtree: true, attributes: true, attributeFilter: ['data-value']})""")
+    box = page.locator("#altitude-range").bounding_box()
+    y = box["y"] + box["height"] / 2
+    page.mouse.move(box["x"] + 0.3 * box["width"], y)
+    page.mouse.down()
+    for k in range(1, 9):
+        page.mouse.move(box["x"] + (0.3 + 0.03 * k) * box["width"], y)
+        page.wait_for_timeout(150)
+    target = float(page.input_value("#altitude-range"))
+    wait_value(page, "#trim-altitude", target)  # the light results follow the drag
+    assert page.get_attribute("#resp-long", "aria-busy") == "true"
+    assert page.locator(".card.stale").count() == 2 and page.inner_text(".card.stale .stale-note").startswith("mise à jour")
+    assert not any("/api/simulate" in u for u in sent), sent
+    page.mouse.up()
+    page.wait_for_function("h => ['resp-long', 'resp-short'].every((id) => document.getElementById(id).dataset.shows"
+                           " && Number(JSON.parse(document.getElementById(id).dataset.shows).altitude) === h)",
+                           arg=target, timeout=TIMEOUT_MS)
+    idle(page)
+    assert page.locator(".card.stale").count() == 0
+    assert sum("/api/simulate" in u for u in sent) == 2  # the 240 s and the 10 s responses, once each
+    assert not errors

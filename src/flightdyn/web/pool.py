@@ -2,9 +2,11 @@
 
 Each worker is one process with one pipe; it computes one request at a time. Because a request
 owns its worker, the server can stop the work at once by ending that process: when the request
-passes its deadline (:data:`HEAVY_DEADLINE_S` of CPU, answered 504), when the client disconnects, or
-when the server stops (SIGTERM). A worker that ended is replaced by a fresh one, which warms up
-(imports, first solves) before it takes work. Workers never outlive the server: they are ended
+passes its deadline (:data:`HEAVY_DEADLINE_S` of CPU, answered 504), or when the server stops
+(SIGTERM). When the client disconnects (a page superseding its request while a slider moves), the
+worker may finish what it is doing within :data:`DRAIN_GRACE_S` — its answer thrown away — and stays
+in the pool; past that it is ended. A worker that ended is replaced by a fresh one, which warms up
+(imports, first solves: seconds) before it takes work. Workers never outlive the server: they are ended
 on shutdown, and each also exits on its own within a second of its parent's death.
 
 Each worker leads a session of its own and keeps its temporary files in a folder of its own
@@ -40,6 +42,9 @@ WALL_FACTOR = 4.0
 QUEUE_WAIT_MAX_S = 60.0
 #: Longest warm-up of a new worker before it takes its first request, s.
 WARM_UP_MAX_S = 120.0
+#: Wall time a worker whose client left may take to finish its request before it is ended, s: a superseded
+#: simulation (about 0.3–1.5 s) completes and the worker stays, rather than a fresh one warming up for seconds.
+DRAIN_GRACE_S = 2.0
 #: Interval of the checks for a disconnected client while a request waits or computes, s.
 POLL_S = 0.1
 #: Niceness added to each worker process: when the cores are short, the scheduler serves the
@@ -249,6 +254,7 @@ class HeavyWorkers:
         self._waiters: list = []
         self._lock = threading.Lock()
         self._closed = False
+        self._draining: set = set()
 
     def _spawn(self) -> _Worker:
         if self._context is None:
@@ -332,16 +338,16 @@ class HeavyWorkers:
         if head is not None:
             head.wake()
 
-    async def _receive(self, worker: _Worker, timeout: float, disconnected, what: str):
+    async def _receive(self, worker: _Worker, timeout: float, disconnected, what: str, *, wall: float | None = None):
         """The next message of ``worker``, while the client stays and the worker has used less than
-        ``timeout`` s of CPU on it (and less than :data:`WALL_FACTOR` times that in wall time)."""
+        ``timeout`` s of CPU on it (and less than ``wall`` s, by default :data:`WALL_FACTOR` times that)."""
         loop = asyncio.get_running_loop()
         readable = asyncio.Event()
         fd = worker.conn.fileno()
         loop.add_reader(fd, readable.set)
         try:
             cpu0 = worker.cpu_s()
-            end = loop.time() + WALL_FACTOR * timeout
+            end = loop.time() + (WALL_FACTOR * timeout if wall is None else wall)
             while not worker.conn.poll():
                 remaining = end - loop.time()
                 now = worker.cpu_s()
@@ -378,17 +384,46 @@ class HeavyWorkers:
             When every worker stays busy, a worker dies, or the server stops.
         """
         worker = await self._acquire(disconnected)
-        healthy = False
+        healthy = handed = False
+        warming = not worker.ready
         try:
-            if not worker.ready:
+            if warming:
                 message = await self._receive(worker, WARM_UP_MAX_S, disconnected, "the worker's warm-up")
                 worker.ready = message[0] == "ready"
+                warming = False
             worker.conn.send((path, raw))
             answer = await self._receive(worker, self.deadline, disconnected, path)
             healthy = True
             return answer
+        except ClientGone:
+            handed = not self._closed  # the worker finishes in the background (or is ended there)
+            if handed:
+                task = asyncio.get_running_loop().create_task(self._finish_or_end(worker, warming))
+                self._draining.add(task)
+                task.add_done_callback(self._draining.discard)
+            raise
         except (OSError, ValueError) as exc:  # a pipe closed under us: the worker is gone
             raise WorkerUnavailable(f"the computing worker is not available ({exc}); try again") from None
+        finally:
+            if not handed:
+                self._release(worker, healthy)
+
+    async def _finish_or_end(self, worker: _Worker, warming: bool) -> None:
+        """The worker of a request whose client left: it finishes its warm-up, or its request within
+        :data:`DRAIN_GRACE_S` (the answer is thrown away), and goes back to the pool; else it is ended."""
+        async def stays() -> bool:
+            return False
+
+        healthy = False
+        try:
+            if warming:
+                message = await self._receive(worker, WARM_UP_MAX_S, stays, "the worker's warm-up")
+                worker.ready = healthy = message[0] == "ready"
+            else:
+                await self._receive(worker, DRAIN_GRACE_S, stays, "a request whose client left", wall=DRAIN_GRACE_S)
+                healthy = True
+        except (DeadlineExceeded, WorkerUnavailable, OSError, ValueError):
+            healthy = False
         finally:
             self._release(worker, healthy)
 

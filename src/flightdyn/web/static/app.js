@@ -83,7 +83,12 @@
         resp = await fetch(path + "?" + new URLSearchParams(params).toString(), {signal: ctrl.signal});
       }
       let doc;
-      try { doc = await resp.json(); } catch (e) { throw new ApiError(resp.status, `${resp.status} ${resp.statusText}`); }
+      try {
+        doc = await resp.json();
+      } catch (e) {
+        if (aborted(e) || ctrl.signal.aborted) throw e;  // superseded while its body was read: not an error
+        throw new ApiError(resp.status, `${resp.status} ${resp.statusText}`);
+      }
       if (!resp.ok) throw new ApiError(resp.status, doc && doc.error ? doc : `${resp.status} ${resp.statusText}`);
       return doc;
     } finally {
@@ -201,11 +206,14 @@
   }
 
   /* ---------- inputs ---------- */
-  function schedule() {
+  /** A new condition: every tab is out of date; the shown one is computed again after a short pause. While a
+      slider is dragged (`heavy` false) only its light results follow (trim, poles, handling); the responses
+      wait for the release and are marked out of date meanwhile. */
+  function schedule(heavy = true) {
     writeUrl();
     later("condition", DEBOUNCE_MS, () => {
       for (const k of Object.keys(stale)) stale[k] = true;
-      refresh(activeTab);
+      refresh(activeTab, heavy);
     });
   }
 
@@ -213,13 +221,16 @@
     for (const name of SLIDERS) {
       const range = $(`${name}-range`);
       const text = $(`${name}-text`);
+      let dragging = false;
+      range.addEventListener("pointerdown", () => { dragging = true; });
       range.addEventListener("input", () => {
         text.value = I.shownTyped(range.value);
         text.classList.remove("bad");
         $(`${name}-hint`).textContent = "";
         state[name] = range.value;
-        schedule();
+        schedule(!dragging);
       });
+      range.addEventListener("change", () => { dragging = false; schedule(true); });  // released: everything
       const fromText = () => {
         const value = I.typed(text.value);  // "0,78" on a French page is 0.78
         if (!value || value === state[name]) return;
@@ -324,17 +335,48 @@
     for (const btn of document.querySelectorAll(".send-modes")) btn.addEventListener("click", () => openTab("modes"));
   }
 
-  function refresh(tab) {
+  function refresh(tab, heavy = true) {
     if (!stale[tab]) return;
-    stale[tab] = false;
-    ({analysis: refreshAnalysis, feedback: refreshFeedback, envelope: refreshEnvelope, turn: refreshTurn, modes: refreshShapes})[tab]();
+    if (heavy || tab !== "analysis") stale[tab] = false;  // a light pass leaves the responses to do
+    if (!heavy && tab === "feedback") { stale[tab] = true; return; }  // the design is heavy: on release
+    ({analysis: refreshAnalysis, feedback: refreshFeedback, envelope: refreshEnvelope, turn: refreshTurn, modes: refreshShapes})[tab](heavy);
   }
 
   /* ---------- analysis ---------- */
   const LONG_ROWS = [["V_a", "ax.dVa", 1, true], ["theta", "ax.dtheta", DEG, true], ["h_G", "ax.dh", 1, true], ["alpha", "ax.dalpha", DEG, true]];
   const SHORT_ROWS = [["alpha", "ax.dalpha", DEG, true], ["q", "ax.q", DEG, false], ["theta", "ax.dtheta", DEG, true], ["n_z", "ax.nz", 1, false]];
 
-  async function refreshAnalysis() {
+  /** The wind-shear responses already computed, by condition (a drag back to a condition is answered at once). */
+  const responses = new Map();
+  const RESPONSES_KEPT = 40;
+
+  function response(cond, duration) {
+    const params = {...cond, w_h: state.w_h, duration};
+    const key = JSON.stringify(params);
+    if (responses.has(key)) return Promise.resolve(responses.get(key));
+    return later_ok(api(`sim-${duration}`, "/api/simulate", params).then((doc) => {
+      responses.set(key, doc);
+      if (responses.size > RESPONSES_KEPT) responses.delete(responses.keys().next().value);
+      return doc;
+    }));
+  }
+
+  /** Mark the response charts as showing another condition than the side panel's, until their update comes. */
+  function markStale(on) {
+    for (const id of ["resp-long", "resp-short"]) {
+      const card = $(id).closest(".card");
+      card.classList.toggle("stale", on);
+      $(id).setAttribute("aria-busy", on ? "true" : "false");
+      let label = card.querySelector(".stale-note");
+      if (!label) {
+        label = Object.assign(document.createElement("span"), {className: "stale-note"});
+        card.querySelector("h2").firstElementChild.after(label);
+      }
+      label.textContent = on ? plain(t("resp.stale")) : "";
+    }
+  }
+
+  async function refreshAnalysis(heavy = true) {
     const cond = condition();
     showError("");
     const modes = later_ok(api("modes", "/api/modes", cond));
@@ -353,8 +395,9 @@
     }
     // no equilibrium (or a refused input): one card says why; nothing is computed from a point that has none
     if (!showEquilibrium(cache.modes)) return;
-    const long = later_ok(api("sim-long", "/api/simulate", {...cond, w_h: state.w_h, duration: "240"}));
-    const short = later_ok(api("sim-short", "/api/simulate", {...cond, w_h: state.w_h, duration: "10"}));
+    markStale(true);
+    const long = heavy ? response(cond, "240") : null;
+    const short = heavy ? response(cond, "10") : null;
     try {
       cache.handling = await handling;
     } catch (err) {
@@ -371,9 +414,17 @@
       $("hq-table").querySelector("tbody").replaceChildren();
     }
     renderPoleMap(cache.modes, cache.handling);
+    if (!heavy) return;  // the responses follow on release
+    const pending = new Set(["resp-long", "resp-short"]);
     for (const [promise, key, div, note, rows] of [[long, "simLong", "resp-long", "resp-long-note", LONG_ROWS],
                                                     [short, "simShort", "resp-short", "resp-short-note", SHORT_ROWS]]) {
-      promise.then((doc) => { cache[key] = doc; drawResponse(doc, div, note, rows); }).catch((err) => {
+      promise.then((doc) => {
+        cache[key] = doc;
+        drawResponse(doc, div, note, rows);
+        $(div).dataset.shows = JSON.stringify(cond);  // the condition the chart is of
+        pending.delete(div);
+        if (!pending.size && JSON.stringify(condition()) === JSON.stringify(cond)) markStale(false);
+      }).catch((err) => {
         if (aborted(err)) return;
         $(note).textContent = err.message;
         if (window.Plotly) Plotly.purge($(div));

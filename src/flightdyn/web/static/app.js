@@ -135,6 +135,8 @@
     for (const [name, v] of Object.entries(window.FDM.inputs())) q.set(name, v);
     q.set("story", $("slides-story").value);
     q.set("lang", I.lang);
+    if (window.FDS.projector) q.set("view", "projector");
+    window.FDS.sayCondition(state);
     const url = `${location.pathname}?${q.toString()}`;
     if (url !== location.pathname + location.search) history.replaceState(null, "", url);
   }
@@ -856,6 +858,7 @@
   /* ---------- start ---------- */
   async function start() {
     document.body.dataset.busy = "0";
+    window.FDS.setup();
     buildSliders();
     const q = new URLSearchParams(location.search);
     await loadLocales();  // before any text or number is written

@@ -230,8 +230,9 @@
         });
       });
     });
-    const layout = {margin: {l: 70, r: 10, t: 10, b: 40}, grid: {rows: n, columns: 1, pattern: "independent", ygap: 0.12},
-                    legend: {orientation: "h", y: 1.06}, hovermode: "x unified"};
+    // the legend above the top panel, in the margin: never on a curve
+    const layout = {margin: {l: 70, r: 10, t: 36, b: 40}, grid: {rows: n, columns: 1, pattern: "independent", ygap: 0.12},
+                    legend: {orientation: "h", x: 0, y: 1, yanchor: "bottom"}, hovermode: "x unified"};
     const ranges = readableRanges(traces, n);
     const clipped = new Set();
     rows.forEach(([, key], i) => {
@@ -360,36 +361,40 @@
       const step = v.length > 1 ? (v[v.length - 1] - v[0]) / (v.length - 1) : 1;
       return [v[0] - step / 2, v[v.length - 1] + step / 2];
     };
-    const base = (title, extra = {}) => ({margin: {l: 70, r: 10, t: 35, b: 45}, title: {text: title, font: {size: 13}},
+    const base = (title, extra = {}) => ({margin: {l: 70, r: 10, t: 35, b: 80}, title: {text: title, font: {size: 13}},
                                           xaxis: {title: {text: t("ax.mach")}, range: span(x)},
                                           yaxis: {title: {text: t("ax.altitude")}, range: span(y), tickformat: ",d"}, ...extra});
     const statusNames = STATUS_ORDER.map((s) => plain(t(`status.${s}`)));
+    // a colour bar's labels on lines of a dozen characters: a long French label no longer squeezes the map
+    const wrap = (text) => text.replace(/(.{8,}?) (?=\S{3})/g, "$1<br>");
     const statusColours = STATUS_ORDER.map((s) => palette.status[s]);
     const statusZ = doc.status.map((row) => row.map((s) => STATUS_ORDER.indexOf(s)));
     const statusText = doc.status.map((row) => row.map((s) => plain(t(`status.${s}`))));
     const hoverAt = "M %{x:.3f}, h %{y:.0f} m";
     const real = realTraces(doc);
-    const withReal = (extra = {}) => ({...extra, showlegend: real.length > 0, legend: {x: 0.99, y: 0.01, xanchor: "right", yanchor: "bottom",
-      bgcolor: "rgba(255,255,255,0.85)", font: {size: 11}}});
+    // the real envelope's legend under the map (a map has no free corner)
+    const withReal = (extra = {}) => ({...extra, showlegend: real.length > 0, legend: {orientation: "h", x: 0, xanchor: "left",
+      y: -0.2, yanchor: "top", font: {size: 11}}});
     const lim = doc.real_limits;
     $("env-real-note").innerHTML = lim ? t("env.real.note", {mmo: short(lim.mmo), vmo: I.fixed(lim.vmo_kt, 0), ceiling: I.fixed(lim.ceiling_m, 0)})
       : t("env.real.unknown");
     Plotly.react($("env-status"), [{z: statusZ, x, y, type: "heatmap", zmin: -0.5, zmax: 4.5, text: statusText,
       name: plain(t("env.status")), hovertemplate: `${hoverAt}: %{text}<extra></extra>`, colorscale: discreteScale(statusColours),
-      colorbar: {tickvals: [0, 1, 2, 3, 4], ticktext: statusNames}}, ...real, ...marker],
+      colorbar: {tickvals: [0, 1, 2, 3, 4], ticktext: statusNames.map(wrap)}}, ...real, ...marker],
     base(t("env.status"), withReal({annotations: regionLabels(statusZ, x, y, (k) => statusNames[k], (k) => statusColours[k])})), plotConfig());
     const levelColours = [0, 1, 2, 3, 4].map((k) => palette.level[String(k)]);
     const levelNames = [0, 1, 2, 3, 4].map((k) => (k === 4 ? t("level.short.4") : levelText(k)));
     Plotly.react($("env-level"), [{z: doc.level_overall, x, y, type: "heatmap", zmin: -0.5, zmax: 4.5, name: plain(t("col.value")),
       text: doc.level_overall.map((row) => row.map((k) => levelNames[k])), hovertemplate: `${hoverAt}: %{text}<extra></extra>`,
-      colorscale: discreteScale(levelColours), colorbar: {tickvals: [0, 1, 2, 3, 4], ticktext: levelNames}}, ...real, ...marker],
+      colorscale: discreteScale(levelColours), colorbar: {tickvals: [0, 1, 2, 3, 4], ticktext: levelNames.map((n) => wrap(plain(n)))}},
+      ...real, ...marker],
     base(t("env.level", {cat: doc.category}), withReal({annotations: regionLabels(doc.level_overall, x, y, (k) => levelNames[k],
                                                                          (k) => levelColours[k])})), plotConfig());
     Plotly.react($("env-sp-zeta"), [{z: doc.sp_zeta, x, y, type: "heatmap", colorscale: "Viridis", name: "ζ_sp",
-      hovertemplate: `${hoverAt}: ζ_sp %{z:.3f}<extra></extra>`, colorbar: {title: {text: "ζ<sub>sp</sub>"}}}, ...real, ...marker],
+      hovertemplate: `${hoverAt}: ζ<sub>sp</sub> %{z:.3f}<extra></extra>`, colorbar: {title: {text: "ζ<sub>sp</sub>"}}}, ...real, ...marker],
     base(t("env.sp_zeta"), withReal()), plotConfig());
     Plotly.react($("env-ph-zeta"), [{z: doc.ph_zeta, x, y, type: "heatmap", colorscale: "RdBu", zmid: 0, name: "ζ_ph",
-      hovertemplate: `${hoverAt}: ζ_ph %{z:.4f}<extra></extra>`, colorbar: {title: {text: "ζ<sub>ph</sub>"}}}, ...real, ...marker],
+      hovertemplate: `${hoverAt}: ζ<sub>ph</sub> %{z:.4f}<extra></extra>`, colorbar: {title: {text: "ζ<sub>ph</sub>"}}}, ...real, ...marker],
     base(t("env.ph_zeta"), withReal()), plotConfig());
     window.FDA.summarise($("env-status"), window.FDA.envelopeText(doc));
   }

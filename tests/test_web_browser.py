@@ -588,3 +588,17 @@ def test_a_drag_updates_the_light_results_and_the_responses_on_release(page, ser
     assert page.locator(".card.stale").count() == 0
     assert sum("/api/simulate" in u for u in sent) == 2  # the 240 s and the 10 s responses, once each
     assert not errors
+
+
+def test_a_french_pages_files_are_named_and_headed_in_french(page, server):
+    """Issue 27, item 3: a French page's CSV headers and file names are French (the JSON API keeps its identifiers)."""
+    open_view(page, server, tab="analysis", lang="fr", **COND)
+    page.wait_for_selector("#resp-long .main-svg", timeout=TIMEOUT_MS)
+    idle(page)
+    with page.expect_download() as dl:
+        page.click('[data-export-plot="resp-long"] button[data-kind="csv"]')
+    assert dl.value.suggested_filename == "B737-800_cisaillement_240s.csv"
+    assert Path(dl.value.path()).read_text(encoding="utf-8-sig").splitlines()[0] == "série,graphique,x,y"
+    with page.expect_download() as dl:
+        page.click('[data-export-table="trim-table"] button')
+    assert dl.value.suggested_filename == "B737-800_equilibre.csv"

@@ -1,4 +1,5 @@
-/* flightdyn explorer: each chart as PNG and its data as CSV, each table as CSV.
+/* flightdyn explorer: each chart as PNG and its data as CSV, each table as CSV, named and headed in the page's
+   language (the JSON API keeps its identifiers).
    CSV files are for programs: comma-separated, decimal point, full precision (the data-value of a cell when
    it has one), UTF-8 with a byte-order mark so that spreadsheets read the Greek letters. */
 "use strict";
@@ -55,18 +56,18 @@
     const xTitle = (name) => {
       const key = name && name !== "x" ? "xaxis" + name.slice(1) : "xaxis";
       const ax = layout[key];
-      return ax && ax.title ? plain(typeof ax.title === "string" ? ax.title : ax.title.text || "") : "x";
+      return ax && ax.title ? plain(typeof ax.title === "string" ? ax.title : ax.title.text || "") : plain(t("csv.x"));
     };
     const heat = data.find((tr) => tr.type === "heatmap");
     if (heat) {
-      const rows = [[xTitle(heat.xaxis), axisTitle(heat.yaxis) || "y", plain(heat.name || "value"), "label"]];
+      const rows = [[xTitle(heat.xaxis), axisTitle(heat.yaxis) || plain(t("csv.y")), plain(heat.name || t("csv.value")), plain(t("csv.label"))]];
       heat.y.forEach((yv, i) => heat.x.forEach((xv, j) => {
         const label = heat.text && heat.text[i] ? heat.text[i][j] : "";
         rows.push([xv, yv, heat.z[i][j], label]);
       }));
       return rows;
     }
-    const rows = [["series", "panel", "x", "y"]];
+    const rows = [["csv.series", "csv.panel", "csv.x", "csv.y"].map((k) => plain(t(k)))];  // headers in the page's language
     for (const tr of data) {
       if (!tr.x || !tr.y || tr.fill === "toself") continue;
       const name = plain(tr.name || tr.legendgroup || "");
@@ -93,7 +94,7 @@
   function decorate(stem) {
     for (const holder of document.querySelectorAll("[data-export-plot]")) {
       const div = document.getElementById(holder.dataset.exportPlot);
-      const name = () => `${stem()}_${holder.dataset.name}`;
+      const name = () => `${stem()}_${plain(t(`file.${holder.dataset.name}`))}`;  // the file's name in the page's language
       holder.replaceChildren(
         button(t("export.png"), plain(t("export.png.tip")), () => {
           if (window.Plotly && div.data) Plotly.downloadImage(div, {format: "png", filename: name(), scale: 2});
@@ -105,7 +106,7 @@
     }
     for (const holder of document.querySelectorAll("[data-export-table]")) {
       const table = document.getElementById(holder.dataset.exportTable);
-      const name = () => `${stem()}_${holder.dataset.name}`;
+      const name = () => `${stem()}_${plain(t(`file.${holder.dataset.name}`))}`;
       const b = button(t("export.csv"), plain(t("export.table.tip")), () => download(`${name()}.csv`, toCsv(tableRows(table))));
       b.dataset.kind = "csv";
       holder.replaceChildren(b);

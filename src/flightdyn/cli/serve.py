@@ -51,8 +51,17 @@ def register(subparsers) -> None:
     p.add_argument("--aircraft-file", action="append", default=[], metavar="FILE", type=typed(load_aircraft_file, "aircraft file"),
                    help="an aircraft file (.toml/.json) whose aircraft every tab offers beside the six (repeatable); "
                         "read here, at start: the explorer never reads a path sent by a client")
+    p.add_argument("--exercises", metavar="FILE", default=None, type=typed(_exercises, "exercise file"),
+                   help="a TOML file of guided exercises served instead of the shipped ones (?exercise=NAME; copy "
+                        "flightdyn/web/exercises.toml and edit it); read here, at start")
     p.set_defaults(strict_numerics=False)
     p.set_defaults(func=cmd_serve)
+
+
+def _exercises(path: str):
+    from flightdyn.web.exercises import load_exercises  # lazy: the web package is this command's only
+
+    return load_exercises(path)
 
 
 def bind(host: str, port: int) -> socket.socket:
@@ -118,7 +127,7 @@ def cmd_serve(args) -> int:
     names = [ac.name for ac in extra]
     if len(set(names)) != len(names):
         raise InputError(f"--aircraft-file: the files name an aircraft twice ({', '.join(names)}): rename one")
-    app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers, aircraft=extra)
+    app = create_app(allowed_hosts=hosts, heavy_workers=args.heavy_workers, aircraft=extra, exercises=args.exercises or ())
     shown = f"[{args.host}]" if ":" in args.host else args.host
     print(f"flightdyn explorer on http://{shown}:{port}/  (API reference: /docs; Ctrl+C to stop)", flush=True)
     config = server_config(app, log_level=args.log_level, access_log=args.log_level in ("info", "debug"),

@@ -68,6 +68,7 @@ from flightdyn.qualities.handling import (check_category, criteria, handling_fro
 from flightdyn.records import aircraft_record, modes_record, trim_record
 from flightdyn.slides import deck_file
 from flightdyn.web.classroom import CLASSROOM_ROUTES
+from flightdyn.web.exercises import EXERCISE_ROUTES, serve_exercises
 from flightdyn.web.conditions import (CATEGORY, CONDITION, DEFAULT_SAMPLES, DURATION_MAX, ENVELOPE, ENVELOPE_ALTITUDES,  # noqa: F401
                          ENVELOPE_MACHS, ENVELOPE_MAX_POINTS, EXAMPLE, FEEDBACK, POLE_MAX_RADPS, SAMPLES_MAX, SIMULATE,
                          SIMULATION_MODELS, TABLE_MAX_AXIS, TURN, WEB_RTOL, matrix_record, series_record, builtin_aircraft,
@@ -255,8 +256,9 @@ ROUTES: dict[str, Route] = {
                        "speed=180kt&bank=27", post=False),
 }
 
-# The classroom routes (issue 16): palette, handling table, turn limits, rule domains.
+# The classroom routes (issue 16): palette, handling table, turn limits, rule domains; the guided exercises.
 ROUTES.update(CLASSROOM_ROUTES)
+ROUTES.update(EXERCISE_ROUTES)
 
 #: The oral's slide deck (issue 14): a file, built in a worker like the other heavy routes.
 SLIDES = {"aircraft": "A320, B737-800, A319, A321, B737-700 or B737-300 (default A320)",
@@ -451,7 +453,7 @@ def default_heavy_workers() -> int:
 
 
 def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_workers: int | None = None,
-               heavy_deadline: float = HEAVY_DEADLINE_S, aircraft=()):
+               heavy_deadline: float = HEAVY_DEADLINE_S, aircraft=(), exercises=()):
     """The FastAPI application of the explorer: the JSON API, the page, Plotly.js, the API docs.
 
     Parameters
@@ -469,6 +471,9 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
     aircraft : sequence of Aircraft, optional
         Aircraft offered beside the six, by name, in every route (``flightdyn serve --aircraft-file``:
         files are read by the command line, never by a route).
+    exercises : sequence of Exercise, optional
+        Guided exercises served instead of the shipped ones (``flightdyn serve --exercises``, read by the
+        command line: :func:`flightdyn.web.exercises.load_exercises`).
 
     Returns
     -------
@@ -496,6 +501,7 @@ def create_app(*, allowed_hosts: tuple[str, ...] | None = LOOPBACK_HOSTS, heavy_
         raise InputError(f"heavy_deadline = {heavy_deadline} s must be > 0")
     extra = tuple(aircraft)
     serve_aircraft(extra)
+    serve_exercises(exercises)
     heavy = HeavyWorkers(count, deadline=float(heavy_deadline), task=heavy_task,
                          warm_up=functools.partial(warm_up, heavy=True, aircraft=extra))
 

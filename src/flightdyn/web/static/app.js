@@ -133,6 +133,7 @@
     if (tu.v2 && tu.q2 !== tu.q1) q.set(tu.q2, tu.v2);
     if (tu.g && tu.g !== DEFAULT_G) q.set("g", tu.g);
     for (const [name, v] of Object.entries(window.FDM.inputs())) q.set(name, v);
+    for (const [name, v] of Object.entries(window.FDX.inputs())) q.set(name, v);
     q.set("story", $("slides-story").value);
     q.set("lang", I.lang);
     if (window.FDS.projector) q.set("view", "projector");
@@ -189,6 +190,7 @@
     fillTurnOptions();
     window.EXPORT.decorate(() => (state.custom ? "custom" : state.aircraft));
     window.FDA.nameScrolls();
+    window.FDX.render();
     renderAll();
   }
 
@@ -817,6 +819,29 @@
 
   /* Fields of the limits shown in the condition line, and secondary units shown beside a primary field. */
 
+  /* ---------- guided exercises ---------- */
+  /** Set the side panel to an exercise step's `point` (texts as the boxes take them), open its `tab`, and fill the
+      turn form with `turn` ([quantity, text] pairs), then compute the new condition. */
+  function applyPoint(point, tab, turn) {
+    for (const name of SLIDERS) {
+      if (point[name] === undefined) continue;
+      state[name] = String(point[name]);
+      $(`${name}-text`).value = I.shownTyped(state[name]);
+      const n = Number(state[name]);
+      if (Number.isFinite(n)) $(`${name}-range`).value = String(n);
+    }
+    if (point.aircraft && fleetName(point.aircraft)) state.aircraft = fleetName(point.aircraft);
+    $("aircraft").value = state.aircraft;
+    if (point.category) state.category = $("category").value = String(point.category).toUpperCase();
+    if (turn.length === 2) {
+      [["turn-q1", "turn-v1"], ["turn-q2", "turn-v2"]].forEach(([q, v], k) => { $(q).value = turn[k][0]; $(v).value = turn[k][1]; });
+      $("turn-v1-label").textContent = t(`q.${turn[0][0]}`);
+      $("turn-v2-label").textContent = t(`q.${turn[1][0]}`);
+    }
+    showTab(TABS.includes(tab) ? tab : activeTab);
+    schedule();
+  }
+
   /* ---------- mode shapes ---------- */
   async function refreshShapes() {
     delete cache.shapes;
@@ -871,6 +896,7 @@
     setupTurn();
     setupCopyLink();
     window.FDM.setup(writeUrl);
+    window.FDX.setup(applyPoint, writeUrl);
     window.EXPORT.setupSlides(() => (state.custom ? {error: t("slides.custom")}
       : {aircraft: state.aircraft, story: $("slides-story").value, lang: I.lang, format: $("slides-format").value}));
     $("slides-story").addEventListener("change", writeUrl);

@@ -247,6 +247,8 @@ def test_every_visible_string_of_the_explorer_comes_from_the_catalogue(pseudo):
                       let el = n.parentElement;
                       if (!el || el.closest('script, style') !== null || !el.getClientRects().length || !n.data.trim()) continue;
                       while (inline.has(el.tagName) && el.parentElement) el = el.parentElement;
+                      // a chart's label on several lines (Plotly's tspans) is one text: its <text>
+                      while (el.tagName === 'tspan' && el.parentElement && el.parentElement.closest('text')) el = el.parentElement.closest('text');
                       blocks.add(el);
                     }
                     for (const el of blocks) out.push(el.textContent);

@@ -1,5 +1,5 @@
 """The explorer on any screen (issue 27, item 1) in headless Chromium: a phone (390 × 844), a laptop (1280 × 720),
-a classroom screen (1920 × 1080) and the projector mode (``?view=projector`` at 1920 × 1080), in French, each tab.
+a desktop (1440 × 1000), a classroom screen (1920 × 1080) and the projector mode (``?view=projector`` at 1920 × 1080), in French, each tab.
 
 Checked on every view: the page never scrolls sideways, no element leaves its card, no legend box lies on a chart's
 plot area; from 1280 px on, no table is cut (none scrolls inside its card); on the phone the side panel is a closed
@@ -18,7 +18,7 @@ pytestmark = pytest.mark.slow
 server, browser = wb.server, wb.browser
 
 TABS = ("analysis", "feedback", "envelope", "turn", "modes")
-SCREENS = {"phone": (390, 844, {}), "laptop": (1280, 720, {}), "wide": (1920, 1080, {}),
+SCREENS = {"phone": (390, 844, {}), "laptop": (1280, 720, {}), "desktop": (1440, 1000, {}), "wide": (1920, 1080, {}),
            "projector": (1920, 1080, {"view": "projector"})}
 
 #: What is wrong with the layout of the shown tab (an empty list when nothing is).

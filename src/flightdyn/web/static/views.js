@@ -5,6 +5,7 @@
 
 (() => {
   const $ = (id) => document.getElementById(id);
+  const DEG = 180 / Math.PI;
   const I = window.I18N;
   const {t, plain} = I;
   const plotConfig = () => ({displaylogo: false, responsive: true, locale: I.lang,
@@ -520,5 +521,125 @@
     fillRows($("limits-table").querySelector("tbody"), rows);
   }
 
-  window.FDV = {$, stopText, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
+  /* ---------- pole map ---------- */
+
+  function regionStyle(level, palette) {
+    const colour = palette.level[String(level)] || "#BBBBBB";
+    return {fill: "toself", mode: "lines", line: {width: 1, color: colour}, fillcolor: pastel(colour, 0.35)};
+  }
+
+  /** The pole map: the eigenvalues of `modesDoc` (/api/modes) over the MIL-F-8785C level regions of `handlingDoc`
+      (/api/handling), the short period's and the phugoid's side by side, every eigenvalue in view. */
+  function renderPoleMap(modesDoc, handlingDoc, palette) {
+    const div = $("pole-map");
+    if (!window.Plotly) return;
+    const traces = [];
+    const eig = modesDoc && modesDoc.eigenvalues ? modesDoc.eigenvalues : [];
+    const sp = modesDoc && modesDoc.short_period, ph = modesDoc && modesDoc.phugoid;
+    const spMag = sp && finite(sp.re) ? Math.hypot(sp.re, sp.im || 0) : 2;
+    const phMag = ph && finite(ph.re) ? Math.hypot(ph.re, ph.im || 0) : 0.06;
+    // every eigenvalue in view: the second real root of an unstable short period (−2 s⁻¹ or so) too
+    const farthest = Math.max(0, ...eig.filter((e) => finite(e[0])).map((e) => Math.hypot(e[0], e[1])));
+    const R = Math.max(2.0 * spMag, 1.0, 1.15 * farthest);
+    const Rp = Math.max(2.2 * phMag, 0.03);
+    if (handlingDoc) {
+      for (const reg of [...handlingDoc.regions.short_period].reverse()) {
+        const r1 = reg.wn_high === null ? 3 * R : Math.min(reg.wn_high, 3 * R);
+        const s = sector(reg.zeta_low, reg.zeta_high === null ? 1 : Math.min(reg.zeta_high, 1), reg.wn_low, r1);
+        traces.push({x: s.xs, y: s.ys, ...regionStyle(reg.level, palette), name: plain(t("pole.sp_region", {level: levelText(reg.level)})),
+                     hoverinfo: "name", xaxis: "x", yaxis: "y", legendgroup: `L${reg.level}`});
+      }
+      for (const reg of [...handlingDoc.regions.phugoid].reverse()) {
+        const X = 3 * Rp, Y = 3 * Rp;
+        let xs, ys;
+        if (reg.zeta_min !== null && reg.zeta_min > 0) {
+          const slope = Math.sqrt(1 - reg.zeta_min ** 2) / reg.zeta_min;
+          const xe = -Y / slope;
+          xs = [0, xe, -X, -X, xe, 0]; ys = [0, Y, Y, -Y, -Y, 0];
+        } else {
+          const re = reg.re_max === null ? 0 : reg.re_max;
+          xs = [re, -X, -X, re, re]; ys = [Y, Y, -Y, -Y, Y];
+        }
+        traces.push({x: xs, y: ys, ...regionStyle(reg.level, palette), name: plain(t("pole.ph_region", {level: levelText(reg.level)})),
+                     hoverinfo: "name", xaxis: "x2", yaxis: "y2", legendgroup: `P${reg.level}`});
+      }
+    }
+    const ex = eig.map((e) => e[0]), ey = eig.map((e) => e[1]);
+    const hover = "%{x:.4g} %{y:+.4g}j<extra></extra>";
+    traces.push({x: ex, y: ey, mode: "markers", marker: {symbol: "x", size: 11, color: "#000000"}, name: plain(t("pole.eig4")),
+                 xaxis: "x", yaxis: "y", hovertemplate: hover, legendgroup: "eig"});
+    traces.push({x: ex, y: ey, mode: "markers", marker: {symbol: "x", size: 11, color: "#000000"}, showlegend: false,
+                 xaxis: "x2", yaxis: "y2", hovertemplate: hover, legendgroup: "eig", name: plain(t("pole.eig4"))});
+    const a5 = modesDoc && modesDoc.phugoid_a5;
+    if (a5 && finite(a5.re)) {
+      traces.push({x: [a5.re, a5.re], y: [a5.im, -a5.im], mode: "markers", name: plain(t("pole.ph5")),
+                   marker: {symbol: "circle-open", size: 11, color: "#E69F00", line: {width: 2}}, xaxis: "x2", yaxis: "y2",
+                   hovertemplate: hover});
+    }
+    const layout = {
+      margin: {l: 60, r: 10, t: 30, b: 45}, showlegend: true, legend: {orientation: "h", y: -0.2},
+      grid: {rows: 1, columns: 2, pattern: "independent"},
+      xaxis: {title: {text: t("ax.re")}, range: [-R, Math.max(0.25 * R, 1.15 * Math.max(0, ...eig.map((e) => e[0]).filter(finite)))],
+              zeroline: true},
+      yaxis: {title: {text: t("ax.im")}, range: [-R, R], zeroline: true},
+      xaxis2: {title: {text: t("ax.re_ph")}, range: [-Rp, Math.max(0.5 * Rp, 0.02)], zeroline: true},
+      yaxis2: {range: [-Rp, Rp], zeroline: true},
+      annotations: [
+        {text: t("mode.short_period"), xref: "x domain", yref: "y domain", x: 0.02, y: 0.98, showarrow: false, font: {size: 12}},
+        {text: t("mode.phugoid"), xref: "x2 domain", yref: "y2 domain", x: 0.02, y: 0.98, showarrow: false, font: {size: 12}},
+      ],
+    };
+    Plotly.react(div, traces, layout, plotConfig());
+    window.FDA.summarise(div, window.FDA.polesText(modesDoc));
+  }
+
+  /* ---------- feedback ---------- */
+
+  const GAIN_HTML = {k_Va: "k<sub>V<sub>a</sub></sub>", k_alpha: "k<sub>α</sub>", k_theta: "k<sub>θ</sub>", k_q: "k<sub>q</sub>"};
+
+  /** The feedback tab's gains, target note and closed-loop responses from a /api/feedback document. */
+  function renderFeedback(doc) {
+    fillRows($("fb-gains").querySelector("tbody"), doc.K.map((k, i) => {
+      const v = cell(I.sig(k, 4), {cls: "num", value: k});
+      v.id = `fb-k-${i}`;
+      return [cell(GAIN_HTML[doc.gain_names[i]] || doc.gain_names[i], {html: true, key: doc.gain_names[i]}), v,
+              cell(typesetUnit(doc.gain_units[i]), {key: doc.gain_units[i]})];
+    }));
+    const tg = doc.targets;
+    const source = {rule: "fb.source.rule", pairs: "fb.source.mixed", poles: "fb.source.given"}[tg.source] || "fb.source.rule";
+    $("fb-reason").innerHTML = t("fb.targets", {spw: I.sig(tg.sp_wn_radps, 3), spz: I.sig(tg.sp_zeta, 3), phw: I.sig(tg.ph_wn_radps, 3),
+                                                phz: I.sig(tg.ph_zeta, 3), source: t(source)});
+    $("fb-placement").innerHTML = t("fb.placement", {e: I.sci(doc.placement_error, 2)});
+    const r = doc.responses;
+    const runs = [r.open_loop[0], ...r.closed_loop];
+    const styles = [{color: "#888888", dash: "solid", key: "run.open_nl"}, {color: "#0072B2", dash: "solid", key: "run.closed_nl"},
+                    {color: "#D55E00", dash: "dash", key: "run.closed_l4"}];
+    const clipped = drawRuns($("fb-resp"), doc.trim.state, runs, [
+      ["V_a", "ax.dVa", 1, true], ["alpha", "ax.dalpha", DEG, true], ["theta", "ax.dtheta", DEG, true], ["dphr", "ax.ddphr", DEG, true],
+    ], styles, doc.trim.control[0]);
+    $("fb-resp-note").textContent = clipped.length ? plain(t("resp.clipped", {runs: clipped.join(t("a11y.separator"))})) : "";
+  }
+
+  /** The feedback tab's poles (target, open and closed loop on both models) and its handling table. */
+  function renderFeedbackTable(doc, fb) {
+    if (!doc.assessed) return;
+    const loops = [["target", "A4", fb ? fb.target_poles : null]];
+    for (const c of doc.columns) loops.push([c.loop, c.model, c.eigenvalues]);
+    const rows = [];
+    for (const [loop, model, eigs] of loops) {
+      if (!eigs) continue;
+      const label = loop === "target" ? t("loop.target") : `${t(`loop.${loop}`)}, ${t(`model.${model}`)}`;
+      modePairs(eigs).forEach((u, i) => rows.push(poleRow(label, `${loop}-${model}`, i === 0 ? "short_period" : "phugoid", u)));
+    }
+    fillRows($("fb-poles").querySelector("tbody"), rows);
+    fillHandlingTable($("fb-hq-table"), doc);
+    const open = doc.overall.open_loop, closed = doc.overall.closed_loop;
+    const open4 = columnOf(doc, "open", "A4").levels.overall, closed4 = columnOf(doc, "closed", "A4").levels.overall;
+    badge($("fb-level"), `${levelText(open)} → ${levelText(closed)}`, `level-${closed}`, closed);
+    badge($("fb-hq-overall"), levelText(closed), `level-${closed}`, closed);
+    $("fb-verdict").innerHTML = t("hq.verdict_fb", {open: levelText(open), closed: levelText(closed), open4: levelText(open4),
+                                                     closed4: levelText(closed4), cat: doc.category});
+  }
+
+  window.FDV = {$, stopText, renderPoleMap, renderFeedback, renderFeedbackTable, buildSliders, plotConfig, finite, short, setNum, badge, cell, fillRows, levelText, levelBadge, typesetUnit, bandText, criterionValue, VALUE_KEY, fillHandlingTable, columnOf, sector, rgba, pastel, STATE_INDEX, drawRuns, RUN_STYLE, modePairs, poleRow, STATUS_ORDER, discreteScale, regionLabels, renderEnvelope, insideDomain, renderTurn, LIMIT_ECHO, LIMIT_BESIDE, LIMIT_UNITS, limitUnit, limitValueHtml, renderLimits, renderRealFlag, reasonText};
 })();

@@ -2,8 +2,8 @@
 
 axe-core is the npm registry's package (installed here with npm into the user's cache the first time; without
 npm the tests are skipped, unless CI is set: then they fail). Every tab, in French and in English, at the
-default point and at the points that used to break the page (an unstable one, one without equilibrium, a
-thrust-limited one), has no violation of impact serious or critical — the contrast of every text included. The
+default point, at the points that used to break the page (an unstable one, one without equilibrium, a
+thrust-limited one) and comparing two conditions, has no violation of impact serious or critical — the contrast of every text included. The
 tabs follow the ARIA tabs pattern (arrow keys, Home, End), each chart is followed by a text summary of its key
 numbers, and the progress is announced in a live region.
 """
@@ -30,7 +30,9 @@ TABS = ("analysis", "feedback", "envelope", "turn", "modes")
 #: Points that once showed broken states: unstable (m_s < 0) at sea level, no equilibrium, thrust-limited.
 STATES = {"default": {}, "unstable": {"static_margin": "-0.15", "altitude": "0", "mach": "0.3"},
           "no-equilibrium": {"altitude": "11000", "mach": "0.3", "mass_coeff": "1"},
-          "thrust-limited": {"altitude": "2000", "mach": "0.9"}}
+          "thrust-limited": {"altitude": "2000", "mach": "0.9"},
+          "compare": {"static_margin": "1", "a_aircraft": "A320", "a_altitude": "8000", "a_mach": "0.7",
+                      "a_static_margin": "0.2", "a_mass_coeff": "0.5"}}
 
 
 @pytest.fixture(scope="module")

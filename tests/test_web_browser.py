@@ -602,3 +602,35 @@ def test_a_french_pages_files_are_named_and_headed_in_french(page, server):
     with page.expect_download() as dl:
         page.click('[data-export-table="trim-table"] button')
     assert dl.value.suggested_filename == "B737-800_equilibre.csv"
+
+
+def test_compare_mode_sets_a_beside_b(page, server):
+    """Issue 27, item 6: a shared link with A (a_* parameters) and B; A's poles and non-linear response drawn beside
+    B's; the card's numbers are the API's at each condition and their difference; « release » and « freeze » keep
+    the link in step."""
+    a = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
+    b = {**a, "static_margin": "1"}
+    open_view(page, server, tab="analysis", lang="en", **b, **{f"a_{k}": v for k, v in a.items()})
+    page.wait_for_selector("#compare-card:not([hidden])", timeout=TIMEOUT_MS)
+    page.wait_for_selector("#resp-long .main-svg", timeout=TIMEOUT_MS)
+    idle(page)
+    rec_a, rec_b = api(server, "/api/modes", **a), api(server, "/api/modes", **b)
+    for key, digits in (("alpha-a", 3), ("alpha-b", 3), ("alpha-diff", 3)):
+        shown = float(page.inner_text(f'#compare-table td[data-key="{key}"]').replace("\u2212", "-").replace("+", ""))
+        expected = {"alpha-a": rec_a["alpha_deg"], "alpha-b": rec_b["alpha_deg"], "alpha-diff": rec_b["alpha_deg"] - rec_a["alpha_deg"]}[key]
+        assert shown == pytest.approx(expected, abs=0.51 * 10 ** -digits), key
+    limits_a = api(server, "/api/turn_limits", **a)
+    page.wait_for_function("() => document.querySelector('#compare-table td[data-key=\"bank-b\"]').textContent !== '–'",
+                           timeout=TIMEOUT_MS)
+    assert float(page.inner_text('#compare-table td[data-key="bank-a"]')) == pytest.approx(limits_a["max_bank_deg"], abs=0.051)
+    names = page.evaluate("() => document.getElementById('pole-map').data.map((tr) => tr.name)")
+    assert "poles of A" in names
+    poles = page.evaluate("() => document.getElementById('pole-map').data.find((tr) => tr.name === 'poles of A').x")
+    assert sorted(poles) == pytest.approx(sorted(e[0] for e in rec_a["eigenvalues"]))
+    assert "A, non-linear" in page.evaluate("() => document.getElementById('resp-long').data.map((tr) => tr.name)")
+    assert query(page)["a_static_margin"] == "0.2" and query(page)["static_margin"] == "1"
+    page.click("#compare-release")
+    assert page.is_hidden("#compare-card") and "a_aircraft" not in query(page)
+    page.click("#compare-freeze")
+    page.wait_for_selector("#compare-card:not([hidden])", timeout=TIMEOUT_MS)
+    assert query(page)["a_static_margin"] == "1"

@@ -44,7 +44,8 @@
     for (const box of document.querySelectorAll(".scroll")) {
       box.tabIndex = 0;
       box.setAttribute("role", "region");
-      const title = box.closest(".card").querySelector("h2 span");
+      const card = box.closest(".card");
+      const title = card.querySelector("h2 span") || card.querySelector("h2");
       box.setAttribute("aria-label", title ? title.textContent.trim() : "");
     }
   }

@@ -134,6 +134,7 @@
     if (tu.g && tu.g !== DEFAULT_G) q.set("g", tu.g);
     for (const [name, v] of Object.entries(window.FDM.inputs())) q.set(name, v);
     for (const [name, v] of Object.entries(window.FDX.inputs())) q.set(name, v);
+    for (const [name, v] of Object.entries(window.FDC.inputs())) q.set(name, v);
     q.set("story", $("slides-story").value);
     q.set("lang", I.lang);
     if (window.FDS.projector) q.set("view", "projector");
@@ -198,7 +199,7 @@
     const safe = (fn) => { try { fn(); } catch (err) { console.warn(err); } };
     if (cache.modes) safe(() => { renderTrim(cache.modes); renderModes(cache.modes); });
     if (cache.table) safe(() => renderHandlingCard(cache.table));
-    if (cache.modes || cache.handling) safe(() => renderPoleMap(cache.modes, cache.handling, palette));
+    if (cache.modes || cache.handling) safe(() => { renderPoleMap(cache.modes, cache.handling, palette); window.FDC.decoratePoles($("pole-map")); });
     if (cache.simLong) safe(() => drawResponse(cache.simLong, "resp-long", "resp-long-note", LONG_ROWS));
     if (cache.simShort) safe(() => drawResponse(cache.simShort, "resp-short", "resp-short-note", SHORT_ROWS));
     if (cache.fb) safe(() => renderFeedback(cache.fb));
@@ -207,6 +208,12 @@
     if (cache.turn) safe(() => renderTurn(cache.turn, cache.domains));
     if (cache.limits) safe(() => renderLimits(cache.limits));
     if (cache.shapes) safe(() => { renderShapesStatus(cache.shapes); window.FDM.relabel(); });
+    safe(renderCompare);
+  }
+
+  /** A and B side by side (compare.js): B's documents are the side panel's. */
+  function renderCompare() {
+    window.FDC.render({modes: cache.modes, table: cache.table, long: cache.simLong, limits: cache.bLimits || cache.limits});
   }
 
   /* ---------- inputs ---------- */
@@ -418,6 +425,12 @@
       $("hq-table").querySelector("tbody").replaceChildren();
     }
     renderPoleMap(cache.modes, cache.handling, palette);
+    window.FDC.remember(cache.modes);
+    window.FDC.decoratePoles($("pole-map"));
+    if (window.FDC.frozen) {  // B's turn limits beside A's
+      later_ok(api("b-limits", "/api/turn_limits", cond)).then((doc) => { cache.bLimits = doc; renderCompare(); }).catch(() => {});
+    }
+    renderCompare();
     if (!heavy) return;  // the responses follow on release
     const pending = new Set(["resp-long", "resp-short"]);
     for (const [promise, key, div, note, rows] of [[long, "simLong", "resp-long", "resp-long-note", LONG_ROWS],
@@ -425,7 +438,9 @@
       promise.then((doc) => {
         cache[key] = doc;
         drawResponse(doc, div, note, rows);
+        if (div === "resp-long") window.FDC.decorateRuns($(div), rows);
         $(div).dataset.shows = JSON.stringify(cond);  // the condition the chart is of
+        renderCompare();
         pending.delete(div);
         if (!pending.size && JSON.stringify(condition()) === JSON.stringify(cond)) markStale(false);
       }).catch((err) => {
@@ -782,13 +797,15 @@
     setupTurn();
     setupCopyLink();
     window.FDM.setup(writeUrl);
-    window.FDX.setup(applyPoint, writeUrl);
     window.EXPORT.setupSlides(() => (state.custom ? {error: t("slides.custom")}
       : {aircraft: state.aircraft, story: $("slides-story").value, lang: I.lang, format: $("slides-format").value}));
     $("slides-story").addEventListener("change", writeUrl);
     $("lang").addEventListener("change", () => { applyLanguage($("lang").value); writeUrl(); });
     await Promise.all([setupAircraft(), loadPalette()]);
     readUrl();
+    // after the URL's inputs are read: an exercise's step and a frozen A rewrite the URL from them
+    window.FDX.setup(applyPoint, writeUrl);
+    window.FDC.setup(() => ({...condition(), category: state.category, w_h: state.w_h}), () => { writeUrl(); renderAll(); });
     showTab(activeTab);
     applyLanguage(I.lang);
     writeUrl();

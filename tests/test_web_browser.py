@@ -602,6 +602,10 @@ def test_a_french_pages_files_are_named_and_headed_in_french(page, server):
     with page.expect_download() as dl:
         page.click('[data-export-table="trim-table"] button')
     assert dl.value.suggested_filename == "B737-800_equilibre.csv"
+    # the charts' toolbar: only what acts on these charts, in French (no « share », no point selection)
+    titles = page.evaluate("() => [...new Set([...document.querySelectorAll('#pole-map .modebar-btn')]"
+                           ".map((b) => b.getAttribute('data-title')))]")
+    assert titles == ["Zoom", "Translation", "Zoom avant", "Zoom arrière", "Échelle automatique", "Réinitialiser les axes"]
 
 
 def test_compare_mode_sets_a_beside_b(page, server):

@@ -9,7 +9,7 @@
   const I = window.I18N;
   const {t, plain} = I;
   const plotConfig = () => ({displaylogo: false, responsive: true, locale: I.lang,
-                             modeBarButtonsToRemove: ["sendDataToCloud", "sendChartToCloud", "toImage"]});
+                             modeBarButtonsToRemove: ["sendDataToCloud", "sendChartToCloud", "toImage", "select2d", "lasso2d"]});
 
   /** Each .slider of index.html as a label (its own label text and unit), a range, a typed value and a hint. */
   function buildSliders() {

@@ -185,7 +185,9 @@ def _sp_text(rule, n_alpha: float, cat: str, sp_zeta: float, wn_margin: float) -
                f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
     if not rule.sp_reachable:
         raise DesignError(f"no Level 1 short-period frequency at n/alpha = {n_alpha:.4g} g/rad in category {cat}: "
-                          f"omega_sp >= {band.wn_min * wn_margin:g} rad/s gives CAP {c_new:.3g} > {band.cap_high:g}")
+                          f"omega_sp >= {band.wn_min * wn_margin:g} rad/s gives CAP {c_new:.3g} > {band.cap_high:g}",
+                          code="design_no_sp_band", n_alpha=float(n_alpha), category=cat,
+                          wn_min=float(band.wn_min * wn_margin), cap=float(c_new), cap_high=float(band.cap_high))
     return f"short period: omega_n {wn:.4g} -> {target:.4g} rad/s (CAP {c:.3g} -> {c_new:.3g}, Level 1 band " \
            f"{band.cap_low:g}-{band.cap_high:g}{wn_text}); zeta -> {sp_zeta:g}"
 
@@ -194,7 +196,8 @@ def _check_ratio(ph_wn: float, sp_wn: float) -> None:
     """DesignError when the phugoid target is not at least twice slower than the short-period one."""
     if ph_wn > MAX_FREQUENCY_RATIO * sp_wn:
         raise DesignError(f"phugoid target omega_n {ph_wn:.4g} rad/s is not below {MAX_FREQUENCY_RATIO:g} x the "
-                          f"short-period target {sp_wn:.4g} rad/s: give targets= explicitly")
+                          f"short-period target {sp_wn:.4g} rad/s: give targets= explicitly",
+                          code="design_ph_too_fast", ph_wn=float(ph_wn), sp_wn=float(sp_wn), ratio=float(MAX_FREQUENCY_RATIO))
 
 
 def _targets(eig_ol, n_alpha: float, va: float, cat: str, targets, opts) -> TargetPoles:

@@ -56,7 +56,7 @@ def design_options(p: Params) -> dict:
         opts["targets"] = poles
         return opts
     if (ph_wn is None) != (ph_zeta is None):
-        raise InputError("give ph_wn and ph_zeta together (the phugoid target pair), or neither")
+        raise InputError("give ph_wn and ph_zeta together (the phugoid target pair), or neither", code="phugoid_pair")
     targets = {}
     if sp_wn is not None:
         targets["short_period"] = (sp_wn, 0.7 if sp_zeta is None else sp_zeta)

@@ -349,7 +349,7 @@
   function refresh(tab, heavy = true) {
     if (!stale[tab]) return;
     if (heavy || tab !== "analysis") stale[tab] = false;  // a light pass leaves the responses to do
-    if (!heavy && tab === "feedback") { stale[tab] = true; return; }  // the design is heavy: on release
+    if (!heavy && (tab === "feedback" || tab === "envelope")) { stale[tab] = true; return; }  // heavy work: on release
     ({analysis: refreshAnalysis, feedback: refreshFeedback, envelope: refreshEnvelope, turn: refreshTurn, modes: refreshShapes})[tab](heavy);
   }
 
@@ -363,7 +363,7 @@
 
   function response(cond, duration) {
     const params = {...cond, w_h: state.w_h, duration};
-    const key = JSON.stringify(params);
+    const key = JSON.stringify([params, state.custom]);  // a custom aircraft is sent whole: it is part of the key
     if (responses.has(key)) return Promise.resolve(responses.get(key));
     return later_ok(api(`sim-${duration}`, "/api/simulate", params).then((doc) => {
       responses.set(key, doc);

@@ -144,6 +144,7 @@ def serve_exercises(exercises) -> None:
 
 
 def served_exercises() -> tuple[Exercise, ...]:
+    """The exercises this server offers: those of ``flightdyn serve --exercises``, else the shipped ones."""
     return tuple(_SERVED) or packaged_exercises()
 
 

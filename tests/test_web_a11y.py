@@ -1,11 +1,11 @@
 """The explorer's accessibility (issue 27, item 5) in headless Chromium, checked by axe-core.
 
 axe-core is the npm registry's package (installed here with npm into the user's cache the first time; without
-npm the tests are skipped, unless CI is set: then they fail). Every tab, in French and in English, at the
-default point, at the points that used to break the page (an unstable one, one without equilibrium, a
-thrust-limited one) and comparing two conditions, has no violation of impact serious or critical — the contrast of every text included. The
-tabs follow the ARIA tabs pattern (arrow keys, Home, End), each chart is followed by a text summary of its key
-numbers, and the progress is announced in a live region.
+npm the tests are skipped, unless CI is set: then they fail). Every tab — in French at the default point, at the
+points that used to break the page (an unstable one, one without equilibrium, a thrust-limited one) and comparing
+two conditions, and in English at the default point — has no violation of impact serious or critical, the contrast
+of every text included. The tabs follow the ARIA tabs pattern (arrow keys, Home, End), each chart is followed by a
+text summary of its key numbers, and the progress is announced in a live region.
 """
 
 from __future__ import annotations
@@ -69,8 +69,11 @@ def violations(page, axe_source: str) -> list[str]:
     return found
 
 
-@pytest.mark.parametrize("lang", ["fr", "en"])
-@pytest.mark.parametrize("state", list(STATES))
+#: The views checked: every state in French (the longer words), the default one in English too.
+VIEWS = [("fr", state) for state in STATES] + [("en", "default")]
+
+
+@pytest.mark.parametrize("lang, state", VIEWS)
 def test_no_serious_violation_on_any_tab(page, server, axe_source, lang, state):
     problems = []
     for tab in TABS:

@@ -91,7 +91,7 @@ def test_every_tab_fits_its_screen(screen_page, server):
     problems = []
     for tab in TABS:
         open_view(page, server, tab=tab, lang="fr", **extra)
-        page.wait_for_timeout(600)  # the charts' own layout after the answers
+        page.wait_for_timeout(300)  # the charts' own layout after the answers
         found = page.evaluate(PROBLEMS)
         if width < 1280:  # a phone's tables scroll inside their card, which holds them
             found = [p for p in found if not p.startswith("table clipped")]

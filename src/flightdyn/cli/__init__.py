@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import errno
 import importlib
+import os
 import signal
 import sys
 import warnings
@@ -56,14 +57,49 @@ def main(argv: list[str] | None = None) -> int:
         previous = None
     try:
         return _run(argv)
-    except Terminated:
-        return _exit("terminated", 143)
-    except KeyboardInterrupt:
+    except Terminated as exc:
+        return _leave(exc, "terminated", 143)
+    except KeyboardInterrupt as exc:
         _forget_interrupt()
-        return _exit("interrupted", 130)
+        return _leave(exc, "interrupted", 130)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _interruption_in(exc: BaseException) -> KeyboardInterrupt | None:
+    """The Ctrl-C (or SIGTERM) that ``exc`` was made from, if any.
+
+    A signal that lands inside the interpreter's or an extension's own work comes out as another
+    exception caused by it: a compiled module's initialisation reports it as ``ImportError:
+    initialization failed``, a class being made as ``RuntimeError: Error calling __set_name__``.
+    """
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return None
+
+
+def _leave(exc: KeyboardInterrupt, message: str, status: int) -> int:
+    """Say ``message`` and return ``status`` for the interruption ``exc``.
+
+    An interruption that stopped a compiled module half-way through its initialisation leaves the
+    interpreter unable to finalise (pybind11's modules abort it): the process then ends here, its
+    temporary files already removed by the unwinding, with its output flushed and the same status.
+    """
+    _exit(message, status)
+    if getattr(exc, "half_imported", False):
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                if stream is not None:
+                    stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(status)
+    return status
 
 
 def _forget_interrupt() -> None:
@@ -110,6 +146,10 @@ def _run(argv) -> int:
     except (KeyboardInterrupt, SystemExit):
         raise
     except Exception as exc:  # noqa: BLE001 - the contract is one line, never a traceback
+        interruption = _interruption_in(exc)
+        if interruption is not None:
+            interruption.half_imported = isinstance(exc, ImportError)
+            raise interruption from None
         return _exit(f"failure: {type(exc).__name__}: {_one_line(exc)}", 1)
 
 

@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -22,7 +23,7 @@ def finite_or_none(value):
 
 def to_jsonable_tree(value):
     """numpy scalars/arrays, complex numbers ([re, im]) and NaN (null) made JSON-ready, recursively."""
-    if isinstance(value, dict):
+    if isinstance(value, Mapping):  # a dict, or the typed numbers of a study
         return {str(k): to_jsonable_tree(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
         return [to_jsonable_tree(v) for v in value]

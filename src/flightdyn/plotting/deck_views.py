@@ -187,7 +187,7 @@ def _name_points(ax, x, y, names) -> None:
 
 def envelope_map(m: dict, lang: str, *, labels: dict, xlabel: str, ylabel: str, caption: str | None = None):
     """The trim statuses over altitude x Mach, the real envelope's speed boundary and the seed grid's points
-    inside (o) and outside (X) it (the validity study's ``numbers["map"]``); ``labels``: the legend's words by
+    inside (o) and outside (X) it (the validity study's ``numbers.map``); ``labels``: the legend's words by
     ``"limit"``, ``"inside"``, ``"outside"`` and status code."""
     from matplotlib.colors import BoundaryNorm, ListedColormap
     from matplotlib.patches import Patch

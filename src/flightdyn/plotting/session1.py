@@ -30,11 +30,11 @@ def lift_chart(study, fig, lang: str, ax=None):
     """Q2: C_L(α) for each PHR deflection (``data.cl``), the stall marked (``numbers``)."""
     a = axes(fig, ax=ax)
     data, numbers = study.data, study.numbers
-    stall_deg = numbers["stall_alpha_deg"]
+    stall_deg = numbers.stall_alpha_deg
     alpha_deg = np.rad2deg(data.alpha.values)
     for i, dphr_deg in enumerate(np.rad2deg(data.dphr.values)):
         a.plot(alpha_deg, data.cl.values[i], label=f"δ_PHR = {locale(lang).shortest(dphr_deg)}°")
-        a.plot(stall_deg, numbers["cl_max"][f"{dphr_deg:g}deg"], "o", color=a.lines[-1].get_color())
+        a.plot(stall_deg, numbers.cl_max[f"{dphr_deg:g}deg"], "o", color=a.lines[-1].get_color())
     a.axvline(stall_deg, ls="--", color="0.4", lw=1.2, label=f"{text('stall', lang)} α = {locale(lang).angle(stall_deg)}")
     label_axes(a, text("alpha_deg", lang), text("cl", lang), _title(study, lang))
 
@@ -73,7 +73,7 @@ def trimmed_lift_chart(study, fig, lang: str, ax=None):
     data, numbers = study.data, study.numbers
     for i, m in enumerate(data.static_margin.values):
         a.plot(np.rad2deg(data.alpha.values), data.cle.values[i], label=f"m_s = {locale(lang).shortest(m)}")
-        a.plot(numbers["alpha_cle_max_deg"][f"{m:g}"], numbers["cle_max"][f"{m:g}"], "o", color=a.lines[-1].get_color())
+        a.plot(numbers.alpha_cle_max_deg[f"{m:g}"], numbers.cle_max[f"{m:g}"], "o", color=a.lines[-1].get_color())
     label_axes(a, text("alpha_e_deg", lang), text("cle", lang), _title(study, lang))
 
 
@@ -82,10 +82,10 @@ def trimmed_polar_chart(study, fig, lang: str, ax=None):
     at the maximum lift-to-drag ratio (``numbers``)."""
     a = axes(fig, ax=ax)
     data, numbers = study.data, study.numbers
-    for i, best in enumerate(numbers["max_lift_to_drag"]):
+    for i, best in enumerate(numbers.max_lift_to_drag):
         m, v, alpha = best["static_margin"], best["value"], best["alpha_rad"]
         a.plot(data.cde.values[i], data.cle.values[i], label=f"m_s = {locale(lang).shortest(m)}")
-        c = numbers["cl_at_max_ld"][f"{m:g}"]
+        c = numbers.cl_at_max_ld[f"{m:g}"]
         a.plot([0, c / v * 1.6], [0, 1.6 * c], ls=":", color=a.lines[-1].get_color(), lw=1.3)
         a.plot(c / v, c, "o", color=a.lines[-1].get_color(),
                label=f"{text('max_ld', lang)} {locale(lang).quantity('lift_to_drag', v)} (α_e = {locale(lang).angle(np.rad2deg(alpha))})")

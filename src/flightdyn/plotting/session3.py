@@ -67,7 +67,7 @@ def other_trim_chart(study, fig, lang: str, ax=None):
     own trim's perturbation (``data``: one run per ``model``; ``numbers``: ``point``, the first trim, and
     ``other``)."""
     grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
-    p, o = study.numbers["point"], study.numbers["other"]
+    p, o = study.numbers.point, study.numbers.other
 
     def at(trim):
         return {"altitude": trim["altitude"], "mach": trim["mach"]}
@@ -153,7 +153,7 @@ def handling_levels_chart(study, fig, lang: str, ax=None):
 
 def feedback_response_chart(study, fig, lang: str, ax=None):
     """Q5: the wind-shear response in open loop, in closed loop (non-linear) and in closed loop on A4,
-    with the stabiliser's deflection (``data``: the three runs; ``numbers["K"]``: the gains)."""
+    with the stabiliser's deflection (``data``: the three runs; ``numbers.K``: the gains)."""
     grid = axes(fig, 2, 2, ax=ax, sharex=True) if ax is None else axes(fig, 2, 2, ax=ax)
     labels = (text("open_loop", lang), text("closed_loop_non_linear", lang), text("closed_loop_linear_a4", lang))
     panels = (("V_a", 1.0, "va_mps"), ("alpha", 180 / np.pi, "alpha_deg"), ("theta", 180 / np.pi, "theta_deg"),
@@ -167,7 +167,7 @@ def feedback_response_chart(study, fig, lang: str, ax=None):
             a.set_xlabel(text("time_s", lang))
     grid[0, 0].legend(fontsize=12)
     loc = locale(lang)
-    gains = loc.join(loc.format(v, ".4g") for v in study.numbers["K"])
+    gains = loc.join(loc.format(v, ".4g") for v in study.numbers.K)
     fig.suptitle(f"{_title(study, lang)}\nK = [{gains}]")
 
 
@@ -289,9 +289,9 @@ def phasor_panel(ax, states: dict, lang: str, *, arrow_lw: float = 2.5, values: 
 def mode_shapes_chart(study, fig, lang: str, ax=None):
     """Q4, the shapes: one phasor (Argand) diagram per oscillatory mode of A4, an arrow per state of its
     normalised eigenvector on one dimensionless scale, V_a/V_e, α, θ = 1 at phase 0, q c̄/(2 V_e)
-    (``numbers["shapes"]``: per mode, per state, ``magnitude`` and ``phase_deg``; ``numbers["periods"]``)."""
+    (``numbers.shapes``: per mode, per state, ``magnitude`` and ``phase_deg``; ``numbers.periods``)."""
     grid = axes(fig, 1, 2, ax=ax)
-    shapes, periods = study.numbers["shapes"], study.numbers["periods"]
+    shapes, periods = study.numbers.shapes, study.numbers.periods
     for a, mode in zip(grid[0, :], ("phugoid", "short_period")):
         phasor_panel(a, shapes[mode]["states"], lang)
         title = message("labels.phasor_title", lang, mode=text(mode, lang), period=locale(lang).number(periods[mode], 1))
@@ -310,9 +310,9 @@ MODE_COLOURS = (("phugoid", "phugoid", COLORS[0]), ("short_period", "short_perio
 def modes_alone_chart(study, fig, lang: str, ax=None):
     """Q4, each mode alone: the modal coordinates |c(t)| of the non-linear runs started in the pure phugoid and in
     the pure short period (relative to ε), and of Q1's wind shear (relative to its Δα), on a log scale
-    (``numbers["series"]``: per run, ``time_s`` and one array per mode)."""
+    (``numbers.series``: per run, ``time_s`` and one array per mode)."""
     grid = axes(fig, 1, 3, ax=ax)
-    series = study.numbers["series"]
+    series = study.numbers.series
     for a, run in zip(grid[0, :], ("phugoid", "short_period", "wind_shear")):
         data = series[run]
         for mode, label, colour in MODE_COLOURS:

@@ -109,7 +109,7 @@ def _report_chart(chart, study, lang: str, loc: str, *, positive_y: bool = False
 
 def lift(study, lang: str, caption: str | None = None, linear_label: str | None = None):
     """C_L(α) for the two PHR deflections of session 1 Q2, stall marked (the report's chart), and the end of the
-    range where it is linear (``numbers["linear_lift_alpha_deg"]``, labelled ``linear_label``)."""
+    range where it is linear (``numbers.linear_lift_alpha_deg``, labelled ``linear_label``)."""
     from matplotlib import rc_context
 
     from flightdyn.plotting.session1 import lift_chart
@@ -119,7 +119,7 @@ def lift(study, lang: str, caption: str | None = None, linear_label: str | None 
         lift_chart(study, fig, lang, ax)
         if linear_label:
             with rc_context(SLIDE_RC):
-                ax.axvline(study.numbers["linear_lift_alpha_deg"], color=COLORS[2], ls=":", lw=3, label=linear_label)
+                ax.axvline(study.numbers.linear_lift_alpha_deg, color=COLORS[2], ls=":", lw=3, label=linear_label)
 
     return _report_chart(chart, study, lang, "upper left", caption=caption, ylabel="C_L (−)")
 
@@ -207,7 +207,7 @@ def phasors(study, lang: str, caption: str | None = None):
     from flightdyn.plotting.session3 import PHASOR_STATES, phasor_panel
     from flightdyn.plotting.style import SLIDE_RC, SLIDE_SIZE, locale_formatter, new_figure
 
-    shapes = study.numbers["shapes"]
+    shapes = study.numbers.shapes
     with rc_context(SLIDE_RC):
         fig = new_figure(size=SLIDE_SIZE, dpi=SLIDE_DPI)
         panels = fig.subplots(1, 2)

@@ -211,7 +211,7 @@ def seed_tables_chart(study, fig, lang: str, ax=None):
     """t1: the seed's three tables (radius, rate, half turn) recomputed with g = 9.81, each cell written.
 
     ``study.data``: one row per table and speed (``table``, ``speed_kt``, one column per bank ``10°``…);
-    ``study.numbers["tables"]``: each table's unit and printed decimals, in the order drawn.
+    ``study.numbers.tables``: each table's unit and printed decimals, in the order drawn.
     """
     from flightdyn.plotting.style import axes
 
@@ -219,7 +219,7 @@ def seed_tables_chart(study, fig, lang: str, ax=None):
     titles = {"radius": "radius_nm", "rate": "rate_deg_min", "half-turn": "half_turn_s"}
     frame = study.data
     banks = [c for c in frame.columns if c.endswith("°")]
-    for k, (kind, table) in enumerate(study.numbers["tables"].items()):
+    for k, (kind, table) in enumerate(study.numbers.tables.items()):
         rows = frame[frame["table"] == f"{kind} ({table['unit']})"]
         values = rows[banks].to_numpy(dtype=float)
         a = grid[0, k]

@@ -16,7 +16,7 @@ from flightdyn.plotting.style import axes, label_axes
 
 def real_limits_chart(study, fig, lang: str, ax=None):
     """v1: the model's trim statuses over altitude x Mach, the real envelope's speed boundary, and the seed
-    grid's points inside (o) and outside (X) it (``numbers["map"]``)."""
+    grid's points inside (o) and outside (X) it (``numbers.map``)."""
     from matplotlib.colors import BoundaryNorm, ListedColormap
     from matplotlib.patches import Patch
 
@@ -24,7 +24,7 @@ def real_limits_chart(study, fig, lang: str, ax=None):
     from flightdyn.core.status import Status
     from flightdyn.envelope import STATUS_CODES
 
-    m = study.numbers["map"]
+    m = study.numbers.map
     a = axes(fig)
     cmap = ListedColormap(status_colours())
     codes, alt = m["status_code"], m["altitude_m"]
@@ -47,9 +47,9 @@ def real_limits_chart(study, fig, lang: str, ax=None):
 
 def drag_chart(study, fig, lang: str, ax=None):
     """v2: drag in level flight against Mach, the course's model and OpenAP's clean polar, one colour per
-    altitude, a tinted band where the grid leaves the real envelope (``numbers["curves"]``)."""
+    altitude, a tinted band where the grid leaves the real envelope (``numbers.curves``)."""
     a = axes(fig, ax=ax)
-    curves = study.numbers["curves"]
+    curves = study.numbers.curves
     for k, h in enumerate(curves["altitude"]):
         c = f"C{k}"
         a.plot(curves["mach"], curves["drag_seed"][k] / 1000, "-", color=c,
@@ -67,9 +67,9 @@ def drag_chart(study, fig, lang: str, ax=None):
 
 def jsbsim_poles_chart(study, fig, lang: str, ax=None):
     """v3: the poles of the course's model and of JSBSim's, short period and phugoid side by side
-    (``numbers["jsbsim_points"]``, ``numbers["model"]``)."""
+    (``numbers.jsbsim_points``, ``numbers.model``)."""
     grid = axes(fig, 1, 2)
-    points, model = study.numbers["jsbsim_points"], study.numbers["model"]
+    points, model = study.numbers.jsbsim_points, study.numbers.model
     altitudes = sorted({p["altitude_m"] for p in points})
     for p in points:
         colour = f"C{altitudes.index(p['altitude_m'])}"
@@ -97,9 +97,9 @@ def jsbsim_poles_chart(study, fig, lang: str, ax=None):
 
 def approximations_chart(study, fig, lang: str, ax=None):
     """v4: the phugoid's period against the airspeed, exact (A4, A5) and by Lanchester's formula, plain
-    and with the density gradient (``numbers["points"]``, ``numbers["lanchester_curve"]``)."""
+    and with the density gradient (``numbers.points``, ``numbers.lanchester_curve``)."""
     a = axes(fig, ax=ax)
-    pts, curve = study.numbers["points"], study.numbers["lanchester_curve"]
+    pts, curve = study.numbers.points, study.numbers.lanchester_curve
     a.plot(pts["va_mps"], pts["ph_period_a4_s"], "o", label=text("exact_a4", lang))
     a.plot(pts["va_mps"], pts["ph_period_a5_s"], "s", label=text("exact_a5_with_altitude", lang))
     a.plot(curve["va_mps"], curve["period_s"], "k-", label="Lanchester π√2 V/g")

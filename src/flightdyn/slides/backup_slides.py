@@ -13,9 +13,9 @@ from flightdyn.core.status import Status
 
 def session1(F, lang):
     """Session 1: why q = 0, why the stall does not move with the PHR, what m_s < 0 does."""
-    cm = F.numbers("s1q3")["cm_alpha_per_rad"]
-    sl = F.numbers("s1q4")["slope"]["Vt x1"]
-    stall = F.numbers("s1q2")["stall_alpha_deg"]
+    cm = F.numbers("s1q3").cm_alpha_per_rad
+    sl = F.numbers("s1q4").slope["Vt x1"]
+    stall = F.numbers("s1q2").stall_alpha_deg
     v = dict(stall=num(stall, 1, lang), get_0_1_nan=num(cm.get('-0.1', np.nan), 3, lang))
     rows = tuple((g(float(ms), lang), num(v, 3, lang), num(sl.get(f"ms {ms}", np.nan), 3, lang)) for ms, v in cm.items())
     table = Table(("m_s", "C_mα (1/rad)", "dδ_PHRe/dα_e"), rows)
@@ -26,7 +26,7 @@ def session2(F, lang):
     """Session 2: why some points have no equilibrium, how the trim is checked, the small-α error."""
     c = F.summary["trim_counts"]
     ct = F.summary["chosen_trim"]
-    err = F.numbers("s2q3")["max_errors"]
+    err = F.numbers("s2q3").max_errors
     v = dict(ct_residual=ct['residual'], c_no_equilibrium=c['no-equilibrium'],
              ct_max_trimmed_lift_ratio=num(1 / ct['max_trimmed_lift_ratio'], 2, lang),
              h_G_drift_s2q4=num(F.numbers('s2q4')['drift']['h_G'] * 1e9, 1, lang),
@@ -46,14 +46,14 @@ def session3(F, lang):
     from flightdyn.plotting.slides import phasors
 
     p = F.summary["phugoid"]
-    lan = F.numbers("s3q1")["lanchester_s"]
-    trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}
+    lan = F.numbers("s3q1").lanchester_s
+    trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5").trends}
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
     shapes = F.studies["s3q4b"]
-    ph, sp = (shapes.numbers["shapes"][mode]["states"] for mode in ("phugoid", "short_period"))
+    ph, sp = (shapes.numbers.shapes[mode]["states"] for mode in ("phugoid", "short_period"))
     v = dict(p_period_a4_s=period(p["period_a4_s"], lang), p_period_a5_s=period(p["period_a5_s"], lang),
              p_period_sim_s=period(p["period_sim_s"], lang), lanchester=num(lan, 1, lang),
-             sp_period=period(shapes.numbers["periods"]["short_period"], lang), w=num(w, 2, lang), z=num(z, 2, lang),
+             sp_period=period(shapes.numbers.periods["short_period"], lang), w=num(w, 2, lang), z=num(z, 2, lang),
              ph_v=num(ph["V_a"]["magnitude"], 2, lang), ph_v_phase=num(ph["V_a"]["phase_deg"], 0, lang),
              ph_alpha=num(ph["alpha"]["magnitude"], 2, lang), sp_alpha=num(sp["alpha"]["magnitude"], 2, lang),
              sp_alpha_phase=num(sp["alpha"]["phase_deg"], 0, lang), sp_v=num(sp["V_a"]["magnitude"], 3, lang))

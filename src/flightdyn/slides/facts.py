@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 from flightdyn.model.aircraft import require_aircraft
+from flightdyn.studies.base import Numbers
 
 #: Studies of the report that the decks use, by key.
 SESSION_KEYS = ("s1q1", "s1q2", "s1q3", "s1q4", "s1q5", "s1q6", "s2q1", "s2q3", "s2q4", "s2q5",
@@ -42,8 +43,8 @@ class Facts:
     #: Whether the studies were read from (and kept in) :mod:`flightdyn.studies.store`: the deck's other studies are too.
     keep: bool = False
 
-    def numbers(self, key: str) -> dict:
-        """The ``numbers`` of study ``key``."""
+    def numbers(self, key: str) -> Numbers:
+        """The typed ``numbers`` of study ``key`` (its class of :mod:`flightdyn.studies.results`)."""
         return self.studies[key].numbers
 
     def data(self, key: str):
@@ -53,7 +54,7 @@ class Facts:
     @property
     def point(self) -> dict:
         """The session-3 trim point (altitude, mach, static_margin, mass_coeff)."""
-        return dict(self.numbers("s3q1")["point"])
+        return dict(self.numbers("s3q1").point)
 
     def at_point(self, name: str, **change):
         """Variable ``name`` of the seed-grid trim dataset (session 2 Q5) at the chosen point."""

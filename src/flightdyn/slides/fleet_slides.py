@@ -36,7 +36,7 @@ def span(values, lang):
 
 def thrust(fleet, lang):
     """Session 1 Q1 across the fleet: maximum thrust at 3000 m and 10000 m, M 0.4."""
-    at = lambda f, h: f.numbers("s1q1")["max_thrust_n"][h]["M0.40"] / 1e3  # noqa: E731
+    at = lambda f, h: f.numbers("s1q1").max_thrust_n[h]["M0.40"] / 1e3  # noqa: E731
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: at(f, "3000m"))
     ratio = fleet[0].numbers("s1q1")["altitude_ratio"]
     v = dict(altitude=unit(3000, 0, "m", lang), hi_n=hi_n, hi_v=unit(hi_v, 0, 'kN', lang), lo_n=lo_n, lo_v=unit(lo_v, 0, 'kN', lang),
@@ -50,12 +50,12 @@ def thrust(fleet, lang):
 
 def stall(fleet, lang):
     """Session 1 Q2 across the fleet: lift slope, stall angle and maximum lift."""
-    (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: f.numbers("s1q2")["stall_alpha_deg"])
-    (slo_n, slo_v), (shi_n, shi_v) = _extremes(fleet, lambda f: f.numbers("s1q2")["cl_alpha_per_rad"])
+    (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, lambda f: f.numbers("s1q2").stall_alpha_deg)
+    (slo_n, slo_v), (shi_n, shi_v) = _extremes(fleet, lambda f: f.numbers("s1q2").cl_alpha_per_rad)
     v = dict(hi_v_lo_v=num(hi_v - lo_v, 1, lang), slo_v=num(slo_v, 2, lang), slo_n=slo_n, shi_v=num(shi_v, 2, lang),
              shi_n=shi_n, lo_v=num(lo_v, 1, lang), lo_n=lo_n, hi_v=num(hi_v, 1, lang), hi_n=hi_n)
-    stall = [f.numbers("s1q2")["stall_alpha_deg"] for f in fleet]
-    slope = [f.numbers("s1q2")["cl_alpha_per_rad"] for f in fleet]
+    stall = [f.numbers("s1q2").stall_alpha_deg for f in fleet]
+    slope = [f.numbers("s1q2").cl_alpha_per_rad for f in fleet]
     return text_slide("content", "fleet_slides.stall", lang, v, figure=lambda lang: views.scatter_names(
         slope, stall, _names(fleet), lang, xlabel=say("fleet_slides.stall.slope", lang),
         ylabel=say("fleet_slides.stall.stall_angle", lang), caption=say("fleet_slides.stall.caption", lang, **v)))
@@ -139,11 +139,11 @@ def handling(fleet, lang):
     """Session 3 Q5 across the fleet: Level counts on the grid in category B."""
     cat = fleet[0].numbers("s3q5a")["category"]
     names = {1: "level_1", 2: "level_2", 3: "level_3", 4: "worse"}
-    lv = lambda f, k: f.numbers("s3q5a")["criteria_counts"]["a5"]["overall"][names[k]]  # noqa: E731
-    share = lambda f: lv(f, 1) / f.numbers("s3q5a")["ok_points"]  # noqa: E731
+    lv = lambda f, k: f.numbers("s3q5a").criteria_counts["a5"]["overall"][names[k]]  # noqa: E731
+    share = lambda f: lv(f, 1) / f.numbers("s3q5a").ok_points  # noqa: E731
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, share)
     v = dict(lo_v=pct(lo_v, 0, lang), lo_n=lo_n, hi_v=pct(hi_v, 0, lang), hi_n=hi_n, cat=cat)
-    counts = [f.numbers("s3q5a")["criteria_counts"]["a5"]["overall"] for f in fleet]
+    counts = [f.numbers("s3q5a").criteria_counts["a5"]["overall"] for f in fleet]
     return text_slide("content", "fleet_slides.handling", lang, v, figure=lambda lang: views.stacked_bars(
         _names(fleet), level_segments(counts, lang), lang, xlabel=say("figures.trimmed_points", lang),
         notes=[pct(share(f), 0, lang) for f in fleet], caption=say("fleet_slides.handling.caption", lang, cat=cat)))
@@ -151,8 +151,8 @@ def handling(fleet, lang):
 
 def feedback(fleet, lang):
     """Session 3 Q5 across the fleet: the PHR feedback on the failing points."""
-    fails = [f.numbers("s3q5a")["fail_level1"] for f in fleet]
-    fixed = [min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet]
+    fails = [f.numbers("s3q5a").fail_level1 for f in fleet]
+    fixed = [min(f.numbers("s3q5a").brought_to_level1.values()) for f in fleet]
     v = dict(fixed=sum(fixed), fails=sum(fails), share=share_of(sum(fixed), sum(fails), lang))
     failing, brought = say("fleet_slides.feedback.not_level_1", lang), say("fleet_slides.feedback.fixed", lang)
     series = {failing: fails, brought: fixed}
@@ -163,18 +163,18 @@ def feedback(fleet, lang):
 
 def turns(fleet, lang):
     """The turn limits of each aircraft at 10000 m, M 0.7 (turn study)."""
-    bank = lambda f: np.rad2deg(f.numbers("t3")["max_bank_rad"])  # noqa: E731
+    bank = lambda f: np.rad2deg(f.numbers("t3").max_bank_rad)  # noqa: E731
     (lo_n, lo_v), (hi_n, hi_v) = _extremes(fleet, bank)
     p = fleet[0].numbers("t3")["point"]
     word = {"thrust": say("fleet_slides.turns.thrust", lang), "stall": say("fleet_slides.turns.stall", lang), "load-factor": say("fleet_slides.turns.load_factor_2_5_g", lang),
             "search-limit": say("fleet_slides.turns.search_range", lang), Status.NOT_CONVERGED: say("words.not_converged", lang)}
-    limits = [word.get(f.numbers("t3")["limited_by"], f.numbers("t3")["limited_by"]) for f in fleet]
-    nmax = max(f.numbers("t3")["max_load_factor"] for f in fleet)
+    limits = [word.get(f.numbers("t3").limited_by, f.numbers("t3").limited_by) for f in fleet]
+    nmax = max(f.numbers("t3").max_load_factor for f in fleet)
     structure = say("fleet_slides.turns.below" if nmax < 2.5 else "fleet_slides.turns.above", lang, nmax=num(nmax, 2, lang))
     v = dict(p_altitude=num(p['altitude'], 0, lang), p_mach=g(p['mach'], lang), lo_v=num(lo_v, 0, lang), lo_n=lo_n,
              hi_v=num(hi_v, 0, lang), hi_n=hi_n, p_mass_coeff=g(p['mass_coeff'], lang),
              p_static_margin=g(p['static_margin'], lang), limits=", ".join(sorted(set(limits))),
-             n_thrust=sum(f.numbers("t3")["limited_by"] == "thrust" for f in fleet), structure=structure)
+             n_thrust=sum(f.numbers("t3").limited_by == "thrust" for f in fleet), structure=structure)
     banks = [bank(f) for f in fleet]
     label = say("fleet_slides.turns.bank_deg", lang)
     return text_slide("content", "fleet_slides.turns", lang, v, figure=lambda lang: views.bars(

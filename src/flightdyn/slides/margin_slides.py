@@ -21,7 +21,7 @@ def _margins(F):
 
 
 def _trend(F, quantity):
-    return {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}[("static_margin", quantity)]
+    return {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5").trends}[("static_margin", quantity)]
 
 
 def trim(F, lang):
@@ -97,7 +97,7 @@ def handling(F, lang):
     from flightdyn.analysis.grid import trim_grid
     from flightdyn.qualities.robustness import grid_levels, level_counts
 
-    cat = F.numbers("s3q5a")["category"]
+    cat = F.numbers("s3q5a").category
     ds = trim_grid(F.aircraft, include_matrices=True).squeeze("aircraft")
     lv = grid_levels(ds, model="a5", category=cat, aircraft=F.aircraft)
     axis = ds.status.dims.index("static_margin")

@@ -31,9 +31,9 @@ def stall(F, lang):
 def pitch(F, lang):
     """Session 1 Q3: C_m(α) and the static margin."""
     s = F.studies["s1q3"]
-    slopes = s.numbers["cm_alpha_per_rad"]
+    slopes = s.numbers.cm_alpha_per_rad
     stable, strong = slopes["0.2"], slopes["1"]
-    v = dict(stable=num(stable, 2, lang), strong=num(strong, 2, lang), cm0_s=num(s.numbers['cm0'], 2, lang))
+    v = dict(stable=num(stable, 2, lang), strong=num(strong, 2, lang), cm0_s=num(s.numbers.cm0, 2, lang))
     return text_slide("content", "model_slides.pitch", lang, v, figure=lambda lang: figures.pitch_moment(s, lang))
 
 
@@ -42,7 +42,7 @@ def polar(F, lang):
     s = F.studies["s1q6"]
     (lo, hi) = F.summary["max_lift_to_drag"][:2]
     drop = hi["value"] / lo["value"] - 1.0
-    spread = s.numbers["drag_spread_at_equal_lift"]
+    spread = s.numbers.drag_spread_at_equal_lift
     v = dict(lo=lift_to_drag(lo['value'], lang), lo_static_margin=g(lo['static_margin'], lang),
              hi=lift_to_drag(hi['value'], lang), hi_static_margin=g(hi['static_margin'], lang),
              lo_alpha_rad=deg(lo['alpha_rad'], 1, lang), drop=pct(drop, 0, lang), spread=pct(spread, 0, lang))
@@ -72,10 +72,10 @@ def trim_grid(F, lang):
 def dphr(F, lang):
     """Session 1 Q4: the trim deflection and its slope in α_e."""
     s = F.studies["s1q4"]
-    sl = s.numbers["slope"]["Vt x1"]
+    sl = s.numbers.slope["Vt x1"]
     v = dict(sl_ms_0_2=num(sl['ms 0.2'], 2, lang), sl_ms_1=num(sl['ms 1'], 2, lang),
-             dphr0_vt05=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x0.5']), 1, lang),
-             dphr0_vt1=deg(np.deg2rad(s.numbers['dphr_at_alpha0_deg']['Vt x1']), 1, lang))
+             dphr0_vt05=deg(np.deg2rad(s.numbers.dphr_at_alpha0_deg['Vt x0.5']), 1, lang),
+             dphr0_vt1=deg(np.deg2rad(s.numbers.dphr_at_alpha0_deg['Vt x1']), 1, lang))
     return text_slide("content", "model_slides.dphr", lang, v, figure=lambda lang: figures.trim_dphr(s, lang))
 
 
@@ -95,7 +95,7 @@ def trimmed_lift(F, lang):
 def small_alpha(F, lang):
     """Session 2 Q3: the graphical (small-α) method against the numerical trim."""
     s = F.studies["s2q3"]
-    c, err = s.numbers["chosen"], s.numbers["max_errors"]
+    c, err = s.numbers.chosen, s.numbers.max_errors
     v = dict(err_alpha=num(np.rad2deg(err['alpha']), 2, lang), c_cl_small=num(c['cl_small'], 4, lang),
              c_cl_trim=num(c['cl_trim'], 4, lang), c_alpha_small=deg(c['alpha_small'], 2, lang),
              c_alpha_trim=deg(c['alpha_trim'], 2, lang), c_dth_small=num(c['dth_small'], 3, lang),
@@ -115,8 +115,8 @@ def small_alpha(F, lang):
 def trim_drift(F, lang):
     """Session 2 Q4: the non-linear model released at the trim stays there."""
     s = F.studies["s2q4"]
-    d = s.numbers["drift"]
-    v = dict(d_h_G=sci(d['h_G'], 1, lang), distance_m_s=num(s.numbers['distance_m'] / 1000, 1, lang),
+    d = s.numbers.drift
+    v = dict(d_h_G=sci(d['h_G'], 1, lang), distance_m_s=num(s.numbers.distance_m / 1000, 1, lang),
              d_V_a=sci(d['V_a'], 1, lang))
     run = s.data
     lines = ((run.time.values, 1e9 * (run.h_G.values - run.h_G.values[0]), say("model_slides.trim_drift.altitude", lang), COLORS[0], "-"),)

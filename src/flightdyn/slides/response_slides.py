@@ -24,7 +24,7 @@ def modes_table(F, lang):
     ph_wn, ph_z, ph_T = F.at_point("ph_wn"), F.at_point("ph_zeta"), F.at_point("ph_period")
     p = F.point
     h = num(p["altitude"], 0, lang)
-    unstable = F.numbers("s2q5")["unstable_points"]
+    unstable = F.numbers("s2q5").unstable_points
     v = dict(sp_T=period(sp_T, lang, "s"), ph_T=period(ph_T, lang, "s"), h=h, p_mach=g(p['mach'], lang),
              p_static_margin=g(p['static_margin'], lang), sp_wn=num(sp_wn, 2, lang), sp_z=num(sp_z, 2, lang),
              sp_T_2=period(sp_T, lang), ph_T_2=period(ph_T, lang), ph_z=num(ph_z, 3, lang),
@@ -67,8 +67,8 @@ def phugoid(F, lang):
     p = F.summary["phugoid"]
     a4, a5, sim = p["period_a4_s"], p["period_a5_s"], p["period_sim_s"]
     v = dict(sim=period(sim, lang, "s"), a4_sim=pct(a4 / sim - 1, 0, lang), a4=period(a4, lang),
-             sim_2=period(sim, lang), a5=period(a5, lang), V_a_error_a4_s=pct(s.numbers['error_a4']['V_a'], 0, lang),
-             V_a_error_a5_s=pct(s.numbers['error_a5']['V_a'], 1, lang), a4_2=period(a4, lang, "s"),
+             sim_2=period(sim, lang), a5=period(a5, lang), V_a_error_a4_s=pct(s.numbers.error_a4['V_a'], 0, lang),
+             V_a_error_a5_s=pct(s.numbers.error_a5['V_a'], 1, lang), a4_2=period(a4, lang, "s"),
              a5_2=period(a5, lang, "s"))
     runs = [s.data.sel(model=m) for m in ("non-linear", "linear A4", "linear A5")]
     return text_slide("content", "response_slides.phugoid", lang, v, figure=lambda lang: figures.response(

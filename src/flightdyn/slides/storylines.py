@@ -135,8 +135,8 @@ def _fleet_thesis(fleet, lang):
 def _fleet_conclusion(fleet, lang):
     ld = [f.summary["max_lift_to_drag"][0]["value"] for f in fleet]
     over = [f.summary["phugoid"]["period_a4_s"] / f.summary["phugoid"]["period_sim_s"] - 1 for f in fleet]
-    fails = sum(f.numbers("s3q5a")["fail_level1"] for f in fleet)
-    fixed = sum(min(f.numbers("s3q5a")["brought_to_level1"].values()) for f in fleet)
+    fails = sum(f.numbers("s3q5a").fail_level1 for f in fleet)
+    fixed = sum(min(f.numbers("s3q5a").brought_to_level1.values()) for f in fleet)
     from flightdyn.slides.fleet_slides import span
 
     span = span(over, lang)
@@ -148,7 +148,7 @@ def _fleet_conclusion(fleet, lang):
 # --- linear-vs-nonlinear ---------------------------------------------------------------------
 
 def _linear_thesis(F, lang):
-    e = F.numbers("s3q2")["error_a4"]["alpha"]
+    e = F.numbers("s3q2").error_a4["alpha"]
     v = dict(**_phugoid(F, lang), full_name=F.aircraft.full_name, e=pct(e, 1, lang))
     title = say("storylines.linear_thesis.title", lang, **v)
     notes = say("storylines.linear_thesis.notes", lang, **v)
@@ -157,8 +157,8 @@ def _linear_thesis(F, lang):
 
 def _linear_conclusion(F, lang):
     c = F.summary["trim_counts"]
-    err = F.numbers("s2q3")["max_errors"]
-    e = F.numbers("s3q2")["error_a4"]["alpha"]
+    err = F.numbers("s2q3").max_errors
+    e = F.numbers("s3q2").error_a4["alpha"]
     v = dict(**_phugoid(F, lang), err_alpha=num(np.rad2deg(err['alpha']), 2, lang), e=pct(e, 1, lang),
              c_no_equilibrium=c['no-equilibrium'])
     return text_slide("conclusion", "storylines.linear_conclusion", lang, v)
@@ -168,7 +168,7 @@ def _linear_conclusion(F, lang):
 
 def _margin_thesis(F, lang):
     lo, hi = F.summary["max_lift_to_drag"][:2]
-    w = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}[("static_margin", "ω_sp")]
+    w = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5").trends}[("static_margin", "ω_sp")]
     v = dict(lo_static_margin=g(lo['static_margin'], lang), hi_static_margin=g(hi['static_margin'], lang),
              full_name=F.aircraft.full_name, lo=lift_to_drag(lo['value'], lang), hi=lift_to_drag(hi['value'], lang),
              w=num(w, 1, lang))
@@ -179,7 +179,7 @@ def _margin_thesis(F, lang):
 
 def _margin_conclusion(F, lang):
     lo, hi = F.summary["max_lift_to_drag"][:2]
-    trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5")["trends"]}
+    trend = {(r["parameter"], r["quantity"]): r["mean ratio"] for r in F.numbers("s2q5").trends}
     w, z = trend[("static_margin", "ω_sp")], trend[("static_margin", "ζ_sp")]
     from flightdyn.slides.facts import margin_facts
 

@@ -1,18 +1,53 @@
 """What every study question returns: its data, the numbers behind its finding, a figure.
 
 A :class:`Study` is frozen. ``data`` holds the curves or tables (xarray or pandas),
-``numbers`` the headline values the finding quotes (SI; angles in rad unless the key says
-``_deg``), ``finding(lang)`` the short written answer, and ``plot(ax=None, lang=...)`` draws the
-figure (matplotlib is imported only then, with the Agg backend).
+``numbers`` the headline values the finding quotes, typed: a frozen :class:`Numbers` of the
+question (:mod:`flightdyn.studies.results`; SI, angles in rad unless the name says ``_deg``),
+``finding(lang)`` the short written answer, and ``plot(ax=None, lang=...)`` draws the figure
+(matplotlib is imported only then, with the Agg backend).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field, fields
+from functools import cache
 from typing import Any
 
 from flightdyn.i18n import check_lang, locale
+
+
+@cache
+def _names(cls: type) -> tuple[str, ...]:
+    return tuple(f.name for f in fields(cls))
+
+
+@dataclass(frozen=True, eq=False)
+class Numbers(Mapping):
+    """The values one study found, typed: a frozen dataclass per question (:mod:`flightdyn.studies.results`).
+
+    Read by attribute (``numbers.altitude_ratio``) or by name, as a read-only mapping of its fields
+    (``numbers["altitude_ratio"]``): the catalogue's messages are filled and ``summary.json`` is
+    written from that view, whose names are the public contract's.
+    """
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in _names(type(self)):
+            raise KeyError(name)
+        return getattr(self, name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(_names(type(self)))
+
+    def __len__(self) -> int:
+        return len(_names(type(self)))
+
+
+@dataclass(frozen=True, eq=False)
+class NoEquilibriumNumbers(Numbers):
+    """The numbers of the text block that stands for a section needing an equilibrium the aircraft has not."""
+
+    no_equilibrium: bool = True
 
 
 @dataclass(frozen=True)
@@ -26,8 +61,9 @@ class Study:
     title : Mapping
         ``{lang: text}`` for every language of the catalogue (a :class:`~flightdyn.studies.prose.Said`).
     data : xarray.Dataset or pandas.DataFrame
-    numbers : dict
-        Values quoted in the finding, in SI (or with the unit in the key).
+    numbers : Numbers
+        Values quoted in the finding, typed (the question's class of :mod:`flightdyn.studies.results`),
+        in SI (or with the unit in the name).
     findings : Mapping
         ``{lang: text}``: the finding's catalogue message and the values from ``numbers`` that fill it
         (a :class:`~flightdyn.studies.prose.Said`), written in a language when it is read.
@@ -45,11 +81,16 @@ class Study:
     key: str
     title: dict
     data: Any
-    numbers: dict
+    numbers: Numbers
     findings: dict
     plotter: Callable = field(repr=False)
     table: Any = None
     subject: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.numbers, Numbers):
+            raise TypeError(f"study {self.key}: numbers must be a typed Numbers (flightdyn.studies.results), "
+                            f"got {type(self.numbers).__name__}")
 
     def finding(self, lang: str = "en") -> str:
         """The written answer in ``lang``: its message filled now, its numbers written by the language's
@@ -80,4 +121,4 @@ def no_equilibrium_study(section: str, aircraft, reason: str) -> Study:
     from flightdyn.studies.prose import texts
 
     return Study(f"{section}-none", texts("report.no_equilibrium_title"), None,
-                 {"no_equilibrium": True}, texts("report.no_equilibrium", name=aircraft.name, reason=reason), None)
+                 NoEquilibriumNumbers(), texts("report.no_equilibrium", name=aircraft.name, reason=reason), None)

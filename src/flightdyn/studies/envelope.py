@@ -9,6 +9,7 @@ import pandas as pd
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.model.limits import limits_known, real_limits
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import EnvelopeNumbers
 from flightdyn.studies.prose import listed, texts, translated, words
 from flightdyn.core.status import Status
 
@@ -73,7 +74,7 @@ def envelope_study(aircraft, *, static_margin: float = 0.2, mass_coeff: float = 
     table = pd.DataFrame({"status": list(status_share), "share of the map": list(status_share.values())})
 
     return Study("e1", words("flight_envelope_trim_handling"),
-                 ds, numbers, finding, envelope_chart, table.round(3), subject=ac.full_name)
+                 ds, EnvelopeNumbers(**numbers), finding, envelope_chart, table.round(3), subject=ac.full_name)
 
 
 def envelope_studies(aircraft) -> list[Study]:

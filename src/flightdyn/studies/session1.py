@@ -19,6 +19,7 @@ from flightdyn.core.constants import ALPHA0, C_M0, C_STALL, N_STALL, THRUST_DENS
 from flightdyn.studies.prose import in_languages, listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import LiftNumbers, MaxThrustNumbers, PitchMomentNumbers, PitchRateNumbers, TrimDeflectionNumbers, TrimmedLiftNumbers, TrimmedPolarNumbers
 from flightdyn.plotting.session1 import (lift_chart, max_thrust_chart, pitch_moment_chart, pitch_rate_chart,
                                          trim_dphr_chart, trimmed_lift_chart, trimmed_polar_chart)
 
@@ -79,7 +80,7 @@ def q1_max_thrust(aircraft, *, altitudes=(3000.0, 10000.0), mach=None) -> Study:
     table = pd.DataFrame(fmax / 1e3, index=[f"{a:.0f} m" for a in h], columns=[f"{m:.2f}" for m in mach]).iloc[:, ::10]
 
     return Study("s1q1", words("maximum_thrust_vs_mach"),
-                 data, numbers, finding, max_thrust_chart, table.round(1), subject=ac.full_name)
+                 data, MaxThrustNumbers(**numbers), finding, max_thrust_chart, table.round(1), subject=ac.full_name)
 
 
 #: How far from its linear law the lift may be and still be called linear (S1Q2: 1 %).
@@ -129,7 +130,7 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
                           "C_Lmax": [float(c) for c in cl_max]})
 
     return Study("s1q2", words("lift_coefficient_vs_angle_of_attack"),
-                 data, numbers, finding, lift_chart, table.round(3), subject=ac.full_name)
+                 data, LiftNumbers(**numbers), finding, lift_chart, table.round(3), subject=ac.full_name)
 
 
 def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
@@ -149,7 +150,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
                           "stability": ["stable" if s < 0 else "neutral" if s == 0 else "unstable" for s in slope]})
 
     return Study("s1q3", words("pitch_moment_vs_angle_of_attack"),
-                 data, numbers, finding, pitch_moment_chart, table.round(3), subject=ac.full_name)
+                 data, PitchMomentNumbers(**numbers), finding, pitch_moment_chart, table.round(3), subject=ac.full_name)
 
 
 def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scales=TAIL_VOLUME_SCALES) -> Study:
@@ -177,7 +178,7 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
                          columns=[f"m_s = {m:g}" for m in ms])
 
     return Study("s1q4", words("trim_stabiliser_deflection_vs_trim"),
-                 data, numbers, finding, trim_dphr_chart, table.round(4), subject=ac.full_name)
+                 data, TrimDeflectionNumbers(**numbers), finding, trim_dphr_chart, table.round(4), subject=ac.full_name)
 
 
 def trimmed_coefficients(ac: Aircraft, alpha, static_margin):
@@ -208,7 +209,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
     return Study("s1q5", words("trimmed_lift_coefficient_vs_trim"),
-                 data, numbers, finding, trimmed_lift_chart, table.round(3), subject=ac.full_name)
+                 data, TrimmedLiftNumbers(**numbers), finding, trimmed_lift_chart, table.round(3), subject=ac.full_name)
 
 
 def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, float]:
@@ -255,7 +256,7 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
                           "C_Le": cl_best})
 
     return Study("s1q6", words("trimmed_polar_and_maximum_lift_to"),
-                 data, numbers, finding, trimmed_polar_chart, table.round(3), subject=ac.full_name)
+                 data, TrimmedPolarNumbers(**numbers), finding, trimmed_polar_chart, table.round(3), subject=ac.full_name)
 
 
 def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
@@ -292,7 +293,7 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
                           "value": [cl0, dcl_q, dcm_q, dcm_alpha]})
 
     return Study("s1q7", words("why_q_0_in_session_1"),
-                 run.data, numbers, finding, pitch_rate_chart, table, subject=ac.full_name)
+                 run.data, PitchRateNumbers(**numbers), finding, pitch_rate_chart, table, subject=ac.full_name)
 
 
 def session1(aircraft) -> list[Study]:

@@ -13,6 +13,7 @@ from flightdyn.analysis.grid import SEED_MASS_COEFFS, SEED_STATIC_MARGINS, trim_
 from flightdyn.studies.prose import listed, texts, words
 from flightdyn.model.propulsion import thrust
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import EigenvalueMapNumbers, SmallAlphaNumbers, ThrustNeededNumbers, TrajectoryNumbers, TrimVsAltitudeNumbers
 from flightdyn.studies.points import choose_point
 from flightdyn.studies.session1 import alpha_axis, stall_alpha, trimmed_coefficients
 from flightdyn.plotting.session2 import (eigenvalue_maps_chart, small_alpha_chart, thrust_needed_chart,
@@ -67,7 +68,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
                     min=minimum)
 
     return Study("s2q1", words("thrust_needed_for_level_flight_vs"),
-                 ds, numbers, finding, thrust_needed_chart, table.round(3), subject=ac.full_name)
+                 ds, ThrustNeededNumbers(**numbers), finding, thrust_needed_chart, table.round(3), subject=ac.full_name)
 
 
 def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -> Study:
@@ -113,7 +114,7 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
     finding = texts("session2.q2_trim_vs_altitude.finding", alpha=trends("alpha"), dth=trends("dth"), limit=limits)
 
     return Study("s2q2", words("trim_values_vs_altitude"),
-                 ds, numbers, finding, trim_vs_altitude_chart, pd.DataFrame(rows), subject=ac.full_name)
+                 ds, TrimVsAltitudeNumbers(**numbers), finding, trim_vs_altitude_chart, pd.DataFrame(rows), subject=ac.full_name)
 
 
 def _pair(values):
@@ -197,7 +198,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     alpha = alpha_axis()  # the graphical reading: the trimmed-lift curve at the point's static margin
     numbers["trimmed_lift_curve"] = {"alpha_rad": alpha, "cle": trimmed_coefficients(ac, alpha, point["static_margin"])[0]}
     return Study("s2q3", words("small_angle_of_attack_method_vs"),
-                 frame, numbers, finding, small_alpha_chart, table.round(4), subject=ac.full_name)
+                 frame, SmallAlphaNumbers(**numbers), finding, small_alpha_chart, table.round(4), subject=ac.full_name)
 
 
 _PARAMS = ("altitude", "mach", "static_margin", "mass_coeff")
@@ -271,7 +272,7 @@ def q5_eigenvalues(aircraft) -> Study:
                     phrase=phrase, h_lo=h_lo, h_hi=h_hi, lanchester_ratio=lanchester_ratio,
                     measured_ratio=measured_ratio)
     return Study("s2q5", words("eigenvalues_of_a4_on_the_160_trim"),
-                 ds, numbers, finding, eigenvalue_maps_chart, [trends.round(3), matrices], subject=ac.full_name)
+                 ds, EigenvalueMapNumbers(**numbers), finding, eigenvalue_maps_chart, [trends.round(3), matrices], subject=ac.full_name)
 
 
 def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.0) -> Study:
@@ -296,7 +297,7 @@ def q4_trajectory(aircraft, *, point: dict | None = None, duration: float = 100.
                           "unit": ["m", "m/s", "rad", "rad", "rad/s"]})
 
     return Study("s2q4", texts("session2.q4_trajectory.title", duration=duration),
-                 res.data, numbers, finding, trajectory_chart, table, subject=ac.full_name)
+                 res.data, TrajectoryNumbers(**numbers), finding, trajectory_chart, table, subject=ac.full_name)
 
 
 def session2(aircraft) -> list[Study]:

@@ -25,6 +25,7 @@ from flightdyn.simulation.trajectory import simulate_linear, wind_shear, wind_sh
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.prose import in_languages, listed, numbers_listed, texts, words
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import FeedbackNumbers, HandlingNumbers, ModalFormNumbers, ModeShapeNumbers, ModesAloneNumbers, OtherTrimNumbers, PhugoidResponseNumbers, ShortPeriodResponseNumbers
 from flightdyn.studies.points import choose_point
 from flightdyn.plotting.session3 import (feedback_response_chart, handling_levels_chart, modal_form_chart,
                                          mode_shapes_chart, modes_alone_chart, other_trim_chart, phugoid_response_chart,
@@ -76,7 +77,7 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     }
     numbers = {"point": point, "period_a4_s": p4, "period_a5_s": p5, "period_sim_s": period_sim,
                "lanchester_s": lanchester, "error_a4": err4, "error_a5": err5, "summary": summary,
-               "phugoid_eigenvalue": lam}
+               "phugoid_eigenvalue": complex(lam)}
     finding = texts("session3.q1_phugoid.finding", W_H=W_H, point_altitude=point['altitude'], point_mach=point['mach'],
                     point_static_margin=point['static_margin'], point_mass_coeff=point['mass_coeff'],
                     real_lam=lam.real, imag_lam=abs(lam.imag), p4=p4, period_sim=period_sim,
@@ -89,7 +90,7 @@ def q1_phugoid(aircraft, *, point: dict | None = None) -> Study:
     data = xr.concat([nl.data, l4.data, l5.data], dim=xr.DataArray(["non-linear", "linear A4", "linear A5"], dims="model"))
 
     return Study("s3q1", words("wind_shear_response_over_240_s_the"),
-                 data, numbers, finding, phugoid_response_chart, table.round(2), subject=ac.full_name)
+                 data, PhugoidResponseNumbers(**numbers), finding, phugoid_response_chart, table.round(2), subject=ac.full_name)
 
 
 def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
@@ -102,8 +103,8 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     dn, d4 = nl.deviations(), l4.deviations()
     err = {name: _relative_error(d4, dn, name) for name, _, _ in _RESPONSE}
     sp = md.short_period
-    numbers = {"point": point, "error_a4": err, "sp_wn": sp.wn, "sp_zeta": sp.zeta, "sp_period": sp.period,
-               "sp_t_half": sp.t_half}
+    numbers = {"point": point, "error_a4": err, "sp_wn": float(sp.wn), "sp_zeta": float(sp.zeta), "sp_period": float(sp.period),
+               "sp_t_half": float(sp.t_half)}
     damped = texts("session3.q2_short_period.well_damped" if sp.zeta >= 0.3 else "session3.q2_short_period.lightly_damped")
     finding = texts("session3.q2_short_period.finding", damped=damped, wn_sp=sp.wn,
                     zeta_sp=sp.zeta, period_sp=sp.period, t_half_sp=sp.t_half, err_alpha=100 * err['alpha'],
@@ -112,7 +113,7 @@ def q2_short_period(aircraft, *, point: dict | None = None) -> Study:
     data = xr.concat([nl.data, l4.data], dim=xr.DataArray(["non-linear", "linear A4"], dims="model"))
 
     return Study("s3q2", words("wind_shear_response_over_10_s_the"),
-                 data, numbers, finding, short_period_response_chart, table.round(4), subject=ac.full_name)
+                 data, ShortPeriodResponseNumbers(**numbers), finding, short_period_response_chart, table.round(4), subject=ac.full_name)
 
 
 def other_point(ds: xr.Dataset, point: dict) -> dict:
@@ -168,7 +169,7 @@ def q3_other_trim(aircraft, *, point: dict | None = None, other: dict | None = N
                      dim=xr.DataArray(["nonlinear", "own_trim", "borrowed", "borrowed_own_start"], dims="model"))
 
     return Study("s3q3", words("a_linear_model_away_from_its_trim"),
-                 data, numbers, finding, other_trim_chart, table.round(1), subject=ac.full_name)
+                 data, OtherTrimNumbers(**numbers), finding, other_trim_chart, table.round(1), subject=ac.full_name)
 
 
 def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
@@ -204,7 +205,7 @@ def q4_modal_form(aircraft, *, point: dict | None = None) -> Study:
                               "input": ["dphr", "dth"]})
 
     return Study("s3q4", words("modal_form_stability_and"),
-                 data, numbers, finding, modal_form_chart, table.round(5), subject=ac.full_name)
+                 data, ModalFormNumbers(**numbers), finding, modal_form_chart, table.round(5), subject=ac.full_name)
 
 
 def q4_mode_shapes(aircraft, *, point: dict | None = None) -> Study:
@@ -229,7 +230,7 @@ def q4_mode_shapes(aircraft, *, point: dict | None = None) -> Study:
     rows = [{"mode": mode.replace("_", " "), "state": symbols[state], "magnitude": v["magnitude"],
              "phase_deg": v["phase_deg"], "participation": v["participation"]} for mode in ("phugoid", "short_period")
             for state, v in record[mode]["states"].items()]
-    return Study("s3q4b", words("mode_shapes_phasors"), None, numbers, finding, mode_shapes_chart,
+    return Study("s3q4b", words("mode_shapes_phasors"), None, ModeShapeNumbers(**numbers), finding, mode_shapes_chart,
                  pd.DataFrame(rows).round(5), subject=ac.full_name)
 
 
@@ -264,7 +265,7 @@ def q4_modes_alone(aircraft, *, point: dict | None = None) -> Study:
     finding = texts("session3.q4_modes_alone.finding", eps=MODE_ALONE_AMPLITUDE, leak_ph=numbers["leak"]["phugoid"],
                     leak_sp=numbers["leak"]["short_period"], dalpha_deg=float(np.rad2deg(dalpha)),
                     sp0=start["short_period"], ph0=start["phugoid"])
-    return Study("s3q4c", words("modes_alone_non_linear"), None, numbers, finding, modes_alone_chart, None,
+    return Study("s3q4c", words("modes_alone_non_linear"), None, ModesAloneNumbers(**numbers), finding, modes_alone_chart, None,
                  subject=ac.full_name)
 
 
@@ -319,7 +320,7 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     # what the chart draws: the 5-state model's levels on the ok points, open loop and closed on the failing ones
     numbers.update(open_loop_levels=models["levels_a5"].masked(ok), closed_loop_levels=models["closed_a5"].masked(models["fail"]))
     return Study("s3q5a", words("handling_qualities_on_the_ok_points"),
-                 levels, numbers, finding, handling_levels_chart, table, subject=ac.full_name)
+                 levels, HandlingNumbers(**numbers), finding, handling_levels_chart, table, subject=ac.full_name)
 
 
 def _prefixed(prefix: str, values: dict) -> dict:
@@ -411,7 +412,7 @@ def q5_feedback(aircraft, *, point: dict | None = None, category: str = DEFAULT_
                      dim=xr.DataArray(["open loop", "closed loop", "closed loop (linear A4)"], dims="model"))
 
     return Study("s3q5b", words("phr_state_feedback_the_closed_loop"),
-                 data, numbers, finding, feedback_response_chart, table, subject=ac.full_name)
+                 data, FeedbackNumbers(**numbers), finding, feedback_response_chart, table, subject=ac.full_name)
 
 
 def session3(aircraft) -> list[Study]:

@@ -20,6 +20,7 @@ from flightdyn.qualities.robustness import closed_loop_eigenvalues, gain_schedul
 from flightdyn.simulation.trajectory import wind_shear, wind_shear_deviation
 from flightdyn.analysis.trim import trim
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import FailingPointNumbers, RobustnessNumbers
 from flightdyn.studies.prose import counted, in_languages, numbers_listed, texts, words
 from flightdyn.plotting.session3 import failing_point_chart, robustness_chart
 
@@ -212,7 +213,7 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
     data = data.assign_coords(time_limited=("time_limited", limited.time, {"units": "s"}))
     numbers["rate_limit_deg_s"] = float(rate_deg)
     return Study("s3q5c", words("phr_feedback_at_a_point_that_fails"),
-                 data, numbers, finding, failing_point_chart, table, subject=ac.full_name)
+                 data, FailingPointNumbers(**numbers), finding, failing_point_chart, table, subject=ac.full_name)
 
 
 def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) -> Study:
@@ -290,4 +291,4 @@ def q6_robustness(aircraft, *, point: dict, category: str = DEFAULT_CATEGORY) ->
     table = pd.DataFrame(rows)
 
     return Study("s3q6", words("robustness_of_the_phr_feedback_over"),
-                 data, numbers, finding, robustness_chart, table, subject=ac.full_name)
+                 data, RobustnessNumbers(**numbers), finding, robustness_chart, table, subject=ac.full_name)

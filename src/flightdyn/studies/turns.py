@@ -13,6 +13,7 @@ from flightdyn.model.aircraft import require_aircraft
 from flightdyn.plotting.turns import (rate_one_chart, rule_error_chart, seed_tables_chart, turn_limits_chart,
                                       worked_examples_chart)
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import RateOneNumbers, RuleErrorNumbers, SeedTablesNumbers, TurnLimitsNumbers, WorkedExamplesNumbers
 from flightdyn.turns.error_map import rule_error_map, rule_error_summary
 from flightdyn.turns.performance import turn_limits, turn_limits_grid
 from flightdyn.turns.relations import SEED_G
@@ -43,7 +44,7 @@ def seed_tables() -> Study:
     table = pd.DataFrame([c._asdict() for c in changes]) if changes else None
     numbers = {"changed_cells": len(changes),
                "tables": {kind: {"unit": t.unit, "decimals": t.decimals} for kind, t in tables.items()}}
-    return Study("t1", words("the_seed_s_turn_tables"), data, numbers, finding, seed_tables_chart, table)
+    return Study("t1", words("the_seed_s_turn_tables"), data, SeedTablesNumbers(**numbers), finding, seed_tables_chart, table)
 
 
 def rules_of_thumb() -> Study:
@@ -72,7 +73,7 @@ def rules_of_thumb() -> Study:
                     bank27_wide=100 * max(s.max_abs_error for s in bank27))
 
     return Study("t2", words("rules_of_thumb_and_their_error"),
-                 ds, {"rules": frame.to_dict("records")}, finding, rule_error_chart, frame.round(3))
+                 ds, RuleErrorNumbers(rules=frame.to_dict("records")), finding, rule_error_chart, frame.round(3))
 
 
 def turn_limits_study(aircraft) -> Study:
@@ -115,7 +116,7 @@ def turn_limits_study(aircraft) -> Study:
     }).iloc[::4]
 
     return Study("t3", words("the_aircraft_s_turn_limits"),
-                 grid, numbers, finding, turn_limits_chart, table.round(3))
+                 grid, TurnLimitsNumbers(**numbers), finding, turn_limits_chart, table.round(3))
 
 
 #: The seed's approximate table for ω = 180°/min (rate one), §2.1 b: speed (kt) → (bank °, radius NM).
@@ -142,7 +143,7 @@ def rate_one_table() -> Study:
                     asarray_exact_v_2=float(np.asarray(radius.exact)[v == 180][0]))
 
     return Study("t4", words("rate_one_180_min_100240_kt_the_seed"),
-                 frame, numbers, finding, rate_one_chart, frame.round(3))
+                 frame, RateOneNumbers(**numbers), finding, rate_one_chart, frame.round(3))
 
 
 def worked_examples() -> Study:
@@ -167,7 +168,7 @@ def worked_examples() -> Study:
     table = frame.copy()
 
     return Study("t5", words("the_seed_s_worked_examples_against"),
-                 frame, numbers, finding, worked_examples_chart, table.round(3))
+                 frame, WorkedExamplesNumbers(**numbers), finding, worked_examples_chart, table.round(3))
 
 
 def common_turn_studies() -> list[Study]:

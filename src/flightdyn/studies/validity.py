@@ -12,6 +12,7 @@ import pandas as pd
 
 from flightdyn.model.aircraft import require_aircraft
 from flightdyn.studies.base import Study
+from flightdyn.studies.results import ApproximationsNumbers, JsbsimPolesNumbers, MissingDataNumbers, OpenapNumbers, RealLimitsNumbers
 from flightdyn.studies.prose import in_languages, listed, texts, translated, words
 from flightdyn.plotting.validity import approximations_chart, drag_chart, jsbsim_poles_chart, real_limits_chart
 
@@ -66,7 +67,7 @@ def limits_study(ac, doc) -> Study:
                                                                 "load_factor_limit")]})
 
     return Study("v1", words("the_real_limits_over_the_model_s"),
-                 table, {"grid": g, "limits": {k: v for k, v in lim.items() if k != "source"}, "map": status_map(ac)},
+                 table, RealLimitsNumbers(grid=g, limits={k: v for k, v in lim.items() if k != "source"}, map=status_map(ac)),
                  finding, real_limits_chart, table, subject=ac.name)
 
 
@@ -100,8 +101,7 @@ def drag_study(ac, doc) -> Study:
                                         "thrust_ratio_cruise", "thrust_ratio_climb"]]
 
     return Study("v2", words("drag_thrust_and_l_d_against_openap"),
-                 table, {"ratios": r, "ld_max": ld, "polar": pol, "engine": oa["engine"], "summary": {"validity": headline(doc)},
-                  "curves": curves},
+                 table, OpenapNumbers(ratios=r, ld_max=ld, polar=pol, engine=oa["engine"], summary={"validity": headline(doc)}, curves=curves),
                  finding, drag_chart, table.round(3), subject=ac.name)
 
 
@@ -166,8 +166,7 @@ def modes_study(ac, doc) -> Study | None:
                               cla_seed=cla_seed, cla_jsbsim=cla_js))
 
     return Study("v3", texts("validity.modes.title", model=js["model"]),
-                 table, {"points": rows, "method": js["method"], "model": js["model"], "jsbsim_points": js["points"],
-                         "reference": reference},
+                 table, JsbsimPolesNumbers(points=rows, method=js["method"], model=js["model"], jsbsim_points=js["points"], reference=reference),
                  finding, jsbsim_poles_chart, table.round(3), subject=ac.name)
 
 
@@ -188,7 +187,7 @@ def approximations_study(ac, doc) -> Study:
 
     v = np.linspace(pts["va_mps"].min(), pts["va_mps"].max(), 50)
     numbers = {"summary_ratios": s, "points": pts, "lanchester_curve": {"va_mps": v, "period_s": lanchester_period(v)}}
-    return Study("v4", words("lanchester_and_the_textbook"), table, numbers, finding, approximations_chart,
+    return Study("v4", words("lanchester_and_the_textbook"), table, ApproximationsNumbers(**numbers), finding, approximations_chart,
                  table.round(3), subject=ac.name)
 
 
@@ -213,7 +212,7 @@ def missing_study(ac, doc) -> Study | None:
     if not (doc.get("openap") or {}).get("points"):  # v2 carries the headline otherwise
         numbers["summary"] = {"validity": headline(doc)}
     return Study("v0", words("what_this_aircraft_s_data_leave_out"),
-                 None, numbers, finding, None)
+                 None, MissingDataNumbers(**numbers), finding, None)
 
 
 def _studies(ac, doc) -> list[Study]:

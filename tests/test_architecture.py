@@ -66,6 +66,28 @@ def test_the_public_namespace_holds_the_api_only():
     assert "importlib" not in public
 
 
+FD_SLIDES_AFTER_IMPORT = """
+import importlib, inspect, sys, types
+import flightdyn.slides            # the package imported first, as a user's script may
+import flightdyn.slides.builder    # and a module of it
+import flightdyn as fd
+package = importlib.import_module("flightdyn.slides")
+print(inspect.isfunction(fd.slides), type(package) is types.ModuleType, fd.slides is package.slides,
+      hasattr(package, "build_deck"))
+"""
+
+
+def test_fd_slides_is_a_function_and_its_package_a_plain_module():
+    """``fd.slides(...)`` is the function :func:`flightdyn.slides.slides`, whatever was imported before; the
+    package stays importable as ``flightdyn.slides`` and is an ordinary module (no class swapped to make it
+    callable; issue 24, item 5)."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", FD_SLIDES_AFTER_IMPORT], capture_output=True, text=True, timeout=60)
+    assert out.stdout.split() == ["True"] * 4, out.stderr
+
+
 def test_no_module_imports_another_modules_private_name():
     """What one module takes from another is public in it (issue 24, item 5: 35 private names were
     imported across modules)."""

@@ -68,15 +68,18 @@ def _stub(*args, **kwargs):
 
 @pytest.fixture
 def stubs(monkeypatch, tmp_path):
+    import importlib
+
     import flightdyn.report
-    import flightdyn.slides
     import flightdyn.validation
+
+    slides_package = importlib.import_module("flightdyn.slides")  # ``flightdyn.slides`` is the function
 
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(flightdyn.report, "build_report", lambda *a, **k: [])
     monkeypatch.setattr(flightdyn.validation, "validate", _stub)
-    monkeypatch.setattr(flightdyn.slides, "slides", _stub)
-    monkeypatch.setattr(flightdyn.slides, "write_decks", _stub)
+    monkeypatch.setattr(slides_package, "slides", _stub)
+    monkeypatch.setattr(slides_package, "write_decks", _stub)
     try:
         import uvicorn
     except ImportError:  # pragma: no cover - uvicorn is a dependency

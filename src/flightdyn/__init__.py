@@ -27,6 +27,7 @@ from flightdyn.core.status import STATUSES, Status
 from flightdyn.model.aircraft import Aircraft, Configuration, configure
 from flightdyn.model.dynamics import state_derivative
 from flightdyn.model.registry import get_aircraft, list_aircraft, load_aircraft_file
+from flightdyn.slides import slides  # the function: the package it comes from stays importable as flightdyn.slides
 
 __version__ = "0.1.0"
 
@@ -43,12 +44,12 @@ _EXPORTS = {  # public name -> the module that defines it, imported on first use
 
 }
 _PACKAGES = ("core", "model", "analysis", "qualities", "simulation", "turns", "envelope", "validation", "plotting",
-             "studies", "report", "slides", "cli", "web", "records", "i18n")
+             "studies", "report", "cli", "web", "records", "i18n")
 
 __all__ = [  # the names imported above, then those of _EXPORTS
     "Aircraft", "AircraftDataError", "Configuration", "FlightdynError", "InputError", "LinearModel", "Mode",
     "ModeTable", "STATUSES", "Status", "TrimResult", "configure", "get_aircraft", "jacobians", "linearize",
-    "list_aircraft", "load_aircraft_file", "modes", "state_derivative", "trim",
+    "list_aircraft", "load_aircraft_file", "modes", "slides", "state_derivative", "trim",
     *_EXPORTS,
 ]
 

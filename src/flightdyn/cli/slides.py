@@ -5,12 +5,11 @@ from __future__ import annotations
 import json
 import sys
 
-from flightdyn import slides as deck_builder
 from flightdyn.cli._common import add_command, typed
 from flightdyn.core.errors import InputError
 from flightdyn.i18n import languages
 from flightdyn.model.registry import get_aircraft, list_aircraft
-from flightdyn.slides import STORY_NAMES
+from flightdyn.slides import STORY_NAMES, check_stories
 from flightdyn.slides.deck import reading_seconds
 from flightdyn.slides.speakers import check_speakers, talk_by_speaker
 
@@ -44,7 +43,7 @@ def register(sub) -> None:
 
 def cmd_slides(args) -> int:
     """``flightdyn slides``."""
-    stories = deck_builder.check_stories(args.story)
+    stories = check_stories(args.story)
     fleet = None
     if args.aircraft is None:
         aircraft = list_aircraft()[0]
@@ -56,8 +55,10 @@ def cmd_slides(args) -> int:
                                  f"(got {len(args.aircraft)}); several only with --story fleet")
             fleet = args.aircraft[1:]
     speakers = None if args.speakers is None else check_speakers(args.speakers)  # refused before any work
-    results = deck_builder.write_decks(aircraft, stories=stories, lang=args.lang, out_dir=args.out,
-                                       pdf=not args.no_pdf, fleet=fleet, keep=args.keep, speakers=speakers)
+    from flightdyn.slides import write_decks  # at call time: a test may stand in for it
+
+    results = write_decks(aircraft, stories=stories, lang=args.lang, out_dir=args.out,
+                            pdf=not args.no_pdf, fleet=fleet, keep=args.keep, speakers=speakers)
     if args.json:
         docs = [_json(result) for result in results]
         print(json.dumps(docs[0] if len(docs) == 1 else docs, ensure_ascii=False, indent=2))

@@ -9,8 +9,6 @@ The package itself is callable: ``fd.slides(...)`` is :func:`slides`.
 
 from __future__ import annotations
 
-import sys
-import types
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -215,15 +213,6 @@ def deck_file(aircraft, story: str, lang: str, fmt: str, fleet=None) -> tuple[st
         path = result.pdf if fmt == "pdf" else result.pptx
         return path.name, media[fmt], path.read_bytes()
 
-
-class _CallableModule(types.ModuleType):
-    """``flightdyn.slides`` is both this package and the function :func:`slides`."""
-
-    def __call__(self, *args, **kwargs):
-        return slides(*args, **kwargs)
-
-
-sys.modules[__name__].__class__ = _CallableModule
 
 __all__ = ["Deck", "Slide", "SlidesResult", "STORY_NAMES", "build_deck", "check_stories", "check_story", "deck_file",
            "reading_seconds", "slides", "write_decks"]

@@ -370,12 +370,13 @@ def seed_mass_coeff(aircraft, mass: float) -> tuple[float, float]:
 
 def seed_modes(aircraft, altitude: float, mach: float, *, static_margin: float, mass_coeff: float) -> dict:
     """The seed model's modes (A4, and the phugoid of A5) at a level-flight trim."""
-    import flightdyn as fd
+    from flightdyn.analysis.linear import linearize
+    from flightdyn.analysis.trim import trim
 
-    tr = fd.trim(aircraft, altitude=altitude, mach=mach, static_margin=static_margin, mass_coeff=mass_coeff)
+    tr = trim(aircraft, altitude=altitude, mach=mach, static_margin=static_margin, mass_coeff=mass_coeff)
     if tr.status not in (Status.OK, Status.THRUST_LIMITED):
         return {"status": tr.status}
-    lin = fd.linearize(tr)
+    lin = linearize(tr)
     return {"status": tr.status, **modes_of(lin.A4, lin.A5)}
 
 

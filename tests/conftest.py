@@ -8,6 +8,21 @@ import flightdyn as fd
 
 AIRCRAFT_NAMES = ["A320", "B737-800", "A319", "A321", "B737-700", "B737-300"]
 
+#: Tests that share a costly per-worker cache run on one xdist worker (``--dist loadgroup``, pyproject's
+#: addopts), so that it is built once rather than once per worker: the A320's report studies (the
+#: :func:`a320_report_sections` fixture), and the decks of ``test_slides.py`` with their figures drawn.
+XDIST_GROUPS = {"a320_report_sections": "a320-report-studies"}
+XDIST_MODULE_GROUPS = {"test_slides.py": "a320-decks"}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Put each test in the xdist group of the shared cache it reads (:data:`XDIST_GROUPS`, by fixture, first)."""
+    for item in items:
+        group = next((g for name, g in XDIST_GROUPS.items() if name in getattr(item, "fixturenames", ())),
+                     XDIST_MODULE_GROUPS.get(item.path.name))
+        if group is not None:
+            item.add_marker(pytest.mark.xdist_group(group))
+
 
 @pytest.fixture(scope="session", autouse=True)
 def study_cache(tmp_path_factory):

@@ -105,16 +105,17 @@ def test_every_figure_is_readable(a320_report_studies, lang):
                 problems.append(f"{study.key} ({lang}): the full name is not shown literally")
         problems += figure_problems(fig, f"{study.key} ({lang})", drawn)
         problems += [f"{study.key} ({lang}): {p}" for p in language_problems([a.get_text() for a, _ in drawn], lang)]
-        problems += legend_problems(fig, f"{study.key} ({lang})")
+        problems += legend_problems(fig, f"{study.key} ({lang})", fig.canvas.get_renderer())  # as _texts drew it
         fig.clear()
     assert not problems, "\n".join(problems[:60])
 
 
-def legend_problems(fig, name) -> list[str]:
-    """Each legend of ``fig`` that covers a plotted point (issue 26, item 2: checked on every report figure)."""
+def legend_problems(fig, name, renderer=None) -> list[str]:
+    """Each legend of ``fig`` that covers a plotted point (issue 26, item 2: checked on every report figure);
+    ``renderer``: that of a drawing of ``fig`` as it is now (by default it is drawn again)."""
     from flightdyn.plotting.style import drawn, points_under
 
-    renderer, problems = drawn(fig), []
+    renderer, problems = renderer or drawn(fig), []
     for ax in fig.axes:
         legend = ax.get_legend()
         if legend is not None and legend.get_visible():

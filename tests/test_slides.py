@@ -11,6 +11,7 @@ import os
 import functools
 import io
 import re
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -46,7 +47,7 @@ class _Decks(dict):
 
     def __missing__(self, case):
         story, lang = case
-        deck = build_deck(fd.get_aircraft("A320"), story=story, lang=lang)
+        deck = _deck(story, lang)
         path = write_pptx(deck, self.folder / f"A320-{story}-{lang}.pptx")
         self[case] = (deck, pptx.Presentation(str(path)), path)
         return self[case]
@@ -130,32 +131,20 @@ def test_pictures_are_real_images_at_their_drawn_size(decks, case):
 def test_fonts_at_least_18_pt_on_slides_and_in_figures(decks, case):
     import itertools
 
-    from matplotlib.text import Text
-
-    from flightdyn.plotting.style import points_under
-
     deck, prs, _ = decks[case]
     for slide in prs.slides:
         for frame in _texts(slide):
             for para in frame.paragraphs:
                 for run in para.runs:
                     assert run.font.size is not None and run.font.size >= Pt(18), run.text
-    for spec in deck.slides:
-        if spec.figure is None:
+    for spec, drawn in zip(deck.slides, _drawn(*case)):
+        if drawn is None:
             continue
-        fig = spec.figure(deck.lang)
-        fig.canvas.draw()
-        sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
-        assert sizes and min(sizes) >= MIN_FONT_PT, spec.title
-        assert tuple(fig.get_size_inches()) == pytest.approx(FIG_SIZE)
+        assert drawn.sizes and min(drawn.sizes) >= MIN_FONT_PT, spec.title
+        assert drawn.size_in == pytest.approx(FIG_SIZE)
         # issue 26, item 2: no text leaves the figure or overlaps another, no legend lies on a plotted point
-        from test_figures_text import figure_problems
-
-        assert not figure_problems(fig, spec.title)
-        renderer = fig.canvas.get_renderer()
-        for ax in fig.axes:
-            if ax.get_legend() is not None:
-                assert points_under(ax, ax.get_legend().get_window_extent(renderer)) == 0, spec.title
+        assert not drawn.problems, drawn.problems
+        assert drawn.under_legends == 0, spec.title
     # ... and no shape of a slide overlaps another (title, bullets, picture or table, footer)
     for number, slide in enumerate(prs.slides):
         boxes = [(s.left, s.top, s.left + s.width, s.top + s.height) for s in slide.shapes]
@@ -205,22 +194,62 @@ def test_titles_and_bullets_fit_their_boxes(story, lang):
 
 @functools.lru_cache(maxsize=None)
 def _deck(story, lang):
+    """The A320's deck of ``story`` in ``lang``, built once per worker (the tests that read a deck are one xdist
+    group, so that each deck is built and each of its figures drawn once)."""
     return build_deck(fd.get_aircraft("A320"), story=story, lang=lang)
 
 
-def _deck_text(deck):
-    """Titles, bullets, tables, notes and the texts drawn in the figures."""
+@dataclass(frozen=True)
+class DrawnFigure:
+    """What a slide's figure shows, drawn once: every text (``texts``), those a reader sees (``visible``) and their
+    sizes (pt), the figure's size (in), its overlaps and overflows (:func:`test_figures_text.figure_problems`) and
+    the plotted points under its legends."""
+
+    texts: tuple
+    visible: tuple
+    sizes: tuple
+    size_in: tuple
+    problems: tuple
+    under_legends: int
+
+
+@functools.lru_cache(maxsize=None)
+def _drawn(story, lang) -> tuple:
+    """For each slide of :func:`_deck` ``(story, lang)``: None, or its :class:`DrawnFigure`."""
     from matplotlib.text import Text
 
+    from flightdyn.plotting.style import points_under
+    from test_figures_text import _texts, figure_problems
+
+    out = []
+    for spec in _deck(story, lang).slides:
+        if spec.figure is None:
+            out.append(None)
+            continue
+        fig = spec.figure(lang)
+        shown = _texts(fig)  # draws it
+        renderer = fig.canvas.get_renderer()
+        out.append(DrawnFigure(
+            texts=tuple(t.get_text() for t in fig.findobj(Text)),
+            visible=tuple(t.get_text() for t in fig.findobj(Text) if t.get_visible()),
+            sizes=tuple(a.get_fontsize() for a, _ in shown),
+            size_in=tuple(fig.get_size_inches()),
+            problems=tuple(figure_problems(fig, spec.title, shown)),
+            under_legends=sum(points_under(ax, ax.get_legend().get_window_extent(renderer))
+                              for ax in fig.axes if ax.get_legend() is not None)))
+        fig.clear()
+    return tuple(out)
+
+
+def _deck_text(story, lang):
+    """Titles, bullets, tables, notes and the texts drawn in the figures."""
     parts = []
-    for s in deck.slides:
+    for s, drawn in zip(_deck(story, lang).slides, _drawn(story, lang)):
         parts += [s.title, s.notes, *s.bullets]
         if s.table is not None:
             parts += list(s.table.header) + [c for row in s.table.rows for c in row]
-        if s.figure is not None:
-            fig = s.figure(deck.lang)
-            fig.canvas.draw()
-            parts += [t.get_text() for t in fig.findobj(Text)]
+        if drawn is not None:
+            parts += list(drawn.texts)
     return "\n".join(parts)
 
 
@@ -228,7 +257,7 @@ def _deck_text(deck):
 @pytest.mark.parametrize("story", sorted(STORIES))
 def test_language_is_pure(story, lang):
     # Words, not the parts of symbols such as C_Le or α_stall.
-    words = set(re.findall(r"(?<!\w)[^\W\d_]+(?!\w)", _deck_text(_deck(story, lang)).lower()))
+    words = set(re.findall(r"(?<!\w)[^\W\d_]+(?!\w)", _deck_text(story, lang).lower()))
     forbidden = ENGLISH if lang == "fr" else FRENCH
     assert not words & forbidden, sorted(words & forbidden)
 
@@ -377,16 +406,12 @@ def test_each_argument_slide_has_a_figure_that_writes_its_titles_numbers(story, 
     """Issue 26, items 1 and 5: an argument slide shows one figure, no table, and every number its title states is
     written on that figure (caption, legend, labels, values on the bars) with the same rounding — read from the data
     the figure draws, not from a second computation."""
-    from matplotlib.text import Text
-
     deck = _deck(story, lang)
-    argument = [s for s in deck.slides if s.kind == "content"]
+    argument = [(s, d) for s, d in zip(deck.slides, _drawn(story, lang)) if s.kind == "content"]
     assert len(argument) == 9
-    for s in argument:
+    for s, figure in argument:
         assert s.figure is not None and s.table is None, s.title
-        fig = s.figure(lang)
-        fig.canvas.draw()
-        drawn = _numbers("\n".join(t.get_text() for t in fig.findobj(Text) if t.get_visible()))
+        drawn = _numbers("\n".join(figure.visible))
         missing = _numbers(s.title) - drawn
         assert not missing, (s.title, sorted(missing))
 
@@ -494,18 +519,14 @@ def test_one_number_one_value_in_the_deck_its_figures_and_the_report(a320_report
     """Issue 26, item 5: the phugoid periods and the maximum lift-to-drag ratios are written at one rounding (the
     locale's :data:`~flightdyn.i18n.locales.QUANTITY_DECIMALS`) in the French overview deck — titles, bullets,
     notes, figures — and in the report's findings, in both languages."""
-    from matplotlib.text import Text
-
     from flightdyn.i18n import locale
 
     deck = _deck("overview", "fr")
     parts = []
-    for s in deck.slides:
+    for s, drawn in zip(deck.slides, _drawn("overview", "fr")):
         parts += [s.title, s.notes, *s.bullets]
-        if s.figure is not None:
-            fig = s.figure("fr")
-            fig.canvas.draw()
-            parts += [t.get_text() for t in fig.findobj(Text) if t.get_visible()]
+        if drawn is not None:
+            parts += list(drawn.visible)
     texts = {"fr": "\n".join(parts)}
     for lang in ("en", "fr"):
         texts[lang] = texts.get(lang, "") + "\n" + "\n".join(s.finding(lang) for s in a320_report_studies)

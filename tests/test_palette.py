@@ -100,9 +100,16 @@ def test_report_figures_use_the_palette():
     # Each status present, but "ok", is hatched with its own pattern (the legend shows it too).
     present = set(np.unique(ds["status"].values))
     assert "no-equilibrium" in present
-    hatched = {c.get_hatch() for c in ax.collections[1:]}
-    assert hatched == {palette.STATUS_HATCHES[s] for s in present if palette.STATUS_HATCHES[s]}
-    assert {h.get_hatch() for h in ax.get_legend().get_patches()} >= hatched
+    hatched = {p.get_hatch(): p for p in ax.patches if p.get_hatch()}
+    assert set(hatched) == {palette.STATUS_HATCHES[s] for s in present if palette.STATUS_HATCHES[s]}
+    assert {h.get_hatch() for h in ax.get_legend().get_patches()} >= set(hatched)
+    # each status's hatch covers the centres of its cells and of no other (one patch, the union of its cells)
+    mach, alt = np.meshgrid(ds.mach.values, ds.altitude.values)
+    centres = np.column_stack([mach.ravel(), alt.ravel()])
+    for status in present:
+        if palette.STATUS_HATCHES[status]:
+            inside = hatched[palette.STATUS_HATCHES[status]].get_path().contains_points(centres)
+            assert (inside == (ds["status"].values.ravel() == status)).all(), status
 
 
 def test_badge_text_has_the_higher_contrast_on_every_status_colour():

@@ -379,16 +379,37 @@ def localize_log_axis(axis, lang: str) -> None:
 
 
 def hatch_categories(ax, x, y, codes, hatches) -> None:
-    """Hatch each category of a map drawn with ``pcolormesh(..., shading="nearest")``.
+    """Hatch each category of a map drawn with ``pcolormesh(x, y, codes, shading="nearest")``.
 
     ``hatches`` maps a category code to a matplotlib hatch pattern (``""`` for none), e.g.
     :data:`flightdyn.core.palette.LEVEL_HATCHES`; the regions then stay named in a grey print and
-    for a colour-blind reader.
+    for a colour-blind reader. Each category is one patch, the union of its cells: drawn hatched once
+    (a hatched polygon a cell took 1.6 s a map to draw when a category covered the whole grid).
     """
     import numpy as np
+    from matplotlib.patches import PathPatch
+    from matplotlib.path import Path
 
     codes = np.asarray(codes)
+    xe, ye = _cell_edges(x), _cell_edges(y)
     for code, hatch in hatches.items():
-        if hatch and (codes == code).any():
-            ax.pcolor(x, y, np.ma.masked_where(codes != code, codes), shading="nearest", facecolor="none",
-                      edgecolor=HATCH_COLOR, linewidth=0, hatch=hatch)
+        rows, cols = np.nonzero(codes == code)
+        if not hatch or rows.size == 0:
+            continue
+        x0, x1, y0, y1 = xe[cols], xe[cols + 1], ye[rows], ye[rows + 1]
+        cells = np.stack([np.stack([x0, y0], -1), np.stack([x1, y0], -1), np.stack([x1, y1], -1),
+                          np.stack([x0, y1], -1)], axis=1)
+        ax.add_patch(PathPatch(Path.make_compound_path_from_polys(cells), facecolor="none", edgecolor=HATCH_COLOR,
+                               linewidth=0, hatch=hatch))
+
+
+def _cell_edges(centres):
+    """The edges of the cells centred on ``centres`` as ``shading="nearest"`` draws them: midway between two
+    centres, half a step beyond the first and the last (half a unit for a single centre)."""
+    import numpy as np
+
+    c = np.asarray(centres, dtype=float)
+    if c.size == 1:
+        return np.array([c[0] - 0.5, c[0] + 0.5])
+    mid = (c[1:] + c[:-1]) / 2
+    return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])

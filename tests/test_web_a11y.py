@@ -62,7 +62,8 @@ def page(browser):
 
 
 def violations(page, axe_source: str) -> list[str]:
-    page.add_script_tag(content=axe_source)
+    if not page.evaluate("typeof window.axe !== 'undefined'"):  # once a page load
+        page.add_script_tag(content=axe_source)
     found = page.evaluate("""async () => (await axe.run(document, {resultTypes: ['violations']})).violations
         .filter((v) => v.impact === 'serious' || v.impact === 'critical')
         .map((v) => `${v.impact} ${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`)""")
@@ -76,9 +77,12 @@ VIEWS = [("fr", state) for state in STATES] + [("en", "default")]
 @pytest.mark.parametrize("lang, state", VIEWS)
 def test_no_serious_violation_on_any_tab(page, server, axe_source, lang, state):
     problems = []
-    for tab in TABS:
-        open_view(page, server, tab=tab, lang=lang, **STATES[state])
-        page.wait_for_timeout(300)  # the charts' own drawing after the answers
+    open_view(page, server, tab=TABS[0], lang=lang, **STATES[state])
+    for tab in TABS:  # one page load, each tab opened as a user opens it
+        page.click(f"#tab-btn-{tab}")
+        page.wait_for_selector(f"#panel-{tab}:not([hidden])", timeout=TIMEOUT_MS)
+        page.wait_for_timeout(300)  # its requests start, then the charts' own drawing after the answers
+        page.wait_for_selector('body[data-busy="0"]', state="attached", timeout=TIMEOUT_MS)
         problems += [f"{tab}: {v}" for v in violations(page, axe_source)]
     assert not problems, problems
 

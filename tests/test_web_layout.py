@@ -12,7 +12,7 @@ from __future__ import annotations
 import pytest
 
 import test_web_browser as wb
-from test_web_browser import ARTIFACTS, open_view
+from test_web_browser import ARTIFACTS, TIMEOUT_MS, open_view
 
 pytestmark = pytest.mark.slow
 server, browser = wb.server, wb.browser
@@ -89,9 +89,12 @@ def test_every_tab_fits_its_screen(screen_page, server):
     width, _, extra = SCREENS[page.screen]
     ARTIFACTS.mkdir(exist_ok=True)
     problems = []
-    for tab in TABS:
-        open_view(page, server, tab=tab, lang="fr", **extra)
-        page.wait_for_timeout(300)  # the charts' own layout after the answers
+    open_view(page, server, tab=TABS[0], lang="fr", **extra)
+    for tab in TABS:  # one page load, each tab opened as a user opens it
+        page.click(f"#tab-btn-{tab}")
+        page.wait_for_selector(f"#panel-{tab}:not([hidden])", timeout=TIMEOUT_MS)
+        page.wait_for_timeout(300)  # its requests start, then the charts' own layout after the answers
+        page.wait_for_selector('body[data-busy="0"]', state="attached", timeout=TIMEOUT_MS)
         found = page.evaluate(PROBLEMS)
         if width < 1280:  # a phone's tables scroll inside their card, which holds them
             found = [p for p in found if not p.startswith("table clipped")]

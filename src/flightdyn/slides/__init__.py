@@ -4,7 +4,8 @@
 (python-pptx: text boxes, tables and pictures, 16:9) and, with LibreOffice, the same slides as
 ``out_dir/<aircraft>-<story>.pdf``. Titles are findings, numbers come from the report's study
 functions (:mod:`flightdyn.slides.facts`), notes say what to tell in 45–70 s per slide.
-The package itself is callable: ``fd.slides(...)`` is :func:`slides`.
+``fd.slides(...)`` is the function :func:`slides` (the package is imported with the top-level package, so that
+the name ``slides`` of ``flightdyn`` stays the function whatever is imported after).
 """
 
 from __future__ import annotations

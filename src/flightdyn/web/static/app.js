@@ -12,9 +12,8 @@
   const DEBOUNCE_MS = 120;
   const SLIDERS = ["altitude", "mach", "static_margin", "mass_coeff", "w_h"];
   const TABS = ["analysis", "feedback", "envelope", "turn", "modes"];
-  const FB_INPUTS = {sp_zeta: "fb-sp-zeta", sp_wn: "fb-sp-wn", ph_zeta_min: "fb-ph-zeta-min", ph_wn: "fb-ph-wn", ph_zeta: "fb-ph-zeta"};
-  const TURN_QUANTITIES = ["speed", "bank", "radius", "rate", "half_turn"];
-  const DEFAULT_G = "9.80665";
+  const {design: DESIGN, turn: TURN} = window.FDF;
+  const FDK = window.FDK;
   /* The status and level colours: flightdyn.core.palette, served by /api/palette (one home with the report). */
   let palette = {status: {}, level: {}, status_hatches: {}, level_hatches: {}};
 
@@ -113,25 +112,15 @@
   }
 
 
-  /* ---------- numbers and cells ---------- */
-
   /* ---------- the URL: tab, language and every input ---------- */
-  function turnInputs() {
-    return {q1: $("turn-q1").value, v1: I.typed($("turn-v1").value), q2: $("turn-q2").value, v2: I.typed($("turn-v2").value),
-            g: I.typed($("turn-g").value)};
-  }
-
   function writeUrl() {
     const q = new URLSearchParams();
     q.set("tab", activeTab);
     q.set("aircraft", state.custom ? (fleet[0] ? fleet[0].name : "A320") : state.aircraft);
     for (const name of SLIDERS) q.set(name, state[name]);
     q.set("category", state.category);
-    for (const [name, v] of Object.entries(designParams())) q.set(name, v);
-    const tu = turnInputs();
-    if (tu.v1) q.set(tu.q1, tu.v1);
-    if (tu.v2 && tu.q2 !== tu.q1) q.set(tu.q2, tu.v2);
-    if (tu.g && tu.g !== DEFAULT_G) q.set("g", tu.g);
+    for (const [name, v] of Object.entries(DESIGN.params())) q.set(name, v);
+    for (const [name, v] of Object.entries(TURN.inputs())) q.set(name, v);
     for (const [name, v] of Object.entries(window.FDM.inputs())) q.set(name, v);
     for (const [name, v] of Object.entries(window.FDX.inputs())) q.set(name, v);
     for (const [name, v] of Object.entries(window.FDC.inputs())) q.set(name, v);
@@ -169,13 +158,8 @@
     if (q.has("category") && ["A", "B", "C"].includes(q.get("category").toUpperCase())) state.category = q.get("category").toUpperCase();
     $("category").value = state.category;
     $("aircraft").value = state.aircraft;
-    for (const [name, id] of Object.entries(FB_INPUTS)) if (q.has(name)) $(id).value = I.shownTyped(q.get(name));
-    const given = [...q.keys()].filter((k) => TURN_QUANTITIES.includes(k));
-    if (given.length >= 2) {
-      $("turn-q1").value = given[0]; $("turn-v1").value = I.shownTyped(q.get(given[0]));
-      $("turn-q2").value = given[1]; $("turn-v2").value = I.shownTyped(q.get(given[1]));
-    }
-    if (q.has("g")) $("turn-g").value = I.shownTyped(q.get("g"));
+    DESIGN.restore(q);
+    TURN.restore(q);
     window.FDM.restore(q);
     if (q.has("story") && [...$("slides-story").options].some((o) => o.value === q.get("story"))) $("slides-story").value = q.get("story");
   }
@@ -188,7 +172,7 @@
     $("lang").value = I.lang;
     const custom = $("aircraft").querySelector('option[value="__custom__"]');
     if (custom) custom.textContent = t("custom.option");
-    fillTurnOptions();
+    TURN.fill();
     window.EXPORT.decorate(() => (state.custom ? "custom" : state.aircraft));
     window.FDA.nameScrolls();
     window.FDX.render();
@@ -197,8 +181,8 @@
 
   function renderAll() {
     const safe = (fn) => { try { fn(); } catch (err) { console.warn(err); } };
-    if (cache.modes) safe(() => { renderTrim(cache.modes); renderModes(cache.modes); });
-    if (cache.table) safe(() => renderHandlingCard(cache.table));
+    if (cache.modes) safe(() => { renderTrim(cache.modes); FDK.renderModes(cache.modes); });
+    if (cache.table) safe(() => FDK.renderHandlingCard(cache.table));
     if (cache.modes || cache.handling) safe(() => { renderPoleMap(cache.modes, cache.handling, palette); window.FDC.decoratePoles($("pole-map")); });
     if (cache.simLong) safe(() => drawResponse(cache.simLong, "resp-long", "resp-long-note", LONG_ROWS));
     if (cache.simShort) safe(() => drawResponse(cache.simShort, "resp-short", "resp-short-note", SHORT_ROWS));
@@ -397,11 +381,11 @@
     try {
       cache.modes = await modes;
       renderTrim(cache.modes);
-      renderModes(cache.modes);
+      FDK.renderModes(cache.modes);
       markBadInput("");
     } catch (err) {
       if (aborted(err)) return;
-      renderTrimError(err.message);
+      FDK.renderTrimError(err.message);
       markBadInput(err);
     }
     // no equilibrium (or a refused input): one card says why; nothing is computed from a point that has none
@@ -416,7 +400,7 @@
     }
     try {
       cache.table = await table;
-      renderHandlingCard(cache.table);
+      FDK.renderHandlingCard(cache.table);
     } catch (err) {
       if (aborted(err)) return;
       badge($("hq-overall"), t("status.error"), "");
@@ -503,63 +487,6 @@
     $(`${name}-hint`).innerHTML = hint(value);
   }
 
-  function renderTrimError(message) {
-    $("modes-alert").innerHTML = "";
-    badge($("trim-status"), t("status.error"), "no-equilibrium", "error");
-    badge($("trim-real"), "–", "real");
-    for (const id of ["trim-alpha", "trim-dphr", "trim-dth", "trim-va", "trim-va-kt", "trim-altitude", "trim-mach",
-                      "trim-mass", "trim-cl", "trim-residual"]) setNum(id, null);
-    $("trim-note").textContent = message;
-    $("mode-table").querySelector("tbody").replaceChildren();
-  }
-
-  /** One mode's row; a mode of two real roots shows both (found among `eigs`, the model's eigenvalues). */
-  function modeCells(modeKey, modelKey, m, eigs) {
-    const name = cell(t(`mode.${modeKey}`), {key: modeKey});
-    const model = cell(t(`model.${modelKey}`), {key: modelKey});
-    if (!m || !finite(m.re)) return [name, model, "–", "–", "–", "–", "–"];
-    const pair = !m.oscillatory && eigs ? modePairs(eigs).find((u) => u.kind === "real" && u.roots.some((r) => Math.abs(r - m.re) <= 1e-9 * Math.max(1, Math.abs(m.re)))) : null;
-    const roots = pair ? [...pair.roots].sort((a, b) => b - a).map((r) => I.sig(r, 3)).join(" ; ") : I.complexPair(m.re, m.im, 3);
-    const half = finite(m.t_half_s) ? t("half", {t: I.sig(m.t_half_s, 4)})
-      : finite(m.t_double_s) ? t("double", {t: I.sig(m.t_double_s, 4)}) : "–";
-    return [name, model, cell(roots, {cls: "num", value: JSON.stringify([m.re, m.im])}),
-            cell(I.sig(m.wn_radps, 4), {cls: "num", value: m.wn_radps}), cell(I.sig(m.zeta, 3), {cls: "num", value: m.zeta}),
-            cell(m.oscillatory ? I.sig(m.period_s, 4) : t("mode.real"), {cls: "num", value: m.oscillatory ? m.period_s : null}),
-            cell(half, {cls: "num"})];
-  }
-
-  function renderModes(rec) {
-    fillRows($("mode-table").querySelector("tbody"), [
-      modeCells("short_period", "A4", rec.short_period, rec.eigenvalues), modeCells("phugoid", "A4", rec.phugoid, rec.eigenvalues),
-      modeCells("phugoid", "A5", rec.phugoid_a5),
-    ]);
-    $("modes-alert").innerHTML = divergence(rec);
-  }
-
-  /** What diverges at an unstable point: the mode, its growing root and its time to double; "" where all decay. */
-  function divergence(rec) {
-    const found = [["short_period", "A4", rec.short_period], ["phugoid", "A4", rec.phugoid], ["phugoid", "A5", rec.phugoid_a5]]
-      .filter(([, , m]) => m && finite(m.re) && m.re > 0);
-    return found.map(([mode, model, m]) => t(m.oscillatory ? "modes.diverges_oscillating" : "modes.diverges_real",
-      {mode: t(`mode.${mode}`), model: t(`model.${model}`), root: I.sig(m.re, 3), t2: I.sig(m.t_double_s, 3)})).join(" ");
-  }
-
-  /* ---------- handling-quality tables ---------- */
-
-  function renderHandlingCard(doc) {
-    const table = $("hq-table");
-    if (!doc.assessed) {
-      badge($("hq-overall"), levelText(0), "level-0", 0);
-      $("hq-verdict").textContent = t("hq.not_assessed");
-      fillHandlingTable(table, {...doc, columns: []});
-      return;
-    }
-    const a5 = doc.overall.open_loop, a4 = columnOf(doc, "open", "A4").levels.overall;
-    badge($("hq-overall"), levelText(a5), `level-${a5}`, a5);
-    $("hq-verdict").innerHTML = t("hq.verdict", {level: levelText(a5), level4: levelText(a4), cat: doc.category});
-    fillHandlingTable(table, doc);
-  }
-
   /* ---------- responses ---------- */
   function drawResponse(doc, divId, noteId, rows) {
     const clipped = drawRuns($(divId), doc.trim.state, doc.runs, rows, {});
@@ -569,18 +496,9 @@
   }
 
   /* ---------- feedback ---------- */
-  function designParams() {
-    const p = {};
-    for (const [name, id] of Object.entries(FB_INPUTS)) {
-      const v = I.typed($(id).value);
-      if (v) p[name] = v;
-    }
-    return p;
-  }
-
   async function refreshFeedback() {
     const cond = condition();
-    const design = designParams();
+    const design = DESIGN.params();
     delete cache.fb; delete cache.fbTable;
     let trimmed;
     try {  // the trim first (light): a point without equilibrium gets one card, and no design is asked for
@@ -621,15 +539,6 @@
     }
   }
 
-  function setupFeedback() {
-    for (const id of Object.values(FB_INPUTS)) {
-      $(id).addEventListener("input", () => {
-        writeUrl();
-        later("feedback", 250, () => { stale.feedback = true; refresh("feedback"); });
-      });
-    }
-  }
-
   /* ---------- envelope ---------- */
 
   /** The point marked on the maps: the last trim shown, else the typed condition. */
@@ -652,46 +561,13 @@
   }
 
   /* ---------- turn ---------- */
-  function fillTurnOptions() {
-    for (const id of ["turn-q1", "turn-q2"]) {
-      const s = $(id);
-      const keep = s.value;
-      s.replaceChildren(...TURN_QUANTITIES.map((q) => {
-        const o = document.createElement("option");
-        o.value = q; o.textContent = t(`q.${q}`);
-        return o;
-      }));
-      if (keep) s.value = keep;
-    }
-    $("turn-v1-label").textContent = t(`q.${$("turn-q1").value}`);
-    $("turn-v2-label").textContent = t(`q.${$("turn-q2").value}`);
-  }
-
-  function setupTurn() {
-    fillTurnOptions();
-    $("turn-q1").value = "speed";
-    $("turn-q2").value = "bank";
-    const update = () => {
-      $("turn-v1-label").textContent = t(`q.${$("turn-q1").value}`);
-      $("turn-v2-label").textContent = t(`q.${$("turn-q2").value}`);
-      writeUrl();
-      later("turn", DEBOUNCE_MS, () => { stale.turn = true; refresh("turn"); });
-    };
-    for (const id of ["turn-q1", "turn-q2", "turn-v1", "turn-v2", "turn-g"]) {
-      $(id).addEventListener(id.includes("-q") ? "change" : "input", update);
-    }
-  }
-
   async function refreshTurn() {
     refreshLimits();
-    const q1 = $("turn-q1").value, q2 = $("turn-q2").value;
-    if (q1 === q2) {
+    const params = TURN.params();
+    if (params === null) {
       $("turn-error").textContent = t("turn.same");
       return;
     }
-    const params = {[q1]: I.typed($("turn-v1").value), [q2]: I.typed($("turn-v2").value)};
-    const g = I.typed($("turn-g").value);
-    if (g) params.g = g;
     try {
       if (!cache.domains) cache.domains = await api("domains", "/api/rule_domains", {});
       cache.turn = await api("turn", "/api/turn", params);
@@ -734,11 +610,7 @@
     if (point.aircraft && fleetName(point.aircraft)) state.aircraft = fleetName(point.aircraft);
     $("aircraft").value = state.aircraft;
     if (point.category) state.category = $("category").value = String(point.category).toUpperCase();
-    if (turn.length === 2) {
-      [["turn-q1", "turn-v1"], ["turn-q2", "turn-v2"]].forEach(([q, v], k) => { $(q).value = turn[k][0]; $(v).value = turn[k][1]; });
-      $("turn-v1-label").textContent = t(`q.${turn[0][0]}`);
-      $("turn-v2-label").textContent = t(`q.${turn[1][0]}`);
-    }
+    TURN.set(turn);
     showTab(TABS.includes(tab) ? tab : activeTab);
     schedule();
   }
@@ -793,8 +665,14 @@
     $("lang").value = I.lang;
     setupSliders();
     setupTabs();
-    setupFeedback();
-    setupTurn();
+    DESIGN.setup(() => {
+      writeUrl();
+      later("feedback", 250, () => { stale.feedback = true; refresh("feedback"); });
+    });
+    TURN.setup(() => {
+      writeUrl();
+      later("turn", DEBOUNCE_MS, () => { stale.turn = true; refresh("turn"); });
+    });
     setupCopyLink();
     window.FDM.setup(writeUrl);
     window.EXPORT.setupSlides(() => (state.custom ? {error: t("slides.custom")}

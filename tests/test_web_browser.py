@@ -412,6 +412,8 @@ def test_turn_tab_limits_are_the_command_lines(page, server, capsys):
             assert raw == str(expected), key
     assert {"max_bank_deg", "limited_by", "min_radius_nm", "max_rate_deg_per_s", "max_load_factor"} <= {k for k, _ in keys}
     assert page.get_attribute("#limits-by", "data-value") == cli["limited_by"]
+    if cli["limited_by"] == "thrust":  # the badge writes δ_th with its subscript, as the table does
+        assert "<sub>th</sub>" in page.inner_html("#limits-by") and "_" not in page.inner_text("#limits-by")
     # The rules of thumb: the error only inside each rule's domain (180 kt, 27°: all inside; 300 kt: none).
     rows = page.locator("#turn-rules tbody tr")
     assert rows.count() > 0 and page.locator("#turn-rules tbody tr.outside").count() == 0

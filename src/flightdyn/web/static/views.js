@@ -50,8 +50,9 @@
     }
   }
 
-  function badge(el, text, cls, value) {
-    el.textContent = text;
+  /** A badge of `text` (markup of the catalogue's if `html`: its subscripts shown), class `cls`, `value` in data-value. */
+  function badge(el, text, cls, value, html = false) {
+    if (html) el.innerHTML = text; else el.textContent = text;
     el.className = "badge " + (cls || "");
     el.dataset.value = value === undefined ? text : String(value);
   }
@@ -491,8 +492,8 @@
 
   function renderLimits(rec) {
     const by = rec.limited_by;
-    badge($("limits-by"), plain(limitValueHtml("limited_by", by)), by === "thrust" ? "thrust-limited" : by === "stall" ? "no-equilibrium" : "",
-          by);
+    badge($("limits-by"), limitValueHtml("limited_by", by), by === "thrust" ? "thrust-limited" : by === "stall" ? "no-equilibrium" : "",
+          by, true);
     $("limits-condition").innerHTML = t("limits.condition", {aircraft: rec.aircraft, alt: I.fixed(rec.altitude_m, 0), mach: short(rec.mach),
                                                              ms: short(rec.static_margin), km: short(rec.mass_coeff), kt: I.fixed(rec.speed_kt, 1)});
     const beside = new Set(Object.values(LIMIT_BESIDE));

@@ -364,6 +364,35 @@ def test_a_french_page_reads_decimal_commas_and_writes_them_in_its_boxes(page, s
     assert page.input_value("#mach-text") == "0.78" and page.input_value("#turn-v1") == "180.5"
 
 
+#: Values each form refuses, the box, the element that says why, and words of the French message (its label,
+#: the value as typed, what is allowed, written by the page from the error's code and parameters).
+REFUSED_IN_FRENCH = [
+    ("turn", "#turn-v2", "95", "#turn-error", ["inclinaison (°)", "« 95 »", "entre 0 et 90° (exclus)"]),
+    ("turn", "#turn-v1", "\u22123", "#turn-error", ["vitesse vraie (kt)", "« -3 »", "0,5 et de moins de 1000 kt"]),
+    ("turn", "#turn-g", "0", "#turn-error", ["pesanteur g (m/s²)", "« 0 »", "moins de 100 m/s²"]),
+    ("feedback", "#fb-sp-zeta", "5", "#fb-error", ["ζ_sp visé", "« 5 »", "catégorie B", "0,3 à 2, sauf 1"]),
+    ("feedback", "#fb-ph-zeta-min", "2", "#fb-error", ["« 2 »", "0,04 à 0,9"]),
+    ("feedback", "#fb-sp-wn", "\u22121", "#fb-error", ["« -1 »", "plus de 0 rad/s"]),
+]
+
+
+@pytest.mark.parametrize("tab, box, typed, where, words", REFUSED_IN_FRENCH, ids=[c[1] for c in REFUSED_IN_FRENCH])
+def test_a_refused_form_value_is_said_in_french(page, server, tab, box, typed, where, words):
+    """Issue 27, item 3: a value the model refuses in the turn or the feedback form is named by its box's label
+    and explained in the page's language (the server sends a code and parameters, never only English)."""
+    open_view(page, server, tab=tab, lang="fr")
+    page.fill(box, typed)
+    deadline = time.monotonic() + TIMEOUT_MS / 1000  # the page's policy runs no evaluated string: polled from here
+    while not page.inner_text(where).strip() and time.monotonic() < deadline:
+        page.wait_for_timeout(100)
+    said = page.inner_text(where).replace("\u202f", " ").replace("\u00a0", " ")
+    for word in words:
+        assert word in said, (word, said)
+    assert not re.search(r"\b(allowed|outside|must|give)\b", said), said
+    refused = "console error: Failed to load resource: the server responded with a status of 422"  # Chromium's own log
+    page.problems[:] = [p for p in page.problems if not p.startswith(refused)]
+
+
 def test_pole_table_has_one_row_per_mode(page, server):
     open_view(page, server, tab="feedback", lang="en", **COND)
     page.wait_for_selector("#fb-poles tbody tr", timeout=TIMEOUT_MS)

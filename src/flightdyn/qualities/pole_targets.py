@@ -87,6 +87,39 @@ def check_number(value, name: str) -> float:
     return x
 
 
+def check_sp_zeta(cat: str, sp_zeta) -> float:
+    """The short-period damping the rule targets: a Level 1 value of category ``cat``, other than 1 (a double root).
+
+    Examples
+    --------
+    >>> check_sp_zeta("B", 0.7)
+    0.7
+    """
+    band = MIL_F_8785C_CLASS_III[cat]["sp_damping"][0]
+    z = check_number(sp_zeta, "sp_zeta")
+    if not (band.low <= z <= band.high) or abs(z - 1.0) < 1e-9:
+        raise InputError(f"sp_zeta = {z:g} is not allowed: give a Level 1 value of category {cat}, "
+                         f"{band.low:g} to {band.high:g}, other than 1", code="sp_zeta_band", low=band.low, high=band.high,
+                         category=cat)
+    return z
+
+
+def check_ph_zeta_min(cat: str, ph_zeta_min) -> float:
+    """The lowest phugoid damping the rule keeps: from the Level 1 bound of category ``cat`` to :data:`PH_ZETA_MAX`.
+
+    Examples
+    --------
+    >>> check_ph_zeta_min("B", 0.5)
+    0.5
+    """
+    zp = check_number(ph_zeta_min, "ph_zeta_min")
+    lim = MIL_F_8785C_CLASS_III[cat]["phugoid"][0].zeta_min
+    if not (lim <= zp <= PH_ZETA_MAX):
+        raise InputError(f"ph_zeta_min = {zp:g} is not allowed: give {lim:g} to {PH_ZETA_MAX:g} (Level 1 phugoid)",
+                         code="ph_zeta_min_band", low=lim, high=PH_ZETA_MAX)
+    return zp
+
+
 def check_rule_options(cat: str, sp_zeta, ph_zeta_min, cap_margin, wn_margin) -> tuple[float, float, float, float]:
     """The options of :func:`level1_rule` as floats, checked against the Level 1 bands of ``cat``.
 
@@ -111,15 +144,7 @@ def check_rule_options(cat: str, sp_zeta, ph_zeta_min, cap_margin, wn_margin) ->
     >>> check_rule_options("B", 0.7, 0.1, 1.5, 1.1)
     (0.7, 0.1, 1.5, 1.1)
     """
-    band = MIL_F_8785C_CLASS_III[cat]["sp_damping"][0]
-    z = check_number(sp_zeta, "sp_zeta")
-    if not (band.low <= z <= band.high) or abs(z - 1.0) < 1e-9:
-        raise InputError(f"sp_zeta = {z:g} is not allowed: give a Level 1 value of category {cat}, "
-                         f"{band.low:g} to {band.high:g}, other than 1")
-    zp = check_number(ph_zeta_min, "ph_zeta_min")
-    lim = MIL_F_8785C_CLASS_III[cat]["phugoid"][0].zeta_min
-    if not (lim <= zp <= PH_ZETA_MAX):
-        raise InputError(f"ph_zeta_min = {zp:g} is not allowed: give {lim:g} to {PH_ZETA_MAX:g} (Level 1 phugoid)")
+    z, zp = check_sp_zeta(cat, sp_zeta), check_ph_zeta_min(cat, ph_zeta_min)
     m = check_number(cap_margin, "cap_margin")
     if not m >= 1.0:
         raise InputError(f"cap_margin = {m:g} is not allowed: give a factor >= 1")

@@ -186,8 +186,26 @@ TURN_BOUNDS: dict[str, tuple[float, float, str, str, float, str, float]] = {
 G_MAX = 100.0
 
 
-def _check_bounded(value, name: str, *, aviation: bool = False) -> np.ndarray:
-    """A given quantity of :data:`TURN_BOUNDS`, checked in (0, bound) and returned in SI."""
+def check_gravity(g) -> float:
+    """The gravity of the turn relations (m/s²), checked in (0, :data:`G_MAX`).
+
+    Examples
+    --------
+    >>> check_gravity(9.80665)
+    9.80665
+    """
+    return float(check_open_range(g, "gravity g", "m/s²", high=G_MAX))
+
+
+def check_turn_quantity(value, name: str, *, aviation: bool = False) -> np.ndarray:
+    """A given quantity ``name`` of :data:`TURN_BOUNDS`, checked in (0, bound) and returned in SI; ``aviation``:
+    ``value`` in the aviation unit (kt, deg, NM, °/min, s).
+
+    Examples
+    --------
+    >>> round(float(check_turn_quantity(27.0, "bank", aviation=True)), 4)
+    0.4712
+    """
     low, high, label, unit, scale, av_unit, av_scale = TURN_BOUNDS[name]
     if aviation:
         return check_open_range(value, label, av_unit, low=low / av_scale, high=high / av_scale) * av_scale
@@ -271,18 +289,18 @@ def level_turn(*, speed=None, bank=None, radius=None, rate=None, half_turn_time=
             f"a level turn needs exactly two of {allowed}; got {len(given)} ({', '.join(given)}), "
             "which over-determines it: give only two"
         )
-    g = float(check_open_range(g, "gravity g", "m/s²", high=G_MAX))
+    g = check_gravity(g)
     va = phi = r = w = None
     if speed is not None:
-        va = _check_bounded(speed, "speed")
+        va = check_turn_quantity(speed, "speed")
     if bank is not None:
-        phi = _check_bounded(bank, "bank")
+        phi = check_turn_quantity(bank, "bank")
     if radius is not None:
-        r = _check_bounded(radius, "radius")
+        r = check_turn_quantity(radius, "radius")
     if rate is not None:
-        w = _check_bounded(rate, "rate")
+        w = check_turn_quantity(rate, "rate")
     if half_turn_time is not None:
-        w = np.pi / _check_bounded(half_turn_time, "half_turn_time")
+        w = np.pi / check_turn_quantity(half_turn_time, "half_turn_time")
 
     with np.errstate(all="ignore"):  # out-of-range results are refused below, by name
         if va is not None and phi is not None:
@@ -358,7 +376,7 @@ def level_turn_aviation(
     for name, value in (("speed", speed_kt), ("bank", bank_deg), ("radius", radius_nm), ("rate", rate_deg_per_min),
                         ("half_turn_time", half_turn_s)):
         if value is not None:
-            kw[name] = _check_bounded(value, name, aviation=True)
+            kw[name] = check_turn_quantity(value, name, aviation=True)
     return level_turn(g=g, **kw)
 
 

@@ -184,6 +184,15 @@ class Params:
         """True when ``name`` was sent (even empty)."""
         return self.raw.get(name) is not None
 
+    def checked(self, name: str, check: Callable, *args, **kwargs):
+        """``check(*args, **kwargs)``, the model's check of the value of parameter ``name``: the InputError it raises names
+        that parameter (:meth:`~flightdyn.core.errors.FlightdynError.about`), so the page marks it and says it in
+        its own words."""
+        try:
+            return check(*args, **kwargs)
+        except InputError as exc:
+            raise exc.about(name, self.text(name)) from None
+
     def text(self, name: str) -> str | None:
         """The value of ``name`` as text (numbers of a JSON body converted), or None."""
         value = self.raw.get(name)

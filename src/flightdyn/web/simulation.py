@@ -16,7 +16,8 @@ from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.core.units import parse_duration, parse_float
-from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS, design_phr_feedback
+from flightdyn.qualities.control_design import GAIN_NAMES, GAIN_UNITS, design_phr_feedback, pole_pair
+from flightdyn.qualities.pole_targets import check_ph_zeta_min, check_sp_zeta
 from flightdyn.qualities.handling import check_category
 from flightdyn.records import eigen_list, trim_record
 from flightdyn.web.conditions import (CATEGORY, DEFAULT_MODELS, DEFAULT_SAMPLES, DESIGN, DURATION_MAX, FEEDBACK, POLE_MAX_RADPS,
@@ -57,6 +58,7 @@ def design_options(p: Params) -> dict:
         return opts
     if (ph_wn is None) != (ph_zeta is None):
         raise InputError("give ph_wn and ph_zeta together (the phugoid target pair), or neither", code="phugoid_pair")
+    _check_targets(p, opts["category"], sp_wn, sp_zeta, ph_wn, ph_zeta, ph_zeta_min)
     targets = {}
     if sp_wn is not None:
         targets["short_period"] = (sp_wn, 0.7 if sp_zeta is None else sp_zeta)
@@ -69,6 +71,23 @@ def design_options(p: Params) -> dict:
     if targets:
         opts["targets"] = targets
     return opts
+
+
+def _check_targets(p: Params, category: str, sp_wn, sp_zeta, ph_wn, ph_zeta, ph_zeta_min) -> None:
+    """Each typed target checked alone by the model's own check, so that its error names its box: a target pair
+    (ω_n > 0; ζ ≥ 0, not 1), or the rule's short-period damping and lowest phugoid damping (Level 1 of
+    ``category``)."""
+    if sp_wn is not None:
+        p.checked("sp_wn", pole_pair, sp_wn, 0.5)
+        if sp_zeta is not None:
+            p.checked("sp_zeta", pole_pair, 1.0, sp_zeta)
+    elif sp_zeta is not None:
+        p.checked("sp_zeta", check_sp_zeta, category, sp_zeta)
+    if ph_wn is not None:
+        p.checked("ph_wn", pole_pair, ph_wn, 0.5)
+        p.checked("ph_zeta", pole_pair, 1.0, ph_zeta)
+    if ph_zeta_min is not None:
+        p.checked("ph_zeta_min", check_ph_zeta_min, category, ph_zeta_min)
 
 
 def design_doc(d) -> dict:

@@ -11,7 +11,7 @@ from flightdyn.core.constants import G0, KNOT, NAUTICAL_MILE
 from flightdyn.core.errors import InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.units import parse_altitude, parse_angle, parse_duration, parse_length, parse_rate, parse_speed
-from flightdyn.turns.relations import SEED_G, level_turn_aviation
+from flightdyn.turns.relations import SEED_G, check_gravity, check_turn_quantity, level_turn_aviation
 from flightdyn.turns.rules import RULES, rules_for_turn
 from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
 from flightdyn.web.conditions import TABLE_MAX_AXIS, TURN, matrix_record
@@ -21,6 +21,10 @@ from flightdyn.web.parsing import float_parser as _float
 
 
 _TURN_QUANTITIES = ("speed", "bank", "radius", "rate", "half_turn")
+#: Each given quantity of the API: its keyword of :func:`~flightdyn.turns.relations.level_turn_aviation` and its
+#: name in :data:`~flightdyn.turns.relations.TURN_BOUNDS`.
+_CHECKED = {"speed": ("speed_kt", "speed"), "bank": ("bank_deg", "bank"), "radius": ("radius_nm", "radius"),
+            "rate": ("rate_deg_per_min", "rate"), "half_turn": ("half_turn_s", "half_turn_time")}
 #: The API's name of a quantity the library names otherwise (its parameter ``half_turn``).
 _WEB_QUANTITY = {"half_turn_time": "half_turn"}
 
@@ -33,9 +37,7 @@ def api_turn(raw: Mapping) -> dict:
     """``flightdyn turn --json``: any two of speed, bank, radius, rate, half_turn; or ``table=``."""
     p = Params(raw, TURN, "/api/turn")
     g = p.get("g", _float("gravity g"))
-    if g is not None and not g > 0:
-        raise InputError(f"gravity g = {g:g} m/s² is outside the allowed range (0, inf) m/s²")
-    g = G0 if g is None else g
+    g = G0 if g is None else p.checked("g", check_gravity, g)
     table = p.get("table", _choice("table", ("radius", "rate", "half-turn")))
     if table is not None:
         _refuse(p, [*_TURN_QUANTITIES, "altitude"], "table")
@@ -64,6 +66,9 @@ def api_turn(raw: Mapping) -> dict:
         kw["rate_deg_per_min"] = float(np.rad2deg(p.get("rate", parse_rate)) * 60.0)
     if p.given("half_turn"):
         kw["half_turn_s"] = p.get("half_turn", parse_duration)
+    for name, (key, quantity) in _CHECKED.items():  # each given value checked alone: its error names its box
+        if key in kw:
+            p.checked(name, check_turn_quantity, kw[key], quantity, aviation=True)
     turn = level_turn_aviation(g=g, **kw)
     record = turn.record()
     record["given"] = given

@@ -45,14 +45,20 @@
     }
   }
 
+  /** The message ids of the label of each request parameter the page's forms name otherwise (its `.tip`: what it takes). */
+  const PARAMETER_WORDS = {speed: "q.speed", bank: "q.bank", radius: "q.radius", rate: "q.rate", half_turn: "q.half_turn",
+                           g: "turn.g", sp_zeta: "fb.sp_zeta", sp_wn: "fb.sp_wn", ph_zeta_min: "fb.ph_zeta_min",
+                           ph_wn: "fb.ph_wn", ph_zeta: "fb.ph_zeta"};
+
   /** The text of a failure `doc` ({error, code, params}): message `error.<code>` of the catalogue, the
       parameter it names by the page's own label and hint; the English sentence when there is no message. */
   function errorText(doc, status) {
     const params = {message: doc.error || String(status), ...(doc.params || {})};
     for (const [k, v] of Object.entries(params)) if (typeof v === "number") params[k] = I.shortest(v);
     if (params.name) {
-      params.label = I.has(params.name) ? plain(t(params.name)) : params.name;
-      params.expected = I.has(`${params.name}.tip`) ? plain(t(`${params.name}.tip`)) : params.message;
+      const key = PARAMETER_WORDS[params.name] || params.name;
+      params.label = I.has(key) ? plain(t(key)) : params.name;
+      params.expected = I.has(`${key}.tip`) ? plain(t(`${key}.tip`)) : params.message;
     }
     const key = `error.${doc.code}`;
     return doc.code && I.has(key) ? plain(t(key, params)) : params.message;
@@ -593,8 +599,6 @@
     }
     renderLimits(cache.limits);
   }
-
-  /* Fields of the limits shown in the condition line, and secondary units shown beside a primary field. */
 
   /* ---------- guided exercises ---------- */
   /** Set the side panel to an exercise step's `point` (texts as the boxes take them), open its `tab`, and fill the

@@ -37,7 +37,7 @@ from flightdyn.cli._common import add_command, fmt, print_json, table, typed
 from flightdyn.conditions import condition_kwargs, parse_mass_coeff, parse_static_margin, true_airspeed
 from flightdyn.model.registry import get_aircraft, list_aircraft
 from flightdyn.turns.performance import turn_limits
-from flightdyn.turns.relations import SEED_G, level_turn_aviation
+from flightdyn.turns.relations import SEED_G, check_gravity, level_turn_aviation
 from flightdyn.turns.rules import RULES, rules_for_turn
 from flightdyn.turns.standard_rates import HOLDING_MAX_BANK, holding_turn, standard_rate_turns
 from flightdyn.turns.tables import SEED_BANKS_DEG, SEED_SPEEDS_KT, gravity_changes, turn_table
@@ -143,8 +143,8 @@ def cmd_turn(args) -> int:
     for flag, path in (("--error-map", args.error_map), ("--chart", args.chart)):
         if path is not None:
             check_output_file(path, suffixes=(".png", ".svg", ".pdf"), what=flag)
-    if args.g is not None and not (args.g > 0):
-        raise InputError(f"gravity g = {args.g:g} m/s² is outside the allowed range (0, inf) m/s²")
+    if args.g is not None:
+        check_gravity(args.g)  # before any work (the turn relations check it again)
     if args.table is not None:
         _refuse(args, [f for _, f in _QUANTITY_FLAGS] + ["--aircraft", "--standard-rates", "--error-map", "--chart",
                                                          "--altitude", "--mach", "--holding-max-bank"], "--table")

@@ -128,16 +128,27 @@ def test_custom_aircraft_is_data(client):
     assert env.status_code == 200 and env.json()["aircraft"] == "Test"
 
 
-@pytest.mark.parametrize("change, fragment", [
-    ({"wing_area_m2": -1.0}, "field 'wing_area_m2' = -1.0 is outside the plausible range [5, 1000]"),
-    ({"owe_kg": 8e4}, "must exceed owe_kg"),
-    ({"__class__": "os.system"}, "unknown field(s) '__class__'"),
-    ({"mtow_kg": "1e5"}, "must be a number"),
-], ids=["negative", "owe", "unknown-field", "text-number"])
-def test_custom_aircraft_validated(client, change, fragment):
+@pytest.mark.parametrize("change, fragment, code, params", [
+    ({"wing_area_m2": -1.0}, "field 'wing_area_m2' = -1.0 is outside the plausible range [5, 1000]",
+     "aircraft_field_range", {"field": "wing_area_m2", "value": "-1.0", "low": 5.0, "high": 1000.0}),
+    ({"owe_kg": 8e4}, "must exceed owe_kg", "aircraft_mass_order", {"mtow": 73500.0, "owe": 80000.0}),
+    ({"__class__": "os.system"}, "unknown field(s) '__class__'", "aircraft_unknown_fields", {"fields": "'__class__'"}),
+    ({"mtow_kg": "1e5"}, "must be a number", "aircraft_field_number", {"field": "mtow_kg", "value": "'1e5'"}),
+    ({"engine_count": 0}, "engine_count", "aircraft_engine_count", {"value": "0"}),
+], ids=["negative", "owe", "unknown-field", "text-number", "engines"])
+def test_custom_aircraft_validated(client, change, fragment, code, params):
+    """A custom aircraft's refused field: the English line, and the code and values the page says it with in its
+    language (issue 27, item 3)."""
     record = ok(client, "/api/aircraft")["aircraft"][0] | change
     r = client.post("/api/trim", json=COND | {"aircraft": record})
     assert r.status_code == 422 and fragment in r.json()["error"]
+    assert (r.json()["code"], r.json()["params"]) == (code, params)
+
+
+def test_a_custom_aircraft_without_a_field_is_said_by_its_code(client):
+    record = {k: v for k, v in ok(client, "/api/aircraft")["aircraft"][0].items() if k != "wing_area_m2"}
+    r = client.post("/api/trim", json=COND | {"aircraft": record})
+    assert (r.status_code, r.json()["code"], r.json()["params"]) == (422, "aircraft_field_missing", {"field": "wing_area_m2"})
 
 
 def test_no_request_reads_a_file(client, monkeypatch, tmp_path):

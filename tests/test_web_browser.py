@@ -393,6 +393,23 @@ def test_a_refused_form_value_is_said_in_french(page, server, tab, box, typed, w
     page.problems[:] = [p for p in page.problems if not p.startswith(refused)]
 
 
+def test_a_refused_custom_aircraft_is_said_in_french(page, server):
+    """Issue 27, item 3: a custom aircraft whose field the model refuses is explained in the page's language."""
+    open_view(page, server, tab="analysis", lang="fr")
+    page.select_option("#aircraft", "__custom__")
+    record = json.loads(page.input_value("#custom-aircraft")) | {"wing_area_m2": -1.0}
+    page.fill("#custom-aircraft", json.dumps(record))
+    page.click("#custom-apply")
+    deadline = time.monotonic() + TIMEOUT_MS / 1000
+    while "wing_area_m2" not in page.inner_text("#trim-note") and time.monotonic() < deadline:
+        page.wait_for_timeout(100)
+    said = page.inner_text("#trim-note").replace("\u202f", " ").replace("\u00a0", " ")
+    assert "Le champ « wing_area_m2 » = -1 de l'avion personnalisé est hors de l'intervalle plausible [5 ; 1000]" in said
+    idle(page)  # every request of the condition answered (each refused the same way)
+    refused = "console error: Failed to load resource: the server responded with a status of 422"  # Chromium's own log
+    page.problems[:] = [p for p in page.problems if not p.startswith(refused)]
+
+
 def test_pole_table_has_one_row_per_mode(page, server):
     open_view(page, server, tab="feedback", lang="en", **COND)
     page.wait_for_selector("#fb-poles tbody tr", timeout=TIMEOUT_MS)

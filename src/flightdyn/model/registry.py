@@ -83,31 +83,34 @@ def aircraft_from_record(record: dict, *, source: str) -> Aircraft:
         values[key] = value
     for key, attr in FILE_FIELDS.items():
         if key not in record:
-            raise AircraftDataError(f"{source}: aircraft {label!r}: missing field '{key}'")
+            raise AircraftDataError(f"{source}: aircraft {label!r}: missing field '{key}'", code="aircraft_field_missing",
+                                    field=key)
         value = record[key]
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be a number, got {_shown(value)}")
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be a number, got {_shown(value)}",
+                                    code="aircraft_field_number", field=key, value=_shown(value))
         low, high = FIELD_RANGES[key]
         if not (isinstance(value, float) and not math.isfinite(value)) and low <= value <= high:
             values[attr] = float(value)
         else:
             raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' = {_shown(value)} is outside the "
-                                    f"plausible range [{low:g}, {high:g}]")
+                                    f"plausible range [{low:g}, {high:g}]", code="aircraft_field_range", field=key,
+                                    value=_shown(value), low=low, high=high)
     count = record.get("engine_count", 2)
     if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 8:
         raise AircraftDataError(f"{source}: aircraft {label!r}: field 'engine_count' must be a whole number from 1 to 8, "
-                                f"got {_shown(count)}")
+                                f"got {_shown(count)}", code="aircraft_engine_count", value=_shown(count))
     if values["mtow"] <= values["owe"]:
         raise AircraftDataError(
-            f"{source}: aircraft {label!r}: mtow_kg = {values['mtow']:g} must exceed owe_kg = {values['owe']:g}"
-        )
+            f"{source}: aircraft {label!r}: mtow_kg = {values['mtow']:g} must exceed owe_kg = {values['owe']:g}",
+            code="aircraft_mass_order", mtow=values["mtow"], owe=values["owe"])
     reference = _reference_fields(record, label, source)
     known = set(FILE_FIELDS) | set(TEXT_FIELDS) | set(REFERENCE_FIELDS)
     unknown = sorted(set(record) - known)
     if unknown:
-        raise AircraftDataError(
-            f"{source}: aircraft {label!r}: unknown field(s) {', '.join(_shown(k) for k in unknown[:5])}; allowed: {', '.join(sorted(known))}"
-        )
+        shown = ", ".join(_shown(k) for k in unknown[:5])
+        raise AircraftDataError(f"{source}: aircraft {label!r}: unknown field(s) {shown}; allowed: {', '.join(sorted(known))}",
+                                code="aircraft_unknown_fields", fields=shown)
     return Aircraft(engine_count=count, source=source, **values, **reference)
 
 

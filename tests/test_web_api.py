@@ -588,3 +588,13 @@ def test_every_code_the_server_answers_has_a_message_in_every_language():
     for lang in languages():
         missing = sorted(c for c in codes - never_shown if f"explorer.error.{c}" not in messages(lang))
         assert not missing, (lang, missing)
+
+
+@pytest.mark.parametrize("name, value", [("static_margin", "5"), ("mass_coeff", "3")])
+def test_an_envelope_value_out_of_range_names_its_box(client, name, value):
+    """The envelope's loading out of its range names the side panel's box (the page marks it and says it with its
+    own label); it once came without a name, and the page's message kept its « {label} » placeholder."""
+    query = {"aircraft": "A320", "static_margin": "0.2", "mass_coeff": "0.5"} | {name: value}
+    r = client.get("/api/envelope", params=query)
+    assert r.status_code == 422 and r.json()["code"] == "range"
+    assert {"name": name, "given": value}.items() <= r.json()["params"].items()

@@ -62,6 +62,7 @@ from flightdyn.core.errors import FlightdynError, InputError
 from flightdyn.core.jsonable import finite_or_none
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.core.units import parse_altitude, parse_mach
+from flightdyn.model.aircraft import check_mass_coeff, check_static_margin
 from flightdyn.model.limits import limits_known, max_operating_mach, real_limits
 from flightdyn.qualities.handling import (check_category, criteria, handling_from_trim,
                                           n_per_alpha_from_trim)
@@ -201,6 +202,8 @@ def api_envelope(raw: Mapping) -> dict:
     mach = p.items("mach", parse_mach, "mach", default=ENVELOPE_MACHS)
     static_margin = p.get("static_margin", PARSERS["static_margin"], required=True)
     mass_coeff = p.get("mass_coeff", PARSERS["mass_coeff"], required=True)
+    p.checked("static_margin", check_static_margin, static_margin)  # an error names the side panel's box
+    p.checked("mass_coeff", check_mass_coeff, mass_coeff)
     gamma = p.get("gamma", PARSERS["gamma"], default=0.0)  # |gamma| checked by analysis.trim.check_gamma
     category = p.get("category", check_category, default=DEFAULT_CATEGORY)
     axes = grid_axes(altitude=altitude, mach=mach, static_margin=[static_margin], mass_coeff=[mass_coeff])

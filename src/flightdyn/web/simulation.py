@@ -77,6 +77,7 @@ def _check_targets(p: Params, category: str, sp_wn, sp_zeta, ph_wn, ph_zeta, ph_
     """Each typed target checked alone by the model's own check, so that its error names its box: a target pair
     (ω_n > 0; ζ ≥ 0, not 1), or the rule's short-period damping and lowest phugoid damping (Level 1 of
     ``category``)."""
+    # a pair's member is checked beside a valid partner: any ω_n > 0 (1 rad/s), any ζ ≥ 0 other than 1 (0.5)
     if sp_wn is not None:
         p.checked("sp_wn", pole_pair, sp_wn, 0.5)
         if sp_zeta is not None:

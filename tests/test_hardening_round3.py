@@ -412,7 +412,20 @@ def test_slides_interrupted_leaves_no_soffice_and_no_temp(tmp_path, sig):
     assert sorted(p.name for p in temp.iterdir()) == [], "temporary files were left"
     # its own pipe (named by its profile): another test's LibreOffice may be running beside it
     assert not any(office_pipe(profile).exists() for profile in profiles), "LibreOffice's pipe was left in /tmp"
-    assert _office_pipes() - pipes <= {str(office_pipe(p)) for p in _running_profiles()}
+    assert _stray_pipes(pipes) == set()
+
+
+def _stray_pipes(before: set) -> set:
+    """LibreOffice's pipes made since ``before`` whose LibreOffice no longer runs, once settled: another test's
+    LibreOffice may be starting or ending beside this one (its killer removes its pipe a moment after the process
+    is gone), so a pipe counts as stray only if it stays without a running LibreOffice for 10 s."""
+    from flightdyn.slides.pdf import office_pipe
+
+    def stray():
+        return _office_pipes() - before - {str(office_pipe(p)) for p in _running_profiles()}
+
+    _wait_for(lambda: not stray(), 10)
+    return stray()
 
 
 def _running_profiles() -> set:
@@ -532,8 +545,7 @@ def test_web_slides_pdf_interrupted_leaves_no_soffice_and_no_temp(tmp_path, inte
     if interruption == "SIGTERM":
         assert sorted(p.name for p in temp.iterdir()) == []
     assert not any(office_pipe(profile).exists() for profile in profiles), "LibreOffice's pipe was left in /tmp"
-    # another test's LibreOffice may be running beside it
-    assert _office_pipes() - pipes <= {str(office_pipe(p)) for p in _running_profiles()}
+    assert _stray_pipes(pipes) == set()
     assert "Traceback" not in (tmp_path / "serve.log").read_text()
 
 

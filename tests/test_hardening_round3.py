@@ -463,34 +463,41 @@ def test_ctrl_c_during_an_exec_still_exits_130_under_python_m(tmp_path):
 
 
 INTERRUPTED_INSIDE = """
+import os
+import signal
 import sys
+import time
 import flightdyn.cli as cli
-from flightdyn.core.processes import Terminated
 
 def wrapped():
     try:
-        raise {signal}()
+        os.kill(os.getpid(), signal.{signal})  # a real signal, through the handlers the command line set
+        time.sleep(5)
     except KeyboardInterrupt as exc:
-        raise {wrapper}({message!r}) from exc
+        if {chained}:
+            raise {wrapper}({message!r}) from exc
+    raise {wrapper}({message!r})  # the extension lost the chain (as CI once saw)
 
 cli.transliterate_stdout = wrapped  # the first thing the command line does
 sys.exit(cli.main())
 """
 
 
+@pytest.mark.parametrize("chained", [True, False], ids=["chained", "chain-lost"])
 @pytest.mark.parametrize(("signal", "wrapper", "message", "said", "status"), [
-    ("KeyboardInterrupt", "ImportError", "initialization failed", "interrupted", 130),  # a pybind11 module's init
-    ("KeyboardInterrupt", "RuntimeError", "Error calling __set_name__", "interrupted", 130),  # a class being made
-    ("Terminated", "ImportError", "initialization failed", "terminated", 143),
+    ("SIGINT", "ImportError", "initialization failed", "interrupted", 130),  # a pybind11 module's init
+    ("SIGINT", "RuntimeError", "Error calling __set_name__", "interrupted", 130),  # a class being made
+    ("SIGTERM", "ImportError", "initialization failed", "terminated", 143),
 ])
-def test_signal_wrapped_by_the_interpreter_is_still_an_interruption(tmp_path, signal, wrapper, message, said, status):
-    """Ctrl-C or SIGTERM that lands inside a compiled module's initialisation comes out as an ImportError
-    caused by it (CI once printed « failure: ImportError: initialization failed », then the interpreter
+def test_signal_wrapped_by_the_interpreter_is_still_an_interruption(tmp_path, signal, wrapper, message, said, status,
+                                                                    chained):
+    """Ctrl-C or SIGTERM that lands inside a compiled module's initialisation comes out as an ImportError,
+    caused by it or not (CI printed « failure: ImportError: initialization failed », then the interpreter
     aborted while finalising, status -6): it is the interruption, one line and its status."""
-    script = INTERRUPTED_INSIDE.format(signal=signal, wrapper=wrapper, message=message)
+    script = INTERRUPTED_INSIDE.format(signal=signal, wrapper=wrapper, message=message, chained=chained)
     (tmp_path / "interrupted_inside.py").write_text(script, encoding="utf-8")
     proc = subprocess.run([sys.executable, "-m", "interrupted_inside"], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=60)
+                          timeout=60, preexec_fn=default_sigint)
     assert (proc.returncode, proc.stderr) == (status, f"flightdyn: {said}\n")
 
 

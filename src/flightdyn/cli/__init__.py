@@ -18,7 +18,7 @@ from flightdyn import __version__
 from flightdyn.cli._common import ArgumentParser
 from flightdyn.cli.output import stdout_problem, transliterate_stdout
 from flightdyn.core.errors import FlightdynError, InputError
-from flightdyn.core.processes import Terminated, terminate_like_interrupt
+from flightdyn.core.processes import Terminated, interruption_received, terminate_like_interrupt
 from flightdyn.plotting.style import quiet_glyphs
 
 COMMAND_MODULES = ("aircraft", "core", "turn", "report", "montecarlo", "serve", "validate", "slides")
@@ -50,11 +50,11 @@ def main(argv: list[str] | None = None) -> int:
     SIGTERM unwinds like Ctrl-C (every temporary file is removed, every previous output kept);
     a floating-point warning is an error here, so no ``RuntimeWarning`` line reaches a user.
     """
-    previous = signal.getsignal(signal.SIGTERM)
+    previous = {s: signal.getsignal(s) for s in (signal.SIGTERM, signal.SIGINT)}
     try:
         terminate_like_interrupt()
     except ValueError:  # not the main thread (e.g. called from a worker thread): leave signals alone
-        previous = None
+        previous = {}
     try:
         return _run(argv)
     except Terminated as exc:
@@ -63,35 +63,40 @@ def main(argv: list[str] | None = None) -> int:
         _forget_interrupt()
         return _leave(exc, "interrupted", 130)
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 def _interruption_in(exc: BaseException) -> KeyboardInterrupt | None:
     """The Ctrl-C (or SIGTERM) that ``exc`` was made from, if any.
 
     A signal that lands inside the interpreter's or an extension's own work comes out as another
-    exception caused by it: a compiled module's initialisation reports it as ``ImportError:
-    initialization failed``, a class being made as ``RuntimeError: Error calling __set_name__``.
+    exception, most often caused by it: a compiled module's initialisation reports it as
+    ``ImportError: initialization failed``, a class being made as ``RuntimeError: Error calling
+    __set_name__``. Where the chain lost it, the signal recorded on arrival still says it.
     """
-    seen = set()
-    while exc is not None and id(exc) not in seen:
+    pending, seen = [exc], set()
+    while pending:
+        exc = pending.pop()
+        if exc is None or id(exc) in seen:
+            continue
         if isinstance(exc, KeyboardInterrupt):
             return exc
         seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return None
+        pending += [exc.__cause__, exc.__context__]
+    return interruption_received()
 
 
 def _leave(exc: KeyboardInterrupt, message: str, status: int) -> int:
     """Say ``message`` and return ``status`` for the interruption ``exc``.
 
-    An interruption that stopped a compiled module half-way through its initialisation leaves the
-    interpreter unable to finalise (pybind11's modules abort it): the process then ends here, its
+    An interruption that came out as another exception stopped the interpreter's or an extension's
+    own work half-way (a compiled module's initialisation, for one), which can leave the
+    interpreter unable to finalise (pybind11's modules then abort it): the process ends here, its
     temporary files already removed by the unwinding, with its output flushed and the same status.
     """
     _exit(message, status)
-    if getattr(exc, "half_imported", False):
+    if getattr(exc, "wrapped", False):
         for stream in (sys.stdout, sys.stderr):
             try:
                 if stream is not None:
@@ -148,7 +153,7 @@ def _run(argv) -> int:
     except Exception as exc:  # noqa: BLE001 - the contract is one line, never a traceback
         interruption = _interruption_in(exc)
         if interruption is not None:
-            interruption.half_imported = isinstance(exc, ImportError)
+            interruption.wrapped = True
             raise interruption from None
         return _exit(f"failure: {type(exc).__name__}: {_one_line(exc)}", 1)
 

@@ -30,18 +30,41 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM received: unwinds like Ctrl-C (exit status 143 at the command line)."""
 
 
+#: The signals received since :func:`terminate_like_interrupt` (SIGINT, SIGTERM), in order.
+_RECEIVED: list[int] = []
+
+
 def _raise_terminated(signum, frame):  # noqa: ARG001 - signal handler signature
+    _RECEIVED.append(signum)
     raise Terminated()
 
 
+def _raise_interrupt(signum, frame):  # noqa: ARG001 - signal handler signature
+    _RECEIVED.append(signum)
+    raise KeyboardInterrupt()
+
+
 def terminate_like_interrupt() -> None:
-    """Make SIGTERM raise :class:`Terminated` in this (main) thread.
+    """Make SIGTERM raise :class:`Terminated` in this (main) thread, and remember each Ctrl-C and SIGTERM.
+
+    Ctrl-C still raises ``KeyboardInterrupt``; both are recorded for :func:`interruption_received`,
+    since a signal that lands inside an extension's work may come out as another exception.
 
     Examples
     --------
     >>> terminate_like_interrupt()  # doctest: +SKIP
     """
+    _RECEIVED.clear()
     signal.signal(signal.SIGTERM, _raise_terminated)
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:  # not where Ctrl-C is ignored
+        signal.signal(signal.SIGINT, _raise_interrupt)
+
+
+def interruption_received() -> KeyboardInterrupt | None:
+    """The interruption of the last signal received (:class:`Terminated` for SIGTERM), or None."""
+    if not _RECEIVED:
+        return None
+    return Terminated() if _RECEIVED[-1] == signal.SIGTERM else KeyboardInterrupt()
 
 
 #: Environment variable naming a folder shared by the workers of one pool (:func:`first_in_pool`).

@@ -1,6 +1,7 @@
 """The report builds for one aircraft, with the contract's summary keys; bad input is refused."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -90,11 +91,13 @@ def test_a_fleets_section_without_equilibrium_is_its_text_alone():
     assert _with_common(common, none) == none
 
 
-def test_report_writes_png_only_by_default(tmp_path):
-    """The page shows the PNG; the SVG only with ``--svg`` (the contract test above writes and links it)."""
+def test_report_writes_png_only_by_default(tmp_path, capsys):
+    """The page shows the PNG; the SVG only with ``--svg`` (the contract test above writes and links it).
+    The command says what it made in words (« 1 report in 4.2 s », never « report(s) »)."""
     from flightdyn.cli import main
 
     assert main(["report", "--sections", "session1", "--workers", "1", "--quiet", "--out", str(tmp_path)]) == 0
+    assert re.fullmatch(r"1 report in \d+\.\d s\n", capsys.readouterr().err)
     figures = sorted(p.name for p in (tmp_path / "A320" / "figures").iterdir())
     html = (tmp_path / "A320" / "index.html").read_text()
     assert figures and all(n.endswith(".png") and f'src="figures/{n}"' in html for n in figures)

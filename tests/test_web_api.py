@@ -132,7 +132,7 @@ def test_custom_aircraft_is_data(client):
     ({"wing_area_m2": -1.0}, "field 'wing_area_m2' = -1.0 is outside the plausible range [5, 1000]",
      "aircraft_field_range", {"field": "wing_area_m2", "value": "-1.0", "low": 5.0, "high": 1000.0}),
     ({"owe_kg": 8e4}, "must exceed owe_kg", "aircraft_mass_order", {"mtow": 73500.0, "owe": 80000.0}),
-    ({"__class__": "os.system"}, "unknown field(s) '__class__'", "aircraft_unknown_fields", {"fields": "'__class__'"}),
+    ({"__class__": "os.system"}, "unknown field '__class__'", "aircraft_unknown_fields", {"fields": "'__class__'"}),
     ({"mtow_kg": "1e5"}, "must be a number", "aircraft_field_number", {"field": "mtow_kg", "value": "'1e5'"}),
     ({"engine_count": 0}, "engine_count", "aircraft_engine_count", {"value": "0"}),
 ], ids=["negative", "owe", "unknown-field", "text-number", "engines"])

@@ -55,5 +55,5 @@ def cmd_report(args) -> int:
                          keep=args.keep)
     for path in paths:
         print(path)
-    print(f"{len(paths)} report(s) in {time.perf_counter() - start:.1f} s", file=sys.stderr)
+    print(f"{len(paths)} report{'s' if len(paths) > 1 else ''} in {time.perf_counter() - start:.1f} s", file=sys.stderr)
     return 0

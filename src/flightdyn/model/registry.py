@@ -109,7 +109,7 @@ def aircraft_from_record(record: dict, *, source: str) -> Aircraft:
     unknown = sorted(set(record) - known)
     if unknown:
         shown = ", ".join(_shown(k) for k in unknown[:5])
-        raise AircraftDataError(f"{source}: aircraft {label!r}: unknown field(s) {shown}; allowed: {', '.join(sorted(known))}",
+        raise AircraftDataError(f"{source}: aircraft {label!r}: unknown field{'s' if len(unknown) > 1 else ''} {shown}; allowed: {', '.join(sorted(known))}",
                                 code="aircraft_unknown_fields", fields=shown)
     return Aircraft(engine_count=count, source=source, **values, **reference)
 
@@ -143,7 +143,7 @@ def _reference_fields(record: dict, label: str, source: str) -> dict:
         raise AircraftDataError(f"{where}: 'limits' must be a table ([aircraft.limits]), got {_shown(table)}")
     unknown = sorted(set(table) - set(LIMIT_FIELDS))
     if unknown:
-        raise AircraftDataError(f"{where}: unknown limit(s) {', '.join(_shown(k) for k in unknown[:5])}; "
+        raise AircraftDataError(f"{where}: unknown limit{'s' if len(unknown) > 1 else ''} {', '.join(_shown(k) for k in unknown[:5])}; "
                                 f"allowed: {', '.join(LIMIT_FIELDS)}")
     values, sources = {}, {}
     for key, entry in table.items():

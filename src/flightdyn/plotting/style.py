@@ -74,12 +74,16 @@ LEGEND_PLACES = ("upper left", "upper right", "lower left", "lower right", "cent
 
 
 def drawn(fig):
-    """The renderer of ``fig`` after drawing it on an Agg canvas (given one if it has none)."""
+    """The renderer of ``fig`` after laying it out on an Agg canvas (given one if it has none).
+
+    Every artist is placed and measured as a drawing places it, without the rasterising (the
+    figure's own drawing, when it is saved, rasterises it once).
+    """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
     if not hasattr(fig.canvas, "get_renderer"):
         FigureCanvasAgg(fig)
-    fig.canvas.draw()
+    fig.draw_without_rendering()
     return fig.canvas.get_renderer()
 
 
@@ -109,13 +113,14 @@ def _sampled(pts):
     """Points every :data:`LINE_STEP_PX` along the polyline ``pts`` (display coordinates; gaps at NaN kept)."""
     import numpy as np
 
-    out = [pts[:1]]
-    for a, b in zip(pts[:-1], pts[1:]):
-        if not (np.isfinite(a).all() and np.isfinite(b).all()):
-            continue
-        n = int(np.hypot(*(b - a)) // LINE_STEP_PX) + 1
-        out.append(a + (b - a) * (np.arange(1, n + 1) / n)[:, None])
-    return np.concatenate(out)
+    a, b = pts[:-1], pts[1:]
+    finite = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
+    a, b = a[finite], b[finite]
+    n = (np.hypot(*(b - a).T) // LINE_STEP_PX).astype(int) + 1  # samples of each segment, its end included
+    segment = np.repeat(np.arange(len(n)), n)
+    step = np.arange(len(segment)) - np.repeat(np.cumsum(n) - n, n) + 1  # 1..n within each segment
+    t = (step / n[segment])[:, None]
+    return np.concatenate([pts[:1], a[segment] + (b - a)[segment] * t])
 
 
 def _inside(pts, box) -> int:
@@ -326,11 +331,14 @@ def locale_formatter(inner, lang: str):
     from flightdyn.i18n import locale, translate
 
     loc = locale(lang)
+    said = {}  # label -> as the language writes it: an axis asks for the same labels at every drawing
 
     class LocaleFormatter(Formatter):
         def __call__(self, x, pos=None):
-            label = loc.numeral(inner(x, pos))
-            return translate(label, lang)
+            label = inner(x, pos)
+            if label not in said:
+                said[label] = translate(loc.numeral(label), lang)
+            return said[label]
 
         def set_axis(self, axis):
             super().set_axis(axis)

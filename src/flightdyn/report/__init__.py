@@ -111,7 +111,7 @@ def check_sections(sections) -> tuple[str, ...]:
         return tuple(known)
     bad = [s for s in sections if s not in known]
     if bad or not sections:
-        raise InputError(f"unknown report section(s) {', '.join(bad) or '(none given)'}: choose among {', '.join(known)}")
+        raise InputError(f"unknown report section{'s' if len(bad) > 1 else ''} {', '.join(bad) or '(none given)'}: choose among {', '.join(known)}")
     return tuple(sections)
 
 

@@ -43,7 +43,7 @@ def check_speakers(names) -> tuple[str, ...]:
         raise InputError(f"--speakers {names!r} has an empty name: give the names separated by commas, "
                          "e.g. \"Alice,Bruno,Chloé\"")
     if not MIN_SPEAKERS <= len(team) <= MAX_SPEAKERS:
-        raise InputError(f"--speakers gives {len(team)} name(s): a talk is shared among {MIN_SPEAKERS} to "
+        raise InputError(f"--speakers gives {len(team)} name{'s' if len(team) > 1 else ''}: a talk is shared among {MIN_SPEAKERS} to "
                          f"{MAX_SPEAKERS} speakers")
     if len(set(team)) != len(team):
         raise InputError(f"--speakers {names!r} names someone twice: give each speaker once")

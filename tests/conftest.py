@@ -10,9 +10,10 @@ AIRCRAFT_NAMES = ["A320", "B737-800", "A319", "A321", "B737-700", "B737-300"]
 
 #: Tests that share a costly per-worker cache run on one xdist worker (``--dist loadgroup``, pyproject's
 #: addopts), so that it is built once rather than once per worker: the A320's report studies (the
-#: :func:`a320_report_sections` fixture), and the decks of ``test_slides.py`` with their figures drawn.
+#: :func:`a320_report_sections` fixture), and the decks of ``test_slides.py`` with their figures drawn (the
+#: recorded texts of ``test_texts_golden.py`` render the same decks, from the same cached studies).
 XDIST_GROUPS = {"a320_report_sections": "a320-report-studies"}
-XDIST_MODULE_GROUPS = {"test_slides.py": "a320-decks"}
+XDIST_MODULE_GROUPS = {"test_slides.py": "a320-decks", "test_texts_golden.py": "a320-decks"}
 
 
 def pytest_collection_modifyitems(config, items):

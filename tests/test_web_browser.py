@@ -376,19 +376,32 @@ REFUSED_IN_FRENCH = [
 ]
 
 
-@pytest.mark.parametrize("tab, box, typed, where, words", REFUSED_IN_FRENCH, ids=[c[1] for c in REFUSED_IN_FRENCH])
-def test_a_refused_form_value_is_said_in_french(page, server, tab, box, typed, where, words):
-    """Issue 27, item 3: a value the model refuses in the turn or the feedback form is named by its box's label
-    and explained in the page's language (the server sends a code and parameters, never only English)."""
-    open_view(page, server, tab=tab, lang="fr")
-    page.fill(box, typed)
-    deadline = time.monotonic() + TIMEOUT_MS / 1000  # the page's policy runs no evaluated string: polled from here
-    while not page.inner_text(where).strip() and time.monotonic() < deadline:
+def _said(page, where: str, *, empty: bool = False) -> str:
+    """The text of ``where`` once it has one (or, ``empty=True``, once it has none): the page's policy runs no
+    evaluated string, so it is polled from here."""
+    deadline = time.monotonic() + TIMEOUT_MS / 1000
+    while bool(page.inner_text(where).strip()) == empty and time.monotonic() < deadline:
         page.wait_for_timeout(100)
-    said = page.inner_text(where).replace("\u202f", " ").replace("\u00a0", " ")
-    for word in words:
-        assert word in said, (word, said)
-    assert not re.search(r"\b(allowed|outside|must|give)\b", said), said
+    return page.inner_text(where).replace("\u202f", " ").replace("\u00a0", " ")
+
+
+def test_a_refused_form_value_is_said_in_french(page, server):
+    """Issue 27, item 3: a value the model refuses in the turn or the feedback form is named by its box's label
+    and explained in the page's language (the server sends a code and parameters, never only English). Each
+    box of :data:`REFUSED_IN_FRENCH` in turn, on one page of its tab, given its value back after."""
+    problems = []
+    for tab in dict.fromkeys(case[0] for case in REFUSED_IN_FRENCH):
+        open_view(page, server, tab=tab, lang="fr")
+        for _tab, box, typed, where, words in (case for case in REFUSED_IN_FRENCH if case[0] == tab):
+            before = page.input_value(box)
+            page.fill(box, typed)
+            said = _said(page, where)
+            problems += [(box, word, said) for word in words if word not in said]
+            if re.search(r"\b(allowed|outside|must|give)\b", said):
+                problems.append((box, "English", said))
+            page.fill(box, before)
+            assert not _said(page, where, empty=True).strip(), (box, "the message stays once the value is valid")
+    assert not problems, problems
     refused = "console error: Failed to load resource: the server responded with a status of 422"  # Chromium's own log
     page.problems[:] = [p for p in page.problems if not p.startswith(refused)]
 
@@ -493,17 +506,26 @@ def test_exports(page, server):
     assert len(lines) - 1 == sum(len(r["time_s"]) for r in sim["runs"]) * 4
 
 
-@pytest.mark.parametrize("altitude, mach", [("8000", "0.7"), ("3000", "0.8")])
-def test_trim_card_shows_the_real_envelope_flag(page, server, altitude, mach):
-    cond = {"aircraft": "A320", "altitude": altitude, "mach": mach, "static_margin": "0.2", "mass_coeff": "0.5"}
-    rec = api(server, "/api/modes", **cond)
-    assert rec["inside_envelope"] is (altitude == "8000")  # M 0.8 at 3000 m is 450 kt CAS, above V_MO = 350 kt
-    open_view(page, server, tab="analysis", lang="fr", **cond)
-    check_trim_shown(page, rec)
-    assert page.get_attribute("#trim-real", "data-value") == json.dumps(rec["inside_envelope"])
-    assert page.get_attribute("#trim-real", "data-reason") == (rec["envelope_reason"] or "")
-    expected = "dans le domaine de vol réel" if rec["inside_envelope"] else "hors du domaine de vol réel\u00a0: au-delà de V_MO"
-    assert text(page, "#trim-real").replace("\n", "") == expected.replace("V_MO", "VMO")
+def test_trim_card_shows_the_real_envelope_flag(page, server):
+    """Inside the real envelope at 8000 m, M 0.7; outside at 3000 m, M 0.8 (450 kt CAS, above V_MO = 350 kt):
+    the trim card says which, with the API's numbers (the second condition typed into the first page)."""
+    for altitude, mach in (("8000", "0.7"), ("3000", "0.8")):
+        cond = {"aircraft": "A320", "altitude": altitude, "mach": mach, "static_margin": "0.2", "mass_coeff": "0.5"}
+        rec = api(server, "/api/modes", **cond)
+        assert rec["inside_envelope"] is (altitude == "8000")
+        if altitude == "8000":
+            open_view(page, server, tab="analysis", lang="fr", **cond)
+        else:
+            for name in ("altitude", "mach"):
+                page.fill(f"#{name}-text", cond[name])
+                page.press(f"#{name}-text", "Enter")
+            wait_value(page, "#trim-mach", rec["mach"])
+            idle(page)
+        check_trim_shown(page, rec)
+        assert page.get_attribute("#trim-real", "data-value") == json.dumps(rec["inside_envelope"])
+        assert page.get_attribute("#trim-real", "data-reason") == (rec["envelope_reason"] or "")
+        expected = "dans le domaine de vol réel" if rec["inside_envelope"] else "hors du domaine de vol réel\u00a0: au-delà de V_MO"
+        assert text(page, "#trim-real").replace("\n", "") == expected.replace("V_MO", "VMO")
 
 
 def test_envelope_maps_draw_the_real_boundary(page, server):

@@ -135,14 +135,24 @@ def test_custom_aircraft_is_data(client):
     ({"__class__": "os.system"}, "unknown field '__class__'", "aircraft_unknown_fields", {"fields": "'__class__'"}),
     ({"mtow_kg": "1e5"}, "must be a number", "aircraft_field_number", {"field": "mtow_kg", "value": "'1e5'"}),
     ({"engine_count": 0}, "engine_count", "aircraft_engine_count", {"value": "0"}),
-], ids=["negative", "owe", "unknown-field", "text-number", "engines"])
+    ({"name": " "}, "has no 'name'", "aircraft_name_missing", {}),
+    ({"name": "../x"}, "is not allowed", "aircraft_name_refused", {"value": "'../x'"}),
+    ({"full_name": 3}, "must be text", "aircraft_text_field", {"field": "full_name", "value": "3", "most": 100}),
+    ({"openap_type": "A320"}, "OpenAP type code", "aircraft_openap_type", {"value": "'A320'"}),
+    ({"jsbsim_model": "747"}, "JSBSim models", "aircraft_jsbsim_model", {"value": "'747'", "choices": "A320, 737"}),
+    ({"limits": 5}, "must be a table", "aircraft_limits_table", {"value": "5"}),
+    ({"limits": {"vne_kt": 300}}, "unknown limit 'vne_kt'", "aircraft_unknown_limits", {"limits": "'vne_kt'"}),
+    ({"limits": {"vmo_kt": {"value": 350, "source": "\x07"}}}, "the source of limit 'vmo_kt'", "aircraft_limit_source",
+     {"limit": "vmo_kt", "most": 200}),
+], ids=["negative", "owe", "unknown-field", "text-number", "engines", "no-name", "bad-name", "text-field", "openap",
+        "jsbsim", "limits-table", "unknown-limit", "limit-source"])
 def test_custom_aircraft_validated(client, change, fragment, code, params):
     """A custom aircraft's refused field: the English line, and the code and values the page says it with in its
     language (issue 27, item 3)."""
     record = ok(client, "/api/aircraft")["aircraft"][0] | change
     r = client.post("/api/trim", json=COND | {"aircraft": record})
     assert r.status_code == 422 and fragment in r.json()["error"]
-    assert (r.json()["code"], r.json()["params"]) == (code, params)
+    assert r.json()["code"] == code and params.items() <= r.json()["params"].items(), r.json()["params"]
 
 
 def test_a_custom_aircraft_without_a_field_is_said_by_its_code(client):

@@ -64,22 +64,27 @@ def aircraft_from_record(record: dict, *, source: str) -> Aircraft:
         Naming the missing, non-numeric or non-positive field, and the file.
     """
     if not isinstance(record, dict):
-        raise AircraftDataError(f"{source}: each [[aircraft]] entry must be a table, got {type(record).__name__}")
+        raise AircraftDataError(f"{source}: each [[aircraft]] entry must be a table, got {type(record).__name__}",
+                                code="aircraft_not_table")
     label = record.get("name", "?")
     if not isinstance(label, str) or not label.strip():
-        raise AircraftDataError(f"{source}: an aircraft has no 'name' (a non-empty string is required)")
+        raise AircraftDataError(f"{source}: an aircraft has no 'name' (a non-empty string is required)",
+                                code="aircraft_name_missing")
     label = label.strip()
     if not SAFE_NAME.fullmatch(label):
         raise AircraftDataError(f"{source}: aircraft name {_shown(label)} is not allowed: use 1-64 letters, digits, "
-                                "'_', '.', '+' or '-', starting with a letter or a digit (it names the output folders)")
+                                "'_', '.', '+' or '-', starting with a letter or a digit (it names the output folders)",
+                                code="aircraft_name_refused", value=_shown(label))
     values: dict[str, object] = {"name": label}
     for key in TEXT_FIELDS[1:]:
         value = record.get(key, label if key == "full_name" else "")
         if not isinstance(value, str):
-            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be text, got {_shown(value)}")
+            raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be text, got {_shown(value)}",
+                                    code="aircraft_text_field", field=key, value=_shown(value), most=MAX_TEXT_LENGTH)
         if len(value) > MAX_TEXT_LENGTH or not value.isprintable():
             raise AircraftDataError(f"{source}: aircraft {label!r}: field '{key}' must be printable text of at most "
-                                    f"{MAX_TEXT_LENGTH} characters (no control characters), got {_shown(value)}")
+                                    f"{MAX_TEXT_LENGTH} characters (no control characters), got {_shown(value)}",
+                                    code="aircraft_text_field", field=key, value=_shown(value), most=MAX_TEXT_LENGTH)
         values[key] = value
     for key, attr in FILE_FIELDS.items():
         if key not in record:
@@ -129,22 +134,26 @@ def _reference_fields(record: dict, label: str, source: str) -> dict:
     openap_type = record.get("openap_type", "")
     if not isinstance(openap_type, str) or not re.fullmatch(r"[a-z0-9]{0,8}", openap_type):
         raise AircraftDataError(f"{where}: field 'openap_type' must be an OpenAP type code of up to 8 lower-case "
-                                f"letters and digits (e.g. 'a320', 'b738'), got {_shown(openap_type)}")
+                                f"letters and digits (e.g. 'a320', 'b738'), got {_shown(openap_type)}",
+                                code="aircraft_openap_type", value=_shown(openap_type))
     out["openap_type"] = openap_type
     jsbsim = record.get("jsbsim_model", "")
     if jsbsim not in ("", *JSBSIM_CHOICES):
         raise AircraftDataError(f"{where}: field 'jsbsim_model' = {_shown(jsbsim)}: JSBSim models "
-                                f"{' and '.join(repr(c) for c in JSBSIM_CHOICES)} only (or leave it out)")
+                                f"{' and '.join(repr(c) for c in JSBSIM_CHOICES)} only (or leave it out)",
+                                code="aircraft_jsbsim_model", value=_shown(jsbsim), choices=", ".join(JSBSIM_CHOICES))
     out["jsbsim_model"] = jsbsim
     table = record.get("limits")
     if table is None:
         return out
     if not isinstance(table, dict):
-        raise AircraftDataError(f"{where}: 'limits' must be a table ([aircraft.limits]), got {_shown(table)}")
+        raise AircraftDataError(f"{where}: 'limits' must be a table ([aircraft.limits]), got {_shown(table)}",
+                                code="aircraft_limits_table", value=_shown(table))
     unknown = sorted(set(table) - set(LIMIT_FIELDS))
     if unknown:
         raise AircraftDataError(f"{where}: unknown limit{'s' if len(unknown) > 1 else ''} {', '.join(_shown(k) for k in unknown[:5])}; "
-                                f"allowed: {', '.join(LIMIT_FIELDS)}")
+                                f"allowed: {', '.join(LIMIT_FIELDS)}", code="aircraft_unknown_limits",
+                                limits=", ".join(_shown(k) for k in unknown[:5]), allowed=", ".join(LIMIT_FIELDS))
     values, sources = {}, {}
     for key, entry in table.items():
         attr, factor, (low, high), _meaning = LIMIT_FIELDS[key]
@@ -152,10 +161,12 @@ def _reference_fields(record: dict, label: str, source: str) -> dict:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
                 or not low <= value <= high:
             raise AircraftDataError(f"{where}: limit '{key}' = {_shown(value)} must be a number in the plausible "
-                                    f"range [{low:g}, {high:g}]")
+                                    f"range [{low:g}, {high:g}]", code="aircraft_limit_range", limit=key,
+                                    value=_shown(value), low=low, high=high)
         if not isinstance(text, str) or len(text) > 2 * MAX_TEXT_LENGTH or not text.isprintable():
             raise AircraftDataError(f"{where}: the source of limit '{key}' must be printable text of at most "
-                                    f"{2 * MAX_TEXT_LENGTH} characters")
+                                    f"{2 * MAX_TEXT_LENGTH} characters", code="aircraft_limit_source", limit=key,
+                                    most=2 * MAX_TEXT_LENGTH)
         values[attr] = float(value) * factor
         sources[key] = text or "not given in the file"
     if not values:
@@ -236,7 +247,8 @@ def check_not_builtin(aircraft: Aircraft, where: str) -> Aircraft:
     if clash is not None:
         raise AircraftDataError(f"{where}: name {aircraft.name!r} is the built-in {clash.name}'s; rename it "
                                 f"(e.g. name = \"{aircraft.name}-mod\") so that its data are not taken for the "
-                                f"{clash.full_name}'s")
+                                f"{clash.full_name}'s", code="aircraft_builtin_name", name=aircraft.name,
+                                builtin=clash.name)
     return aircraft
 
 

@@ -109,5 +109,9 @@ def test_the_page_opens_an_exercise_reveals_and_moves_on():
             assert page.input_value("#mach-text") == "0,5" and not page.is_visible("#ex-answer")
             page.select_option("#lang", "en")
             assert "step 2 of 2" in page.inner_text("#ex-step") and "Lanchester" in page.inner_text("#ex-question")
+            # a step the exercise lacks is said in the page's language, from the error's code and values
+            wb.open_view(page, base, exercise="lanchester", step="9", lang="fr")
+            page.wait_for_selector("#ex-error:not(:empty)", timeout=wb.TIMEOUT_MS)
+            assert "les étapes 1 à 2 : il n'y a pas d'étape « 9 »" in page.inner_text("#ex-error").replace("\u00a0", " ")
         finally:
             browser.close()

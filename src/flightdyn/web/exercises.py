@@ -170,7 +170,7 @@ def _values(step: Step, point: dict) -> dict:
 
         rec = app.api_modes(condition)
         if rec["state"] is None:
-            raise InputError("this step's point has no equilibrium, hence no modes: change its point")
+            raise InputError("this step's point has no equilibrium, hence no modes: change its point", code="no_equilibrium")
         return {"va_mps": rec["va_mps"], "lanchester_s": float(lanchester_period(rec["va_mps"])),
                 "phugoid_period_s": rec["phugoid"]["period_s"], "phugoid_a5_period_s": rec["phugoid_a5"]["period_s"],
                 "short_period_period_s": rec["short_period"]["period_s"], "short_period_zeta": rec["short_period"]["zeta"],
@@ -178,7 +178,8 @@ def _values(step: Step, point: dict) -> dict:
     if step.compute == "handling":
         doc = classroom.api_handling_table({**condition, "category": point.get("category", "B")})
         if not doc["assessed"]:
-            raise InputError("this step's point has no equilibrium, hence no handling qualities: change its point")
+            raise InputError("this step's point has no equilibrium, hence no handling qualities: change its point",
+                             code="no_equilibrium")
         column = next(c for c in doc["columns"] if c["loop"] == "open" and c["model"] == "A5")
         v, lv = column["values"], column["levels"]
         return {"sp_zeta": v["sp_zeta"], "cap": v["cap"], "sp_wn_radps": v["sp_wn_radps"], "ph_zeta": v["ph_zeta"],
@@ -225,7 +226,8 @@ def api_exercise(raw: Mapping) -> dict:
 
     def step_number(text: str) -> int:
         if not text.strip().isdigit() or not 1 <= int(text) <= n:
-            raise InputError(f"step = {text!r} is not allowed: exercise {exercise.name!r} has steps 1 to {n}")
+            raise InputError(f"step = {text!r} is not allowed: exercise {exercise.name!r} has steps 1 to {n}",
+                             code="exercise_step", given=text[:40], steps=n)
         return int(text)
 
     k = p.get("step", step_number, default=1)

@@ -686,7 +686,7 @@
     await Promise.all([setupAircraft(), loadPalette()]);
     readUrl();
     // after the URL's inputs are read: an exercise's step and a frozen A rewrite the URL from them
-    window.FDX.setup(applyPoint, writeUrl);
+    window.FDX.setup(applyPoint, writeUrl, errorText);
     window.FDC.setup(() => ({...condition(), category: state.category, w_h: state.w_h}), () => { writeUrl(); renderAll(); });
     showTab(activeTab);
     applyLanguage(I.lang);

@@ -14,6 +14,7 @@
   let doc = null;
   let apply = () => {};
   let changed = () => {};
+  let failure = (found, status) => (found && found.error) || String(status);
 
   /** An exercise's text as HTML: everything escaped, then <sub>…</sub> alone let through (the file's only markup). */
   function safe(text) {
@@ -47,7 +48,7 @@
     try {
       const resp = await fetch(`/api/exercise?${new URLSearchParams({name, step: String(k)})}`);
       const found = await resp.json();
-      if (!resp.ok) throw new Error(found && found.error ? found.error : `${resp.status}`);
+      if (!resp.ok) throw new Error(failure(found, resp.status));
       doc = found;
     } catch (err) {
       $("ex-error").textContent = plain(t("exercise.error", {name, m: err.message}));
@@ -62,8 +63,10 @@
   }
 
   /** Open the exercise of the URL, if any: `applyPoint(point, tab, turn)` sets the side panel, the tab and the turn
-      form; `onChange()` is told when the step changes (the URL keeps it). */
-  function setup(applyPoint, onChange) {
+      form; `onChange()` is told when the step changes (the URL keeps it); `errorText(found, status)` says a failed
+      answer in the page's language (app.js, from its code and params). */
+  function setup(applyPoint, onChange, errorText) {
+    if (errorText) failure = errorText;
     if (!name) return;
     apply = applyPoint;
     changed = onChange;

@@ -53,12 +53,20 @@ def axe_source() -> str:
     return script.read_text(encoding="utf-8")
 
 
-@pytest.fixture()
-def page(browser):
+@pytest.fixture(scope="module")
+def context(browser, server):
     # the page's Content-Security-Policy refuses inline scripts: the test's own axe script is let in
-    context = browser.new_context(viewport={"width": 1440, "height": 1000}, locale="en-GB", bypass_csp=True)
-    yield context.new_page()
-    context.close()
+    ctx = wb.kept_context(browser, server, viewport={"width": 1440, "height": 1000}, locale="en-GB", bypass_csp=True)
+    yield ctx
+    ctx.close()
+
+
+@pytest.fixture()
+def page(context):
+    """A page of the module's context (its pages share a renderer process: test_web_browser.kept_context)."""
+    pg = context.new_page()
+    yield pg
+    pg.close()
 
 
 def violations(page, axe_source: str) -> list[str]:

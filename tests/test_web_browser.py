@@ -32,8 +32,12 @@ pytestmark = pytest.mark.slow
 CHROMIUM = Path("/usr/bin/chromium")
 ARTIFACTS = Path(__file__).resolve().parent / "artifacts"
 #: Flags for chromium headless as root on this machine (a fresh profile comes from Playwright).
+#: ``--process-per-site``: the pages of one browsing context share one renderer process, so a page after the
+#: first finds plotly.js compiled by the one before (a fresh renderer spends about 1.5 s compiling it on a
+#: 2-core machine, most of a page load): the tests open their pages in a context kept per module.
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--process-per-site"]
 TIMEOUT_MS = 30_000
 #: English words that must not appear in a French page (whole words, any case). Words that are
 #: also French ("mode", "gain", "altitude", "Mach", "case", "minimum") are left out.
@@ -103,10 +107,28 @@ def browser():
         b.close()
 
 
+def kept_context(browser, server, **options):
+    """A browsing context whose pages share one renderer process (see :data:`CHROMIUM_FLAGS`): a page of the
+    explorer stays open in it, so that the process, and plotly.js compiled in it, outlive each test's page.
+    The explorer keeps nothing in the browser (no cookie, no storage): a test's page starts as a fresh one would."""
+    ctx = browser.new_context(**options)
+    keeper = ctx.new_page()
+    keeper.goto(server + "/?tab=turn")
+    keeper.wait_for_selector('body[data-ready="1"]', state="attached", timeout=TIMEOUT_MS)
+    return ctx
+
+
+@pytest.fixture(scope="module")
+def context(browser, server):
+    """An English-speaking browsing context, one per module (:func:`kept_context`)."""
+    ctx = kept_context(browser, server, viewport={"width": 1500, "height": 1100}, locale="en-GB", accept_downloads=True)
+    yield ctx
+    ctx.close()
+
+
 @pytest.fixture()
-def page(browser, server):
+def page(context, server):
     """A page in an English-speaking browser that records errors and remote requests."""
-    context = browser.new_context(viewport={"width": 1500, "height": 1100}, locale="en-GB", accept_downloads=True)
     pg = context.new_page()
     pg.problems = []
     pg.on("pageerror", lambda exc: pg.problems.append(f"page error: {exc}"))
@@ -115,7 +137,7 @@ def page(browser, server):
           if not req.url.startswith((server, "data:", "blob:")) else None)
     yield pg
     problems = list(pg.problems)
-    context.close()
+    pg.close()
     assert not problems, problems
 
 

@@ -73,14 +73,23 @@ SMALL_TEXTS = r"""() => {
 }"""
 
 
+@pytest.fixture(scope="module")
+def context(browser, server):
+    """A French-speaking browsing context, one per module (test_web_browser.kept_context); each page sets its
+    own screen size."""
+    ctx = wb.kept_context(browser, server, locale="fr-FR")
+    yield ctx
+    ctx.close()
+
+
 @pytest.fixture()
-def screen_page(browser, request):
+def screen_page(context, request):
     width, height, _ = SCREENS[request.param]
-    context = browser.new_context(viewport={"width": width, "height": height}, locale="fr-FR")
     page = context.new_page()
+    page.set_viewport_size({"width": width, "height": height})
     page.screen = request.param
     yield page
-    context.close()
+    page.close()
 
 
 @pytest.mark.parametrize("screen_page", list(SCREENS), indirect=True)

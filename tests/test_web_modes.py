@@ -19,8 +19,9 @@ import test_web_browser as wb
 from test_web_browser import ARTIFACTS, TIMEOUT_MS, open_view, query
 
 pytestmark = pytest.mark.slow
-#: The browser tests' fixtures: the explorer served on a loopback port, one Chromium, a page that records errors.
-server, browser, page = wb.server, wb.browser, wb.page
+#: The browser tests' fixtures: the explorer served on a loopback port, one Chromium and its context, a page that
+#: records errors.
+server, browser, context, page = wb.server, wb.browser, wb.context, wb.page
 
 POINT = {"aircraft": "A320", "altitude": "8000", "mach": "0.7", "static_margin": "0.2", "mass_coeff": "0.5"}
 #: The trail's dot spacing at the trim speed (px): modeview.js's TRAIL_STEP.

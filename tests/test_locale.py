@@ -102,9 +102,16 @@ def test_tick_labels_as_matplotlib_writes_them():
 
 
 def test_french_punctuation():
-    assert FR.punctuate("ζ = 0,185: voir; oui! non?") == f"ζ = 0,185{NBSP}: voir{NNBSP}; oui{NNBSP}! non{NNBSP}?"
+    """French sets a no-break space before « : », a narrow one before « ; ! ? », the locale's percent space and
+    no-break spaces inside guillemets, whether the text had a plain space there or none (the catalogue's French
+    is written with plain spaces); no language breaks a line between a number and its unit, after the M of a Mach
+    number, or between = and its number."""
+    assert FR.punctuate("ζ = 0,185: voir; oui! non?") == f"ζ ={NBSP}0,185{NBSP}: voir{NNBSP}; oui{NNBSP}! non{NNBSP}?"
+    assert FR.punctuate("Q : pourquoi ? R : « oui » à 5 %") == f"Q{NBSP}: pourquoi{NNBSP}? R{NBSP}: «{NBSP}oui{NBSP}» à 5{NBSP}%"
     assert FR.punctuate("12:30, https://x.org") == "12:30, https://x.org"
     assert EN.punctuate("a: b") == "a: b"
+    assert EN.punctuate("at 8000 m, M 0.7, 250 kt, δ_th > 1, −1.02 /rad, 3 sides") == \
+        f"at 8000{NBSP}m, M{NBSP}0.7, 250{NBSP}kt, δ_th >{NBSP}1, −1.02{NBSP}/rad, 3 sides"
 
 
 def test_the_explorer_gets_the_rules_as_json():

@@ -290,7 +290,8 @@ def test_timing_of_the_notes(story, lang):
     assert deck.talk_seconds == pytest.approx(words / WORDS_PER_MINUTE * 60)
     for s in deck.slides:
         if s.backup:
-            assert s.notes.count("Q:") + s.notes.count("Q :") in (2, 3)
+            notes = s.notes.replace("\u00a0", " ")  # French sets a no-break space before « : »
+            assert notes.count("Q:") + notes.count("Q :") in (2, 3)
 
 
 def test_numbers_come_from_the_summary(decks):

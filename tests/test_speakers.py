@@ -96,12 +96,12 @@ def test_the_footer_names_the_speakers_under_the_picture(tmp_path):
     path = write_pptx(deck, tmp_path / "deck.pptx")
     shown = pptx.Presentation(str(path)).slides
     for spec, slide in zip(deck.slides, shown):
-        footers = [s for s in slide.shapes if s.has_text_frame and s.text_frame.text.startswith("Parole : ")]
+        footers = [s for s in slide.shapes if s.has_text_frame and s.text_frame.text.startswith("Parole\u00a0: ")]
         if spec.backup:
             assert not footers
             continue
         (footer,) = footers
-        assert footer.text_frame.text == "Parole : " + " → ".join(spec.speakers)
+        assert footer.text_frame.text == "Parole\u00a0: " + " → ".join(spec.speakers)
         assert all(r.font.size >= Pt(18) for p in footer.text_frame.paragraphs for r in p.runs)
         for other in slide.shapes:
             if other.shape_type == 13:  # a picture: the footer starts under it

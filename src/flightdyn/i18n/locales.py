@@ -41,7 +41,15 @@ _NUMBER = r"[-+\u2212]?\d[\d,]*(?:\.\d+)?(?:e[-+\u2212]?\d+)?"
 _NUMBER_WORD = re.compile(rf"(?P<number>{_NUMBER})(?:(?P<dash>[–\u2212-])(?P<to>{_NUMBER}))?(?P<unit>[°%′″](?:/s)?|j)?")
 #: What follows the integer part of a number already written with a decimal comma (``−0,1``).
 _WRITTEN_DECIMAL = re.compile(r",\d")
-_PROSE_DOUBLE = re.compile(r"(?<=\S)(?<!\s)([:;!?])(?=\s|$)")
+#: ``:`` ``;`` ``!`` ``?`` ending a word, glued to it or after one plain space (French sets its own space there).
+_PROSE_DOUBLE = re.compile(r"(?<=\S) ?([:;!?])(?=\s|$)")
+#: Guillemets with the plain space (or none) inside them.
+_GUILLEMET_OPEN, _GUILLEMET_CLOSE = re.compile(r"« ?"), re.compile(r" ?»")
+#: A percent sign after a number, glued or after one plain space.
+_PERCENT = re.compile(r"(?<=\d) ?%")
+#: The plain space between a number and its unit, after the ``M`` of a Mach number (``M 0.78``) or after a
+#: sign of (in)equality before a number (``ζ_sp = 0.49``): a line breaks there in no language.
+_UNIT_SPACE = re.compile(r"(?<=\d) (?=(?:s|ms|min|h|m|km|NM|ft|kt|N|kN|t|kg|g|rad|deg)(?!\w)|/)|(?<=\bM) (?=\d)|(?<=[<>=≈≤≥]) (?=[\d\u2212-])")
 
 #: One rounding per quantity a person reads (decimals), wherever it is written: a slide's title, its notes, its
 #: figure and the report's finding say the same value the same way (issue 26, item 5).
@@ -218,11 +226,25 @@ class Locale:
 
     # ------------------------------------------------------------------ prose
     def punctuate(self, text: str) -> str:
-        """Prose as the language sets it: in French, a no-break space before ``:`` and a narrow one
-        before ``; ! ?``. Numbers are not touched (they are written by the methods above)."""
-        if self.punctuation != "french" or not text:
+        """Prose as the language sets it: no line break between a number and its unit, after the ``M``
+        of a Mach number or between ``=`` (``<``, ``≈`` …) and its number (a no-break space); in French also a no-break space before ``:``, a narrow one
+        before ``; ! ?``, the language's percent space before ``%``, and no-break spaces inside guillemets. Numbers are not touched
+        (they are written by the methods above).
+
+        Examples
+        --------
+        >>> from flightdyn.i18n import locale
+        >>> locale("fr").punctuate("À M 0,7 : 120 s ; « oui » à 5 %") == "À M\u00a00,7\u00a0: 120\u00a0s\u202f; «\u00a0oui\u00a0» à 5\u00a0%"
+        True
+        """
+        if not text:
             return text
-        return _PROSE_DOUBLE.sub(lambda m: (NBSP if m.group(1) == ":" else NNBSP) + m.group(1), text)
+        text = _UNIT_SPACE.sub(NBSP, text)
+        if self.punctuation != "french":
+            return text
+        text = _PROSE_DOUBLE.sub(lambda m: (NBSP if m.group(1) == ":" else NNBSP) + m.group(1), text)
+        text = _GUILLEMET_CLOSE.sub(NBSP + "»", _GUILLEMET_OPEN.sub("«" + NBSP, text))
+        return _PERCENT.sub(self.percent_space + "%", text)
 
     def to_json(self) -> dict:
         """The locale's rules for the explorer, which writes its numbers by them (``/api/locale``)."""

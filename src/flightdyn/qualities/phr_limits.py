@@ -49,15 +49,15 @@ class PhrLimits:
 #: The A320 THS: 13.5° nose up (−) to 4° nose down (+), 0.3°/s clean (FCOM DSC-27-10, DSC-27-20).
 A320_THS_LIMITS = PhrLimits(travel_min=float(np.deg2rad(-13.5)), travel_max=float(np.deg2rad(4.0)),
                             rate_max=float(np.deg2rad(0.3)), servo_time_constant=0.05,
-                            source="A320 FCOM DSC-27-10/27-20, second-hand: as quoted on aviation.stackexchange.com q. 112385")
+                            source="A320 FCOM DSC-27-10/27-20 via aviation.stackexchange.com q. 112385")
 #: The same rate limit with the travel lifted: for trims whose δ_PHRe is already outside the THS travel.
 A320_THS_RATE_ONLY = PhrLimits(travel_min=-np.inf, travel_max=np.inf, rate_max=A320_THS_LIMITS.rate_max,
                                servo_time_constant=A320_THS_LIMITS.servo_time_constant,
-                               source=A320_THS_LIMITS.source + ", travel lifted")
+                               source=A320_THS_LIMITS.source)
 #: The A320 elevator: 30° nose up (−) to 17° nose down (+) (FCOM DSC-27-20, second-hand: the figures quoted by
 #: the flight-control pages of the A320 training material). No public source gives its rate: it is not limited
 #: here, and the runs report the rate they ask for (:attr:`~flightdyn.simulation.limited.LimitedRuns.peak_rate`).
 #: The servo time constant is the PHR's.
 A320_ELEVATOR_LIMITS = PhrLimits(travel_min=float(np.deg2rad(-30.0)), travel_max=float(np.deg2rad(17.0)),
                                  rate_max=np.inf, servo_time_constant=A320_THS_LIMITS.servo_time_constant,
-                                 source="A320 FCOM DSC-27-20, second-hand; rate not published, not limited")
+                                 source="A320 FCOM DSC-27-20")

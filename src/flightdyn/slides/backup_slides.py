@@ -30,7 +30,8 @@ def session2(F, lang):
     v = dict(ct_residual=ct['residual'], c_no_equilibrium=c['no-equilibrium'],
              ct_max_trimmed_lift_ratio=num(1 / ct['max_trimmed_lift_ratio'], 2, lang),
              h_G_drift_s2q4=num(F.numbers('s2q4')['drift']['h_G'] * 1e9, 1, lang),
-             err_alpha=num(np.rad2deg(err['alpha']), 2, lang), err_dth_rel=pct(err['dth_rel'], 1, lang))
+             err_alpha=num(np.rad2deg(err['alpha']), 2, lang), err_dth_rel=pct(err['dth_rel'], 1, lang),
+             solved=F.numbers("s2q3").solved_points, ok=F.numbers("s2q3").ok_points)
     title = say("backup_slides.session2.title", lang, **v).replace("e-", "e−")
     words = {Status.THRUST_LIMITED: say("words.thrust_limited", lang), Status.NO_EQUILIBRIUM: say("words.no_equilibrium", lang),
              Status.IDLE_LIMITED: say("backup_slides.session2.idle_limited", lang), Status.NOT_CONVERGED: say("words.not_converged", lang)}

@@ -100,7 +100,7 @@ def small_alpha(F, lang):
              c_cl_trim=num(c['cl_trim'], 4, lang), c_alpha_small=deg(c['alpha_small'], 2, lang),
              c_alpha_trim=deg(c['alpha_trim'], 2, lang), c_dth_small=num(c['dth_small'], 3, lang),
              c_dth_trim=num(c['dth_trim'], 3, lang), err_dth_rel=pct(err['dth_rel'], 1, lang),
-             err_dphr=num(np.rad2deg(err['dphr']), 2, lang))
+             err_dphr=num(np.rad2deg(err['dphr']), 2, lang), solved=s.numbers.solved_points, ok=s.numbers.ok_points)
     d = s.data
     alpha_deg = np.rad2deg(d.alpha_trim.values)
     lines = ((alpha_deg, np.rad2deg(d.alpha_small.values - d.alpha_trim.values), say("model_slides.small_alpha.error_alpha", lang),

@@ -63,8 +63,10 @@ def g(value: float, lang: str = "en") -> str:
 
 def say(text_id: str, lang: str, /, **values) -> str:
     """Text ``text_id`` of the oral (message ``slides.<text_id>``) in ``lang``, filled from ``values``
-    (see :func:`flightdyn.studies.prose.fill`)."""
-    return fill(__package__, text_id, lang, **values)
+    (see :func:`flightdyn.studies.prose.fill`), set by the language's typography
+    (:meth:`~flightdyn.i18n.Locale.punctuate`: in French no line break before « : », in any language none
+    between a number and its unit)."""
+    return locale(lang).punctuate(fill(__package__, text_id, lang, **values))
 
 
 def bullet_ids(text_id: str) -> list[str]:

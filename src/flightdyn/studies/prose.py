@@ -132,12 +132,13 @@ def counted(text_id: str, count) -> Said:
 
 
 def _translated(lang: str, value: str) -> str:
-    return translate(value, lang)
+    return locale(lang).numerals_in(translate(value, lang))
 
 
 def translated(value: str) -> Said:
     """``{lang: translate(value, lang)}`` for every language: an English phrase a table or a chart
-    wrote (:func:`flightdyn.i18n.translate`), as :func:`texts` takes it."""
+    wrote (:func:`flightdyn.i18n.translate`), its numbers written by the language's locale
+    (« R ≈ 0,955 V / ω »), as :func:`texts` takes it."""
     return Said(_translated, value)
 
 

@@ -130,7 +130,7 @@ def q2_lift(aircraft, *, dphr_deg=(-30.0, 20.0)) -> Study:
                           "C_Lmax": [float(c) for c in cl_max]})
 
     return Study("s1q2", words("lift_coefficient_vs_angle_of_attack"),
-                 data, LiftNumbers(**numbers), finding, lift_chart, table.round(3), subject=ac.full_name)
+                 data, LiftNumbers(**numbers), finding, lift_chart, table, subject=ac.full_name)
 
 
 def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
@@ -150,7 +150,7 @@ def q3_pitch_moment(aircraft, *, static_margins=STATIC_MARGINS_Q3) -> Study:
                           "stability": ["stable" if s < 0 else "neutral" if s == 0 else "unstable" for s in slope]})
 
     return Study("s1q3", words("pitch_moment_vs_angle_of_attack"),
-                 data, PitchMomentNumbers(**numbers), finding, pitch_moment_chart, table.round(3), subject=ac.full_name)
+                 data, PitchMomentNumbers(**numbers), finding, pitch_moment_chart, table, subject=ac.full_name)
 
 
 def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scales=TAIL_VOLUME_SCALES) -> Study:
@@ -178,7 +178,7 @@ def q4_trim_dphr(aircraft, *, static_margins=STATIC_MARGINS_Q3, tail_volume_scal
                          columns=[f"m_s = {m:g}" for m in ms])
 
     return Study("s1q4", words("trim_stabiliser_deflection_vs_trim"),
-                 data, TrimDeflectionNumbers(**numbers), finding, trim_dphr_chart, table.round(4), subject=ac.full_name)
+                 data, TrimDeflectionNumbers(**numbers), finding, trim_dphr_chart, table, subject=ac.full_name)
 
 
 def trimmed_coefficients(ac: Aircraft, alpha, static_margin):
@@ -209,7 +209,7 @@ def q5_trimmed_lift(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     table = pd.DataFrame({"m_s": ms, "dC_Le/dα (1/rad)": slope, "C_Lemax": cle_max, "α_e at max (deg)": np.rad2deg(a_max)})
 
     return Study("s1q5", words("trimmed_lift_coefficient_vs_trim"),
-                 data, TrimmedLiftNumbers(**numbers), finding, trimmed_lift_chart, table.round(3), subject=ac.full_name)
+                 data, TrimmedLiftNumbers(**numbers), finding, trimmed_lift_chart, table, subject=ac.full_name)
 
 
 def max_lift_to_drag(ac: Aircraft | str, static_margin: float) -> tuple[float, float]:
@@ -256,7 +256,7 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
                           "C_Le": cl_best})
 
     return Study("s1q6", words("trimmed_polar_and_maximum_lift_to"),
-                 data, TrimmedPolarNumbers(**numbers), finding, trimmed_polar_chart, table.round(3), subject=ac.full_name)
+                 data, TrimmedPolarNumbers(**numbers), finding, trimmed_polar_chart, table, subject=ac.full_name)
 
 
 def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
@@ -289,7 +289,7 @@ def q7_why_q_zero(aircraft, *, point: dict | None = None) -> Study:
                     p_static_margin=p['static_margin'], p_mass_coeff=p['mass_coeff'], q_peak=np.rad2deg(q_peak),
                     t_peak=t_peak, dcl_q=dcl_q, cl0_dcl_q=100 * abs(dcl_q) / cl0, cl0=cl0, dcm_q=dcm_q,
                     dcm_alpha=dcm_alpha, q_late=np.rad2deg(q_late))
-    table = pd.DataFrame({"term": ["C_L trim", "C_Lq q (peak q)", "C_mq q (peak q)", "C_mα Δα (peak Δα)"],
+    table = pd.DataFrame({"term": ["C_L trim", "C_Lq q (peak q)", "C_mq q (peak q)", "|C_mα Δα| (peak |Δα|)"],
                           "value": [cl0, dcl_q, dcm_q, dcm_alpha]})
 
     return Study("s1q7", words("why_q_0_in_session_1"),

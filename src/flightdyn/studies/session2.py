@@ -68,7 +68,7 @@ def q1_thrust_needed(aircraft, *, altitudes=(3000.0, 10000.0), mach=Q1_MACHS) ->
                     min=minimum)
 
     return Study("s2q1", words("thrust_needed_for_level_flight_vs"),
-                 ds, ThrustNeededNumbers(**numbers), finding, thrust_needed_chart, table.round(3), subject=ac.full_name)
+                 ds, ThrustNeededNumbers(**numbers), finding, thrust_needed_chart, table, subject=ac.full_name)
 
 
 def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -> Study:
@@ -198,7 +198,7 @@ def q3_small_alpha(aircraft, *, point: dict | None = None) -> Study:
     alpha = alpha_axis()  # the graphical reading: the trimmed-lift curve at the point's static margin
     numbers["trimmed_lift_curve"] = {"alpha_rad": alpha, "cle": trimmed_coefficients(ac, alpha, point["static_margin"])[0]}
     return Study("s2q3", words("small_angle_of_attack_method_vs"),
-                 frame, SmallAlphaNumbers(**numbers), finding, small_alpha_chart, table.round(4), subject=ac.full_name)
+                 frame, SmallAlphaNumbers(**numbers), finding, small_alpha_chart, table, subject=ac.full_name)
 
 
 _PARAMS = ("altitude", "mach", "static_margin", "mass_coeff")

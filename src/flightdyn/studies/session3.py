@@ -225,7 +225,8 @@ def q4_mode_shapes(aircraft, *, point: dict | None = None) -> Study:
     finding = texts("session3.q4_mode_shapes.finding", ph_v=ph["V_a"]["magnitude"], ph_v_phase=ph["V_a"]["phase_deg"],
                     ph_alpha=ph["alpha"]["magnitude"], sp_alpha=sp["alpha"]["magnitude"],
                     sp_alpha_phase=sp["alpha"]["phase_deg"], sp_v=sp["V_a"]["magnitude"],
-                    ph_period=periods["phugoid"], sp_period=periods["short_period"])
+                    ph_period=periods["phugoid"], sp_period=periods["short_period"],
+                    period_ratio=periods["phugoid"] / periods["short_period"])
     symbols = {"V_a": "V_a/V_e", "alpha": "α", "theta": "θ", "q": "q c̄/(2V_e)"}  # the phasors' dimensionless states
     rows = [{"mode": mode.replace("_", " "), "state": symbols[state], "magnitude": v["magnitude"],
              "phase_deg": v["phase_deg"], "participation": v["participation"]} for mode in ("phugoid", "short_period")
@@ -309,7 +310,7 @@ def q5_handling(aircraft, *, category: str = DEFAULT_CATEGORY) -> Study:
     finding = texts("session3.q5_handling.finding", category=category, n_ok=n_ok, n_tl=n_tl, tl_fail=tl_fail,
                     tl_fail4=tl_fail4, **_prefixed("a4", a4), **_prefixed("a5", a5), criteria=crit_lines,
                     categories=categories, fails=fails, **_prefixed("a4_closed", closed["a4"]),
-                    **_prefixed("a5_closed", closed["a5"]))
+                    **_prefixed("a5_closed", closed["a5"]), rate=_rate_check(models["rate_check"]))
     readable = {"overall": "overall", "phugoid": "phugoid", "sp_damping": "short-period damping",
                 "sp_frequency": "short-period frequency (CAP)"}
     table = pd.DataFrame([{"model": "A4" if m == "a4" else "A5 (h_G)", "criterion": readable[name],
@@ -346,6 +347,19 @@ def _rate_said(rate: dict):
     return texts("session3.q5_feedback.rate_free" if not rate["rate_saturated"] else
                  "session3.q5_feedback.rate_brief" if brief else "session3.q5_feedback.rate_limited",
                  rate_deg=rate["rate_limit_deg_s"], time_s=rate["median_time_at_rate_limit_s"])
+
+
+def _rate_check(rate: dict):
+    """The failing points' closed loops flown through the stabiliser at its rate, in words ("" if none was flown)."""
+    if not rate["flown"]:
+        return ""
+    if not rate["rate_saturated"]:
+        return texts("session3.q5_handling.rate_check_free", rate_deg=rate["rate_limit_deg_s"], flown=rate["flown"])
+    how_many = texts("session3.q5_handling.all_loops" if rate["rate_saturated"] == rate["flown"] else
+                     "session3.q5_handling.some_loops",
+                     rate_saturated=rate["rate_saturated"], flown=rate["flown"])
+    return texts("session3.q5_handling.rate_check", rate_deg=rate["rate_limit_deg_s"], how_many=how_many,
+                 time_s=rate["median_time_at_rate_limit_s"])
 
 
 #: Phugoid damping aimed at by the demonstration design at the chosen trim: well inside Level 1

@@ -139,6 +139,23 @@ def _limited_series(run, k=0):
     return run.time, {"V_a": s[:, 2], "alpha": s[:, 3], "theta": s[:, 4], "dphr": run.dphr[:, k]}
 
 
+def damping_band(zeta: float, category: str):
+    """The level of a short-period damping ``zeta`` by §3.2.2.1.2 alone, and its band in words
+    (``0.15 ≤ ζ_sp < 0.20``: Level 3 of category B, between its lower bound and Level 2's)."""
+    from flightdyn.qualities.criteria import MIL_F_8785C_CLASS_III
+
+    bands = MIL_F_8785C_CLASS_III[category]["sp_damping"]
+    level = next((k for k, band in enumerate(bands, 1) if band.low <= zeta <= band.high), len(bands) + 1)
+    if level == 1:
+        return level, texts("session3_feedback.q5_failing_point.band_inside", low=bands[0].low, high=bands[0].high)
+    if level > len(bands):
+        return level, texts("session3_feedback.q5_failing_point.band_worse", above=bands[-1].low)
+    if zeta > bands[level - 2].high:  # over-damped: above the better level's upper bound
+        return level, texts("session3_feedback.q5_failing_point.band_above", high=bands[level - 2].high)
+    return level, texts("session3_feedback.q5_failing_point.band_below", low=bands[level - 1].low,
+                        above=bands[level - 2].low)
+
+
 def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEFAULT_CATEGORY) -> Study:
     """The PHR feedback where it is needed: a point that fails Level 1 open loop (issue 13, item 17)."""
     category = check_category(category)  # a plain "A", "B" or "C" for the files' attributes
@@ -186,7 +203,9 @@ def q5_failing_point(aircraft, *, point: dict | None = None, category: str = DEF
     rate_deg = np.rad2deg(A320_THS_LIMITS.rate_max)
     travel = texts("session3_feedback.q5_failing_point.outside_travel" if outside else
                    "session3_feedback.q5_failing_point.inside_travel", rate_deg=rate_deg)
+    d_level, d_band = damping_band(float(sp_open.sp_zeta), category)
     finding = texts("session3_feedback.q5_failing_point.finding", altitude=p["altitude"], mach=p["mach"],
+                    damping_level=d_level, damping_band=d_band, category=category,
                     static_margin=p["static_margin"], mass_coeff=p["mass_coeff"], sp_zeta=float(sp_open.sp_zeta),
                     a4_open=lvl["a4"]["open"], a5_open=lvl["a5"]["open"], a4_closed=lvl["a4"]["closed"],
                     a5_closed=lvl["a5"]["closed"], gains=kstr, poles=poles4, open_pct=100 * decay["open"],

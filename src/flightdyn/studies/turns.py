@@ -61,10 +61,11 @@ def rules_of_thumb() -> Study:
     frame = pd.DataFrame([{"rule": formula(s), "within 5 %": s.within_5_percent, "within 10 %": s.within_10_percent,
                            "max |error| where meant": s.max_abs_error_intended, "max |error|": s.max_abs_error}
                           for s in summary])
-    best = frame.sort_values("within 5 %", ascending=False).iloc[0]
+    # the widest valid first, the most accurate of those (several rules hold within 5 % everywhere)
+    best = frame.sort_values(["within 5 %", "max |error|"], ascending=[False, True], kind="stable").iloc[0]
     worst = frame.sort_values("max |error| where meant", ascending=False).iloc[0]  # each rule where the seed means it
     bank27 = [s for s in summary if RULES[s.rule].condition is Condition.BANK_27]
-    finding = texts("turns.rules_of_thumb.finding", frame=len(frame), best_rule=best['rule'],
+    finding = texts("turns.rules_of_thumb.finding", frame=len(frame), best_rule=translated(best['rule']),
                     best_within_5=100 * best['within 5 %'], worst_rule=translated(worst["rule"]),
                     worst_intended=100 * worst["max |error| where meant"],
                     worst_wide=("" if round(100 * worst["max |error| where meant"]) == round(100 * worst["max |error|"]) else
@@ -73,7 +74,15 @@ def rules_of_thumb() -> Study:
                     bank27_wide=100 * max(s.max_abs_error for s in bank27))
 
     return Study("t2", words("rules_of_thumb_and_their_error"),
-                 ds, RuleErrorNumbers(rules=frame.to_dict("records")), finding, rule_error_chart, frame.round(3))
+                 ds, RuleErrorNumbers(rules=frame.to_dict("records")), finding, rule_error_chart, _in_percent(frame))
+
+
+def _in_percent(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rules' table as the report shows it: each share and error in percent, its header saying so."""
+    return pd.DataFrame({"rule": frame["rule"], "share within 5 % (%)": 100 * frame["within 5 %"],
+                         "share within 10 % (%)": 100 * frame["within 10 %"],
+                         "max |error| where meant (%)": 100 * frame["max |error| where meant"],
+                         "max |error| (%)": 100 * frame["max |error|"]}).round(1)
 
 
 def turn_limits_study(aircraft) -> Study:

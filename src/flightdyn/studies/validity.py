@@ -85,12 +85,18 @@ def drag_study(ac, doc) -> Study:
     frame = pd.DataFrame(oa["points"])
     by_alt = frame.groupby("altitude_m")["thrust_ratio_cruise"].median()
     t_lo, t_hi = float(by_alt.iloc[0]), float(by_alt.iloc[-1])
+    with_mach = [np.sign(g.sort_values("mach")["thrust_ratio_cruise"].iloc[[0, -1]].diff().iloc[-1])
+                 for _, g in frame.groupby("altitude_m") if g["mach"].nunique() > 1]
+    mach_trend = {1.0: "grows", -1.0: "falls"}.get(with_mach[0], "mixed") if len(set(with_mach)) == 1 else "mixed"
     cd0x, kx = pol["seed_cd0"] / pol["openap_cd0"], pol["seed_k"] / pol["openap_k"]
     finding = texts("validity.drag.finding", points=len(oa["points"]), openap_note=note,
                     climb_roc_ftmin=oa["climb_roc_ftmin"], engine=oa["engine"]["name"],
                     f0_openap_kn=oa["engine"]["static_thrust_n"] / 1e3, f0_seed_kn=ac.max_thrust / 1e3,
                     f0_ratio=oa["engine"]["static_thrust_ratio"],
                     trend=texts("validity.drag.grows" if t_hi > t_lo else "validity.drag.falls"),
+                    altitude_pace=texts("validity.drag.more_slowly" if t_hi > t_lo else "validity.drag.faster"),
+                    mach_cause=(texts("validity.drag.mach_grows") if mach_trend == "grows" else
+                                texts("validity.drag.mach_falls") if mach_trend == "falls" else ""),
                     **dict(static_margin=oa["static_margin"], mass_coeff=oa["mass_coeff"], drag_median=d["median"],
                               drag_min=d["min"], drag_max=d["max"], thrust_median=t["median"],
                               climb_median=r["thrust_ratio_climb"]["median"], ld_seed=ld["seed"], cl_seed=ld["cl_seed"],

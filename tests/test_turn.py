@@ -645,6 +645,6 @@ def test_the_27_degree_rules_are_judged_above_180_kt_where_the_seed_means_them()
     assert mental.max_abs_error == pytest.approx(error.max(), rel=1e-9) and error.max() > 0.6
     assert 0.10 < mental.max_abs_error_intended < 0.11
     assert summary["bank_from_rate_1000"].max_abs_error_intended == summary["bank_from_rate_1000"].max_abs_error
-    en, fr = rules_of_thumb().finding("en"), rules_of_thumb().finding("fr")
+    en, fr = (rules_of_thumb().finding(lang).replace("\u00a0", " ").replace("\u202f", " ") for lang in ("en", "fr"))
     assert "above 180 kt: there the worst of them is off by 10.6%, against 65% down to 100 kt" in en
     assert "au-dessus de 180 kt" in fr and "10,6" in fr

@@ -36,12 +36,13 @@ def test_an_answer_is_the_librarys_number_in_the_pages_language():
     lanchester = math.pi * math.sqrt(2.0) * tr.va / 9.80665  # T = π√2 V/g, by hand
     for lang in languages():
         loc = locale(lang)
-        assert loc.number(float(md.phugoid.period), 1) + " s" in doc["answer"][lang]
-        assert loc.number(lanchester, 1) + " s" in doc["answer"][lang]
-    assert "69,8 s" in doc["answer"]["fr"] and "69.8 s" in doc["answer"]["en"]
+        answer = doc["answer"][lang]
+        assert loc.number(float(md.phugoid.period), 1) + "\u00a0s" in answer  # no line break before the unit
+        assert loc.number(lanchester, 1) + "\u00a0s" in answer
+    assert "69,8\u00a0s" in doc["answer"]["fr"] and "69.8\u00a0s" in doc["answer"]["en"]
     turn = api_exercise({"name": "rate-one-turn", "step": "1"})
     bank = fd.level_turn_aviation(speed_kt=180, rate_deg_per_min=180).record()["bank_deg"]
-    assert f"φ = {bank:.1f}°" in turn["answer"]["en"] and turn["tab"] == "turn"
+    assert f"φ =\u00a0{bank:.1f}°" in turn["answer"]["en"] and turn["tab"] == "turn"
 
 
 @pytest.mark.parametrize("raw, message", [
@@ -102,7 +103,7 @@ def test_the_page_opens_an_exercise_reveals_and_moves_on():
             assert page.is_visible("#exercise-card") and not page.is_visible("#ex-answer")
             assert "Lanchester" in page.inner_text("#ex-question") and "étape 1 sur 2" in page.inner_text("#ex-step")
             page.click("#ex-reveal")
-            assert page.is_visible("#ex-answer") and "115,0 s" in page.inner_text("#ex-answer")
+            assert page.is_visible("#ex-answer") and "115,0\u00a0s" in page.inner_text("#ex-answer")
             page.click("#ex-next")
             wb.wait_value(page, "#trim-mach", 0.5)  # the step's point applied to the side panel
             assert wb.query(page)["step"] == "2" and wb.query(page)["exercise"] == "lanchester"

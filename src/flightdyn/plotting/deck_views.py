@@ -70,6 +70,12 @@ def stacked_bars(names, segments, lang: str, *, xlabel: str, notes=(), caption: 
     for yi, end, note in zip(y, left, notes):
         ax.annotate(note, (end, yi), xytext=(6, 0), textcoords="offset points", va="center", fontsize=SLIDE_FONT_PT)
     ax.set_xlim(0, (1.15 + 0.05 * max(map(len, notes), default=0)) * left.max())  # room for the notes
+    # the axis itself ends at the largest bar: no tick beyond the points counted (the room is the notes')
+    from matplotlib.ticker import FixedLocator, MaxNLocator
+
+    ticks = [t for t in MaxNLocator(5, integer=True, steps=[1, 2, 5, 10]).tick_values(0, left.max()) if 0 <= t <= left.max()]
+    ax.xaxis.set_major_locator(FixedLocator(ticks))
+    ax.spines["bottom"].set_bounds(0, left.max())
     ax.set_yticks(y, names)
     ax.grid(axis="y", visible=False)
     finish(fig, ax, lang, xlabel, "", legend=False, numeric_x=True, caption=caption)

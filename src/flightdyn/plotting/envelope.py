@@ -13,8 +13,8 @@ import xarray as xr
 from flightdyn.core.palette import LEVEL_HATCHES, STATUS_HATCHES, level_colours, status_colours
 from flightdyn.core.status import DEFAULT_CATEGORY
 from flightdyn.envelope import STATUS_CODES
-from flightdyn.i18n import locale, message, text, translate
-from flightdyn.plotting.style import HATCH_COLOR, axes, hatch_categories, literal, new_figure
+from flightdyn.i18n import message, text, translate
+from flightdyn.plotting.style import HATCH_COLOR, axes, hatch_categories, literal, loading_title, new_figure
 
 
 def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None, name: str | None = None):
@@ -59,7 +59,7 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None, name: str | Non
     names = {v: k for k, v in STATUS_CODES.items()}
     status_handles = [Patch(facecolor=status_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=STATUS_HATCHES[names[int(c)]],
                             label=translate(names[int(c)], lang)) for c in present]
-    a.legend(handles=status_handles, fontsize=10, loc="lower right")
+    level_handles = {}  # the levels of both level maps, each once: one legend under the figure, off the maps
     level_cmap = ListedColormap(level_colours())
     level_norm = BoundaryNorm(np.arange(-0.5, 5.5), level_cmap.N)
     for a, variable, title in ((grid[0, 1], "level_sp_damping", text("short_period_damping_level", lang)),
@@ -67,10 +67,10 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None, name: str | Non
         a.pcolormesh(x, y, ds[variable].values, cmap=level_cmap, norm=level_norm, shading="nearest", rasterized=True)
         hatch_categories(a, x, y, ds[variable].values, LEVEL_HATCHES)
         a.set_title(message("labels.title_category", lang, title=title, category=ds.attrs.get("category", DEFAULT_CATEGORY)))
-        present = sorted(set(np.unique(ds[variable].values)))
-        a.legend(handles=[Patch(facecolor=level_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=LEVEL_HATCHES[int(c)], label=text("not_assessed", lang) if c == 0 else
-                                message("labels.level_n", lang, level=int(c)) if c < 4 else text("worse_than_3", lang))
-                          for c in present], fontsize=10, loc="lower right")
+        for c in sorted(set(np.unique(ds[variable].values)) - set(level_handles)):
+            level_handles[c] = Patch(facecolor=level_cmap(int(c)), edgecolor=HATCH_COLOR, hatch=LEVEL_HATCHES[int(c)],
+                                     label=text("not_assessed", lang) if c == 0 else message("labels.level_n", lang, level=int(c))
+                                     if c < 4 else text("worse_than_3", lang))
     a = grid[1, 1]
     if "max_bank" in ds:
         mesh = a.pcolormesh(x, y, np.rad2deg(ds.max_bank.values), cmap="viridis", shading="nearest", rasterized=True)
@@ -79,14 +79,17 @@ def plot_envelope(ds: xr.Dataset, *, lang: str = "en", fig=None, name: str | Non
     if "real_max_mach" in ds:
         lines = [a.plot(ds.real_max_mach.values, y, "k-", lw=2)[0] for a in grid.ravel()]
         lines[0].set_label(text("real_limit_v_mo_m_mo", lang))
-        grid[0, 0].legend(handles=status_handles + [lines[0]], fontsize=10, loc="lower right")
+        status_handles = status_handles + [lines[0]]
+    # the maps fill their panels: every legend goes under the figure, the statuses left, the levels right
+    fig.legend(handles=status_handles, fontsize=10, loc="outside lower left", ncol=2, frameon=False)
+    fig.legend(handles=[level_handles[c] for c in sorted(level_handles)], fontsize=10, loc="outside lower right",
+               ncol=2, frameon=False)
     for a in grid[1, :]:
         a.set_xlabel(text("mach", lang))
     for a in grid[:, 0]:
         a.set_ylabel(text("altitude_m", lang))
-    loc = locale(lang)
     fig.suptitle(f"{literal(ds.attrs.get('aircraft', '') if name is None else name)} — "
-                 f"k_m = {loc.shortest(ds.attrs.get('mass_coeff'))}, m_s = {loc.shortest(ds.attrs.get('static_margin'))}")
+                 f"{loading_title(ds.attrs.get('static_margin'), ds.attrs.get('mass_coeff'), lang)}")
     return fig
 
 

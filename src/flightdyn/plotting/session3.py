@@ -44,7 +44,8 @@ def _responses(study, fig, lang: str, ax, title: str, styles=("-", "--", ":")):
         a.set_ylabel(text(label, lang))
         if k // 2 == 1:
             a.set_xlabel(text("time_s", lang))
-    grid[0, 0].legend(fontsize=12)
+    handles, names = grid[0, 0].get_legend_handles_labels()  # one legend for the four panels, under them
+    fig.legend(handles, names, loc="outside lower center", ncol=len(names), fontsize=12)
     fig.suptitle(title)
 
 

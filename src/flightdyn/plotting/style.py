@@ -171,11 +171,12 @@ def place_legends(fig):
 
 
 def loading_title(static_margin, mass_coeff, lang: str) -> str:
-    """A loading as a panel names it: ``m_s = 0,2, k_m = 0,1`` (numbers written by the language's locale)."""
+    """A loading as a panel names it: ``m_s = 0.2, k_m = 0.1``, in French ``m_s = 0,2 ; k_m = 0,1`` (numbers and
+    the list separator by the language's locale: a decimal comma would read as one)."""
     from flightdyn.i18n import locale
 
     loc = locale(lang)
-    return f"m_s = {loc.shortest(static_margin)}, k_m = {loc.shortest(mass_coeff)}"
+    return loc.punctuate(loc.join([f"m_s = {loc.shortest(static_margin)}", f"k_m = {loc.shortest(mass_coeff)}"]))
 
 
 def label_axes(ax, xlabel: str, ylabel: str, title: str | None = None, *, legend: bool = True, **legend_kw) -> None:

@@ -33,7 +33,7 @@ def session2(F, lang):
              err_alpha=num(np.rad2deg(err['alpha']), 2, lang), err_dth_rel=pct(err['dth_rel'], 1, lang),
              solved=F.numbers("s2q3").solved_points, ok=F.numbers("s2q3").ok_points)
     title = say("backup_slides.session2.title", lang, **v).replace("e-", "e−")
-    words = {Status.THRUST_LIMITED: say("words.thrust_limited", lang), Status.NO_EQUILIBRIUM: say("words.no_equilibrium", lang),
+    words = {Status.OK: say("figures.status.ok", lang), Status.THRUST_LIMITED: say("words.thrust_limited", lang), Status.NO_EQUILIBRIUM: say("words.no_equilibrium", lang),
              Status.IDLE_LIMITED: say("backup_slides.session2.idle_limited", lang), Status.NOT_CONVERGED: say("words.not_converged", lang)}
     table = Table((say("backup_slides.session2.trim_status", lang), say("backup_slides.session2.points", lang)),
                   tuple((words.get(k, k), str(v)) for k, v in c.items()))

@@ -121,7 +121,8 @@ def feedback(F, lang):
              dphr_peak_deg=num(np.rad2deg(n['dphr_peak_rad']), 2, lang), fixed=fixed,
              n5a_fail_level1=n5a['fail_level1'],
              rate_share=share_of(n5a["stabiliser_rate"]["rate_saturated"], n5a["stabiliser_rate"]["flown"], lang),
-             altitude_mode_minutes=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang))
+             altitude_mode_minutes=num(-1 / n['altitude_mode_eigenvalue'].real / 60, 0, lang),
+             trim=say("text.trim_point", lang, altitude=num(F.point["altitude"], 0, lang), mach=g(F.point["mach"], lang)))
     ok, before = n5a["ok_points"], n5a["criteria_counts"]["a5"]["overall"]["level_1"]
     names = (say("response_slides.feedback.labels.0", lang), say("response_slides.feedback.labels.1", lang))
     level_1 = (before, before + fixed)

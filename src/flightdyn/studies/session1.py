@@ -251,7 +251,8 @@ def q6_trimmed_polar(aircraft, *, static_margins=STATIC_MARGINS_Q5) -> Study:
     ld = [v for v, _ in best]
     how = texts("session1.q6_trimmed_polar.strongly" if rel_spread > 0.10 else "session1.q6_trimmed_polar.little")
     finding = texts("session1.q6_trimmed_polar.finding", how=how, rel_spread=100 * rel_spread, ms=ms[0], ms_2=ms[-1],
-                    desc=desc, ld=100 * (ld[-1] / ld[0] - 1))
+                    desc=desc, ld_abs=abs(100 * (ld[-1] / ld[0] - 1)),
+                    ld_change=texts("session1.q6_trimmed_polar.ld_falls" if ld[-1] < ld[0] else "session1.q6_trimmed_polar.ld_rises"))
     table = pd.DataFrame({"m_s": ms, "(L/D)max": [v for v, _ in best], "α_e (deg)": [np.rad2deg(a) for _, a in best],
                           "C_Le": cl_best})
 

@@ -105,6 +105,9 @@ def q2_trim_vs_altitude(aircraft, *, machs=(0.4, 0.8), altitudes=Q2_ALTITUDES) -
                      "session2.q2_trim_vs_altitude.falls" if value < -0.5 else "session2.q2_trim_vs_altitude.varies")
 
     def trends(name):
+        kinds = {int(np.sign(trend[(m, name)])) if abs(trend[(m, name)]) > 0.5 else 0 for m in machs}
+        if len(kinds) == 1:  # one trend at every Mach number: said once
+            return texts("session2.q2_trim_vs_altitude.same_trend", word=word(trend[(machs[0], name)]))
         return listed("session2.q2_trim_vs_altitude.trend", [{"word": word(trend[(m, name)]), "mach": m} for m in machs])
 
     limits = listed("session2.q2_trim_vs_altitude.limit",

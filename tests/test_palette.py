@@ -102,7 +102,8 @@ def test_report_figures_use_the_palette():
     assert "no-equilibrium" in present
     hatched = {p.get_hatch(): p for p in ax.patches if p.get_hatch()}
     assert set(hatched) == {palette.STATUS_HATCHES[s] for s in present if palette.STATUS_HATCHES[s]}
-    assert {h.get_hatch() for h in ax.get_legend().get_patches()} >= set(hatched)
+    status_legend = fig.legends[0]  # the statuses' legend, under the figure (the maps fill their panels)
+    assert {h.get_hatch() for h in status_legend.get_patches()} >= set(hatched)
     # each status's hatch covers the centres of its cells and of no other (one patch, the union of its cells)
     mach, alt = np.meshgrid(ds.mach.values, ds.altitude.values)
     centres = np.column_stack([mach.ravel(), alt.ravel()])

@@ -47,7 +47,8 @@ def real_limits_chart(study, fig, lang: str, ax=None):
 
 def drag_chart(study, fig, lang: str, ax=None):
     """v2: drag in level flight against Mach, the course's model and OpenAP's clean polar, one colour per
-    altitude, a tinted band where the grid leaves the real envelope (``numbers.curves``)."""
+    altitude, a band tinted with an altitude's colour where its curve leaves the real envelope, named in the
+    legend (``numbers.curves``)."""
     a = axes(fig, ax=ax)
     curves = study.numbers.curves
     for k, h in enumerate(curves["altitude"]):
@@ -58,7 +59,8 @@ def drag_chart(study, fig, lang: str, ax=None):
                label=message("labels.openap_clean_at", lang, altitude_m=h))
         out = ~curves["inside"][k]
         if out.any():
-            a.axvspan(curves["mach"][out].min(), curves["mach"][out].max(), color=c, alpha=0.08)
+            a.axvspan(curves["mach"][out].min(), curves["mach"][out].max(), color=c, alpha=0.12,
+                      label=message("labels.outside_envelope_at", lang, altitude_m=h))
     a.set_xlabel(text("mach", lang))
     a.set_ylabel(text("drag_in_level_flight_kn", lang))
     a.set_title(message("labels.v2_title", lang, name=study.subject, mass_t=curves["mass"] / 1000))
